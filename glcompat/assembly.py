@@ -1,0 +1,84 @@
+"""Primitive assembly: GL 1.x primitives as the independent triangles, lines and points that a core
+profile draws, split the way Mesa's draw module splits them and ordered so that GL 1.x's flat-shading
+vertex is last in every primitive (the core profile's default provoking vertex).
+
+  quads       (0,1,2) (0,2,3)          smooth: the diagonal Mesa interpolates across
+              (0,1,3) (1,2,3)          flat: provoking vertex 3 last in both (the colour is constant,
+                                       so the diagonal cannot show)
+  quad strip  (2,0,3) (0,1,3) per quad provoking vertex 2j+3
+  polygon     (i+1, i+2, 0)            provoking vertex 0: a polygon is flat-shaded by its first vertex
+  line loop   strip + (n-1, 0)         the closing segment takes vertex 0's colour
+"""
+import numpy as np
+
+from . import constants as c
+
+TRIANGLE_CLASS, LINE_CLASS, POINT_CLASS = 0, 1, 2
+
+PRIMITIVE_CLASS = {
+    c.GL_POINTS: POINT_CLASS, c.GL_LINES: LINE_CLASS, c.GL_LINE_STRIP: LINE_CLASS,
+    c.GL_LINE_LOOP: LINE_CLASS, c.GL_TRIANGLES: TRIANGLE_CLASS, c.GL_TRIANGLE_STRIP: TRIANGLE_CLASS,
+    c.GL_TRIANGLE_FAN: TRIANGLE_CLASS, c.GL_QUADS: TRIANGLE_CLASS, c.GL_QUAD_STRIP: TRIANGLE_CLASS,
+    c.GL_POLYGON: TRIANGLE_CLASS,
+}
+
+# Smallest vertex count that draws something, and the size of an independent primitive
+# (so that ranges of GL_TRIANGLES, GL_QUADS, GL_LINES and GL_POINTS can be merged).
+MIN_VERTICES = {c.GL_POINTS: 1, c.GL_LINES: 2, c.GL_LINE_STRIP: 2, c.GL_LINE_LOOP: 2,
+                c.GL_TRIANGLES: 3, c.GL_TRIANGLE_STRIP: 3, c.GL_TRIANGLE_FAN: 3, c.GL_QUADS: 4,
+                c.GL_QUAD_STRIP: 4, c.GL_POLYGON: 3}
+INDEPENDENT_SIZE = {c.GL_POINTS: 1, c.GL_LINES: 2, c.GL_TRIANGLES: 3, c.GL_QUADS: 4}
+
+_QUAD = np.array([0, 1, 2, 0, 2, 3])
+_QUAD_FLAT = np.array([0, 1, 3, 1, 2, 3])
+_QUAD_STRIP = np.array([2, 0, 3, 0, 1, 3])
+
+
+def indices(mode, first, count, flat=False):
+    """Vertex indices (uint32, flat) of the independent primitives of one glBegin/glEnd range."""
+    n = count
+    if mode == c.GL_TRIANGLES:
+        idx = np.arange(n - n % 3)
+    elif mode == c.GL_TRIANGLE_STRIP:
+        i = np.arange(n - 2)
+        odd = i & 1
+        idx = np.stack([i + odd, i + 1 - odd, i + 2], axis=1)
+    elif mode == c.GL_TRIANGLE_FAN:
+        i = np.arange(n - 2)
+        idx = np.stack([np.zeros_like(i), i + 1, i + 2], axis=1)
+    elif mode == c.GL_QUADS:
+        idx = (np.arange(n // 4)[:, None] * 4 + (_QUAD_FLAT if flat else _QUAD)).ravel()
+    elif mode == c.GL_QUAD_STRIP:
+        idx = (np.arange((n - 2) // 2)[:, None] * 2 + _QUAD_STRIP).ravel()
+    elif mode == c.GL_POLYGON:
+        i = np.arange(n - 2)
+        idx = np.stack([i + 1, i + 2, np.zeros_like(i)], axis=1)
+    elif mode == c.GL_LINES:
+        idx = np.arange(n - n % 2)
+    elif mode == c.GL_LINE_STRIP:
+        i = np.arange(n - 1)
+        idx = np.stack([i, i + 1], axis=1)
+    elif mode == c.GL_LINE_LOOP:
+        i = np.arange(n)
+        idx = np.stack([i, (i + 1) % n], axis=1)
+    else:  # GL_POINTS
+        idx = np.arange(n)
+    return (idx.ravel() + first).astype(np.uint32)
+
+
+def runs(ranges):
+    """Group consecutive ranges of one primitive class: [(class, [ranges...]), ...] in draw order."""
+    out = []
+    for rng in ranges:
+        cls = PRIMITIVE_CLASS[rng[0]]
+        if out and out[-1][0] == cls:
+            out[-1][1].append(rng)
+        else:
+            out.append((cls, [rng]))
+    return out
+
+
+def run_indices(ranges, flat=False):
+    if len(ranges) == 1:
+        return indices(*ranges[0], flat)
+    return np.concatenate([indices(*r, flat) for r in ranges])

@@ -1,0 +1,197 @@
+"""The Context: a headless core-profile GL context, its offscreen framebuffer and the emulated state.
+
+``create_context`` makes one current; ``make_current`` switches; every GL call acts on the current
+one.  The framebuffer is RGBA8 colour with a 24-bit depth / 8-bit stencil renderbuffer.
+"""
+import ctypes
+
+import moderngl
+import numpy as np
+
+from . import constants as c
+from .backends import create_loader
+from .errors import ContextError
+from .matrix import MatrixStack
+from .rawgl import RawGL
+from .state import State
+
+_current = None
+
+MAX_SIZE = 16384
+
+
+def current():
+    """The current Context (a ContextError if there is none or it was closed)."""
+    if _current is None:
+        raise ContextError("no current glcompat context: call glcompat.create_context() first")
+    return _current
+
+
+def make_current(ctx):
+    """Make ``ctx`` the context GL calls act on."""
+    global _current
+    from .glapi import vertex
+
+    if ctx is not None and ctx.closed:
+        raise ContextError("make_current: this context was closed")
+    if _current is ctx and ctx is not None:
+        ctx.loader.__enter__()
+        return ctx
+    if _current is not None and not _current.closed:
+        _current.renderer.flush()
+        _current.saved_current = vertex.save_current()
+    _current = ctx
+    if ctx is not None:
+        ctx.loader.__enter__()
+        vertex.restore_current(ctx.saved_current)
+        ctx.renderer.rebind()
+    return ctx
+
+
+def create_context(width=256, height=256, backend="auto"):
+    """A new Context of ``width`` x ``height`` pixels, made current.  ``backend``: 'auto', 'egl'
+    (moderngl on headless EGL) or 'osmesa' (Mesa's OSMesa through ctypes)."""
+    ctx = Context(width, height, backend)
+    make_current(ctx)
+    return ctx
+
+
+class Context:
+    def __init__(self, width, height, backend="auto"):
+        from .renderer import Renderer
+
+        _check_size(width, height)
+        self.backend, self.loader = create_loader(backend)
+        self.mgl = moderngl.create_context(standalone=True, context=self.loader, require=330)
+        self.raw = RawGL(self.loader)
+        self.closed = False
+        self.width, self.height = int(width), int(height)
+        self.state = State()
+        self.state.viewport.viewport = (0, 0, self.width, self.height)
+        self.state.scissor.box = (0, 0, self.width, self.height)
+        self.stacks = {c.GL_MODELVIEW: MatrixStack(32), c.GL_PROJECTION: MatrixStack(4),
+                       c.GL_TEXTURE: MatrixStack(4)}
+        self.attrib_stack = []
+        self.error = c.GL_NO_ERROR
+        self.in_begin = False
+        self.begin_mode = None
+        self.begin_start = 0
+        self.saved_current = ((1.0, 1.0, 1.0, 1.0), (0.0, 0.0, 1.0), (0.0, 0.0, 0.0, 1.0))
+        self._fbo, self._rbos = None, ()
+        self._make_framebuffer()
+        self.renderer = Renderer(self)
+
+    # --- framebuffer -------------------------------------------------------------------------
+
+    def _make_framebuffer(self):
+        raw = self.raw
+        names = (ctypes.c_uint * 2)()
+        raw.glGenRenderbuffers(2, names)
+        for name, fmt in zip(names, (c.GL_RGBA8, c.GL_DEPTH24_STENCIL8)):
+            raw.glBindRenderbuffer(c.GL_RENDERBUFFER, name)
+            raw.glRenderbufferStorage(c.GL_RENDERBUFFER, fmt, self.width, self.height)
+        fbo = ctypes.c_uint()
+        raw.glGenFramebuffers(1, ctypes.byref(fbo))
+        raw.glBindFramebuffer(c.GL_FRAMEBUFFER, fbo.value)
+        raw.glFramebufferRenderbuffer(c.GL_FRAMEBUFFER, c.GL_COLOR_ATTACHMENT0, c.GL_RENDERBUFFER, names[0])
+        raw.glFramebufferRenderbuffer(c.GL_FRAMEBUFFER, c.GL_DEPTH_STENCIL_ATTACHMENT, c.GL_RENDERBUFFER, names[1])
+        status = raw.glCheckFramebufferStatus(c.GL_FRAMEBUFFER)
+        if status != c.GL_FRAMEBUFFER_COMPLETE:
+            raise ContextError(f"the offscreen framebuffer is incomplete (status 0x{status:04X})")
+        self._fbo, self._rbos = fbo.value, names
+        # Cleared as a new window's buffers are: colour 0, depth 1, stencil 0.
+        raw.glColorMask(1, 1, 1, 1); raw.glDepthMask(1); raw.glStencilMask(0xFF)
+        raw.glDisable(c.GL_SCISSOR_TEST)
+        raw.glClearColor(0, 0, 0, 0); raw.glClearDepth(1.0); raw.glClearStencil(0)
+        raw.glClear(c.GL_COLOR_BUFFER_BIT | c.GL_DEPTH_BUFFER_BIT | c.GL_STENCIL_BUFFER_BIT)
+
+    def _free_framebuffer(self):
+        if self._fbo:
+            self.raw.glBindFramebuffer(c.GL_FRAMEBUFFER, 0)
+            self.raw.glDeleteFramebuffers(1, ctypes.byref(ctypes.c_uint(self._fbo)))
+            self.raw.glDeleteRenderbuffers(2, self._rbos)
+            self._fbo = None
+
+    def bind_framebuffer(self):
+        self.raw.glBindFramebuffer(c.GL_FRAMEBUFFER, self._fbo)
+
+    # --- public API ---------------------------------------------------------------------------
+
+    def _check_open(self, what):
+        if self.closed:
+            raise ContextError(f"{what}: this context was closed")
+        if _current is not self:
+            make_current(self)
+
+    def read_pixels(self):
+        """The framebuffer as an (H, W, 4) uint8 array, top row first."""
+        self._check_open("read_pixels")
+        self.renderer.flush()
+        return self.read_raw(0, 0, self.width, self.height)[::-1].copy()
+
+    def read_raw(self, x, y, w, h, fmt=c.GL_RGBA, dtype=np.uint8):
+        """Rows bottom first, as glReadPixels gives them."""
+        comps = {c.GL_RGBA: 4, c.GL_RGB: 3}[fmt]
+        out = np.empty((h, w, comps), dtype=dtype)
+        gl_type = c.GL_UNSIGNED_BYTE if dtype == np.uint8 else c.GL_FLOAT
+        self.bind_framebuffer()
+        self.raw.glPixelStorei(c.GL_PACK_ALIGNMENT, 1)
+        self.raw.glReadPixels(x, y, w, h, fmt, gl_type, out.ctypes.data)
+        return out
+
+    def save(self, path):
+        """Write the framebuffer to ``path`` as a PNG."""
+        from PIL import Image
+
+        Image.fromarray(self.read_pixels(), "RGBA").save(path)
+
+    def resize(self, width, height):
+        """New framebuffer size (contents cleared).  The viewport follows if it covered the old one."""
+        self._check_open("resize")
+        _check_size(width, height)
+        self.renderer.flush()
+        old = (0, 0, self.width, self.height)
+        self._free_framebuffer()
+        self.width, self.height = int(width), int(height)
+        self._make_framebuffer()
+        if self.state.viewport.viewport == old:
+            self.state.viewport.viewport = (0, 0, self.width, self.height)
+        self.renderer.rebind()
+
+    @property
+    def stats(self):
+        """Counters: programs_compiled, cache_hits, draw_calls, flushes, vertices."""
+        return self.renderer.stats
+
+    def close(self):
+        global _current
+        if self.closed:
+            return
+        if _current is self:
+            self.renderer.batch.clear()
+        self.loader.__enter__()
+        self._free_framebuffer()
+        self.renderer.release()
+        self.mgl.release()
+        self.loader.release()
+        self.closed = True
+        if _current is self:
+            _current = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def __repr__(self):
+        state = "closed" if self.closed else f"{self.width}x{self.height}"
+        return f"<glcompat.Context {self.backend} {state}>"
+
+
+def _check_size(width, height):
+    for name, v in (("width", width), ("height", height)):
+        if not isinstance(v, (int, np.integer)) or isinstance(v, bool):
+            raise TypeError(f"{name} must be an int, got {type(v).__name__}")
+        if not 1 <= v <= MAX_SIZE:
+            raise ValueError(f"{name} must be in 1..{MAX_SIZE}, got {v}")

@@ -1,0 +1,62 @@
+"""GL error semantics: the sticky error flag, GLError, and the unsupported-call error.
+
+GL keeps the first error until glGetError reads it.  Like PyOpenGL, glcompat by default also raises
+GLError from the failing call (and, as PyOpenGL's checker does by calling glGetError, that consumes
+the flag); with ``glcompat.ERROR_CHECKING = False`` the error is only recorded, as in C.
+"""
+from . import constants as _c
+
+DESCRIPTIONS = {
+    _c.GL_NO_ERROR: b"no error",
+    _c.GL_INVALID_ENUM: b"invalid enumerant",
+    _c.GL_INVALID_VALUE: b"invalid value",
+    _c.GL_INVALID_OPERATION: b"invalid operation",
+    _c.GL_STACK_OVERFLOW: b"stack overflow",
+    _c.GL_STACK_UNDERFLOW: b"stack underflow",
+    _c.GL_OUT_OF_MEMORY: b"out of memory",
+    _c.GL_INVALID_FRAMEBUFFER_OPERATION: b"invalid framebuffer operation",
+}
+
+
+class GLError(Exception):
+    """A GL call failed: ``err`` is the GL error code, ``description`` GL's wording (bytes, as in
+    PyOpenGL), ``baseOperation`` the name of the call and ``message`` what was expected and given."""
+
+    def __init__(self, err, baseOperation, message="", cArguments=()):
+        self.err = err
+        self.description = DESCRIPTIONS.get(err, b"unknown error")
+        self.baseOperation = baseOperation
+        self.cArguments = tuple(cArguments)
+        self.message = message
+        super().__init__(err, self.description, baseOperation, message)
+
+    def __str__(self):
+        return (f"GLError(err={self.err} ({self.description.decode()}), baseOperation={self.baseOperation}"
+                f"{', ' + self.message if self.message else ''})")
+
+
+class ContextError(RuntimeError):
+    """No usable context: none current, a closed one used, or no backend could be created."""
+
+
+def record(ctx, err, func, message, args=()):
+    """Record ``err`` as GL does (the first one sticks) and raise GLError unless checking is off."""
+    import glcompat
+
+    if ctx.error == _c.GL_NO_ERROR:
+        ctx.error = err
+    if glcompat.ERROR_CHECKING:
+        ctx.error = _c.GL_NO_ERROR
+        raise GLError(err, func, message, args)
+
+
+def unsupported(name, why="is not emulated by glcompat"):
+    """Make a GL entry point that raises NotImplementedError naming itself: never a silent no-op."""
+
+    def call(*args, **kwargs):
+        raise NotImplementedError(f"{name} {why}")
+
+    call.__name__ = name
+    call.__qualname__ = name
+    call.__doc__ = f"Not emulated: {name} {why}."
+    return call

@@ -1,0 +1,54 @@
+"""``from glcompat.gl import *``: the GL 1.x entry points glcompat emulates and every GL constant.
+
+A call that glcompat does not emulate is still defined, and raises NotImplementedError naming
+itself, so a program fails at the call that needs the missing feature and never draws something
+else in silence.
+"""
+from .constants import *  # noqa: F401,F403  (every GL enumerant, as in PyOpenGL)
+from .errors import GLError, unsupported
+from .glapi.query import *  # noqa: F401,F403
+from .glapi.raster import *  # noqa: F401,F403
+from .glapi.transform import *  # noqa: F401,F403
+from .glapi.vertex import *  # noqa: F401,F403
+
+# Legacy features outside glcompat's scope: evaluators, selection and feedback, the accumulation
+# buffer, colour-index mode, raster-position images and edge flags.
+NOT_EMULATED = """
+glMap1f glMap1d glMap2f glMap2d glMapGrid1f glMapGrid1d glMapGrid2f glMapGrid2d glEvalCoord1f
+glEvalCoord1d glEvalCoord2f glEvalCoord2d glEvalCoord1fv glEvalCoord2fv glEvalMesh1 glEvalMesh2
+glEvalPoint1 glEvalPoint2 glGetMapfv glGetMapdv glGetMapiv
+glSelectBuffer glRenderMode glInitNames glLoadName glPushName glPopName glFeedbackBuffer glPassThrough
+glAccum glClearAccum
+glIndexi glIndexf glIndexd glIndexs glIndexub glClearIndex glIndexMask
+glRasterPos2f glRasterPos2i glRasterPos2d glRasterPos3f glRasterPos3i glRasterPos3d glRasterPos4f
+glWindowPos2f glWindowPos2i glWindowPos3f glWindowPos3i
+glBitmap glDrawPixels glCopyPixels glPixelZoom glPixelTransferf glPixelTransferi glPixelMapfv
+glPixelMapuiv glPixelMapusv glReadBuffer glDrawBuffer glEdgeFlag glEdgeFlagv
+glPolygonStipple glGetPolygonStipple
+""".split()
+
+# Parts of GL 1.x that later glcompat features cover; until then they fail loudly.
+NOT_EMULATED_YET = """
+glLightf glLighti glLightfv glLightiv glLightModelf glLightModeli glLightModelfv glLightModeliv
+glMaterialf glMateriali glMaterialfv glMaterialiv glColorMaterial glGetLightfv glGetMaterialfv
+glFogf glFogi glFogfv glFogiv glFogCoordf glFogCoordd glBlendFunc glBlendFuncSeparate glBlendEquation
+glBlendEquationSeparate glBlendColor glAlphaFunc glStencilFunc glStencilOp glClipPlane glGetClipPlane
+glLogicOp glGenTextures glBindTexture glDeleteTextures glIsTexture glTexImage1D glTexImage2D
+glTexImage3D glTexSubImage1D glTexSubImage2D glTexSubImage3D glCopyTexImage2D glCopyTexSubImage2D
+glGetTexImage glTexParameterf glTexParameteri glTexParameterfv glTexParameteriv glGenerateMipmap
+glTexEnvf glTexEnvi glTexEnvfv glTexEnviv glTexGenf glTexGeni glTexGend glTexGenfv glTexGeniv
+glTexGendv glActiveTexture glClientActiveTexture glMultiTexCoord1f glMultiTexCoord2f
+glMultiTexCoord3f glMultiTexCoord4f glMultiTexCoord2fv glPixelStorei glPixelStoref
+glGenLists glNewList glEndList glCallList glCallLists glListBase glDeleteLists glIsList
+glEnableClientState glDisableClientState glVertexPointer glColorPointer glNormalPointer
+glTexCoordPointer glFogCoordPointer glInterleavedArrays glDrawArrays glDrawElements
+glDrawRangeElements glMultiDrawArrays glArrayElement glGenBuffers glBindBuffer glBufferData
+glBufferSubData glDeleteBuffers
+""".split()
+
+for _name in NOT_EMULATED:
+    globals()[_name] = unsupported(_name)
+for _name in NOT_EMULATED_YET:
+    globals().setdefault(_name, unsupported(_name, "is not emulated yet"))
+
+del _name

@@ -1,0 +1,1 @@
+"""The GL entry points, one module per concern; ``glcompat.gl`` re-exports them all."""

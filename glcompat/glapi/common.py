@@ -1,0 +1,46 @@
+"""Helpers shared by the GL entry points: the current context, the glBegin/glEnd rule, enum checks."""
+import math
+
+from .. import constants as c
+from .. import context as _context
+from ..errors import record
+
+
+def changing(name):
+    """The current context, ready for a state change by ``name``: a call between glBegin and glEnd
+    is GL_INVALID_OPERATION (returns None); otherwise pending geometry is drawn with the old state."""
+    ctx = _context.current()
+    if ctx.in_begin:
+        record(ctx, c.GL_INVALID_OPERATION, name, f"{name} is not allowed between glBegin and glEnd")
+        return None
+    ctx.renderer.flush()
+    return ctx
+
+
+def enum_name(value):
+    """'GL_FOO (0x1234)' for a GL enum value, for messages."""
+    from ..gl_names import name_of
+
+    return name_of(value)
+
+
+def check_enum(ctx, name, value, allowed, what):
+    """True when ``value`` is one of ``allowed``; else GL_INVALID_ENUM naming the choices."""
+    if value in allowed:
+        return True
+    choices = ", ".join(enum_name(a).split(" ")[0] for a in allowed)
+    record(ctx, c.GL_INVALID_ENUM, name, f"{what} must be one of {choices}; got {enum_name(value)}")
+    return False
+
+
+def finite_numbers(ctx, name, values, what="arguments"):
+    """Floats of ``values``; TypeError for non-numbers.  Returns None (and no error) never: GL accepts
+    NaN and infinity, the callers decide what they mean."""
+    try:
+        return [float(v) for v in values]
+    except (TypeError, ValueError):
+        raise TypeError(f"{name}: {what} must be numbers, got {values!r}") from None
+
+
+def is_finite(values):
+    return all(math.isfinite(v) for v in values)

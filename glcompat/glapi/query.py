@@ -1,0 +1,178 @@
+"""State queries and reads: glGetError, glGetString, glGet{Boolean,Integer,Float,Double}v, glReadPixels.
+
+Return types follow PyOpenGL: one value comes back as a numpy scalar, several as a 1-D array,
+matrices as (4, 4) arrays whose rows are GL's columns.  Integer queries of normalized values (colours,
+depth range) map [0, 1] to [0, 2^31 - 1] as GL's state-conversion rules say.
+"""
+import numpy as np
+
+from .. import constants as c
+from .. import context as _context
+from .. import matrix as m
+from ..errors import record
+from ..state import CAPS
+from .common import changing, enum_name
+from .raster import MAX_ATTRIB_STACK_DEPTH, sync_current
+
+_NORMALIZED = "normalized"
+_INT_MAX = 2147483647
+
+
+def _table():
+    """pname -> (function of the context returning the values, kind)."""
+    s = lambda f: (lambda ctx: f(ctx.state))  # noqa: E731 (a table of one-liners)
+    stack = lambda mode: (lambda ctx: ctx.stacks[mode])  # noqa: E731
+    t = {
+        c.GL_MATRIX_MODE: (s(lambda st: [st.transform.matrix_mode]), None),
+        c.GL_VIEWPORT: (s(lambda st: st.viewport.viewport), None),
+        c.GL_DEPTH_RANGE: (s(lambda st: st.viewport.depth_range), _NORMALIZED),
+        c.GL_MAX_VIEWPORT_DIMS: (lambda ctx: [16384, 16384], None),
+        c.GL_CURRENT_COLOR: (s(lambda st: st.current.color), _NORMALIZED),
+        c.GL_CURRENT_NORMAL: (s(lambda st: st.current.normal), _NORMALIZED),
+        c.GL_CURRENT_TEXTURE_COORDS: (s(lambda st: st.current.texcoord), None),
+        c.GL_COLOR_CLEAR_VALUE: (s(lambda st: st.color.clear), _NORMALIZED),
+        c.GL_DEPTH_CLEAR_VALUE: (s(lambda st: [st.depth.clear]), _NORMALIZED),
+        c.GL_STENCIL_CLEAR_VALUE: (s(lambda st: [st.stencil.clear]), None),
+        c.GL_STENCIL_WRITEMASK: (s(lambda st: [st.stencil.writemask]), None),
+        c.GL_DEPTH_FUNC: (s(lambda st: [st.depth.func]), None),
+        c.GL_DEPTH_WRITEMASK: (s(lambda st: [int(st.depth.mask)]), None),
+        c.GL_COLOR_WRITEMASK: (s(lambda st: [int(v) for v in st.color.mask]), None),
+        c.GL_CULL_FACE_MODE: (s(lambda st: [st.polygon.cull_face]), None),
+        c.GL_FRONT_FACE: (s(lambda st: [st.polygon.front_face]), None),
+        c.GL_SHADE_MODEL: (s(lambda st: [st.lighting.shade_model]), None),
+        c.GL_POLYGON_MODE: (s(lambda st: [st.polygon.mode_front, st.polygon.mode_back]), None),
+        c.GL_POLYGON_OFFSET_FACTOR: (s(lambda st: [st.polygon.offset_factor]), None),
+        c.GL_POLYGON_OFFSET_UNITS: (s(lambda st: [st.polygon.offset_units]), None),
+        c.GL_POINT_SIZE: (s(lambda st: [st.point.size]), None),
+        c.GL_LINE_WIDTH: (s(lambda st: [st.line.width]), None),
+        c.GL_LINE_STIPPLE_PATTERN: (s(lambda st: [st.line.stipple_pattern]), None),
+        c.GL_LINE_STIPPLE_REPEAT: (s(lambda st: [st.line.stipple_factor]), None),
+        c.GL_SCISSOR_BOX: (s(lambda st: st.scissor.box), None),
+        c.GL_POINT_SIZE_RANGE: (lambda ctx: [1.0, 255.0], None),
+        c.GL_POINT_SIZE_GRANULARITY: (lambda ctx: [1.0], None),
+        c.GL_LINE_WIDTH_RANGE: (lambda ctx: [1.0, 255.0], None),
+        c.GL_LINE_WIDTH_GRANULARITY: (lambda ctx: [1.0], None),
+        c.GL_ALIASED_POINT_SIZE_RANGE: (lambda ctx: [1.0, 255.0], None),
+        c.GL_ALIASED_LINE_WIDTH_RANGE: (lambda ctx: [1.0, 255.0], None),
+        c.GL_ATTRIB_STACK_DEPTH: (lambda ctx: [len(ctx.attrib_stack)], None),
+        c.GL_MAX_ATTRIB_STACK_DEPTH: (lambda ctx: [MAX_ATTRIB_STACK_DEPTH], None),
+        c.GL_RED_BITS: (lambda ctx: [8], None), c.GL_GREEN_BITS: (lambda ctx: [8], None),
+        c.GL_BLUE_BITS: (lambda ctx: [8], None), c.GL_ALPHA_BITS: (lambda ctx: [8], None),
+        c.GL_DEPTH_BITS: (lambda ctx: [24], None), c.GL_STENCIL_BITS: (lambda ctx: [8], None),
+        c.GL_DOUBLEBUFFER: (lambda ctx: [0], None),
+        c.GL_MAX_TEXTURE_SIZE: (lambda ctx: [16384], None),
+    }
+    for mode, pname, depth, max_depth in (
+            (c.GL_MODELVIEW, c.GL_MODELVIEW_MATRIX, c.GL_MODELVIEW_STACK_DEPTH, c.GL_MAX_MODELVIEW_STACK_DEPTH),
+            (c.GL_PROJECTION, c.GL_PROJECTION_MATRIX, c.GL_PROJECTION_STACK_DEPTH, c.GL_MAX_PROJECTION_STACK_DEPTH),
+            (c.GL_TEXTURE, c.GL_TEXTURE_MATRIX, c.GL_TEXTURE_STACK_DEPTH, c.GL_MAX_TEXTURE_STACK_DEPTH)):
+        get = stack(mode)
+        t[pname] = ((lambda g: lambda ctx: m.to_gl(g(ctx).top))(get), "matrix")
+        t[depth] = ((lambda g: lambda ctx: [g(ctx).depth])(get), None)
+        t[max_depth] = ((lambda g: lambda ctx: [g(ctx).max_depth])(get), None)
+    for target in (c.GL_PERSPECTIVE_CORRECTION_HINT, c.GL_POINT_SMOOTH_HINT, c.GL_LINE_SMOOTH_HINT,
+                   c.GL_POLYGON_SMOOTH_HINT, c.GL_FOG_HINT):
+        t[target] = ((lambda k: s(lambda st: [st.hint.hints[k]]))(target), None)
+    for cap in CAPS:
+        t.setdefault(cap, ((lambda k: s(lambda st: [int(st.enable.caps[k])]))(cap), None))
+    return t
+
+
+_GETTERS = _table()
+
+
+def _get(name, pname, dtype):
+    ctx = changing(name)
+    if not ctx:
+        return None
+    entry = _GETTERS.get(pname)
+    if entry is None:
+        return record(ctx, c.GL_INVALID_ENUM, name, f"pname {enum_name(pname)} is not a state glcompat keeps")
+    sync_current(ctx)
+    getter, kind = entry
+    values = getter(ctx)
+    if kind == "matrix":
+        return np.asarray(values, dtype=dtype)
+    values = np.asarray(values, dtype=np.float64)
+    if dtype == np.uint8:
+        out = (values != 0).astype(np.uint8)
+    elif dtype == np.int32:
+        out = (np.trunc(values * _INT_MAX) if kind == _NORMALIZED else np.round(values)).astype(np.int32)
+    else:
+        out = values.astype(dtype)
+    return out[0] if out.size == 1 else out
+
+
+def glGetBooleanv(pname):
+    return _get("glGetBooleanv", pname, np.uint8)
+
+
+def glGetIntegerv(pname):
+    return _get("glGetIntegerv", pname, np.int32)
+
+
+def glGetFloatv(pname):
+    return _get("glGetFloatv", pname, np.float32)
+
+
+def glGetDoublev(pname):
+    return _get("glGetDoublev", pname, np.float64)
+
+
+glGetBoolean, glGetInteger, glGetFloat, glGetDouble = glGetBooleanv, glGetIntegerv, glGetFloatv, glGetDoublev
+
+
+def glGetError():
+    ctx = _context.current()
+    if ctx.in_begin:  # GL: glGetError between glBegin and glEnd is itself an invalid operation
+        if ctx.error == c.GL_NO_ERROR:
+            ctx.error = c.GL_INVALID_OPERATION
+        return c.GL_NO_ERROR
+    err, ctx.error = ctx.error, c.GL_NO_ERROR
+    return err
+
+
+def glGetString(name):
+    ctx = changing("glGetString")
+    if not ctx:
+        return None
+    info = ctx.mgl.info
+    strings = {
+        c.GL_VENDOR: b"glcompat",
+        c.GL_RENDERER: f"glcompat on {info['GL_RENDERER']}".encode(),
+        c.GL_VERSION: f"1.5 glcompat (on {info['GL_VERSION']})".encode(),
+        c.GL_EXTENSIONS: b"",
+    }
+    if name not in strings:
+        return record(ctx, c.GL_INVALID_ENUM, "glGetString",
+                      f"name must be GL_VENDOR, GL_RENDERER, GL_VERSION or GL_EXTENSIONS; got {enum_name(name)}")
+    return strings[name]
+
+
+_READ_FORMATS = {c.GL_RGBA: 4, c.GL_RGB: 3}
+_READ_TYPES = {c.GL_UNSIGNED_BYTE: np.uint8, c.GL_FLOAT: np.float32}
+
+
+def glReadPixels(x, y, width, height, format, type, array=None):
+    """Bytes for GL_UNSIGNED_BYTE (rows bottom first, tightly packed), a float32 array of shape
+    (width, height, components) for GL_FLOAT, as PyOpenGL returns them."""
+    ctx = changing("glReadPixels")
+    if not ctx:
+        return None
+    if format not in _READ_FORMATS:
+        if format in (c.GL_DEPTH_COMPONENT, c.GL_STENCIL_INDEX, c.GL_LUMINANCE, c.GL_ALPHA, c.GL_RED):
+            raise NotImplementedError(f"glReadPixels with format {enum_name(format)} is not emulated; use GL_RGB or GL_RGBA")
+        return record(ctx, c.GL_INVALID_ENUM, "glReadPixels", f"format must be GL_RGB or GL_RGBA, got {enum_name(format)}")
+    if type not in _READ_TYPES:
+        return record(ctx, c.GL_INVALID_ENUM, "glReadPixels",
+                      f"type must be GL_UNSIGNED_BYTE or GL_FLOAT, got {enum_name(type)}")
+    x, y, width, height = (int(v) for v in (x, y, width, height))
+    if width < 0 or height < 0:
+        return record(ctx, c.GL_INVALID_VALUE, "glReadPixels", f"width and height must be >= 0, got {width} x {height}")
+    data = ctx.read_raw(x, y, width, height, format, _READ_TYPES[type])
+    if type == c.GL_UNSIGNED_BYTE:
+        return data.tobytes()
+    return data.reshape(width, height, _READ_FORMATS[format])
+
+
+__all__ = [n for n in globals() if n.startswith("gl")]

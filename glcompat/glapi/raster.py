@@ -1,0 +1,257 @@
+"""Enables, clearing and the raster / per-fragment state of the core issue:
+glEnable ... glClear, depth, culling, shading, polygon mode, points, lines, scissor, masks, hints,
+glPushAttrib / glPopAttrib."""
+import math
+
+from .. import constants as c
+from .. import state as st
+from ..errors import record
+from . import vertex
+from .common import changing, check_enum, enum_name, finite_numbers
+
+# Capabilities whose feature is not emulated yet: enabling one must not silently draw something else.
+NOT_EMULATED_CAPS = {
+    c.GL_LIGHTING: "lighting", c.GL_TEXTURE_2D: "texturing", c.GL_FOG: "fog",
+    c.GL_ALPHA_TEST: "the alpha test", c.GL_STENCIL_TEST: "the stencil test", c.GL_BLEND: "blending",
+    c.GL_COLOR_LOGIC_OP: "logic ops", c.GL_POLYGON_STIPPLE: "polygon stipple",
+    c.GL_COLOR_MATERIAL: "colour material", c.GL_POINT_SMOOTH: "antialiased points",
+    c.GL_LINE_SMOOTH: "antialiased lines", c.GL_POLYGON_SMOOTH: "antialiased polygons",
+}
+
+
+def _cap(ctx, name, cap):
+    if cap in st.CAPS:
+        return True
+    record(ctx, c.GL_INVALID_ENUM, name, f"cap {enum_name(cap)} is not a capability glcompat knows")
+    return False
+
+
+def glEnable(cap):
+    ctx = changing("glEnable")
+    if ctx and _cap(ctx, "glEnable", cap):
+        if cap in NOT_EMULATED_CAPS:
+            raise NotImplementedError(f"glEnable({enum_name(cap)}): {NOT_EMULATED_CAPS[cap]} is not emulated yet")
+        ctx.state.enable.caps[cap] = True
+
+
+def glDisable(cap):
+    ctx = changing("glDisable")
+    if ctx and _cap(ctx, "glDisable", cap):
+        ctx.state.enable.caps[cap] = False
+
+
+def glIsEnabled(cap):
+    ctx = changing("glIsEnabled")
+    if ctx and _cap(ctx, "glIsEnabled", cap):
+        return int(ctx.state.enable.caps[cap])
+    return 0
+
+
+_CLEAR_BITS = c.GL_COLOR_BUFFER_BIT | c.GL_DEPTH_BUFFER_BIT | c.GL_STENCIL_BUFFER_BIT
+
+
+def glClear(mask):
+    ctx = changing("glClear")
+    if not ctx:
+        return
+    mask = int(mask)
+    if mask & c.GL_ACCUM_BUFFER_BIT:
+        raise NotImplementedError("glClear(GL_ACCUM_BUFFER_BIT): the accumulation buffer is not emulated")
+    if mask & ~_CLEAR_BITS:
+        return record(ctx, c.GL_INVALID_VALUE, "glClear",
+                      f"mask may hold only COLOR, DEPTH, STENCIL and ACCUM buffer bits; got 0x{mask:X}")
+    s, raw = ctx.state, ctx.raw
+    ctx.renderer.apply_clear_state()
+    raw.glClearColor(*s.color.clear)
+    raw.glClearDepth(s.depth.clear)
+    raw.glClearStencil(s.stencil.clear)
+    raw.glClear(mask)
+
+
+def _clamp01(v):
+    return min(max(v, 0.0), 1.0)
+
+
+def glClearColor(red, green, blue, alpha):
+    ctx = changing("glClearColor")
+    if ctx:
+        ctx.state.color.clear = tuple(_clamp01(v) for v in finite_numbers(ctx, "glClearColor", (red, green, blue, alpha)))
+
+
+def glClearDepth(depth):
+    ctx = changing("glClearDepth")
+    if ctx:
+        ctx.state.depth.clear = _clamp01(finite_numbers(ctx, "glClearDepth", (depth,))[0])
+
+
+glClearDepthf = glClearDepth
+
+
+def glClearStencil(s):
+    ctx = changing("glClearStencil")
+    if ctx:
+        ctx.state.stencil.clear = int(s) & 0xFF
+
+
+def glStencilMask(mask):
+    ctx = changing("glStencilMask")
+    if ctx:
+        ctx.state.stencil.writemask = int(mask) & 0xFF
+
+
+COMPARE_FUNCS = (c.GL_NEVER, c.GL_LESS, c.GL_EQUAL, c.GL_LEQUAL, c.GL_GREATER, c.GL_NOTEQUAL,
+                 c.GL_GEQUAL, c.GL_ALWAYS)
+
+
+def glDepthFunc(func):
+    ctx = changing("glDepthFunc")
+    if ctx and check_enum(ctx, "glDepthFunc", func, COMPARE_FUNCS, "func"):
+        ctx.state.depth.func = int(func)
+
+
+def glDepthMask(flag):
+    ctx = changing("glDepthMask")
+    if ctx:
+        ctx.state.depth.mask = bool(flag)
+
+
+def glColorMask(red, green, blue, alpha):
+    ctx = changing("glColorMask")
+    if ctx:
+        ctx.state.color.mask = (bool(red), bool(green), bool(blue), bool(alpha))
+
+
+FACES = (c.GL_FRONT, c.GL_BACK, c.GL_FRONT_AND_BACK)
+
+
+def glCullFace(mode):
+    ctx = changing("glCullFace")
+    if ctx and check_enum(ctx, "glCullFace", mode, FACES, "mode"):
+        ctx.state.polygon.cull_face = int(mode)
+
+
+def glFrontFace(mode):
+    ctx = changing("glFrontFace")
+    if ctx and check_enum(ctx, "glFrontFace", mode, (c.GL_CW, c.GL_CCW), "mode"):
+        ctx.state.polygon.front_face = int(mode)
+
+
+def glShadeModel(mode):
+    ctx = changing("glShadeModel")
+    if ctx and check_enum(ctx, "glShadeModel", mode, (c.GL_FLAT, c.GL_SMOOTH), "mode"):
+        ctx.state.lighting.shade_model = int(mode)
+
+
+def glPolygonMode(face, mode):
+    ctx = changing("glPolygonMode")
+    if not ctx or not check_enum(ctx, "glPolygonMode", face, FACES, "face"):
+        return
+    if not check_enum(ctx, "glPolygonMode", mode, (c.GL_POINT, c.GL_LINE, c.GL_FILL), "mode"):
+        return
+    p = ctx.state.polygon
+    if face in (c.GL_FRONT, c.GL_FRONT_AND_BACK):
+        p.mode_front = int(mode)
+    if face in (c.GL_BACK, c.GL_FRONT_AND_BACK):
+        p.mode_back = int(mode)
+
+
+def glPolygonOffset(factor, units):
+    ctx = changing("glPolygonOffset")
+    if ctx:
+        ctx.state.polygon.offset_factor, ctx.state.polygon.offset_units = finite_numbers(
+            ctx, "glPolygonOffset", (factor, units))
+
+
+def _positive(name, value):
+    ctx = changing(name)
+    if not ctx:
+        return None, None
+    v = finite_numbers(ctx, name, (value,))[0]
+    if not v > 0 or math.isnan(v):
+        record(ctx, c.GL_INVALID_VALUE, name, f"size must be > 0, got {value!r}")
+        return None, None
+    return ctx, v
+
+
+def glPointSize(size):
+    ctx, v = _positive("glPointSize", size)
+    if ctx:
+        ctx.state.point.size = min(v, 255.0)
+
+
+def glLineWidth(width):
+    ctx, v = _positive("glLineWidth", width)
+    if ctx:
+        ctx.state.line.width = min(v, 255.0)
+
+
+def glLineStipple(factor, pattern):
+    ctx = changing("glLineStipple")
+    if ctx:
+        ctx.state.line.stipple_factor = min(max(int(factor), 1), 256)
+        ctx.state.line.stipple_pattern = int(pattern) & 0xFFFF
+
+
+def glScissor(x, y, width, height):
+    ctx = changing("glScissor")
+    if not ctx:
+        return
+    x, y, width, height = (int(v) for v in (x, y, width, height))
+    if width < 0 or height < 0:
+        return record(ctx, c.GL_INVALID_VALUE, "glScissor", f"width and height must be >= 0, got {width} x {height}")
+    ctx.state.scissor.box = (x, y, width, height)
+
+
+def glHint(target, mode):
+    ctx = changing("glHint")
+    if not ctx or not check_enum(ctx, "glHint", target, tuple(ctx.state.hint.hints), "target"):
+        return
+    if check_enum(ctx, "glHint", mode, (c.GL_FASTEST, c.GL_NICEST, c.GL_DONT_CARE), "mode"):
+        ctx.state.hint.hints[int(target)] = int(mode)
+
+
+def glFlush():
+    ctx = changing("glFlush")
+    if ctx:
+        ctx.raw.glFlush()
+
+
+def glFinish():
+    ctx = changing("glFinish")
+    if ctx:
+        ctx.raw.glFinish()
+
+
+MAX_ATTRIB_STACK_DEPTH = 16
+
+
+def glPushAttrib(mask):
+    ctx = changing("glPushAttrib")
+    if not ctx:
+        return
+    if len(ctx.attrib_stack) >= MAX_ATTRIB_STACK_DEPTH:
+        return record(ctx, c.GL_STACK_OVERFLOW, "glPushAttrib", f"the attribute stack is full ({MAX_ATTRIB_STACK_DEPTH})")
+    sync_current(ctx)
+    ctx.attrib_stack.append(st.push_groups(ctx.state, int(mask)))
+
+
+def glPopAttrib():
+    ctx = changing("glPopAttrib")
+    if not ctx:
+        return
+    if not ctx.attrib_stack:
+        return record(ctx, c.GL_STACK_UNDERFLOW, "glPopAttrib", "the attribute stack is empty")
+    saved = ctx.attrib_stack.pop()
+    st.pop_groups(ctx.state, saved)
+    if saved[0] & c.GL_CURRENT_BIT:
+        cur = ctx.state.current
+        vertex.restore_current((cur.color, cur.normal, cur.texcoord))
+
+
+def sync_current(ctx):
+    """Copy the immediate-mode current values into the state (for glGet and glPushAttrib)."""
+    cur = ctx.state.current
+    cur.color, cur.normal, cur.texcoord = (tuple(float(x) for x in v) for v in vertex.save_current())
+
+
+__all__ = [n for n in globals() if n.startswith("gl")]

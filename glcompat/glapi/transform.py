@@ -1,0 +1,155 @@
+"""Matrix stacks and coordinate transformation: glMatrixMode ... glViewport, glDepthRange."""
+import numpy as np
+
+from .. import constants as c
+from .. import matrix as m
+from ..errors import record
+from .common import changing, check_enum, finite_numbers
+
+MATRIX_MODES = (c.GL_MODELVIEW, c.GL_PROJECTION, c.GL_TEXTURE)
+
+
+def _stack(ctx):
+    return ctx.stacks[ctx.state.transform.matrix_mode]
+
+
+def glMatrixMode(mode):
+    ctx = changing("glMatrixMode")
+    if ctx and check_enum(ctx, "glMatrixMode", mode, MATRIX_MODES, "mode"):
+        ctx.state.transform.matrix_mode = int(mode)
+
+
+def glLoadIdentity():
+    ctx = changing("glLoadIdentity")
+    if ctx:
+        _stack(ctx).load(np.eye(4))
+
+
+def _matrix_arg(name, values):
+    try:
+        return m.from_gl(values)
+    except (TypeError, ValueError) as exc:
+        raise TypeError(f"{name}: {exc}") from None
+
+
+def _load(name):
+    def call(matrix):
+        ctx = changing(name)
+        if ctx:
+            _stack(ctx).load(_matrix_arg(name, matrix))
+    call.__name__ = call.__qualname__ = name
+    return call
+
+
+def _mult(name):
+    def call(matrix):
+        ctx = changing(name)
+        if ctx:
+            _stack(ctx).mult(_matrix_arg(name, matrix))
+    call.__name__ = call.__qualname__ = name
+    return call
+
+
+glLoadMatrixf, glLoadMatrixd = _load("glLoadMatrixf"), _load("glLoadMatrixd")
+glMultMatrixf, glMultMatrixd = _mult("glMultMatrixf"), _mult("glMultMatrixd")
+
+
+def _transposed(name, op):
+    def call(matrix):
+        ctx = changing(name)
+        if ctx:
+            getattr(_stack(ctx), op)(_matrix_arg(name, matrix).T.copy())
+    call.__name__ = call.__qualname__ = name
+    return call
+
+
+glLoadTransposeMatrixf = _transposed("glLoadTransposeMatrixf", "load")
+glLoadTransposeMatrixd = _transposed("glLoadTransposeMatrixd", "load")
+glMultTransposeMatrixf = _transposed("glMultTransposeMatrixf", "mult")
+glMultTransposeMatrixd = _transposed("glMultTransposeMatrixd", "mult")
+
+
+def _multiplier(name, build, nargs):
+    def call(*args):
+        if len(args) != nargs:
+            raise TypeError(f"{name} takes {nargs} arguments, got {len(args)}")
+        ctx = changing(name)
+        if ctx:
+            mat = build(*finite_numbers(ctx, name, args))
+            if mat is not None:
+                _stack(ctx).mult(mat)
+    call.__name__ = call.__qualname__ = name
+    return call
+
+
+glTranslatef = _multiplier("glTranslatef", m.translate, 3)
+glTranslated = _multiplier("glTranslated", m.translate, 3)
+glScalef = _multiplier("glScalef", m.scale, 3)
+glScaled = _multiplier("glScaled", m.scale, 3)
+glRotatef = _multiplier("glRotatef", m.rotate, 4)
+glRotated = _multiplier("glRotated", m.rotate, 4)
+
+
+def _volume(name, build):
+    def call(left, right, bottom, top, near, far):
+        ctx = changing(name)
+        if not ctx:
+            return
+        l, r, b, t, n, f = finite_numbers(ctx, name, (left, right, bottom, top, near, far))
+        if l == r or b == t or n == f or (build is m.frustum and (n <= 0 or f <= 0)):
+            return record(ctx, c.GL_INVALID_VALUE, name,
+                          f"needs left != right, bottom != top, near != far"
+                          f"{' and near, far > 0' if build is m.frustum else ''}; got {l, r, b, t, n, f}")
+        _stack(ctx).mult(build(l, r, b, t, n, f))
+    call.__name__ = call.__qualname__ = name
+    return call
+
+
+glFrustum = _volume("glFrustum", m.frustum)
+glOrtho = _volume("glOrtho", m.ortho)
+
+
+def glPushMatrix():
+    ctx = changing("glPushMatrix")
+    if ctx and not _stack(ctx).push():
+        record(ctx, c.GL_STACK_OVERFLOW, "glPushMatrix",
+               f"the matrix stack is full ({_stack(ctx).max_depth} entries)")
+
+
+def glPopMatrix():
+    ctx = changing("glPopMatrix")
+    if ctx and not _stack(ctx).pop():
+        record(ctx, c.GL_STACK_UNDERFLOW, "glPopMatrix", "the matrix stack holds only one matrix")
+
+
+def glViewport(x, y, width, height):
+    ctx = changing("glViewport")
+    if not ctx:
+        return
+    x, y, width, height = (_int("glViewport", v) for v in (x, y, width, height))
+    if width < 0 or height < 0:
+        return record(ctx, c.GL_INVALID_VALUE, "glViewport",
+                      f"width and height must be >= 0, got {width} x {height}")
+    limit = 16384  # GL_MAX_VIEWPORT_DIMS: larger values are clamped, as GL says
+    ctx.state.viewport.viewport = (x, y, min(width, limit), min(height, limit))
+
+
+def glDepthRange(near, far):
+    ctx = changing("glDepthRange")
+    if ctx:
+        n, f = finite_numbers(ctx, "glDepthRange", (near, far))
+        ctx.state.viewport.depth_range = (min(max(n, 0.0), 1.0), min(max(f, 0.0), 1.0))
+
+
+glDepthRangef = glDepthRange
+
+
+def _int(name, v):
+    """GLint arguments: Python ints and numpy integers (floats truncate, as a C cast does)."""
+    try:
+        return int(v)
+    except (TypeError, ValueError, OverflowError):
+        raise TypeError(f"{name}: expected an integer, got {v!r}") from None
+
+
+__all__ = [n for n in globals() if n.startswith("gl")]

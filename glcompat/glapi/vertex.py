@@ -1,0 +1,254 @@
+"""Immediate mode: glBegin/glEnd, glVertex, glColor, glNormal, glTexCoord, glRect.
+
+The hot path is deliberately plain.  The current colour, normal and texture coordinate are module
+globals (swapped on make_current), and glVertex only extends the current context's pending vertex
+list with 15 floats: position (4), colour (4), normal (3), texture coordinate (4).  glEnd records the
+range; the renderer turns whole batches into vertex buffers at the next flush.  Outside glBegin/glEnd
+the vertex calls extend a scratch list that is thrown away, which is what GL's "undefined" amounts to
+in Mesa (nothing is drawn).
+"""
+from .. import constants as c
+from .. import context as _context
+from ..assembly import INDEPENDENT_SIZE, MIN_VERTICES
+from ..errors import record
+
+VERTEX_FLOATS = 15
+
+_color = (1.0, 1.0, 1.0, 1.0)
+_normal = (0.0, 0.0, 1.0)
+_tex = (0.0, 0.0, 0.0, 1.0)
+_scratch = []
+_ext = _scratch.extend
+
+
+def save_current():
+    """The current vertex values, for the context being switched away from."""
+    return _color, _normal, _tex
+
+
+def restore_current(values):
+    global _color, _normal, _tex
+    _color, _normal, _tex = values
+
+
+def _bind_sink(extend):
+    global _ext
+    _ext = extend
+
+
+# --- glBegin / glEnd ---------------------------------------------------------------------------
+
+def glBegin(mode):
+    ctx = _context.current()
+    if ctx.in_begin:
+        return record(ctx, c.GL_INVALID_OPERATION, "glBegin", "glBegin called again before glEnd")
+    if mode not in MIN_VERTICES:
+        return record(ctx, c.GL_INVALID_ENUM, "glBegin",
+                      f"mode must be one of GL_POINTS..GL_POLYGON (0-9), got {mode!r}")
+    batch = ctx.renderer.begin_batch()
+    ctx.in_begin = True
+    ctx.begin_mode = mode
+    ctx.begin_start = len(batch.data)
+    _bind_sink(batch.data.extend)
+
+
+def glEnd():
+    ctx = _context.current()
+    if not ctx.in_begin:
+        return record(ctx, c.GL_INVALID_OPERATION, "glEnd", "glEnd called without a matching glBegin")
+    ctx.in_begin = False
+    _bind_sink(_scratch.extend)
+    _scratch.clear()
+    batch = ctx.renderer.batch
+    start, mode = ctx.begin_start, ctx.begin_mode
+    count = (len(batch.data) - start) // VERTEX_FLOATS
+    if count < MIN_VERTICES[mode]:
+        del batch.data[start:]
+        return
+    first = start // VERTEX_FLOATS
+    ranges = batch.ranges
+    size = INDEPENDENT_SIZE.get(mode)
+    if size and ranges and ranges[-1][0] == mode and ranges[-1][2] % size == 0 \
+            and ranges[-1][1] + ranges[-1][2] == first:
+        ranges[-1][2] += count  # consecutive independent primitives: one range
+    else:
+        ranges.append([mode, first, count])
+
+
+# --- glVertex ----------------------------------------------------------------------------------
+
+def glVertex2f(x, y):
+    _ext((x, y, 0.0, 1.0)); _ext(_color); _ext(_normal); _ext(_tex)
+
+
+def glVertex3f(x, y, z):
+    _ext((x, y, z, 1.0)); _ext(_color); _ext(_normal); _ext(_tex)
+
+
+def glVertex4f(x, y, z, w):
+    _ext((x, y, z, w)); _ext(_color); _ext(_normal); _ext(_tex)
+
+
+def glVertex2fv(v):
+    x, y = v
+    _ext((x, y, 0.0, 1.0)); _ext(_color); _ext(_normal); _ext(_tex)
+
+
+def glVertex3fv(v):
+    x, y, z = v
+    _ext((x, y, z, 1.0)); _ext(_color); _ext(_normal); _ext(_tex)
+
+
+def glVertex4fv(v):
+    x, y, z, w = v
+    _ext((x, y, z, w)); _ext(_color); _ext(_normal); _ext(_tex)
+
+
+# --- current values ----------------------------------------------------------------------------
+
+def glColor3f(r, g, b):
+    global _color
+    _color = (r, g, b, 1.0)
+
+
+def glColor4f(r, g, b, a):
+    global _color
+    _color = (r, g, b, a)
+
+
+def glColor3fv(v):
+    global _color
+    r, g, b = v
+    _color = (r, g, b, 1.0)
+
+
+def glColor4fv(v):
+    global _color
+    r, g, b, a = v
+    _color = (r, g, b, a)
+
+
+def glNormal3f(x, y, z):
+    global _normal
+    _normal = (x, y, z)
+
+
+def glNormal3fv(v):
+    global _normal
+    x, y, z = v
+    _normal = (x, y, z)
+
+
+def glTexCoord2f(s, t):
+    global _tex
+    _tex = (s, t, 0.0, 1.0)
+
+
+def glTexCoord2fv(v):
+    global _tex
+    s, t = v
+    _tex = (s, t, 0.0, 1.0)
+
+
+# Conversions of integer components to floats (GL 2.1 spec, table 2.9).
+def _unsigned(bits):
+    scale = 1.0 / ((1 << bits) - 1)
+    return lambda v: v * scale
+
+
+def _signed(bits):
+    scale = 1.0 / ((1 << bits) - 1)
+    return lambda v: (2.0 * v + 1.0) * scale
+
+
+COLOR_CONVERSIONS = {"b": _signed(8), "s": _signed(16), "i": _signed(32), "ub": _unsigned(8),
+                     "us": _unsigned(16), "ui": _unsigned(32), "f": float, "d": float}
+COORD_CONVERSIONS = {"s": float, "i": float, "f": float, "d": float}
+NORMAL_CONVERSIONS = {"b": _signed(8), "s": _signed(16), "i": _signed(32), "f": float, "d": float}
+
+
+def _set_color(rgba):
+    global _color
+    _color = rgba
+
+
+def _set_normal(xyz):
+    global _normal
+    _normal = xyz
+
+
+def _set_tex(stqr):
+    global _tex
+    _tex = stqr
+
+
+def _vertex(xyzw):
+    _ext(xyzw); _ext(_color); _ext(_normal); _ext(_tex)
+
+
+def _make(name, n, conv, pad, sink, vector):
+    """One entry point of a family: ``n`` components converted by ``conv`` and padded with ``pad``."""
+    defaults = pad[n:]
+    if vector:
+        def call(v):
+            if len(v) != n:
+                raise ValueError(f"{name} needs {n} values, got {len(v)}")
+            sink(tuple(conv(x) for x in v) + defaults)
+    else:
+        def call(*args):
+            if len(args) != n:
+                raise TypeError(f"{name} takes {n} arguments, got {len(args)}")
+            sink(tuple(conv(x) for x in args) + defaults)
+    call.__name__ = call.__qualname__ = name
+    return call
+
+
+def _families():
+    made = {}
+    for suffix, conv in COORD_CONVERSIONS.items():
+        for n in (2, 3, 4):
+            for vector in (False, True):
+                made[f"glVertex{n}{suffix}{'v' if vector else ''}"] = _make(
+                    f"glVertex{n}{suffix}", n, conv, (0.0, 0.0, 0.0, 1.0), _vertex, vector)
+        for n in (1, 2, 3, 4):
+            for vector in (False, True):
+                made[f"glTexCoord{n}{suffix}{'v' if vector else ''}"] = _make(
+                    f"glTexCoord{n}{suffix}", n, conv, (0.0, 0.0, 0.0, 1.0), _set_tex, vector)
+    for suffix, conv in COLOR_CONVERSIONS.items():
+        for n in (3, 4):
+            for vector in (False, True):
+                made[f"glColor{n}{suffix}{'v' if vector else ''}"] = _make(
+                    f"glColor{n}{suffix}", n, conv, (0.0, 0.0, 0.0, 1.0), _set_color, vector)
+    for suffix, conv in NORMAL_CONVERSIONS.items():
+        for vector in (False, True):
+            made[f"glNormal3{suffix}{'v' if vector else ''}"] = _make(
+                f"glNormal3{suffix}", 3, conv, (), _set_normal, vector)
+    return made
+
+
+_generated = {k: v for k, v in _families().items() if k not in globals()}
+globals().update(_generated)
+
+
+# --- glRect ------------------------------------------------------------------------------------
+
+def _rect(name, conv):
+    def call(x1, y1, x2=None, y2=None):
+        if x2 is None:  # the vector form: two corner points
+            (x1, y1), (x2, y2) = x1, y1
+        ctx = _context.current()
+        if ctx.in_begin:
+            return record(ctx, c.GL_INVALID_OPERATION, name, "glRect is not allowed between glBegin and glEnd")
+        x1, y1, x2, y2 = conv(x1), conv(y1), conv(x2), conv(y2)
+        glBegin(c.GL_QUADS)  # as Mesa does it
+        glVertex2f(x1, y1); glVertex2f(x2, y1); glVertex2f(x2, y2); glVertex2f(x1, y2)
+        glEnd()
+    call.__name__ = call.__qualname__ = name
+    return call
+
+
+for _suffix in COORD_CONVERSIONS:
+    globals()[f"glRect{_suffix}"] = _rect(f"glRect{_suffix}", float)
+    globals()[f"glRect{_suffix}v"] = _rect(f"glRect{_suffix}v", float)
+
+__all__ = [name for name in globals() if name.startswith("gl")]

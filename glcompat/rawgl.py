@@ -1,0 +1,37 @@
+"""The GL entry points glcompat calls directly (those moderngl does not wrap), bound with ctypes
+from the backend's loader.  Only plain state setters live here; objects stay moderngl's."""
+import ctypes
+
+_u, _i, _f, _d, _p = ctypes.c_uint, ctypes.c_int, ctypes.c_float, ctypes.c_double, ctypes.c_void_p
+_b = ctypes.c_ubyte
+
+SIGNATURES = {
+    "glEnable": (None, _u), "glDisable": (None, _u),
+    "glViewport": (None, _i, _i, _i, _i), "glScissor": (None, _i, _i, _i, _i),
+    "glDepthRange": (None, _d, _d), "glDepthFunc": (None, _u), "glDepthMask": (None, _b),
+    "glColorMask": (None, _b, _b, _b, _b), "glCullFace": (None, _u), "glFrontFace": (None, _u),
+    "glPolygonMode": (None, _u, _u), "glLineWidth": (None, _f), "glPolygonOffset": (None, _f, _f),
+    "glClearColor": (None, _f, _f, _f, _f), "glClearDepth": (None, _d), "glClearStencil": (None, _i),
+    "glClear": (None, _u), "glReadPixels": (None, _i, _i, _i, _i, _u, _u, _p),
+    "glPixelStorei": (None, _u, _i), "glFinish": (None,), "glFlush": (None,), "glGetError": (_u,),
+    "glGenFramebuffers": (None, _i, _p), "glBindFramebuffer": (None, _u, _u),
+    "glDeleteFramebuffers": (None, _i, _p), "glGenRenderbuffers": (None, _i, _p),
+    "glBindRenderbuffer": (None, _u, _u), "glDeleteRenderbuffers": (None, _i, _p),
+    "glRenderbufferStorage": (None, _u, _u, _i, _i),
+    "glFramebufferRenderbuffer": (None, _u, _u, _u, _u), "glCheckFramebufferStatus": (_u, _u),
+    "glStencilFunc": (None, _u, _i, _u), "glStencilOp": (None, _u, _u, _u), "glStencilMask": (None, _u),
+    "glBlendFuncSeparate": (None, _u, _u, _u, _u), "glBlendEquationSeparate": (None, _u, _u),
+    "glBlendColor": (None, _f, _f, _f, _f), "glLogicOp": (None, _u), "glHint": (None, _u, _u),
+    "glProvokingVertex": (None, _u),
+}
+
+
+class RawGL:
+    """Attribute access gives the bound C function: ``raw.glEnable(GL_DEPTH_TEST)``."""
+
+    def __init__(self, loader):
+        for name, (restype, *argtypes) in SIGNATURES.items():
+            address = loader.load_opengl_function(name)
+            if not address:
+                raise RuntimeError(f"the GL driver has no {name}")
+            setattr(self, name, ctypes.CFUNCTYPE(restype, *argtypes)(address))

@@ -1,0 +1,249 @@
+"""Turns batches of immediate-mode vertices into draw calls on the core profile.
+
+A batch is every glBegin/glEnd range drawn since the last state change: any call that changes state
+flushes first, so one batch is one state, and consecutive ranges of one primitive class become one
+indexed draw call.  The raw fixed-function state (viewport, depth, culling, masks, ...) is applied
+with the GL calls themselves, diffed against what was last applied.
+"""
+import numpy as np
+
+from . import constants as c
+from .assembly import LINE_CLASS, POINT_CLASS, TRIANGLE_CLASS, run_indices, runs
+from .glapi.vertex import VERTEX_FLOATS
+from .shadergen import ProgramCache, key_for
+
+_MODES = {TRIANGLE_CLASS: 0x0004, LINE_CLASS: 0x0001, POINT_CLASS: 0x0000}
+_ATTRS = ("a_position", "a_color", "a_normal", "a_texcoord0")
+_PROGRAM_POINT_SIZE = 0x8642
+
+
+class Batch:
+    __slots__ = ("data", "ranges")
+
+    def __init__(self):
+        self.data = []     # flat floats, VERTEX_FLOATS per vertex
+        self.ranges = []   # [mode, first vertex, vertex count] per glBegin/glEnd
+
+    def clear(self):
+        self.data.clear()
+        self.ranges.clear()
+
+
+class Renderer:
+    def __init__(self, ctx):
+        self.ctx = ctx
+        self.batch = Batch()
+        self.stats = {"programs_compiled": 0, "cache_hits": 0, "draw_calls": 0, "flushes": 0, "vertices": 0}
+        self.programs = ProgramCache(ctx.mgl, self.stats)
+        self._vbo = self._ibo = self._sbo = None
+        self._vaos = {}
+        self._applied = {}
+        self._mvp_serials = None
+        self._mvp = None
+
+    def begin_batch(self):
+        return self.batch
+
+    def rebind(self):
+        """After a context switch or framebuffer change: bind ours, forget what was applied."""
+        self.ctx.bind_framebuffer()
+        self._applied.clear()
+        self.ctx.raw.glEnable(_PROGRAM_POINT_SIZE)
+
+    # --- drawing -------------------------------------------------------------------------------
+
+    def flush(self):
+        batch = self.batch
+        if not batch.ranges:
+            if batch.data and not self.ctx.in_begin:
+                batch.data.clear()
+            return
+        if self.ctx.in_begin:  # never split a primitive: glEnd will flush on the next state change
+            return
+        try:
+            vertices = _as_vertices(batch.data)
+            self._draw(vertices, runs(batch.ranges))
+        finally:
+            batch.clear()
+
+    def _draw(self, vertices, groups):
+        state = self.ctx.state
+        self.stats["flushes"] += 1
+        self.stats["vertices"] += len(vertices)
+        self._vbo = self._upload(self._vbo, vertices)
+        flat = state.lighting.shade_model == c.GL_FLAT
+        pieces = [(cls, run_indices(ranges, flat), ranges) for cls, ranges in groups]
+        all_idx = np.concatenate([p[1] for p in pieces]) if len(pieces) > 1 else pieces[0][1]
+        self._ibo = self._upload(self._ibo, all_idx)
+        offsets = np.cumsum([0] + [len(p[1]) for p in pieces])
+        for (cls, idx, ranges), offset in zip(pieces, offsets):
+            key = key_for(state, cls)
+            if key.line_stipple:  # its own vertices and indices, then the batch's back
+                counters, idx = self._stipple_counters(vertices, ranges)
+                self._ibo = self._upload(self._ibo, idx)
+                self._sbo = self._upload(self._sbo, counters)
+                offset = 0
+            program = self.programs.get(key)
+            self._set_uniforms(program, cls, key)
+            self._apply_raster(cls)
+            self._vao(program, key.line_stipple).render(_MODES[cls], vertices=len(idx), first=int(offset))
+            self.stats["draw_calls"] += 1
+            if key.line_stipple:
+                self._ibo = self._upload(self._ibo, all_idx)
+                self._vbo = self._upload(self._vbo, vertices)
+
+    def _upload(self, buf, array):
+        data = np.ascontiguousarray(array)
+        if buf is None or buf.size < data.nbytes:
+            if buf is not None:
+                buf.release()
+                self._vaos.clear()
+            buf = self.ctx.mgl.buffer(reserve=max(1 << 16, 1 << (data.nbytes - 1).bit_length()), dynamic=True)
+        else:
+            buf.orphan()
+        buf.write(data)
+        return buf
+
+    def _vao(self, program, stipple):
+        key = (id(program), stipple)
+        vao = self._vaos.get(key)
+        if vao is None:
+            content = [(self._vbo, "4f 4f 3f 4f", *_ATTRS)]
+            if stipple:
+                content.append((self._sbo, "1f", "a_stipple"))
+            vao = self.ctx.mgl.vertex_array(program, content, index_buffer=self._ibo,
+                                            index_element_size=4, skip_errors=True)
+            self._vaos[key] = vao
+        return vao
+
+    def _mvp_matrix(self):
+        stacks = self.ctx.stacks
+        serials = (stacks[c.GL_PROJECTION].serial, stacks[c.GL_MODELVIEW].serial,
+                   id(stacks[c.GL_PROJECTION].top), id(stacks[c.GL_MODELVIEW].top))
+        if serials != self._mvp_serials:
+            mvp = stacks[c.GL_PROJECTION].top @ stacks[c.GL_MODELVIEW].top
+            self._mvp = mvp.T.astype(np.float32).tobytes()  # column-major for GLSL
+            self._mvp_serials = serials
+        return self._mvp
+
+    def _set_uniforms(self, program, cls, key):
+        state = self.ctx.state
+        program["u_mvp"].write(self._mvp_matrix())
+        if cls == POINT_CLASS:
+            program["u_point_size"].value = rasterized_width(state.point.size)
+        if key.line_stipple:
+            program["u_stipple_factor"].value = state.line.stipple_factor
+            program["u_stipple_pattern"].value = state.line.stipple_pattern
+
+    def _stipple_counters(self, vertices, ranges):
+        """Per-vertex stipple counters (window-space major-axis distance from each line's start;
+        GL_LINES restarts at every segment, strips and loops run on) and the matching indices."""
+        counters, index_parts = [], []
+        next_vertex = len(vertices)
+        extra = []
+        for mode, first, count in ranges:
+            if mode == c.GL_LINES:
+                segs = np.arange(first, first + count - count % 2).reshape(-1, 2)
+            else:
+                chain = list(range(first, first + count))
+                if mode == c.GL_LINE_LOOP:
+                    extra.append(first)
+                    chain.append(next_vertex)  # a copy of vertex 0 that carries the final counter
+                    next_vertex += 1
+                segs = np.stack([chain[:-1], chain[1:]], axis=1)
+            index_parts.append(segs)
+            counters.append((mode, segs))
+        allv = np.concatenate([vertices, vertices[extra]]) if extra else vertices
+        win = self._window_xy(allv[:, :4])
+        stipple = np.zeros(len(allv), dtype=np.float32)
+        out_idx = []
+        for mode, segs in counters:
+            d = np.abs(win[segs[:, 1]] - win[segs[:, 0]]).max(axis=1)
+            if mode == c.GL_LINES:
+                # each segment gets its own pair of vertices so that both ends carry its counter
+                base = len(stipple)
+                stipple = np.concatenate([stipple, np.zeros(2 * len(segs), np.float32)])
+                stipple[base + 1::2][: len(segs)] = d
+                allv = np.concatenate([allv, allv[segs.ravel()]])
+                out_idx.append(np.arange(base, base + 2 * len(segs)))
+            else:
+                run = np.concatenate([[0.0], np.cumsum(d)])
+                chain = np.concatenate([segs[:, 0], segs[-1:, 1]])
+                stipple[chain] = run
+                out_idx.append(segs.ravel())
+        self._vbo = self._upload(self._vbo, allv)
+        return stipple, np.concatenate(out_idx).astype(np.uint32)
+
+    def _window_xy(self, pos):
+        clip = pos.astype(np.float64) @ (self.ctx.stacks[c.GL_PROJECTION].top @ self.ctx.stacks[c.GL_MODELVIEW].top).T
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ndc = clip[:, :2] / clip[:, 3:4]
+        x, y, w, h = self.ctx.state.viewport.viewport
+        return np.stack([(ndc[:, 0] + 1) * 0.5 * w + x, (ndc[:, 1] + 1) * 0.5 * h + y], axis=1)
+
+    # --- raw fixed-function state --------------------------------------------------------------
+
+    def _set(self, name, value, apply):
+        if self._applied.get(name) != value:
+            apply(value)
+            self._applied[name] = value
+
+    def _enable(self, cap, on):
+        raw = self.ctx.raw
+        self._set(cap, on, lambda v: (raw.glEnable if v else raw.glDisable)(cap))
+
+    def apply_clear_state(self):
+        """What glClear obeys: scissor box and masks."""
+        s, raw = self.ctx.state, self.ctx.raw
+        self._enable(c.GL_SCISSOR_TEST, s.enable.caps[c.GL_SCISSOR_TEST])
+        self._set("scissor", s.scissor.box, lambda v: raw.glScissor(*v))
+        self._set("color_mask", s.color.mask, lambda v: raw.glColorMask(*map(int, v)))
+        self._set("depth_mask", s.depth.mask, lambda v: raw.glDepthMask(int(v)))
+        self._set("stencil_mask", s.stencil.writemask, lambda v: raw.glStencilMask(v))
+
+    def _apply_raster(self, cls):
+        s, raw, caps = self.ctx.state, self.ctx.raw, self.ctx.state.enable.caps
+        self.apply_clear_state()
+        self._set("viewport", s.viewport.viewport, lambda v: raw.glViewport(*v))
+        self._set("depth_range", s.viewport.depth_range, lambda v: raw.glDepthRange(*v))
+        self._enable(c.GL_DEPTH_TEST, caps[c.GL_DEPTH_TEST])
+        self._set("depth_func", s.depth.func, raw.glDepthFunc)
+        p = s.polygon
+        fill = cls == TRIANGLE_CLASS
+        self._enable(c.GL_CULL_FACE, caps[c.GL_CULL_FACE] and fill)
+        self._set("cull_face", p.cull_face, raw.glCullFace)
+        self._set("front_face", p.front_face, raw.glFrontFace)
+        mode = p.mode_front if fill else c.GL_FILL
+        self._set("polygon_mode", mode, lambda v: raw.glPolygonMode(c.GL_FRONT_AND_BACK, v))
+        offset_cap = {c.GL_FILL: c.GL_POLYGON_OFFSET_FILL, c.GL_LINE: c.GL_POLYGON_OFFSET_LINE,
+                      c.GL_POINT: c.GL_POLYGON_OFFSET_POINT}[mode]
+        offset_on = fill and caps[offset_cap]
+        self._enable(c.GL_POLYGON_OFFSET_FILL, offset_on and mode == c.GL_FILL)
+        self._enable(c.GL_POLYGON_OFFSET_LINE, offset_on and mode == c.GL_LINE)
+        self._enable(c.GL_POLYGON_OFFSET_POINT, offset_on and mode == c.GL_POINT)
+        self._set("polygon_offset", (p.offset_factor, p.offset_units), lambda v: raw.glPolygonOffset(*v))
+        if cls == LINE_CLASS or mode == c.GL_LINE:
+            self._set("line_width", rasterized_width(s.line.width), raw.glLineWidth)
+
+    def release(self):
+        for vao in self._vaos.values():
+            vao.release()
+        self._vaos.clear()
+        for buf in (self._vbo, self._ibo, self._sbo):
+            if buf is not None:
+                buf.release()
+        self.programs.release()
+
+
+def rasterized_width(size):
+    """Aliased points and lines: the size rounded to the nearest integer, at least 1 (GL 1.5, 3.3/3.4)."""
+    return float(max(1, int(size + 0.5)))
+
+
+def _as_vertices(data):
+    try:
+        return np.array(data, dtype=np.float32).reshape(-1, VERTEX_FLOATS)
+    except (TypeError, ValueError):
+        bad = next((v for v in data if not isinstance(v, (int, float, np.number))), None)
+        raise TypeError(f"glVertex/glColor/glNormal/glTexCoord need numbers, got {bad!r} "
+                        f"({type(bad).__name__}); the primitives since the last flush were dropped") from None
