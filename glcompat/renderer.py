@@ -110,7 +110,7 @@ class Renderer:
         if vao is None:
             content = [(self._vbo, "4f 4f 3f 4f", *_ATTRS)]
             if stipple:
-                content.append((self._sbo, "1f", "a_stipple"))
+                content.append((self._sbo, "4f 4f", "a_stipple", "a_stipple_end"))
             vao = self.ctx.mgl.vertex_array(program, content, index_buffer=self._ibo,
                                             index_element_size=4, skip_errors=True)
             self._vaos[key] = vao
@@ -136,46 +136,43 @@ class Renderer:
             program["u_stipple_pattern"].value = state.line.stipple_pattern
 
     def _stipple_counters(self, vertices, ranges):
-        """Per-vertex stipple counters (window-space major-axis distance from each line's start;
-        GL_LINES restarts at every segment, strips and loops run on) and the matching indices."""
-        counters, index_parts = [], []
-        next_vertex = len(vertices)
-        extra = []
+        """Stippled lines as independent segments, each with its own two vertices carrying the
+        counter at the segment's start and its window-space start and end for the fragment stage.
+
+        As Mesa's draw module does it: GL_LINES restarts the counter at every segment, strips and
+        loops carry it on by each segment's major-axis length in window coordinates."""
+        segments = []
         for mode, first, count in ranges:
             if mode == c.GL_LINES:
-                segs = np.arange(first, first + count - count % 2).reshape(-1, 2)
+                seg = np.arange(first, first + count - count % 2).reshape(-1, 2)
+                restart = np.ones(len(seg), bool)
             else:
-                chain = list(range(first, first + count))
-                if mode == c.GL_LINE_LOOP:
-                    extra.append(first)
-                    chain.append(next_vertex)  # a copy of vertex 0 that carries the final counter
-                    next_vertex += 1
-                segs = np.stack([chain[:-1], chain[1:]], axis=1)
-            index_parts.append(segs)
-            counters.append((mode, segs))
-        allv = np.concatenate([vertices, vertices[extra]]) if extra else vertices
-        win = self._window_xy(allv[:, :4])
-        stipple = np.zeros(len(allv), dtype=np.float32)
-        out_idx = []
-        for mode, segs in counters:
-            d = np.abs(win[segs[:, 1]] - win[segs[:, 0]]).max(axis=1)
-            if mode == c.GL_LINES:
-                # each segment gets its own pair of vertices so that both ends carry its counter
-                base = len(stipple)
-                stipple = np.concatenate([stipple, np.zeros(2 * len(segs), np.float32)])
-                stipple[base + 1::2][: len(segs)] = d
-                allv = np.concatenate([allv, allv[segs.ravel()]])
-                out_idx.append(np.arange(base, base + 2 * len(segs)))
-            else:
-                run = np.concatenate([[0.0], np.cumsum(d)])
-                chain = np.concatenate([segs[:, 0], segs[-1:, 1]])
-                stipple[chain] = run
-                out_idx.append(segs.ravel())
-        self._vbo = self._upload(self._vbo, allv)
-        return stipple, np.concatenate(out_idx).astype(np.uint32)
+                i = np.arange(first, first + count)
+                ends = np.roll(i, -1) if mode == c.GL_LINE_LOOP else i[1:]
+                seg = np.stack([i[: len(ends)], ends], axis=1)
+                restart = np.zeros(len(seg), bool)
+                restart[0] = True
+            segments.append((seg, restart))
+        seg = np.concatenate([s for s, _ in segments])
+        restart = np.concatenate([r for _, r in segments])
+        win = self._window_xy(vertices[seg.ravel(), :4].astype(np.float64)).reshape(-1, 2, 2)
+        delta = np.abs(win[:, 1] - win[:, 0])
+        length = delta.max(axis=1)
+        counter = np.zeros(len(seg))
+        run = 0.0
+        for k in range(len(seg)):  # a running sum that restarts: short, and only for stippled lines
+            if restart[k]:
+                run = 0.0
+            counter[k] = run
+            run += np.ceil(length[k])  # Mesa steps the counter once per pixel it visits
+        per_segment = np.stack([counter, win[:, 0, 0], win[:, 0, 1], np.zeros(len(seg)),
+                                win[:, 1, 0], win[:, 1, 1], np.zeros(len(seg)), np.zeros(len(seg))], axis=1)
+        self._vbo = self._upload(self._vbo, vertices[seg.ravel()])
+        attrs = np.repeat(per_segment, 2, axis=0).astype(np.float32)
+        return attrs, np.arange(2 * len(seg), dtype=np.uint32)
 
     def _window_xy(self, pos):
-        clip = pos.astype(np.float64) @ (self.ctx.stacks[c.GL_PROJECTION].top @ self.ctx.stacks[c.GL_MODELVIEW].top).T
+        clip = pos @ (self.ctx.stacks[c.GL_PROJECTION].top @ self.ctx.stacks[c.GL_MODELVIEW].top).T
         with np.errstate(divide="ignore", invalid="ignore"):
             ndc = clip[:, :2] / clip[:, 3:4]
         x, y, w, h = self.ctx.state.viewport.viewport

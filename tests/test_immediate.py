@@ -39,3 +39,135 @@ def test_primitive_matches_mesa(differential, prim, shade):
         gl.glEnd()
     scene.__name__ = f"{prim}_{shade}"
     differential(scene)
+
+
+COLOR_FORMS = [
+    ("glColor3ub", (200, 30, 90)), ("glColor4ub", (20, 230, 90, 255)), ("glColor3us", (50000, 3000, 65535)),
+    ("glColor3ui", (4000000000, 1000000000, 300)), ("glColor3d", (0.25, 0.5, 0.75)),
+    ("glColor4f", (0.9, 0.2, 0.3, 0.5)), ("glColor3b", (100, 20, 127)), ("glColor3s", (30000, 1000, 20000)),
+    ("glColor3i", (2000000000, 500000000, 100)), ("glColor3fv", ((0.1, 0.6, 0.3),)),
+    ("glColor4ubv", ((10, 20, 250, 255),)), ("glColor3dv", ((0.3, 0.3, 0.9),)),
+]
+
+
+@pytest.mark.parametrize("func,args", COLOR_FORMS, ids=[f for f, _ in COLOR_FORMS])
+def test_color_forms_match_mesa(differential, func, args):
+    """Each integer colour type is converted to float as GL's table 2.9 says."""
+    def scene(gl, glu):
+        _projection(gl)
+        gl.glBegin(gl.GL_TRIANGLES)
+        getattr(gl, func)(*args)
+        gl.glVertex2f(4.3, 5.2); gl.glVertex2i(60, 7); gl.glVertex3d(30.2, 59.1, 0.0)
+        gl.glEnd()
+    differential(scene)
+
+
+VERTEX_FORMS = [("glVertex2i", lambda x, y: (int(x), int(y))), ("glVertex2s", lambda x, y: (int(x), int(y))),
+                ("glVertex2d", lambda x, y: (x, y)), ("glVertex3f", lambda x, y: (x, y, 0.5)),
+                ("glVertex3i", lambda x, y: (int(x), int(y), 0)), ("glVertex4f", lambda x, y: (x * 2, y * 2, 0, 2.0)),
+                ("glVertex4d", lambda x, y: (x, y, 0.0, 1.0)), ("glVertex2fv", lambda x, y: ((x, y),)),
+                ("glVertex3dv", lambda x, y: ((x, y, 0.0),)), ("glVertex4iv", lambda x, y: ((int(x), int(y), 0, 1),))]
+
+
+@pytest.mark.parametrize("func,make", VERTEX_FORMS, ids=[f for f, _ in VERTEX_FORMS])
+def test_vertex_forms_match_mesa(differential, func, make):
+    def scene(gl, glu):
+        _projection(gl)
+        gl.glBegin(gl.GL_TRIANGLE_FAN)
+        for (x, y), col in zip(RING, COLORS):
+            gl.glColor3f(*col)
+            getattr(gl, func)(*make(x, y))
+        gl.glEnd()
+    differential(scene)
+
+
+def test_current_colour_survives_glend(differential):
+    """The last colour applies to later vertices, also after glEnd and in the next primitive."""
+    def scene(gl, glu):
+        _projection(gl)
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glColor3f(0.9, 0.1, 0.2)
+        gl.glVertex2f(3.3, 3.1); gl.glVertex2f(30.2, 3.4)
+        gl.glColor3f(0.1, 0.8, 0.3)
+        gl.glVertex2f(15.7, 30.2)
+        gl.glEnd()
+        gl.glBegin(gl.GL_QUADS)  # no colour call: the green stays current
+        gl.glVertex2f(35.2, 35.3); gl.glVertex2f(60.1, 35.2); gl.glVertex2f(60.3, 60.4); gl.glVertex2f(35.4, 60.2)
+        gl.glEnd()
+        gl.glRectf(5.2, 40.3, 25.1, 58.7)
+    differential(scene)
+
+
+def test_rect_forms(differential):
+    def scene(gl, glu):
+        _projection(gl)
+        gl.glColor3f(0.3, 0.7, 0.9)
+        gl.glRecti(3, 4, 20, 30)
+        gl.glColor3ub(250, 100, 0)
+        gl.glRectd(22.5, 4.5, 40.2, 30.3)
+        gl.glRectfv((42.3, 5.1), (60.2, 60.4))
+    differential(scene)
+
+
+def test_consecutive_pairs_are_one_draw_call(differential):
+    def scene(gl, glu):
+        _projection(gl)
+        for i in range(20):
+            gl.glBegin(gl.GL_QUADS)
+            gl.glColor3f(i / 20, 1 - i / 20, 0.5)
+            x = 1.3 + i * 3.1
+            gl.glVertex2f(x, 4.2); gl.glVertex2f(x + 2.5, 4.2); gl.glVertex2f(x + 2.5, 60.2); gl.glVertex2f(x, 60.2)
+            gl.glEnd()
+            gl.glBegin(gl.GL_TRIANGLE_STRIP)
+            gl.glVertex2f(x, 61.1); gl.glVertex2f(x + 2, 61.1); gl.glVertex2f(x, 63.3)
+            gl.glEnd()
+    *_, stats = differential(scene)
+    assert stats["draw_calls"] == 1, stats
+    assert stats["programs_compiled"] == 1, stats
+
+
+def test_state_change_splits_batches(differential):
+    def scene(gl, glu):
+        _projection(gl)
+        for i in range(4):
+            gl.glTranslatef(1.5, 2.5, 0)
+            gl.glBegin(gl.GL_TRIANGLES)
+            gl.glColor3f(0.2 * i, 0.5, 0.9)
+            gl.glVertex2f(3.3, 3.1); gl.glVertex2f(30.2, 3.4); gl.glVertex2f(15.7, 30.2)
+            gl.glEnd()
+    *_, stats = differential(scene)
+    assert stats["draw_calls"] == 4, stats
+    assert stats["programs_compiled"] == 1 and stats["cache_hits"] == 3, stats
+
+
+def test_too_few_vertices_draw_nothing(ctx):
+    from glcompat.gl import glBegin, glEnd, glVertex2f, GL_TRIANGLES, GL_QUADS, GL_LINES
+    for mode, n in ((GL_TRIANGLES, 2), (GL_QUADS, 3), (GL_LINES, 1)):
+        glBegin(mode)
+        for i in range(n):
+            glVertex2f(0.1 * i, 0.2)
+        glEnd()
+    assert not ctx.read_pixels().any()
+    assert ctx.stats["draw_calls"] == 0
+
+
+def test_vertex_outside_begin_is_ignored(ctx):
+    from glcompat.gl import glVertex2f, glBegin, glEnd, GL_TRIANGLES
+    glVertex2f(0, 0); glVertex2f(1, 0); glVertex2f(0, 1)
+    glBegin(GL_TRIANGLES)
+    glEnd()
+    assert not ctx.read_pixels().any()
+
+
+def test_bad_vertex_value_is_a_type_error_and_later_frames_are_clean(ctx):
+    from glcompat.gl import glVertex2f, glBegin, glEnd, glColor3f, GL_TRIANGLES
+    glBegin(GL_TRIANGLES)
+    glVertex2f("a", 0); glVertex2f(1, 0); glVertex2f(0, 1)
+    glEnd()
+    with pytest.raises(TypeError, match="glVertex"):
+        ctx.read_pixels()
+    glBegin(GL_TRIANGLES)
+    glColor3f(1, 0, 0); glVertex2f(-1, -1); glVertex2f(1, -1); glVertex2f(-1, 1)
+    glEnd()
+    img = ctx.read_pixels()
+    assert (img[60, 3] == (255, 0, 0, 255)).all() and not img[3, 60].any()

@@ -21,8 +21,10 @@ uniform float u_point_size;
 #endif
 
 #if LINE_STIPPLE
-in float a_stipple;          // window-space distance along the major axis from the line's start
-noperspective out float v_stipple;
+in vec4 a_stipple;       // per segment: counter at its start, window x0, y0
+in vec4 a_stipple_end;   // per segment: window x1, y1
+flat out vec4 v_stipple;
+flat out vec2 v_stipple_end;
 #endif
 
 void main() {
@@ -34,5 +36,6 @@ void main() {
 #endif
 #if LINE_STIPPLE
     v_stipple = a_stipple;
+    v_stipple_end = a_stipple_end.xy;
 #endif
 }

@@ -1,0 +1,203 @@
+"""Raster state and the simple per-fragment operations against Mesa."""
+import pytest
+
+from test_immediate import COLORS, RING, _projection
+
+
+def _quad(gl, x0, y0, x1, y1, z=0.0, color=(0.5, 0.5, 0.5)):
+    gl.glColor3f(*color)
+    gl.glBegin(gl.GL_QUADS)
+    gl.glVertex3f(x0, y0, z); gl.glVertex3f(x1, y0, z); gl.glVertex3f(x1, y1, z); gl.glVertex3f(x0, y1, z)
+    gl.glEnd()
+
+
+@pytest.mark.parametrize("func", ["GL_LESS", "GL_GREATER", "GL_EQUAL", "GL_ALWAYS", "GL_NEVER", "GL_LEQUAL",
+                                  "GL_GEQUAL", "GL_NOTEQUAL"])
+def test_depth_test(differential, func):
+    def scene(gl, glu):
+        _projection(gl)
+        _quad(gl, 2.2, 2.3, 62.1, 62.2, z=0.9, color=(0.3, 0.3, 0.3))  # not depth tested: a backdrop
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glClearDepth(0.75)
+        gl.glClear(gl.GL_DEPTH_BUFFER_BIT)
+        gl.glDepthFunc(getattr(gl, func))
+        _quad(gl, 4.2, 4.3, 40.1, 40.2, z=0.25, color=(1, 0, 0))
+        _quad(gl, 20.3, 20.2, 60.2, 60.1, z=-0.5, color=(0, 1, 0))
+        _quad(gl, 10.3, 30.2, 50.2, 50.1, z=-0.5, color=(0, 0, 1))
+    differential(scene)
+
+
+def test_depth_mask_and_range(differential):
+    def scene(gl, glu):
+        _projection(gl)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glDepthRange(0.2, 0.6)
+        _quad(gl, 4.2, 4.3, 40.1, 40.2, z=0.1, color=(1, 0, 0))
+        gl.glDepthMask(gl.GL_FALSE)
+        _quad(gl, 20.3, 20.2, 60.2, 60.1, z=0.3, color=(0, 1, 0))
+        gl.glDepthMask(gl.GL_TRUE)
+        gl.glDepthFunc(gl.GL_GREATER)
+        _quad(gl, 10.3, 10.2, 50.2, 50.1, z=-0.2, color=(0, 0, 1))
+    differential(scene)
+
+
+@pytest.mark.parametrize("cull", ["GL_FRONT", "GL_BACK", "GL_FRONT_AND_BACK"])
+@pytest.mark.parametrize("front", ["GL_CCW", "GL_CW"])
+def test_culling(differential, cull, front):
+    def scene(gl, glu):
+        _projection(gl)
+        gl.glEnable(gl.GL_CULL_FACE)
+        gl.glCullFace(getattr(gl, cull))
+        gl.glFrontFace(getattr(gl, front))
+        _quad(gl, 4.2, 4.3, 30.1, 30.2, color=(1, 0, 0))         # counter-clockwise
+        gl.glColor3f(0, 1, 0)
+        gl.glBegin(gl.GL_TRIANGLES)                               # clockwise
+        gl.glVertex2f(34.2, 34.1); gl.glVertex2f(34.3, 60.2); gl.glVertex2f(60.1, 34.3)
+        gl.glEnd()
+        gl.glBegin(gl.GL_LINES)                                   # lines are never culled
+        gl.glVertex2f(2.5, 50.5); gl.glVertex2f(30.5, 55.5)
+        gl.glEnd()
+    differential(scene)
+
+
+def test_scissor_and_clear(differential):
+    def scene(gl, glu):
+        _projection(gl)
+        gl.glClearColor(0.2, 0.4, 0.6, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glEnable(gl.GL_SCISSOR_TEST)
+        gl.glScissor(10, 12, 30, 20)
+        gl.glClearColor(0.9, 0.1, 0.1, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glScissor(20, 5, 40, 50)
+        _quad(gl, 4.2, 4.3, 60.1, 60.2, color=(0, 1, 0.5))
+    differential(scene)
+
+
+def test_color_mask(differential):
+    def scene(gl, glu):
+        _projection(gl)
+        gl.glClearColor(0.5, 0.5, 0.5, 0.5)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glColorMask(gl.GL_TRUE, gl.GL_FALSE, gl.GL_TRUE, gl.GL_FALSE)
+        _quad(gl, 4.2, 4.3, 40.1, 40.2, color=(1, 1, 0))
+        gl.glClearColor(0, 0, 0, 0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)  # the mask applies to clears too
+        gl.glColorMask(gl.GL_TRUE, gl.GL_TRUE, gl.GL_TRUE, gl.GL_TRUE)
+        _quad(gl, 30.2, 30.3, 60.1, 60.2, color=(0.2, 0.9, 0.4))
+    differential(scene)
+
+
+@pytest.mark.parametrize("size", [1.0, 2.0, 3.4, 5.6, 8.0])
+def test_point_size(differential, size):
+    def scene(gl, glu):
+        _projection(gl)
+        gl.glPointSize(size)
+        gl.glBegin(gl.GL_POINTS)
+        for (x, y), col in zip(RING, COLORS):
+            gl.glColor3f(*col)
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+    differential(scene)
+
+
+@pytest.mark.parametrize("width", [1.0, 2.0, 3.0, 4.4])
+def test_line_width(differential, width):
+    def scene(gl, glu):
+        _projection(gl)
+        gl.glLineWidth(width)
+        gl.glBegin(gl.GL_LINE_LOOP)
+        for (x, y), col in zip(RING, COLORS):
+            gl.glColor3f(*col)
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+    differential(scene)
+
+
+@pytest.mark.parametrize("mode", ["GL_LINES", "GL_LINE_STRIP", "GL_LINE_LOOP"])
+@pytest.mark.parametrize("factor,pattern", [(1, 0x0F0F), (2, 0xAAAA), (3, 0x00FF), (1, 0x1C47)])
+def test_line_stipple(differential, mode, factor, pattern):
+    def scene(gl, glu):
+        _projection(gl)
+        gl.glEnable(gl.GL_LINE_STIPPLE)
+        gl.glLineStipple(factor, pattern)
+        gl.glBegin(getattr(gl, mode))
+        for (x, y), col in zip(RING, COLORS):
+            gl.glColor3f(*col)
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+    differential(scene)
+
+
+@pytest.mark.parametrize("mode", ["GL_POINT", "GL_LINE"])
+def test_polygon_mode_triangles(differential, mode):
+    def scene(gl, glu):
+        _projection(gl)
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, getattr(gl, mode))
+        gl.glBegin(gl.GL_TRIANGLES)
+        for (x, y), col in zip(RING[:6], COLORS):
+            gl.glColor3f(*col)
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+    differential(scene)
+
+
+def test_viewport_and_perspective(differential):
+    def scene(gl, glu):
+        gl.glViewport(8, 4, 48, 40)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        glu.gluPerspective(50.0, 48 / 40, 0.5, 20.0)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glLoadIdentity()
+        glu.gluLookAt(1.2, 1.5, 4.0, 0, 0, 0, 0, 1, 0)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glRotatef(25, 0.3, 1, 0.2)
+        for i, (axis, col) in enumerate((((1, 0, 0), (1, 0.2, 0.2)), ((0, 1, 0), (0.2, 1, 0.2)), ((0, 0, 1), (0.2, 0.2, 1)))):
+            gl.glPushMatrix()
+            gl.glTranslatef(*[0.4 * a for a in axis])
+            gl.glScalef(0.9, 0.7, 0.8)
+            gl.glBegin(gl.GL_QUADS)
+            gl.glColor3f(*col)
+            gl.glVertex3f(-1, -1, 0); gl.glVertex3f(1, -1, 0)
+            gl.glColor3f(1, 1, 1)
+            gl.glVertex3f(1, 1, 0); gl.glVertex3f(-1, 1, 0.3)
+            gl.glEnd()
+            gl.glPopMatrix()
+            gl.glRotatef(60, *axis)
+    differential(scene)
+
+
+def test_frustum_and_matrices(differential):
+    def scene(gl, glu):
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        gl.glFrustum(-0.6, 0.5, -0.4, 0.55, 1.0, 10.0)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glLoadMatrixf([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0.1, -0.2, -3, 1])
+        gl.glMultMatrixd([0.8, 0.6, 0, 0, -0.6, 0.8, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1])
+        gl.glShadeModel(gl.GL_FLAT)
+        gl.glBegin(gl.GL_TRIANGLE_FAN)
+        for (x, y), col in zip(RING, COLORS):
+            gl.glColor3f(*col)
+            gl.glVertex3f((x - 32) / 30, (y - 32) / 30, -0.5 + x / 64)
+        gl.glEnd()
+    differential(scene)
+
+
+def test_push_pop_attrib(differential):
+    def scene(gl, glu):
+        _projection(gl)
+        gl.glColor3f(0.9, 0.1, 0.1)
+        gl.glPushAttrib(gl.GL_CURRENT_BIT | gl.GL_ENABLE_BIT | gl.GL_POLYGON_BIT | gl.GL_COLOR_BUFFER_BIT)
+        gl.glColor3f(0.1, 0.9, 0.1)
+        gl.glEnable(gl.GL_CULL_FACE)
+        gl.glCullFace(gl.GL_FRONT)
+        gl.glColorMask(1, 0, 1, 1)
+        _quad(gl, 4.2, 4.3, 30.1, 30.2, color=(0.2, 0.8, 0.8))
+        gl.glPopAttrib()
+        gl.glBegin(gl.GL_TRIANGLES)  # red again, no culling, full mask
+        gl.glVertex2f(34.2, 34.1); gl.glVertex2f(60.1, 34.3); gl.glVertex2f(34.3, 60.2)
+        gl.glEnd()
+        _quad(gl, 4.2, 34.3, 30.1, 60.2, color=(0.2, 0.8, 0.8))
+    differential(scene)
