@@ -69,10 +69,12 @@ class Context:
         self.state = State()
         self.state.viewport.viewport = (0, 0, self.width, self.height)
         self.state.scissor.box = (0, 0, self.width, self.height)
-        self.stacks = {c.GL_MODELVIEW: MatrixStack(32), c.GL_PROJECTION: MatrixStack(4),
-                       c.GL_TEXTURE: MatrixStack(4)}
+        # Mesa's depths (GL asks for at least 32, 2 and 2), so that overflow happens where it does there.
+        self.stacks = {c.GL_MODELVIEW: MatrixStack(32), c.GL_PROJECTION: MatrixStack(32),
+                       c.GL_TEXTURE: MatrixStack(10)}
         self.attrib_stack = []
         self.error = c.GL_NO_ERROR
+        self.error_message = ("", "")
         self.in_begin = False
         self.begin_mode = None
         self.begin_start = 0

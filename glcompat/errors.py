@@ -40,13 +40,28 @@ class ContextError(RuntimeError):
 
 
 def record(ctx, err, func, message, args=()):
-    """Record ``err`` as GL does (the first one sticks) and raise GLError unless checking is off."""
+    """Record ``err`` as GL does (the first one sticks) and raise GLError unless checking is off.
+
+    Between glBegin and glEnd nothing is raised (glGetError is illegal there, so PyOpenGL checks
+    nothing either); glEnd raises what was recorded, through ``raise_pending``."""
     import glcompat
 
     if ctx.error == _c.GL_NO_ERROR:
         ctx.error = err
-    if glcompat.ERROR_CHECKING:
-        ctx.error = _c.GL_NO_ERROR
+        ctx.error_message = (func, message)
+    if glcompat.ERROR_CHECKING and not ctx.in_begin:
+        raise_pending(ctx, func, args)
+
+
+def raise_pending(ctx, func, args=()):
+    """In checking mode, raise (and consume) the recorded error, as PyOpenGL's checker does."""
+    import glcompat
+
+    if glcompat.ERROR_CHECKING and ctx.error != _c.GL_NO_ERROR:
+        err, ctx.error = ctx.error, _c.GL_NO_ERROR
+        origin, message = ctx.error_message
+        if origin != func:
+            message = f"{origin}: {message}"
         raise GLError(err, func, message, args)
 
 

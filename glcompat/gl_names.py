@@ -17,4 +17,4 @@ def name_of(value):
     except (TypeError, ValueError):
         return repr(value)
     name = _NAMES.get(v)
-    return f"{name} (0x{v:04X})" if name else f"{v!r}"
+    return f"{name} (0x{v:04X})" if name else f"0x{v:04X}"

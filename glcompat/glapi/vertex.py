@@ -10,7 +10,7 @@ in Mesa (nothing is drawn).
 from .. import constants as c
 from .. import context as _context
 from ..assembly import INDEPENDENT_SIZE, MIN_VERTICES
-from ..errors import record
+from ..errors import raise_pending, record
 
 VERTEX_FLOATS = 15
 
@@ -59,6 +59,11 @@ def glEnd():
     ctx.in_begin = False
     _bind_sink(_scratch.extend)
     _scratch.clear()
+    _end_range(ctx)
+    raise_pending(ctx, "glEnd")
+
+
+def _end_range(ctx):
     batch = ctx.renderer.batch
     start, mode = ctx.begin_start, ctx.begin_mode
     count = (len(batch.data) - start) // VERTEX_FLOATS

@@ -1,0 +1,163 @@
+"""Every error path: the GL error each bad call sets (as the GL 1.5 spec says, and as Mesa does),
+GLError in checking mode, NotImplementedError for what glcompat does not emulate."""
+import pytest
+
+import glcompat
+from glcompat import constants as c
+from glcompat import gl, glu
+from error_sequences import run_sequence
+
+E, V, O = c.GL_INVALID_ENUM, c.GL_INVALID_VALUE, c.GL_INVALID_OPERATION
+OVER, UNDER, OK = c.GL_STACK_OVERFLOW, c.GL_STACK_UNDERFLOW, c.GL_NO_ERROR
+
+# (name, [(call, args), ...], the glGetError values after each call outside glBegin/glEnd)
+CASES = [
+    # Mesa's compatibility profile also takes the GL 3.2 adjacency modes (10-13) and GL_PATCHES (14):
+    # GL 1.x knows only 0-9, so 10 is GL_INVALID_ENUM here (tested below, without Mesa).
+    ("begin_bad_mode", [("glBegin", [15]), ("glBegin", [0x1234])], [E, E]),
+    ("end_without_begin", [("glEnd", [])], [O]),
+    ("nested_begin", [("glBegin", [c.GL_TRIANGLES]), ("glBegin", [c.GL_LINES]), ("glEnd", [])], [None, None, O]),
+    ("state_inside_begin", [("glBegin", [c.GL_QUADS]), ("glTranslatef", [1, 2, 3]), ("glEnd", [])], [None, None, O]),
+    ("matrix_mode_inside_begin", [("glBegin", [c.GL_POINTS]), ("glMatrixMode", [c.GL_PROJECTION]),
+                                  ("glEnd", []), ("glGetIntegerv", [c.GL_MATRIX_MODE])], [None, None, O, OK]),
+    ("clear_inside_begin", [("glBegin", [c.GL_LINES]), ("glClear", [c.GL_COLOR_BUFFER_BIT]), ("glEnd", [])],
+     [None, None, O]),
+    ("push_inside_begin", [("glBegin", [c.GL_LINES]), ("glPushMatrix", []), ("glEnd", []), ("glPopMatrix", [])],
+     [None, None, O, UNDER]),
+    ("matrix_mode_bad", [("glMatrixMode", [0x1234]), ("glMatrixMode", [c.GL_TEXTURE])], [E, OK]),
+    ("modelview_overflow", [("glPushMatrix", [])] * 32, [OK] * 31 + [OVER]),
+    ("projection_overflow", [("glMatrixMode", [c.GL_PROJECTION])] + [("glPushMatrix", [])] * 32,
+     [OK] * 32 + [OVER]),
+    ("texture_overflow", [("glMatrixMode", [c.GL_TEXTURE])] + [("glPushMatrix", [])] * 10, [OK] * 10 + [OVER]),
+    ("underflow", [("glPopMatrix", []), ("glMatrixMode", [c.GL_PROJECTION]), ("glPopMatrix", [])],
+     [UNDER, OK, UNDER]),
+    ("viewport_negative", [("glViewport", [0, 0, -1, 5]), ("glViewport", [0, 0, 4, -5]), ("glViewport", [-3, -3, 4, 4])],
+     [V, V, OK]),
+    ("scissor_negative", [("glScissor", [0, 0, -1, 5])], [V]),
+    ("point_size", [("glPointSize", [0.0]), ("glPointSize", [-1.0]), ("glPointSize", [2.5])], [V, V, OK]),
+    ("line_width", [("glLineWidth", [0.0]), ("glLineWidth", [-2.0]), ("glLineWidth", [3.0])], [V, V, OK]),
+    ("enums", [("glDepthFunc", [c.GL_ADD]), ("glCullFace", [c.GL_LEFT]), ("glFrontFace", [c.GL_FRONT]),
+               ("glShadeModel", [c.GL_LINE]), ("glPolygonMode", [c.GL_LEFT, c.GL_LINE]),
+               ("glPolygonMode", [c.GL_FRONT_AND_BACK, c.GL_FRONT]), ("glHint", [c.GL_FOG, c.GL_NICEST]),
+               ("glHint", [c.GL_FOG_HINT, c.GL_FOG])], [E] * 8),
+    ("enable_bad_cap", [("glEnable", [0x1234]), ("glDisable", [0x1234]), ("glIsEnabled", [0x1234])], [E, E, E]),
+    ("clear_bad_bits", [("glClear", [0x1]), ("glClear", [c.GL_COLOR_BUFFER_BIT | 0x20])], [V, V]),
+    ("frustum", [("glFrustum", [-1, 1, -1, 1, 0, 10]), ("glFrustum", [-1, 1, -1, 1, -1, 10]),
+                 ("glFrustum", [1, 1, -1, 1, 1, 10]), ("glFrustum", [-1, 1, 2, 2, 1, 10]),
+                 ("glFrustum", [-1, 1, -1, 1, 5, 5])], [V] * 5),
+    ("ortho", [("glOrtho", [1, 1, -1, 1, 0, 10]), ("glOrtho", [-1, 1, 0, 0, 1, 10]), ("glOrtho", [-1, 1, -1, 1, 2, 2]),
+               ("glOrtho", [-1, 1, -1, 1, 1, -1])], [V, V, V, OK]),
+    ("attrib_stack", [("glPopAttrib", [])] + [("glPushAttrib", [c.GL_ALL_ATTRIB_BITS])] * 17,
+     [UNDER] + [OK] * 16 + [OVER]),
+    ("first_error_sticks", [("glBegin", [c.GL_LINES]), ("glPushMatrix", []), ("glMatrixMode", [0x9999]),
+                            ("glEnd", []), ("glEnd", [])], [None, None, None, O, O]),
+    ("get_error_inside_begin", [("glBegin", [c.GL_LINES]), ("glGetError", []), ("glEnd", [])], [None, None, O]),
+    ("rect_inside_begin", [("glBegin", [c.GL_LINES]), ("glRectf", [0, 0, 1, 1]), ("glEnd", [])], [None, None, O]),
+]
+
+
+def _glcompat_codes(seq, checking):
+    glcompat.ERROR_CHECKING = checking
+    try:
+        with glcompat.create_context(16, 16):
+            return run_sequence(gl, glu, seq)
+    finally:
+        glcompat.ERROR_CHECKING = True
+
+
+@pytest.mark.parametrize("checking", [True, False], ids=["raising", "record-only"])
+@pytest.mark.parametrize("name,seq,expected", CASES, ids=[c_[0] for c_ in CASES])
+def test_error_codes_follow_the_spec(name, seq, expected, checking):
+    assert _glcompat_codes(seq, checking) == expected
+
+
+@pytest.mark.parametrize("name,seq,expected", CASES, ids=[c_[0] for c_ in CASES])
+def test_error_codes_match_mesa(mesa, name, seq, expected):
+    """The same sequence on Mesa's fixed-function GL leaves the same errors."""
+    _, codes = mesa.render(lambda gl_, glu_: run_sequence(gl_, glu_, seq), 16, 16)
+    assert codes == _glcompat_codes(seq, True)
+
+
+def test_glbegin_takes_only_gl1_modes(ctx):
+    for mode in (10, 13, 14):
+        with pytest.raises(glcompat.GLError, match="GL_POINTS..GL_POLYGON"):
+            gl.glBegin(mode)
+
+
+def test_error_inside_begin_raises_at_glend(ctx):
+    gl.glBegin(c.GL_LINES)
+    gl.glTranslatef(1, 2, 3)  # recorded, not raised: as PyOpenGL, which checks nothing inside
+    with pytest.raises(glcompat.GLError, match="glTranslatef is not allowed between glBegin and glEnd") as info:
+        gl.glEnd()
+    assert info.value.baseOperation == "glEnd" and info.value.err == c.GL_INVALID_OPERATION
+
+
+def test_glerror_raised_by_default(ctx):
+    with pytest.raises(glcompat.GLError) as info:
+        gl.glMatrixMode(0x1234)
+    err = info.value
+    assert err.err == c.GL_INVALID_ENUM and err.baseOperation == "glMatrixMode"
+    assert err.description == b"invalid enumerant"
+    assert "GL_MODELVIEW" in err.message and "0x1234" in err.message
+    assert gl.glGetError() == c.GL_NO_ERROR  # consumed, as PyOpenGL's checker consumes it
+
+
+def test_glerror_messages_name_expected_and_given(ctx):
+    with pytest.raises(glcompat.GLError, match=r"width and height must be >= 0, got -1 x 5"):
+        gl.glViewport(0, 0, -1, 5)
+    with pytest.raises(glcompat.GLError, match=r"GL_LESS.*got GL_ADD"):
+        gl.glDepthFunc(c.GL_ADD)
+    with pytest.raises(glcompat.GLError, match=r"stack is full \(32"):
+        for _ in range(40):
+            gl.glPushMatrix()
+
+
+def test_record_only_mode_keeps_first_error(ctx):
+    glcompat.ERROR_CHECKING = False
+    try:
+        gl.glPopMatrix()
+        gl.glMatrixMode(0x1234)
+        assert gl.glGetError() == c.GL_STACK_UNDERFLOW
+        assert gl.glGetError() == c.GL_NO_ERROR
+    finally:
+        glcompat.ERROR_CHECKING = True
+
+
+def test_failed_call_changes_nothing(ctx):
+    gl.glViewport(1, 2, 30, 40)
+    with pytest.raises(glcompat.GLError):
+        gl.glViewport(0, 0, -5, 5)
+    assert list(gl.glGetIntegerv(c.GL_VIEWPORT)) == [1, 2, 30, 40]
+
+
+@pytest.mark.parametrize("name", ["glMap1f", "glEvalCoord1f", "glSelectBuffer", "glRenderMode", "glFeedbackBuffer",
+                                  "glAccum", "glIndexi", "glRasterPos2f", "glDrawPixels", "glBitmap"])
+def test_not_emulated_raise_not_implemented(ctx, name):
+    with pytest.raises(NotImplementedError, match=name):
+        getattr(gl, name)(1, 2, 3)
+
+
+def test_not_emulated_caps_and_buffers(ctx):
+    with pytest.raises(NotImplementedError, match="GL_LIGHTING"):
+        gl.glEnable(c.GL_LIGHTING)
+    with pytest.raises(NotImplementedError, match="accumulation"):
+        gl.glClear(c.GL_ACCUM_BUFFER_BIT)
+    with pytest.raises(NotImplementedError, match="gluNurbsCurve"):
+        glu.gluNurbsCurve()
+    gl.glDisable(c.GL_LIGHTING)  # disabling what is not emulated is harmless
+
+
+@pytest.mark.parametrize("call", [
+    lambda: gl.glTranslatef("x", 0, 0), lambda: gl.glLoadMatrixf([1, 2, 3]), lambda: gl.glLoadMatrixf(None),
+    lambda: gl.glViewport("a", 0, 1, 1), lambda: gl.glColor3f(1, 2), lambda: gl.glVertex3fv((1, 2)),
+    lambda: gl.glColor3ub(1, 2, 3, 4), lambda: gl.glClearColor(None, 0, 0, 0),
+])
+def test_python_type_errors(ctx, call):
+    with pytest.raises((TypeError, ValueError)):
+        call()
+    gl.glBegin(c.GL_TRIANGLES)  # a clean frame afterwards
+    gl.glColor3f(0, 1, 0)
+    gl.glVertex2f(-1, -1); gl.glVertex2f(1, -1); gl.glVertex2f(-1, 1)
+    gl.glEnd()
+    img = ctx.read_pixels()
+    assert tuple(img[60, 2]) == (0, 255, 0, 255) and not img[2, 60].any()
