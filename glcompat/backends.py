@@ -21,7 +21,15 @@ def egl_loader():
     """moderngl's own headless EGL context (glcontext), Mesa's llvmpipe or a GPU driver."""
     import glcontext
 
-    return glcontext.get_backend_by_name("egl")(glversion=330, mode="standalone")
+    loader = glcontext.get_backend_by_name("egl")(glversion=330, mode="standalone")
+    return loader, _native_query("EGL", "eglGetCurrentContext")
+
+
+def _native_query(lib, func):
+    """A function returning the backend's current native context, to tell whether ours still is."""
+    f = getattr(ctypes.CDLL(ctypes.util.find_library(lib) or f"lib{lib}.so.1"), func)
+    f.restype, f.argtypes = ctypes.c_void_p, []
+    return f
 
 
 class OSMesaLoader:
@@ -47,6 +55,8 @@ class OSMesaLoader:
             raise ContextError("OSMesaCreateContextAttribs returned NULL for a 3.3 core profile")
         self._lib, self._handle = lib, handle
         self._pixel = (ctypes.c_ubyte * 4)()
+        lib.OSMesaGetCurrentContext.restype = ctypes.c_void_p
+        self.current_native = lib.OSMesaGetCurrentContext
         self.__enter__()
 
     def load_opengl_function(self, name):
@@ -65,21 +75,27 @@ class OSMesaLoader:
             self._handle = None
 
 
-BACKENDS = {"egl": egl_loader, "osmesa": OSMesaLoader}
+def osmesa_loader():
+    loader = OSMesaLoader()
+    return loader, loader.current_native
+
+
+BACKENDS = {"egl": egl_loader, "osmesa": osmesa_loader}
 
 INSTALL_HINT = ("install Mesa's EGL (Debian: apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri) or "
                 "OSMesa (apt-get install libosmesa6); a GPU driver's EGL works too")
 
 
 def create_loader(backend):
-    """A loader for ``backend`` ('egl', 'osmesa' or 'auto': EGL, then OSMesa)."""
+    """(name, loader, current-native-context query) for ``backend`` ('egl', 'osmesa' or 'auto':
+    EGL, then OSMesa)."""
     names = ["egl", "osmesa"] if backend == "auto" else [backend]
     if any(n not in BACKENDS for n in names):
         raise ValueError(f"backend must be 'auto', 'egl' or 'osmesa', got {backend!r}")
     failures = []
     for name in names:
         try:
-            return name, BACKENDS[name]()
+            return (name, *BACKENDS[name]())
         except Exception as exc:  # each backend's own failure is reported below
             failures.append(f"{name}: {type(exc).__name__}: {exc}")
     raise ContextError("no headless GL context could be created; tried " + "; ".join(failures) +

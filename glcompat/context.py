@@ -35,14 +35,14 @@ def make_current(ctx):
     if ctx is not None and ctx.closed:
         raise ContextError("make_current: this context was closed")
     if _current is ctx and ctx is not None:
-        ctx.loader.__enter__()
+        ctx.activate()
         return ctx
     if _current is not None and not _current.closed:
         _current.renderer.flush()
         _current.saved_current = vertex.save_current()
     _current = ctx
     if ctx is not None:
-        ctx.loader.__enter__()
+        ctx.activate()
         vertex.restore_current(ctx.saved_current)
         ctx.renderer.rebind()
     return ctx
@@ -61,10 +61,12 @@ class Context:
         from .renderer import Renderer
 
         _check_size(width, height)
-        self.backend, self.loader = create_loader(backend)
+        self.backend, self.loader, self._native_current = create_loader(backend)
         self.mgl = moderngl.create_context(standalone=True, context=self.loader, require=330)
         self.raw = RawGL(self.loader)
         self.closed = False
+        self._native = None
+        self.activate()
         self.width, self.height = int(width), int(height)
         self.state = State()
         self.state.viewport.viewport = (0, 0, self.width, self.height)
@@ -82,6 +84,14 @@ class Context:
         self._fbo, self._rbos = None, ()
         self._make_framebuffer()
         self.renderer = Renderer(self)
+
+    def activate(self):
+        """Make our native context current again if other code (another GL library in the same
+        process) made its own current; cheap enough for every flush."""
+        native = self._native_current()
+        if native != self._native or native is None:
+            self.loader.__enter__()
+            self._native = self._native_current()
 
     # --- framebuffer -------------------------------------------------------------------------
 
@@ -136,6 +146,7 @@ class Context:
         comps = {c.GL_RGBA: 4, c.GL_RGB: 3}[fmt]
         out = np.empty((h, w, comps), dtype=dtype)
         gl_type = c.GL_UNSIGNED_BYTE if dtype == np.uint8 else c.GL_FLOAT
+        self.activate()
         self.bind_framebuffer()
         self.raw.glPixelStorei(c.GL_PACK_ALIGNMENT, 1)
         self.raw.glReadPixels(x, y, w, h, fmt, gl_type, out.ctypes.data)

@@ -60,6 +60,7 @@ class Renderer:
             return
         if self.ctx.in_begin:  # never split a primitive: glEnd will flush on the next state change
             return
+        self.ctx.activate()
         try:
             vertices = _as_vertices(batch.data)
             self._draw(vertices, runs(batch.ranges))

@@ -61,6 +61,7 @@ def glClear(mask):
         return record(ctx, c.GL_INVALID_VALUE, "glClear",
                       f"mask may hold only COLOR, DEPTH, STENCIL and ACCUM buffer bits; got 0x{mask:X}")
     s, raw = ctx.state, ctx.raw
+    ctx.activate()
     ctx.renderer.apply_clear_state()
     raw.glClearColor(*s.color.clear)
     raw.glClearDepth(s.depth.clear)
