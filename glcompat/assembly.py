@@ -82,3 +82,18 @@ def run_indices(ranges, flat=False):
     if len(ranges) == 1:
         return indices(*ranges[0], flat)
     return np.concatenate([indices(*r, flat) for r in ranges])
+
+
+def line_restarts(ranges):
+    """Per segment of ``run_indices(ranges)``: does the stipple counter restart there?  Every
+    segment of GL_LINES, the first segment of each strip or loop."""
+    flags = []
+    for mode, _first, count in ranges:
+        if mode == c.GL_LINES:
+            flags.append(np.ones(count // 2, bool))
+        else:
+            n = count if mode == c.GL_LINE_LOOP else count - 1
+            f = np.zeros(n, bool)
+            f[0] = True
+            flags.append(f)
+    return np.concatenate(flags)

@@ -10,10 +10,10 @@ SIGNATURES = {
     "glViewport": (None, _i, _i, _i, _i), "glScissor": (None, _i, _i, _i, _i),
     "glDepthRange": (None, _d, _d), "glDepthFunc": (None, _u), "glDepthMask": (None, _b),
     "glColorMask": (None, _b, _b, _b, _b), "glCullFace": (None, _u), "glFrontFace": (None, _u),
-    "glPolygonMode": (None, _u, _u), "glLineWidth": (None, _f), "glPolygonOffset": (None, _f, _f),
+"glLineWidth": (None, _f), "glPolygonOffset": (None, _f, _f),
     "glClearColor": (None, _f, _f, _f, _f), "glClearDepth": (None, _d), "glClearStencil": (None, _i),
     "glClear": (None, _u), "glReadPixels": (None, _i, _i, _i, _i, _u, _u, _p),
-    "glPixelStorei": (None, _u, _i), "glFinish": (None,), "glFlush": (None,), "glGetError": (_u,),
+    "glPixelStorei": (None, _u, _i), "glFinish": (None,), "glFlush": (None,),
     "glGenFramebuffers": (None, _i, _p), "glBindFramebuffer": (None, _u, _u),
     "glDeleteFramebuffers": (None, _i, _p), "glGenRenderbuffers": (None, _i, _p),
     "glBindRenderbuffer": (None, _u, _u), "glDeleteRenderbuffers": (None, _i, _p),
@@ -21,8 +21,7 @@ SIGNATURES = {
     "glFramebufferRenderbuffer": (None, _u, _u, _u, _u), "glCheckFramebufferStatus": (_u, _u),
     "glStencilFunc": (None, _u, _i, _u), "glStencilOp": (None, _u, _u, _u), "glStencilMask": (None, _u),
     "glBlendFuncSeparate": (None, _u, _u, _u, _u), "glBlendEquationSeparate": (None, _u, _u),
-    "glBlendColor": (None, _f, _f, _f, _f), "glLogicOp": (None, _u), "glHint": (None, _u, _u),
-    "glProvokingVertex": (None, _u),
+    "glBlendColor": (None, _f, _f, _f, _f), "glLogicOp": (None, _u),
 }
 
 

@@ -8,9 +8,10 @@ with the GL calls themselves, diffed against what was last applied.
 import numpy as np
 
 from . import constants as c
-from .assembly import LINE_CLASS, POINT_CLASS, TRIANGLE_CLASS, run_indices, runs
+from .assembly import LINE_CLASS, POINT_CLASS, TRIANGLE_CLASS, line_restarts, run_indices, runs
 from .glapi.vertex import VERTEX_FLOATS
 from .shadergen import ProgramCache, key_for
+from .unfilled import unfilled
 
 _MODES = {TRIANGLE_CLASS: 0x0004, LINE_CLASS: 0x0001, POINT_CLASS: 0x0000}
 _ATTRS = ("a_position", "a_color", "a_normal", "a_texcoord0")
@@ -71,27 +72,59 @@ class Renderer:
         state = self.ctx.state
         self.stats["flushes"] += 1
         self.stats["vertices"] += len(vertices)
-        self._vbo = self._upload(self._vbo, vertices)
-        flat = state.lighting.shade_model == c.GL_FLAT
-        pieces = [(cls, run_indices(ranges, flat), ranges) for cls, ranges in groups]
+        vertices, pieces = self._pieces(vertices, groups)
+        if not pieces:
+            return
         all_idx = np.concatenate([p[1] for p in pieces]) if len(pieces) > 1 else pieces[0][1]
+        self._vbo = self._upload(self._vbo, vertices)
         self._ibo = self._upload(self._ibo, all_idx)
         offsets = np.cumsum([0] + [len(p[1]) for p in pieces])
-        for (cls, idx, ranges), offset in zip(pieces, offsets):
+        for (cls, idx, restart, cpu_culled), offset in zip(pieces, offsets):
             key = key_for(state, cls)
             if key.line_stipple:  # its own vertices and indices, then the batch's back
-                counters, idx = self._stipple_counters(vertices, ranges)
-                self._ibo = self._upload(self._ibo, idx)
+                segment_vertices, counters = self._stipple_counters(vertices, idx.reshape(-1, 2), restart)
+                self._vbo = self._upload(self._vbo, segment_vertices)
                 self._sbo = self._upload(self._sbo, counters)
+                self._ibo = self._upload(self._ibo, np.arange(len(idx), dtype=np.uint32))
                 offset = 0
             program = self.programs.get(key)
             self._set_uniforms(program, cls, key)
-            self._apply_raster(cls)
+            self._apply_raster(cls, cpu_culled)
             self._vao(program, key.line_stipple).render(_MODES[cls], vertices=len(idx), first=int(offset))
             self.stats["draw_calls"] += 1
             if key.line_stipple:
-                self._ibo = self._upload(self._ibo, all_idx)
                 self._vbo = self._upload(self._vbo, vertices)
+                self._ibo = self._upload(self._ibo, all_idx)
+
+    def _pieces(self, vertices, groups):
+        """(vertices, [(class, indices, stipple restart flags of line segments, culled on the CPU)])
+        in draw order; unfilled flat-shaded polygons add vertices recoloured by their provoking one."""
+        state = self.ctx.state
+        flat = state.lighting.shade_model == c.GL_FLAT
+        unfilled_mode = (state.polygon.mode_front, state.polygon.mode_back) != (c.GL_FILL, c.GL_FILL)
+        pieces, extra = [], []
+        base = len(vertices)
+        for cls, ranges in groups:
+            if cls == TRIANGLE_CLASS and unfilled_mode:
+                parts = unfilled(ranges, self._window_xy(vertices[:, :4].astype(np.float64)), state)
+                for sub, mode in ((TRIANGLE_CLASS, c.GL_FILL), (LINE_CLASS, c.GL_LINE), (POINT_CLASS, c.GL_POINT)):
+                    idx, provoking, restart = parts[mode]
+                    if not len(idx):
+                        continue
+                    if flat and sub != TRIANGLE_CLASS:
+                        copies = vertices[idx].copy()
+                        copies[:, 4:8] = vertices[provoking, 4:8]
+                        extra.append(copies)
+                        idx = np.arange(base, base + len(idx), dtype=np.uint32)
+                        base += len(idx)
+                    pieces.append((sub, idx, restart, True))
+            else:
+                idx = run_indices(ranges, flat)
+                restart = line_restarts(ranges) if cls == LINE_CLASS else None
+                pieces.append((cls, idx, restart, False))
+        if extra:
+            vertices = np.concatenate([vertices, *extra])
+        return vertices, pieces
 
     def _upload(self, buf, array):
         data = np.ascontiguousarray(array)
@@ -136,41 +169,25 @@ class Renderer:
             program["u_stipple_factor"].value = state.line.stipple_factor
             program["u_stipple_pattern"].value = state.line.stipple_pattern
 
-    def _stipple_counters(self, vertices, ranges):
+    def _stipple_counters(self, vertices, segments, restart):
         """Stippled lines as independent segments, each with its own two vertices carrying the
         counter at the segment's start and its window-space start and end for the fragment stage.
 
-        As Mesa's draw module does it: GL_LINES restarts the counter at every segment, strips and
-        loops carry it on by each segment's major-axis length in window coordinates."""
-        segments = []
-        for mode, first, count in ranges:
-            if mode == c.GL_LINES:
-                seg = np.arange(first, first + count - count % 2).reshape(-1, 2)
-                restart = np.ones(len(seg), bool)
-            else:
-                i = np.arange(first, first + count)
-                ends = np.roll(i, -1) if mode == c.GL_LINE_LOOP else i[1:]
-                seg = np.stack([i[: len(ends)], ends], axis=1)
-                restart = np.zeros(len(seg), bool)
-                restart[0] = True
-            segments.append((seg, restart))
-        seg = np.concatenate([s for s, _ in segments])
-        restart = np.concatenate([r for _, r in segments])
-        win = self._window_xy(vertices[seg.ravel(), :4].astype(np.float64)).reshape(-1, 2, 2)
-        delta = np.abs(win[:, 1] - win[:, 0])
-        length = delta.max(axis=1)
-        counter = np.zeros(len(seg))
+        As Mesa's draw module does it, the counter restarts where ``restart`` says (every segment of
+        GL_LINES, the first of a strip or loop) and otherwise runs on by one per pixel visited."""
+        win = self._window_xy(vertices[segments.ravel(), :4].astype(np.float64)).reshape(-1, 2, 2)
+        steps = np.ceil(np.abs(win[:, 1] - win[:, 0]).max(axis=1))
+        counter = np.zeros(len(segments))
         run = 0.0
-        for k in range(len(seg)):  # a running sum that restarts: short, and only for stippled lines
+        for k in range(len(segments)):  # a running sum that restarts: short, and only for stippled lines
             if restart[k]:
                 run = 0.0
             counter[k] = run
-            run += np.ceil(length[k])  # Mesa steps the counter once per pixel it visits
-        per_segment = np.stack([counter, win[:, 0, 0], win[:, 0, 1], np.zeros(len(seg)),
-                                win[:, 1, 0], win[:, 1, 1], np.zeros(len(seg)), np.zeros(len(seg))], axis=1)
-        self._vbo = self._upload(self._vbo, vertices[seg.ravel()])
-        attrs = np.repeat(per_segment, 2, axis=0).astype(np.float32)
-        return attrs, np.arange(2 * len(seg), dtype=np.uint32)
+            run += steps[k]
+        zeros = np.zeros(len(segments))
+        per_segment = np.stack([counter, win[:, 0, 0], win[:, 0, 1], zeros, win[:, 1, 0], win[:, 1, 1], zeros, zeros],
+                               axis=1)
+        return vertices[segments.ravel()], np.repeat(per_segment, 2, axis=0).astype(np.float32)
 
     def _window_xy(self, pos):
         clip = pos @ (self.ctx.stacks[c.GL_PROJECTION].top @ self.ctx.stacks[c.GL_MODELVIEW].top).T
@@ -199,7 +216,7 @@ class Renderer:
         self._set("depth_mask", s.depth.mask, lambda v: raw.glDepthMask(int(v)))
         self._set("stencil_mask", s.stencil.writemask, lambda v: raw.glStencilMask(v))
 
-    def _apply_raster(self, cls):
+    def _apply_raster(self, cls, cpu_culled=False):
         s, raw, caps = self.ctx.state, self.ctx.raw, self.ctx.state.enable.caps
         self.apply_clear_state()
         self._set("viewport", s.viewport.viewport, lambda v: raw.glViewport(*v))
@@ -208,19 +225,14 @@ class Renderer:
         self._set("depth_func", s.depth.func, raw.glDepthFunc)
         p = s.polygon
         fill = cls == TRIANGLE_CLASS
-        self._enable(c.GL_CULL_FACE, caps[c.GL_CULL_FACE] and fill)
+        self._enable(c.GL_CULL_FACE, caps[c.GL_CULL_FACE] and fill and not cpu_culled)
         self._set("cull_face", p.cull_face, raw.glCullFace)
         self._set("front_face", p.front_face, raw.glFrontFace)
-        mode = p.mode_front if fill else c.GL_FILL
-        self._set("polygon_mode", mode, lambda v: raw.glPolygonMode(c.GL_FRONT_AND_BACK, v))
-        offset_cap = {c.GL_FILL: c.GL_POLYGON_OFFSET_FILL, c.GL_LINE: c.GL_POLYGON_OFFSET_LINE,
-                      c.GL_POINT: c.GL_POLYGON_OFFSET_POINT}[mode]
-        offset_on = fill and caps[offset_cap]
-        self._enable(c.GL_POLYGON_OFFSET_FILL, offset_on and mode == c.GL_FILL)
-        self._enable(c.GL_POLYGON_OFFSET_LINE, offset_on and mode == c.GL_LINE)
-        self._enable(c.GL_POLYGON_OFFSET_POINT, offset_on and mode == c.GL_POINT)
+        # Unfilled polygons arrive here as lines and points (see unfilled.py), so the core profile
+        # always fills.  Polygon offset applies to filled polygons only, for now.
+        self._enable(c.GL_POLYGON_OFFSET_FILL, fill and caps[c.GL_POLYGON_OFFSET_FILL])
         self._set("polygon_offset", (p.offset_factor, p.offset_units), lambda v: raw.glPolygonOffset(*v))
-        if cls == LINE_CLASS or mode == c.GL_LINE:
+        if cls == LINE_CLASS:
             self._set("line_width", rasterized_width(s.line.width), raw.glLineWidth)
 
     def release(self):

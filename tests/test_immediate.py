@@ -16,7 +16,7 @@ RING = [(32 + 26 * dx, 32 + 26 * dy) for dx, dy in
          (-0.97, 0.13), (-0.51, -0.69))]
 COLORS = [(1.0, 0.1, 0.1), (0.1, 1.0, 0.2), (0.2, 0.3, 1.0), (1.0, 1.0, 0.1), (0.9, 0.2, 0.9),
           (0.1, 0.9, 0.9), (0.6, 0.4, 0.2), (0.3, 0.6, 0.9)]
-STRIP = [(6.3 + 7.1 * (i // 2), 12.2 + 37.4 * (i % 2) + 1.3 * i) for i in range(8)]
+STRIP = [(6.3 + 7.13 * (i // 2), 12.2 + 37.4 * (i % 2) + 1.3 * i) for i in range(8)]
 
 PRIMITIVES = {
     "GL_POINTS": RING, "GL_LINES": RING, "GL_LINE_STRIP": RING, "GL_LINE_LOOP": RING,

@@ -129,17 +129,63 @@ def test_line_stipple(differential, mode, factor, pattern):
     differential(scene)
 
 
+@pytest.mark.parametrize("shade", ["GL_SMOOTH", "GL_FLAT"])
 @pytest.mark.parametrize("mode", ["GL_POINT", "GL_LINE"])
-def test_polygon_mode_triangles(differential, mode):
+@pytest.mark.parametrize("prim", ["GL_TRIANGLES", "GL_TRIANGLE_STRIP", "GL_TRIANGLE_FAN", "GL_QUADS",
+                                  "GL_QUAD_STRIP", "GL_POLYGON"])
+def test_polygon_mode(differential, prim, mode, shade):
+    """Outlines are the polygon's own edges (no quad diagonals), points its vertices."""
+    from test_immediate import PRIMITIVES
+
     def scene(gl, glu):
         _projection(gl)
+        gl.glShadeModel(getattr(gl, shade))
         gl.glPolygonMode(gl.GL_FRONT_AND_BACK, getattr(gl, mode))
-        gl.glBegin(gl.GL_TRIANGLES)
-        for (x, y), col in zip(RING[:6], COLORS):
+        gl.glPointSize(2.0)
+        gl.glBegin(getattr(gl, prim))
+        for (x, y), col in zip(PRIMITIVES[prim], COLORS):
             gl.glColor3f(*col)
             gl.glVertex2f(x, y)
         gl.glEnd()
     differential(scene)
+
+
+@pytest.mark.parametrize("front,back", [("GL_LINE", "GL_FILL"), ("GL_FILL", "GL_POINT"), ("GL_POINT", "GL_LINE")])
+@pytest.mark.parametrize("cull", [None, "GL_BACK", "GL_FRONT"])
+def test_polygon_mode_per_face(differential, front, back, cull):
+    def scene(gl, glu):
+        _projection(gl)
+        gl.glPolygonMode(gl.GL_FRONT, getattr(gl, front))
+        gl.glPolygonMode(gl.GL_BACK, getattr(gl, back))
+        if cull:
+            gl.glEnable(gl.GL_CULL_FACE)
+            gl.glCullFace(getattr(gl, cull))
+        gl.glPointSize(3.0)
+        _quad(gl, 4.2, 4.3, 30.1, 30.2, color=(1, 0, 0))         # front
+        gl.glBegin(gl.GL_QUADS)                                   # back
+        gl.glColor3f(0, 1, 0)
+        gl.glVertex2f(34.2, 34.1); gl.glVertex2f(34.3, 60.2); gl.glVertex2f(60.1, 60.3); gl.glVertex2f(60.1, 34.3)
+        gl.glEnd()
+    differential(scene)
+
+
+def test_stippled_polygon_outline(differential):
+    def scene(gl, glu):
+        _projection(gl)
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+        gl.glEnable(gl.GL_LINE_STIPPLE)
+        gl.glLineStipple(2, 0x33FF)
+        for scale in (1.0, 0.6):  # two primitives in one batch: the counter restarts with each
+            gl.glBegin(gl.GL_POLYGON)
+            for (x, y), col in zip(RING, COLORS):
+                gl.glColor3f(*col)
+                gl.glVertex2f(32 + (x - 32) * scale, 32 + (y - 32) * scale)
+            gl.glEnd()
+        gl.glBegin(gl.GL_QUADS)
+        gl.glVertex2f(28.3, 28.2); gl.glVertex2f(36.1, 28.4); gl.glVertex2f(36.2, 36.3); gl.glVertex2f(28.4, 36.1)
+        gl.glEnd()
+    *_, stats = differential(scene)
+    assert stats["draw_calls"] == 1
 
 
 def test_viewport_and_perspective(differential):

@@ -1,0 +1,82 @@
+"""glPolygonMode GL_LINE and GL_POINT, done as Mesa's draw module does them.
+
+A core profile can only outline the triangles it is given, diagonals included, and has one mode for
+both faces.  GL 1.x outlines *polygons*: a quad's diagonal is no edge.  So, like Mesa, each polygon is
+cut into triangles with an edge flag per triangle edge (set where the edge is the polygon's own),
+each triangle is classified front or back by its window-space area, culled, and emitted as the flagged
+edges (GL_LINE), the vertices that start a flagged edge (GL_POINT), or itself (GL_FILL).
+"""
+import numpy as np
+
+from . import constants as c
+from .assembly import indices
+
+# Edge flags (edge k runs from triangle vertex k to vertex k+1) of each triangle of a decomposition.
+_QUAD_FLAGS = np.array([[1, 0, 1], [1, 1, 0]], bool)        # (0,1,3) (1,2,3)
+_QUAD_STRIP_FLAGS = np.array([[1, 0, 1], [1, 1, 0]], bool)  # (2,0,3) (0,1,3)
+_EDGE_ORDER = [2, 0, 1]
+
+
+def triangles_with_edge_flags(mode, first, count):
+    """(triangles (n, 3) of vertex indices, edge flags (n, 3)) for one fill-class range."""
+    tris = indices(mode, first, count, flat=True).reshape(-1, 3)
+    n = len(tris)
+    if mode == c.GL_QUADS:
+        flags = np.tile(_QUAD_FLAGS, (n // 2, 1))
+    elif mode == c.GL_QUAD_STRIP:
+        flags = np.tile(_QUAD_STRIP_FLAGS, (n // 2, 1))
+    elif mode == c.GL_POLYGON:  # fan (i+1, i+2, 0): the outer edge, plus the closing edges at the ends
+        flags = np.zeros((n, 3), bool)
+        flags[:, 0] = True
+        flags[-1, 1] = True
+        flags[0, 2] = True
+    else:
+        flags = np.ones((n, 3), bool)
+    return tris, flags
+
+
+def split_by_face(tris, window_xy, state):
+    """Which triangles survive culling, and whether each is front-facing."""
+    p = window_xy[tris]
+    area = ((p[:, 1, 0] - p[:, 0, 0]) * (p[:, 2, 1] - p[:, 0, 1])
+            - (p[:, 2, 0] - p[:, 0, 0]) * (p[:, 1, 1] - p[:, 0, 1]))
+    front = (area > 0) if state.polygon.front_face == c.GL_CCW else (area < 0)
+    keep = np.ones(len(tris), bool)
+    if state.enable.caps[c.GL_CULL_FACE]:
+        cull = state.polygon.cull_face
+        if cull == c.GL_FRONT_AND_BACK:
+            keep[:] = False
+        else:
+            keep &= ~front if cull == c.GL_FRONT else front
+    return keep, front
+
+
+def unfilled(ranges, window_xy, state):
+    """The fill-class ranges in the polygon mode of each triangle's face, as {mode: (vertex indices,
+    provoking vertex of each index's polygon, where the stipple counter restarts)}: triangles for
+    GL_FILL, segment ends for GL_LINE, points for GL_POINT.  Flat shading colours a polygon's outline
+    with its provoking vertex; the stipple counter restarts with each glBegin."""
+    parts = [triangles_with_edge_flags(*r) for r in ranges]
+    tris, flags = np.concatenate([t for t, _ in parts]), np.concatenate([f for _, f in parts])
+    primitive = np.repeat(np.arange(len(parts)), [len(t) for t, _ in parts])  # glBegin of each triangle
+    keep, front = split_by_face(tris, window_xy, state)
+    mode = np.where(front, state.polygon.mode_front, state.polygon.mode_back)
+    out = {}
+    for m in (c.GL_FILL, c.GL_LINE, c.GL_POINT):
+        sel = keep & (mode == m)
+        t, f, prim = tris[sel], flags[sel], primitive[sel]
+        provoking = np.repeat(t[:, 2:3], 3, axis=1)  # last in every triangle of the decomposition
+        if m == c.GL_FILL:
+            idx, prov = t.ravel(), provoking.ravel()
+        elif m == c.GL_LINE:
+            # Mesa emits a triangle's edges as 2, 0, 1 (v2->v0, v0->v1, v1->v2); the order shows in
+            # line stipple, whose counter runs on through all of a primitive's outline.
+            edges = np.stack([t, np.roll(t, -1, axis=1)], axis=2)[:, _EDGE_ORDER]   # (n, 3, 2)
+            f = f[:, _EDGE_ORDER]
+            idx, prov = edges[f].ravel(), np.repeat(provoking[f], 2)
+            edge_prim = np.repeat(prim, 3).reshape(-1, 3)[f]
+            restart = np.r_[True, edge_prim[1:] != edge_prim[:-1]] if len(edge_prim) else edge_prim
+        else:
+            idx, prov = t[f].ravel(), provoking[f].ravel()
+        out[m] = (idx.astype(np.uint32), prov, restart if m == c.GL_LINE else None)
+    return out
