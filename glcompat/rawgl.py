@@ -10,7 +10,7 @@ SIGNATURES = {
     "glViewport": (None, _i, _i, _i, _i), "glScissor": (None, _i, _i, _i, _i),
     "glDepthRange": (None, _d, _d), "glDepthFunc": (None, _u), "glDepthMask": (None, _b),
     "glColorMask": (None, _b, _b, _b, _b), "glCullFace": (None, _u), "glFrontFace": (None, _u),
-"glLineWidth": (None, _f), "glPolygonOffset": (None, _f, _f),
+    "glLineWidth": (None, _f), "glPolygonOffset": (None, _f, _f),
     "glClearColor": (None, _f, _f, _f, _f), "glClearDepth": (None, _d), "glClearStencil": (None, _i),
     "glClear": (None, _u), "glReadPixels": (None, _i, _i, _i, _i, _u, _u, _p),
     "glPixelStorei": (None, _u, _i), "glFinish": (None,), "glFlush": (None,),
