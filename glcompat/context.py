@@ -80,7 +80,7 @@ class Context:
         self.in_begin = False
         self.begin_mode = None
         self.begin_start = 0
-        self.saved_current = ((1.0, 1.0, 1.0, 1.0), (0.0, 0.0, 1.0), (0.0, 0.0, 0.0, 1.0))
+        self.saved_current = ((1.0, 1.0, 1.0, 1.0), (0.0, 0.0, 1.0), (0.0, 0.0, 0.0, 1.0), 0.0)
         self._fbo, self._rbos = None, ()
         self._make_framebuffer()
         self.renderer = Renderer(self)

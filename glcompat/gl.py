@@ -6,6 +6,8 @@ else in silence.
 """
 from .constants import *  # noqa: F401,F403  (every GL enumerant, as in PyOpenGL)
 from .errors import GLError, unsupported
+from .glapi.fragment import *  # noqa: F401,F403
+from .glapi.lighting import *  # noqa: F401,F403
 from .glapi.query import *  # noqa: F401,F403
 from .glapi.raster import *  # noqa: F401,F403
 from .glapi.transform import *  # noqa: F401,F403
@@ -29,11 +31,7 @@ glPolygonStipple glGetPolygonStipple
 
 # Parts of GL 1.x that later glcompat features cover; until then they fail loudly.
 NOT_EMULATED_YET = """
-glLightf glLighti glLightfv glLightiv glLightModelf glLightModeli glLightModelfv glLightModeliv
-glMaterialf glMateriali glMaterialfv glMaterialiv glColorMaterial glGetLightfv glGetMaterialfv
-glFogf glFogi glFogfv glFogiv glFogCoordf glFogCoordd glBlendFunc glBlendFuncSeparate glBlendEquation
-glBlendEquationSeparate glBlendColor glAlphaFunc glStencilFunc glStencilOp glClipPlane glGetClipPlane
-glLogicOp glGenTextures glBindTexture glDeleteTextures glIsTexture glTexImage1D glTexImage2D
+glGenTextures glBindTexture glDeleteTextures glIsTexture glTexImage1D glTexImage2D
 glTexImage3D glTexSubImage1D glTexSubImage2D glTexSubImage3D glCopyTexImage2D glCopyTexSubImage2D
 glGetTexImage glTexParameterf glTexParameteri glTexParameterfv glTexParameteriv glGenerateMipmap
 glTexEnvf glTexEnvi glTexEnvfv glTexEnviv glTexGenf glTexGeni glTexGend glTexGenfv glTexGeniv

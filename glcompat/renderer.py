@@ -10,11 +10,12 @@ import numpy as np
 from . import constants as c
 from .assembly import LINE_CLASS, POINT_CLASS, TRIANGLE_CLASS, line_restarts, run_indices, runs
 from .glapi.vertex import VERTEX_FLOATS
-from .shadergen import ProgramCache, key_for
+from .shadergen import ProgramCache, key_for, needs_eye
+from .state import CLIP_CAPS
 from .unfilled import unfilled
 
 _MODES = {TRIANGLE_CLASS: 0x0004, LINE_CLASS: 0x0001, POINT_CLASS: 0x0000}
-_ATTRS = ("a_position", "a_color", "a_normal", "a_texcoord0")
+_ATTRS = ("a_position", "a_color", "a_normal", "a_fogcoord", "a_texcoord0")
 _PROGRAM_POINT_SIZE = 0x8642
 
 
@@ -142,7 +143,7 @@ class Renderer:
         key = (id(program), stipple)
         vao = self._vaos.get(key)
         if vao is None:
-            content = [(self._vbo, "4f 4f 3f 4f", *_ATTRS)]
+            content = [(self._vbo, "4f 4f 3f 1f 4f", *_ATTRS)]
             if stipple:
                 content.append((self._sbo, "4f 4f", "a_stipple", "a_stipple_end"))
             vao = self.ctx.mgl.vertex_array(program, content, index_buffer=self._ibo,
@@ -168,6 +169,50 @@ class Renderer:
         if key.line_stipple:
             program["u_stipple_factor"].value = state.line.stipple_factor
             program["u_stipple_pattern"].value = state.line.stipple_pattern
+        if needs_eye(key):
+            _write(program, "u_modelview", self.ctx.stacks[c.GL_MODELVIEW].top.T)
+        if key.lighting:
+            self._set_lighting(program, key)
+        if key.fog_mode:
+            fog = state.fog
+            scale = 1.0 / (fog.end - fog.start) if fog.end != fog.start else -1.0  # as Mesa: f = z - end
+            _write(program, "u_fog_color", fog.color)
+            _write(program, "u_fog_params", (fog.density, fog.end, scale))
+        if key.alpha_func:
+            _write(program, "u_alpha_ref", np.floor(state.blend.alpha_ref * 255.0 + 0.5))
+        if key.clip_planes:
+            _write(program, "u_clip_plane", state.transform.clip_planes)
+
+    def _set_lighting(self, program, key):
+        lm, caps = self.ctx.state.lighting, self.ctx.state.enable.caps
+        mv3 = self.ctx.stacks[c.GL_MODELVIEW].top[:3, :3]
+        try:
+            inv = np.linalg.inv(mv3)
+        except np.linalg.LinAlgError:
+            inv = np.linalg.pinv(mv3)  # GL leaves a singular modelview's normals undefined
+        _write(program, "u_normal_matrix", inv)  # column-major bytes of inv.T
+        norm = float(np.linalg.norm(inv[2]))
+        _write(program, "u_rescale", 1.0 / norm if norm else 1.0)
+        _write(program, "u_model_ambient", lm.model_ambient)
+        lights = [lm.lights[i] for i in range(len(lm.lights)) if caps[c.GL_LIGHT0 + i]]
+        if lights:
+            positions, spots, params = [], [], []
+            for lt in lights:
+                p = np.array(lt.position)
+                positions.append(tuple(p[:3] / p[3]) + (1.0,) if p[3] != 0.0 else tuple(p[:3]) + (0.0,))
+                d = np.array(lt.spot_direction)
+                n = np.linalg.norm(d)
+                spots.append(tuple(d / n if n else d) + (np.cos(np.radians(lt.spot_cutoff)),))
+                params.append(tuple(lt.attenuation) + (lt.spot_exponent,))
+            for name, values in (("u_light_ambient", [lt.ambient for lt in lights]),
+                                 ("u_light_diffuse", [lt.diffuse for lt in lights]),
+                                 ("u_light_specular", [lt.specular for lt in lights]),
+                                 ("u_light_position", positions), ("u_light_spot", spots),
+                                 ("u_light_params", params)):
+                _write(program, name, values)
+        for prefix, mat in (("u_front", lm.front), ("u_back", lm.back)):
+            for f in ("ambient", "diffuse", "specular", "emission", "shininess"):
+                _write(program, f"{prefix}.{f}", getattr(mat, f))
 
     def _stipple_counters(self, vertices, segments, restart):
         """Stippled lines as independent segments, each with its own two vertices carrying the
@@ -219,6 +264,22 @@ class Renderer:
     def _apply_raster(self, cls, cpu_culled=False):
         s, raw, caps = self.ctx.state, self.ctx.raw, self.ctx.state.enable.caps
         self.apply_clear_state()
+        b, st = s.blend, s.stencil
+        self._enable(c.GL_BLEND, caps[c.GL_BLEND])
+        if caps[c.GL_BLEND]:
+            self._set("blend_func", (b.src_rgb, b.dst_rgb, b.src_alpha, b.dst_alpha),
+                      lambda v: raw.glBlendFuncSeparate(*v))
+            self._set("blend_eq", (b.eq_rgb, b.eq_alpha), lambda v: raw.glBlendEquationSeparate(*v))
+            self._set("blend_color", b.color, lambda v: raw.glBlendColor(*v))
+        self._enable(c.GL_COLOR_LOGIC_OP, caps[c.GL_COLOR_LOGIC_OP])
+        if caps[c.GL_COLOR_LOGIC_OP]:
+            self._set("logic_op", b.logic_op, raw.glLogicOp)
+        self._enable(c.GL_STENCIL_TEST, caps[c.GL_STENCIL_TEST])
+        if caps[c.GL_STENCIL_TEST]:
+            self._set("stencil_func", (st.func, st.ref, st.value_mask), lambda v: raw.glStencilFunc(*v))
+            self._set("stencil_op", (st.fail, st.zfail, st.zpass), lambda v: raw.glStencilOp(*v))
+        for cap in CLIP_CAPS:  # GL_CLIP_DISTANCEi has GL_CLIP_PLANEi's value
+            self._enable(cap, caps[cap])
         self._set("viewport", s.viewport.viewport, lambda v: raw.glViewport(*v))
         self._set("depth_range", s.viewport.depth_range, lambda v: raw.glDepthRange(*v))
         self._enable(c.GL_DEPTH_TEST, caps[c.GL_DEPTH_TEST])
@@ -243,6 +304,13 @@ class Renderer:
             if buf is not None:
                 buf.release()
         self.programs.release()
+
+
+def _write(program, name, value):
+    """Set a uniform the program uses (the compiler drops unused ones) from floats, in GLSL layout."""
+    uniform = program.get(name, None)
+    if uniform is not None:
+        uniform.write(np.asarray(value, dtype=np.float32).tobytes())
 
 
 def rasterized_width(size):

@@ -1,19 +1,46 @@
 """State key -> generated GLSL program, and the program cache.
 
 The key holds only discrete choices; continuous values are uniforms set per draw.  ``key_for``
-zeroes every field that cannot matter for the primitive being drawn (flat shading of a point, stipple
-of a triangle), so scenes that differ only there share one program.  Each key field becomes a
+zeroes every field that cannot matter for what is drawn (flat shading of a point, stipple of a
+triangle, every lighting field while lighting is off, two-sided lighting of a line, fog settings
+with fog off ...), so scenes that differ only there share one program.  Each key field becomes a
 ``#define`` pasted into the templates in ``shaders/``, so the GLSL compiler folds away every
 disabled feature: no runtime branching on enables.
 """
-import dataclasses
 from dataclasses import dataclass
 from importlib import resources
 
 from . import constants as c
 from .assembly import LINE_CLASS, POINT_CLASS, TRIANGLE_CLASS
+from .state import MAX_CLIP_PLANES
 
 PRIM_NAMES = {TRIANGLE_CLASS: "PRIM_TRIANGLES", LINE_CLASS: "PRIM_LINES", POINT_CLASS: "PRIM_POINTS"}
+COLOR_MATERIAL_CODES = {c.GL_AMBIENT: 1, c.GL_DIFFUSE: 2, c.GL_SPECULAR: 3, c.GL_EMISSION: 4,
+                        c.GL_AMBIENT_AND_DIFFUSE: 5}
+FOG_CODES = {c.GL_LINEAR: 1, c.GL_EXP: 2, c.GL_EXP2: 3}
+COMPARE_CODES = {c.GL_NEVER: 1, c.GL_LESS: 2, c.GL_EQUAL: 3, c.GL_LEQUAL: 4, c.GL_GREATER: 5,
+                 c.GL_NOTEQUAL: 6, c.GL_GEQUAL: 7}
+
+_CONSTANTS = """
+#define PRIM_TRIANGLES 0
+#define PRIM_LINES 1
+#define PRIM_POINTS 2
+#define CM_AMBIENT 1
+#define CM_DIFFUSE 2
+#define CM_SPECULAR 3
+#define CM_EMISSION 4
+#define CM_AMBIENT_AND_DIFFUSE 5
+#define FOG_LINEAR 1
+#define FOG_EXP 2
+#define FOG_EXP2 3
+#define CMP_NEVER 1
+#define CMP_LESS 2
+#define CMP_EQUAL 3
+#define CMP_LEQUAL 4
+#define CMP_GREATER 5
+#define CMP_NOTEQUAL 6
+#define CMP_GEQUAL 7
+"""
 
 
 @dataclass(frozen=True)
@@ -21,28 +48,89 @@ class ShaderKey:
     prim: int = TRIANGLE_CLASS    # which primitive class is drawn
     shade_flat: bool = False      # GL_FLAT: colour of the provoking vertex (not for points)
     line_stipple: bool = False    # GL_LINE_STIPPLE, only for lines
+    lighting: bool = False
+    lights: tuple = ()            # per enabled light, in order: (positional, spot, attenuated)
+    local_viewer: bool = False
+    two_side: bool = False        # only for polygons: points and lines are always front-facing
+    separate_specular: bool = False
+    color_material: int = 0       # COLOR_MATERIAL_CODES of the tracked property, 0 when off
+    cm_front: bool = False
+    cm_back: bool = False
+    normalize: bool = False
+    rescale_normal: bool = False
+    fog_mode: int = 0             # FOG_CODES, 0 when fog is off
+    fog_from_coord: bool = False  # GL_FOG_COORD_SRC == GL_FOG_COORD
+    alpha_func: int = 0           # COMPARE_CODES, 0 when the test is off or GL_ALWAYS
+    clip_planes: int = 0          # bit i: GL_CLIP_PLANEi enabled
+
+
+def _light_descriptor(light):
+    positional = light.position[3] != 0.0
+    return (positional, light.spot_cutoff != 180.0, positional and tuple(light.attenuation) != (1.0, 0.0, 0.0))
 
 
 def key_for(state, prim):
     """The key for drawing primitives of class ``prim`` with ``state``, with irrelevant fields zeroed."""
+    caps = state.enable.caps
+    lm = state.lighting
+    lighting = caps[c.GL_LIGHTING]
+    fields = {}
+    if lighting:
+        two_side = lm.two_side and prim == TRIANGLE_CLASS
+        cm = COLOR_MATERIAL_CODES[lm.color_material_mode] if caps[c.GL_COLOR_MATERIAL] else 0
+        fields = dict(
+            lighting=True,
+            lights=tuple(_light_descriptor(lm.lights[i]) for i in range(len(lm.lights)) if caps[c.GL_LIGHT0 + i]),
+            local_viewer=lm.local_viewer, two_side=two_side,
+            separate_specular=lm.color_control == c.GL_SEPARATE_SPECULAR_COLOR,
+            color_material=cm,
+            cm_front=bool(cm) and lm.color_material_face in (c.GL_FRONT, c.GL_FRONT_AND_BACK),
+            cm_back=bool(cm) and two_side and lm.color_material_face in (c.GL_BACK, c.GL_FRONT_AND_BACK),
+            normalize=caps[c.GL_NORMALIZE],
+            rescale_normal=caps[c.GL_RESCALE_NORMAL] and not caps[c.GL_NORMALIZE],
+        )
+    if caps[c.GL_FOG]:
+        fields["fog_mode"] = FOG_CODES[state.fog.mode]
+        fields["fog_from_coord"] = state.fog.coord_src == c.GL_FOG_COORD
+    if caps[c.GL_ALPHA_TEST]:
+        fields["alpha_func"] = COMPARE_CODES.get(state.blend.alpha_func, 0)
+    fields["clip_planes"] = sum(1 << i for i in range(MAX_CLIP_PLANES) if caps[c.GL_CLIP_PLANE0 + i])
     return ShaderKey(
         prim=prim,
         shade_flat=state.lighting.shade_model == c.GL_FLAT and prim != POINT_CLASS,
-        line_stipple=prim == LINE_CLASS and state.enable.caps[c.GL_LINE_STIPPLE],
+        line_stipple=prim == LINE_CLASS and caps[c.GL_LINE_STIPPLE],
+        **fields,
     )
+
+
+def needs_eye(key):
+    """Does the vertex stage need the eye-space position?"""
+    return key.lighting or (key.fog_mode and not key.fog_from_coord) or key.clip_planes != 0
+
+
+def defines(key):
+    lines = [_CONSTANTS.strip()]
+    for name, value in vars(key).items():
+        if name == "prim":
+            value = PRIM_NAMES[value]
+        elif name == "lights":
+            lines.append(f"#define NUM_LIGHTS {max(1, len(value))}")
+            calls = " ".join(f"light({i}, {str(p).lower()}, {str(s).lower()}, {str(a).lower()}, eye, n, m, color, specular);"
+                             for i, (p, s, a) in enumerate(value))
+            lines.append(f"#define APPLY_LIGHTS {calls}")
+            continue
+        elif name == "clip_planes":
+            distances = " ".join(f"gl_ClipDistance[{i}] = dot(u_clip_plane[{i}], eye);"
+                                 for i in range(MAX_CLIP_PLANES) if value >> i & 1)
+            lines.append(f"#define CLIP_DISTANCES {distances}")
+            value = int(value != 0)
+        lines.append(f"#define {name.upper()} {int(value) if not isinstance(value, str) else value}")
+    lines.append(f"#define NEEDS_EYE {int(bool(needs_eye(key)))}")
+    return "\n".join(lines)
 
 
 def _template(name):
     return resources.files("glcompat").joinpath("shaders", name).read_text()
-
-
-def defines(key):
-    lines = [f"#define PRIM_{n} {i}" for i, n in ((0, "TRIANGLES"), (1, "LINES"), (2, "POINTS"))]
-    for f in dataclasses.fields(key):
-        value = getattr(key, f.name)
-        value = PRIM_NAMES[value] if f.name == "prim" else int(value)
-        lines.append(f"#define {f.name.upper()} {value}")
-    return "\n".join(lines)
 
 
 def sources(key):

@@ -15,6 +15,7 @@ class CurrentState:  # GL_CURRENT_BIT (the current vertex values live in the imm
     color: tuple = (1.0, 1.0, 1.0, 1.0)
     normal: tuple = (0.0, 0.0, 1.0)
     texcoord: tuple = (0.0, 0.0, 0.0, 1.0)
+    fog_coord: float = 0.0
 
 
 @dataclass
@@ -40,6 +41,12 @@ class ColorBufferState:  # GL_COLOR_BUFFER_BIT
 class StencilState:  # GL_STENCIL_BUFFER_BIT
     clear: int = 0
     writemask: int = 0xFF
+    func: int = c.GL_ALWAYS
+    ref: int = 0
+    value_mask: int = 0xFF
+    fail: int = c.GL_KEEP
+    zfail: int = c.GL_KEEP
+    zpass: int = c.GL_KEEP
 
 
 @dataclass
@@ -70,13 +77,78 @@ class ScissorState:  # GL_SCISSOR_BIT
 
 
 @dataclass
-class LightingState:  # GL_LIGHTING_BIT (the lighting issue fills in the rest)
+class Light:
+    ambient: tuple = (0.0, 0.0, 0.0, 1.0)
+    diffuse: tuple = (0.0, 0.0, 0.0, 1.0)
+    specular: tuple = (0.0, 0.0, 0.0, 1.0)
+    position: tuple = (0.0, 0.0, 1.0, 0.0)        # in eye coordinates (transformed at the call)
+    spot_direction: tuple = (0.0, 0.0, -1.0)      # in eye coordinates
+    spot_exponent: float = 0.0
+    spot_cutoff: float = 180.0
+    attenuation: tuple = (1.0, 0.0, 0.0)          # constant, linear, quadratic
+
+
+def _light0():
+    return Light(diffuse=(1.0, 1.0, 1.0, 1.0), specular=(1.0, 1.0, 1.0, 1.0))
+
+
+@dataclass
+class Material:
+    ambient: tuple = (0.2, 0.2, 0.2, 1.0)
+    diffuse: tuple = (0.8, 0.8, 0.8, 1.0)
+    specular: tuple = (0.0, 0.0, 0.0, 1.0)
+    emission: tuple = (0.0, 0.0, 0.0, 1.0)
+    shininess: float = 0.0
+
+
+MAX_LIGHTS = 8
+
+
+@dataclass
+class LightingState:  # GL_LIGHTING_BIT
     shade_model: int = c.GL_SMOOTH
+    lights: list = field(default_factory=lambda: [_light0()] + [Light() for _ in range(MAX_LIGHTS - 1)])
+    model_ambient: tuple = (0.2, 0.2, 0.2, 1.0)
+    local_viewer: bool = False
+    two_side: bool = False
+    color_control: int = c.GL_SINGLE_COLOR
+    front: Material = field(default_factory=Material)
+    back: Material = field(default_factory=Material)
+    color_material_face: int = c.GL_FRONT_AND_BACK
+    color_material_mode: int = c.GL_AMBIENT_AND_DIFFUSE
+
+
+@dataclass
+class FogState:  # GL_FOG_BIT
+    mode: int = c.GL_EXP
+    density: float = 1.0
+    start: float = 0.0
+    end: float = 1.0
+    color: tuple = (0.0, 0.0, 0.0, 0.0)
+    coord_src: int = c.GL_FRAGMENT_DEPTH
+
+
+@dataclass
+class BlendState:  # part of GL_COLOR_BUFFER_BIT
+    src_rgb: int = c.GL_ONE
+    dst_rgb: int = c.GL_ZERO
+    src_alpha: int = c.GL_ONE
+    dst_alpha: int = c.GL_ZERO
+    eq_rgb: int = c.GL_FUNC_ADD
+    eq_alpha: int = c.GL_FUNC_ADD
+    color: tuple = (0.0, 0.0, 0.0, 0.0)
+    alpha_func: int = c.GL_ALWAYS
+    alpha_ref: float = 0.0
+    logic_op: int = c.GL_COPY
+
+
+MAX_CLIP_PLANES = 6
 
 
 @dataclass
 class TransformState:  # GL_TRANSFORM_BIT
     matrix_mode: int = c.GL_MODELVIEW
+    clip_planes: list = field(default_factory=lambda: [(0.0, 0.0, 0.0, 0.0)] * MAX_CLIP_PLANES)  # eye space
 
 
 @dataclass
@@ -87,12 +159,15 @@ class HintState:  # GL_HINT_BIT
         c.GL_FOG_HINT: c.GL_DONT_CARE})
 
 
-# The capabilities glEnable accepts today; later features add theirs here.
+LIGHT_CAPS = tuple(c.GL_LIGHT0 + i for i in range(MAX_LIGHTS))
+CLIP_CAPS = tuple(c.GL_CLIP_PLANE0 + i for i in range(MAX_CLIP_PLANES))
+
+# The capabilities glEnable accepts; later features add theirs here.
 CAPS = (c.GL_DEPTH_TEST, c.GL_CULL_FACE, c.GL_SCISSOR_TEST, c.GL_LINE_STIPPLE, c.GL_BLEND,
         c.GL_DITHER, c.GL_POINT_SMOOTH, c.GL_LINE_SMOOTH, c.GL_POLYGON_SMOOTH, c.GL_NORMALIZE,
-        c.GL_POLYGON_OFFSET_FILL, c.GL_POLYGON_OFFSET_LINE, c.GL_POLYGON_OFFSET_POINT,
-        c.GL_LIGHTING, c.GL_TEXTURE_2D, c.GL_FOG, c.GL_ALPHA_TEST, c.GL_STENCIL_TEST,
-        c.GL_COLOR_LOGIC_OP, c.GL_POLYGON_STIPPLE, c.GL_COLOR_MATERIAL)
+        c.GL_RESCALE_NORMAL, c.GL_POLYGON_OFFSET_FILL, c.GL_POLYGON_OFFSET_LINE,
+        c.GL_POLYGON_OFFSET_POINT, c.GL_LIGHTING, c.GL_TEXTURE_2D, c.GL_FOG, c.GL_ALPHA_TEST,
+        c.GL_STENCIL_TEST, c.GL_COLOR_LOGIC_OP, c.GL_POLYGON_STIPPLE, c.GL_COLOR_MATERIAL) + LIGHT_CAPS + CLIP_CAPS
 
 # Caps that default to on.
 _DEFAULT_ON = {c.GL_DITHER}
@@ -115,6 +190,8 @@ class State:
     point: PointState = field(default_factory=PointState)
     scissor: ScissorState = field(default_factory=ScissorState)
     lighting: LightingState = field(default_factory=LightingState)
+    fog: FogState = field(default_factory=FogState)
+    blend: BlendState = field(default_factory=BlendState)
     transform: TransformState = field(default_factory=TransformState)
     hint: HintState = field(default_factory=HintState)
     enable: EnableState = field(default_factory=EnableState)
@@ -128,7 +205,7 @@ ATTRIB_GROUPS = {
     c.GL_CURRENT_BIT: (("current",), ()),
     c.GL_VIEWPORT_BIT: (("viewport",), ()),
     c.GL_DEPTH_BUFFER_BIT: (("depth",), (c.GL_DEPTH_TEST,)),
-    c.GL_COLOR_BUFFER_BIT: (("color",), (c.GL_BLEND, c.GL_DITHER, c.GL_ALPHA_TEST, c.GL_COLOR_LOGIC_OP)),
+    c.GL_COLOR_BUFFER_BIT: (("color", "blend"), (c.GL_BLEND, c.GL_DITHER, c.GL_ALPHA_TEST, c.GL_COLOR_LOGIC_OP)),
     c.GL_STENCIL_BUFFER_BIT: (("stencil",), (c.GL_STENCIL_TEST,)),
     c.GL_POLYGON_BIT: (("polygon",), (c.GL_CULL_FACE, c.GL_POLYGON_SMOOTH, c.GL_POLYGON_STIPPLE,
                                       c.GL_POLYGON_OFFSET_FILL, c.GL_POLYGON_OFFSET_LINE,
@@ -136,11 +213,11 @@ ATTRIB_GROUPS = {
     c.GL_LINE_BIT: (("line",), (c.GL_LINE_SMOOTH, c.GL_LINE_STIPPLE)),
     c.GL_POINT_BIT: (("point",), (c.GL_POINT_SMOOTH,)),
     c.GL_SCISSOR_BIT: (("scissor",), (c.GL_SCISSOR_TEST,)),
-    c.GL_LIGHTING_BIT: (("lighting",), (c.GL_LIGHTING, c.GL_COLOR_MATERIAL)),
-    c.GL_TRANSFORM_BIT: (("transform",), (c.GL_NORMALIZE,)),
+    c.GL_LIGHTING_BIT: (("lighting",), (c.GL_LIGHTING, c.GL_COLOR_MATERIAL) + LIGHT_CAPS),
+    c.GL_TRANSFORM_BIT: (("transform",), (c.GL_NORMALIZE, c.GL_RESCALE_NORMAL) + CLIP_CAPS),
     c.GL_HINT_BIT: (("hint",), ()),
     c.GL_ENABLE_BIT: (("enable",), ()),
-    c.GL_FOG_BIT: ((), (c.GL_FOG,)),
+    c.GL_FOG_BIT: (("fog",), (c.GL_FOG,)),
     c.GL_TEXTURE_BIT: ((), (c.GL_TEXTURE_2D,)),
 }
 

@@ -138,13 +138,13 @@ def test_not_emulated_raise_not_implemented(ctx, name):
 
 
 def test_not_emulated_caps_and_buffers(ctx):
-    with pytest.raises(NotImplementedError, match="GL_LIGHTING"):
-        gl.glEnable(c.GL_LIGHTING)
+    with pytest.raises(NotImplementedError, match="GL_POLYGON_STIPPLE"):
+        gl.glEnable(c.GL_POLYGON_STIPPLE)
     with pytest.raises(NotImplementedError, match="accumulation"):
         gl.glClear(c.GL_ACCUM_BUFFER_BIT)
     with pytest.raises(NotImplementedError, match="gluNurbsCurve"):
         glu.gluNurbsCurve()
-    gl.glDisable(c.GL_LIGHTING)  # disabling what is not emulated is harmless
+    gl.glDisable(c.GL_POLYGON_STIPPLE)  # disabling what is not emulated is harmless
 
 
 @pytest.mark.parametrize("call", [

@@ -13,6 +13,7 @@ def test_irrelevant_fields_are_zeroed():
     s.lighting.shade_model = c.GL_FLAT
     s.enable.caps[c.GL_LINE_STIPPLE] = True
     assert key_for(s, TRIANGLE_CLASS) == ShaderKey(prim=TRIANGLE_CLASS, shade_flat=True, line_stipple=False)
+    assert key_for(s, TRIANGLE_CLASS).lights == ()  # lighting is off: no light matters
     assert key_for(s, POINT_CLASS) == ShaderKey(prim=POINT_CLASS)            # a point has one colour
     assert key_for(s, LINE_CLASS) == ShaderKey(prim=LINE_CLASS, shade_flat=True, line_stipple=True)
     s2 = State()
@@ -31,7 +32,7 @@ def test_defines_select_features():
 def test_debug_source_and_stats(ctx):
     gl.glShadeModel(c.GL_FLAT)
     src = glcompat.debug.shader_source("triangles")
-    assert src["key"].shade_flat and "flat out vec4 v_color" in src["vertex"]
+    assert src["key"].shade_flat and "#define SHADE_FLAT 1" in src["vertex"] and "#define VARYING flat out" in src["vertex"]
     assert glcompat.debug.stats() == ctx.stats
 
 

@@ -11,10 +11,7 @@ from .common import changing, check_enum, enum_name, finite_numbers
 
 # Capabilities whose feature is not emulated yet: enabling one must not silently draw something else.
 NOT_EMULATED_CAPS = {
-    c.GL_LIGHTING: "lighting", c.GL_TEXTURE_2D: "texturing", c.GL_FOG: "fog",
-    c.GL_ALPHA_TEST: "the alpha test", c.GL_STENCIL_TEST: "the stencil test", c.GL_BLEND: "blending",
-    c.GL_COLOR_LOGIC_OP: "logic ops", c.GL_POLYGON_STIPPLE: "polygon stipple",
-    c.GL_COLOR_MATERIAL: "colour material", c.GL_POINT_SMOOTH: "antialiased points",
+    c.GL_TEXTURE_2D: "texturing", c.GL_POLYGON_STIPPLE: "polygon stipple", c.GL_POINT_SMOOTH: "antialiased points",
     c.GL_LINE_SMOOTH: "antialiased lines", c.GL_POLYGON_SMOOTH: "antialiased polygons",
 }
 
@@ -31,13 +28,21 @@ def glEnable(cap):
     if ctx and _cap(ctx, "glEnable", cap):
         if cap in NOT_EMULATED_CAPS:
             raise NotImplementedError(f"glEnable({enum_name(cap)}): {NOT_EMULATED_CAPS[cap]} is not emulated yet")
-        ctx.state.enable.caps[cap] = True
+        _set_cap(ctx, cap, True)
 
 
 def glDisable(cap):
     ctx = changing("glDisable")
     if ctx and _cap(ctx, "glDisable", cap):
-        ctx.state.enable.caps[cap] = False
+        _set_cap(ctx, cap, False)
+
+
+def _set_cap(ctx, cap, on):
+    if cap == c.GL_COLOR_MATERIAL:
+        from .lighting import sync_color_material
+
+        sync_color_material(ctx)  # the material keeps the colour it tracked
+    ctx.state.enable.caps[cap] = on
 
 
 def glIsEnabled(cap):
@@ -246,13 +251,15 @@ def glPopAttrib():
     st.pop_groups(ctx.state, saved)
     if saved[0] & c.GL_CURRENT_BIT:
         cur = ctx.state.current
-        vertex.restore_current((cur.color, cur.normal, cur.texcoord))
+        vertex.restore_current((cur.color, cur.normal, cur.texcoord, cur.fog_coord))
 
 
 def sync_current(ctx):
     """Copy the immediate-mode current values into the state (for glGet and glPushAttrib)."""
     cur = ctx.state.current
-    cur.color, cur.normal, cur.texcoord = (tuple(float(x) for x in v) for v in vertex.save_current())
+    color, normal, tex, fog = vertex.save_current()
+    cur.color, cur.normal, cur.texcoord = (tuple(float(x) for x in v) for v in (color, normal, tex))
+    cur.fog_coord = float(fog)
 
 
 __all__ = [n for n in globals() if n.startswith("gl")]

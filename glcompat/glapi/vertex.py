@@ -2,7 +2,8 @@
 
 The hot path is deliberately plain.  The current colour, normal and texture coordinate are module
 globals (swapped on make_current), and glVertex only extends the current context's pending vertex
-list with 15 floats: position (4), colour (4), normal (3), texture coordinate (4).  glEnd records the
+list with 16 floats: position (4), colour (4), normal (3) with the fog coordinate (1), texture
+coordinate (4).  glEnd records the
 range; the renderer turns whole batches into vertex buffers at the next flush.  Outside glBegin/glEnd
 the vertex calls extend a scratch list that is thrown away, which is what GL's "undefined" amounts to
 in Mesa (nothing is drawn).
@@ -12,23 +13,25 @@ from .. import context as _context
 from ..assembly import INDEPENDENT_SIZE, MIN_VERTICES
 from ..errors import raise_pending, record
 
-VERTEX_FLOATS = 15
+VERTEX_FLOATS = 16
 
 _color = (1.0, 1.0, 1.0, 1.0)
-_normal = (0.0, 0.0, 1.0)
+_fog = 0.0
+_normal = (0.0, 0.0, 1.0, _fog)  # the normal and the fog coordinate travel together
 _tex = (0.0, 0.0, 0.0, 1.0)
 _scratch = []
 _ext = _scratch.extend
 
 
 def save_current():
-    """The current vertex values, for the context being switched away from."""
-    return _color, _normal, _tex
+    """The current vertex values (colour, normal, texture coordinate, fog coordinate)."""
+    return _color, _normal[:3], _tex, _fog
 
 
 def restore_current(values):
-    global _color, _normal, _tex
-    _color, _normal, _tex = values
+    global _color, _normal, _tex, _fog
+    _color, normal, _tex, _fog = values
+    _normal = tuple(normal) + (_fog,)
 
 
 def _bind_sink(extend):
@@ -135,13 +138,13 @@ def glColor4fv(v):
 
 def glNormal3f(x, y, z):
     global _normal
-    _normal = (x, y, z)
+    _normal = (x, y, z, _fog)
 
 
 def glNormal3fv(v):
     global _normal
     x, y, z = v
-    _normal = (x, y, z)
+    _normal = (x, y, z, _fog)
 
 
 def glTexCoord2f(s, t):
@@ -179,7 +182,13 @@ def _set_color(rgba):
 
 def _set_normal(xyz):
     global _normal
-    _normal = xyz
+    _normal = xyz + (_fog,)
+
+
+def _set_fog(f):
+    global _normal, _fog
+    _fog = f[0]
+    _normal = _normal[:3] + f
 
 
 def _set_tex(stqr):
@@ -224,6 +233,10 @@ def _families():
             for vector in (False, True):
                 made[f"glColor{n}{suffix}{'v' if vector else ''}"] = _make(
                     f"glColor{n}{suffix}", n, conv, (0.0, 0.0, 0.0, 1.0), _set_color, vector)
+    for suffix in ("f", "d"):
+        for vector in (False, True):
+            made[f"glFogCoord{suffix}{'v' if vector else ''}"] = _make(
+                f"glFogCoord{suffix}", 1, float, (), _set_fog, vector)
     for suffix, conv in NORMAL_CONVERSIONS.items():
         for vector in (False, True):
             made[f"glNormal3{suffix}{'v' if vector else ''}"] = _make(

@@ -3,14 +3,37 @@
 //@DEFINES
 
 #if SHADE_FLAT
-flat in vec4 v_color;
+#define VARYING flat in
 #else
-in vec4 v_color;
+#define VARYING in
+#endif
+
+VARYING vec4 v_color;
+#if LIGHTING && TWO_SIDE
+VARYING vec4 v_back_color;
+#endif
+#if LIGHTING && SEPARATE_SPECULAR
+VARYING vec4 v_specular;
+#if TWO_SIDE
+VARYING vec4 v_back_specular;
+#endif
+#endif
+
+#if FOG_MODE
+in float v_fogcoord;
+uniform vec4 u_fog_color;
+uniform vec3 u_fog_params;   // density, end, 1 / (end - start)
+#endif
+
+#if ALPHA_FUNC
+uniform float u_alpha_ref;   // the reference in 8-bit steps, as Mesa compares
 #endif
 
 #if LINE_STIPPLE
 flat in vec4 v_stipple;
 flat in vec2 v_stipple_end;
+uniform int u_stipple_factor;
+uniform int u_stipple_pattern;
 
 // Which pixel of the segment this fragment is, counted along the major axis from the start.  Mesa
 // stipples by cutting the line into one-pixel pieces and rasterizing each with the diamond-exit
@@ -29,8 +52,6 @@ int stipple_index() {
         exit_u = (0.5 + e) / (1.0 - m);         // ... or through its lower half
     return int(floor(u + exit_u));
 }
-uniform int u_stipple_factor;
-uniform int u_stipple_pattern;
 #endif
 
 out vec4 f_color;
@@ -42,5 +63,49 @@ void main() {
     if (((u_stipple_pattern >> ((s / u_stipple_factor) & 15)) & 1) == 0)
         discard;
 #endif
-    f_color = v_color;
+#if LIGHTING && TWO_SIDE
+    vec4 color = gl_FrontFacing ? v_color : v_back_color;
+#else
+    vec4 color = v_color;
+#endif
+#if LIGHTING && SEPARATE_SPECULAR
+    // Colour sum (GL 1.5, 3.9): the secondary colour is added after texturing.
+#if TWO_SIDE
+    vec4 specular = gl_FrontFacing ? v_specular : v_back_specular;
+#else
+    vec4 specular = v_specular;
+#endif
+    color.rgb = min(color.rgb + specular.rgb, 1.0);
+#endif
+#if FOG_MODE
+    // GL 1.5, 3.10: the factor per fragment, clamped to [0, 1]; alpha is left alone.
+#if FOG_MODE == FOG_LINEAR
+    float f = (u_fog_params.y - v_fogcoord) * u_fog_params.z;
+#elif FOG_MODE == FOG_EXP
+    float f = exp(-u_fog_params.x * v_fogcoord);
+#else
+    float t = u_fog_params.x * v_fogcoord;
+    float f = exp(-t * t);
+#endif
+    color.rgb = mix(u_fog_color.rgb, color.rgb, clamp(f, 0.0, 1.0));
+#endif
+#if ALPHA_FUNC
+    float a = floor(clamp(color.a, 0.0, 1.0) * 255.0 + 0.5);
+#if ALPHA_FUNC == CMP_NEVER
+    discard;
+#elif ALPHA_FUNC == CMP_LESS
+    if (!(a < u_alpha_ref)) discard;
+#elif ALPHA_FUNC == CMP_EQUAL
+    if (!(a == u_alpha_ref)) discard;
+#elif ALPHA_FUNC == CMP_LEQUAL
+    if (!(a <= u_alpha_ref)) discard;
+#elif ALPHA_FUNC == CMP_GREATER
+    if (!(a > u_alpha_ref)) discard;
+#elif ALPHA_FUNC == CMP_NOTEQUAL
+    if (!(a != u_alpha_ref)) discard;
+#elif ALPHA_FUNC == CMP_GEQUAL
+    if (!(a >= u_alpha_ref)) discard;
+#endif
+#endif
+    f_color = color;
 }

@@ -1,0 +1,178 @@
+"""Fog, blending, the alpha and stencil tests, clip planes and logic ops (GL 1.5, 3.10 and 4.1)."""
+import numpy as np
+
+from .. import constants as c
+from .. import state as st
+from ..errors import record
+from .common import changing, check_enum, enum_name, finite_numbers
+from .raster import COMPARE_FUNCS
+
+# --- fog -------------------------------------------------------------------------------------------
+
+_FOG_SIZES = {c.GL_FOG_MODE: 1, c.GL_FOG_DENSITY: 1, c.GL_FOG_START: 1, c.GL_FOG_END: 1, c.GL_FOG_INDEX: 1,
+              c.GL_FOG_COLOR: 4, c.GL_FOG_COORD_SRC: 1}
+FOG_MODES = (c.GL_LINEAR, c.GL_EXP, c.GL_EXP2)
+
+
+def _fog(name, vector, integer):
+    def call(pname, param):
+        ctx = changing(name)
+        if not ctx:
+            return
+        if pname not in _FOG_SIZES or (not vector and _FOG_SIZES[pname] != 1):
+            return record(ctx, c.GL_INVALID_ENUM, name, f"pname {enum_name(pname)} is not accepted by {name}")
+        values = list(np.asarray(param, dtype=np.float64).ravel()) if vector else [param]
+        values = finite_numbers(ctx, name, values[:_FOG_SIZES[pname]])
+        fog = ctx.state.fog
+        if pname == c.GL_FOG_MODE:
+            # The chapter writes glFogf(GL_FOG_MODE, GL_EXP): an enum passed as a float is legal GL.
+            if check_enum(ctx, name, int(values[0]), FOG_MODES, "GL_FOG_MODE"):
+                fog.mode = int(values[0])
+        elif pname == c.GL_FOG_DENSITY:
+            if not values[0] >= 0.0:
+                return record(ctx, c.GL_INVALID_VALUE, name, f"GL_FOG_DENSITY must be >= 0, got {values[0]}")
+            fog.density = values[0]
+        elif pname == c.GL_FOG_START:
+            fog.start = values[0]
+        elif pname == c.GL_FOG_END:
+            fog.end = values[0]
+        elif pname == c.GL_FOG_COLOR:
+            if integer:
+                values = [(2.0 * v + 1.0) / 4294967295.0 for v in values]
+            fog.color = tuple(min(max(v, 0.0), 1.0) for v in values)
+        elif pname == c.GL_FOG_COORD_SRC:
+            if check_enum(ctx, name, int(values[0]), (c.GL_FOG_COORD, c.GL_FRAGMENT_DEPTH), "GL_FOG_COORD_SRC"):
+                fog.coord_src = int(values[0])
+        else:
+            raise NotImplementedError(f"{name}(GL_FOG_INDEX): colour-index mode is not emulated")
+    call.__name__ = call.__qualname__ = name
+    return call
+
+
+glFogf, glFogi = _fog("glFogf", False, False), _fog("glFogi", False, True)
+glFogfv, glFogiv = _fog("glFogfv", True, False), _fog("glFogiv", True, True)
+
+# --- blending ---------------------------------------------------------------------------------------
+
+BLEND_FACTORS = (c.GL_ZERO, c.GL_ONE, c.GL_SRC_COLOR, c.GL_ONE_MINUS_SRC_COLOR, c.GL_DST_COLOR,
+                 c.GL_ONE_MINUS_DST_COLOR, c.GL_SRC_ALPHA, c.GL_ONE_MINUS_SRC_ALPHA, c.GL_DST_ALPHA,
+                 c.GL_ONE_MINUS_DST_ALPHA, c.GL_CONSTANT_COLOR, c.GL_ONE_MINUS_CONSTANT_COLOR,
+                 c.GL_CONSTANT_ALPHA, c.GL_ONE_MINUS_CONSTANT_ALPHA, c.GL_SRC_ALPHA_SATURATE)
+BLEND_EQUATIONS = (c.GL_FUNC_ADD, c.GL_FUNC_SUBTRACT, c.GL_FUNC_REVERSE_SUBTRACT, c.GL_MIN, c.GL_MAX)
+
+
+def glBlendFuncSeparate(srcRGB, dstRGB, srcAlpha, dstAlpha):
+    ctx = changing("glBlendFuncSeparate")
+    if not ctx:
+        return
+    for what, f in (("sfactorRGB", srcRGB), ("dfactorRGB", dstRGB), ("sfactorAlpha", srcAlpha),
+                    ("dfactorAlpha", dstAlpha)):
+        if not check_enum(ctx, "glBlendFuncSeparate", f, BLEND_FACTORS, what):
+            return
+    b = ctx.state.blend
+    b.src_rgb, b.dst_rgb, b.src_alpha, b.dst_alpha = (int(v) for v in (srcRGB, dstRGB, srcAlpha, dstAlpha))
+
+
+def glBlendFunc(sfactor, dfactor):
+    ctx = changing("glBlendFunc")
+    if ctx and check_enum(ctx, "glBlendFunc", sfactor, BLEND_FACTORS, "sfactor") and check_enum(
+            ctx, "glBlendFunc", dfactor, BLEND_FACTORS, "dfactor"):
+        b = ctx.state.blend
+        b.src_rgb = b.src_alpha = int(sfactor)
+        b.dst_rgb = b.dst_alpha = int(dfactor)
+
+
+def glBlendEquationSeparate(modeRGB, modeAlpha):
+    ctx = changing("glBlendEquationSeparate")
+    if ctx and check_enum(ctx, "glBlendEquationSeparate", modeRGB, BLEND_EQUATIONS, "modeRGB") and check_enum(
+            ctx, "glBlendEquationSeparate", modeAlpha, BLEND_EQUATIONS, "modeAlpha"):
+        ctx.state.blend.eq_rgb, ctx.state.blend.eq_alpha = int(modeRGB), int(modeAlpha)
+
+
+def glBlendEquation(mode):
+    ctx = changing("glBlendEquation")
+    if ctx and check_enum(ctx, "glBlendEquation", mode, BLEND_EQUATIONS, "mode"):
+        ctx.state.blend.eq_rgb = ctx.state.blend.eq_alpha = int(mode)
+
+
+def glBlendColor(red, green, blue, alpha):
+    ctx = changing("glBlendColor")
+    if ctx:
+        ctx.state.blend.color = tuple(min(max(v, 0.0), 1.0)
+                                      for v in finite_numbers(ctx, "glBlendColor", (red, green, blue, alpha)))
+
+
+# --- alpha test, stencil, logic op -------------------------------------------------------------------
+
+def glAlphaFunc(func, ref):
+    ctx = changing("glAlphaFunc")
+    if ctx and check_enum(ctx, "glAlphaFunc", func, COMPARE_FUNCS, "func"):
+        ctx.state.blend.alpha_func = int(func)
+        ctx.state.blend.alpha_ref = min(max(finite_numbers(ctx, "glAlphaFunc", (ref,))[0], 0.0), 1.0)
+
+
+def glStencilFunc(func, ref, mask):
+    ctx = changing("glStencilFunc")
+    if ctx and check_enum(ctx, "glStencilFunc", func, COMPARE_FUNCS, "func"):
+        s = ctx.state.stencil
+        s.func, s.ref, s.value_mask = int(func), int(ref), int(mask) & 0xFF
+
+
+STENCIL_OPS = (c.GL_KEEP, c.GL_ZERO, c.GL_REPLACE, c.GL_INCR, c.GL_DECR, c.GL_INVERT, c.GL_INCR_WRAP,
+               c.GL_DECR_WRAP)
+
+
+def glStencilOp(fail, zfail, zpass):
+    ctx = changing("glStencilOp")
+    if ctx and all(check_enum(ctx, "glStencilOp", op, STENCIL_OPS, what)
+                   for what, op in (("fail", fail), ("zfail", zfail), ("zpass", zpass))):
+        s = ctx.state.stencil
+        s.fail, s.zfail, s.zpass = int(fail), int(zfail), int(zpass)
+
+
+LOGIC_OPS = tuple(range(c.GL_CLEAR, c.GL_SET + 1))
+
+
+def glLogicOp(opcode):
+    ctx = changing("glLogicOp")
+    if ctx and check_enum(ctx, "glLogicOp", opcode, LOGIC_OPS, "opcode"):
+        ctx.state.blend.logic_op = int(opcode)
+
+
+# --- clip planes ---------------------------------------------------------------------------------------
+
+def _plane_index(ctx, name, plane):
+    if plane in st.CLIP_CAPS:
+        return plane - c.GL_CLIP_PLANE0
+    record(ctx, c.GL_INVALID_ENUM, name, f"plane must be GL_CLIP_PLANE0..GL_CLIP_PLANE5, got {enum_name(plane)}")
+    return None
+
+
+def glClipPlane(plane, equation):
+    """The plane is kept in eye coordinates: (a b c d) times the inverse of the modelview now."""
+    ctx = changing("glClipPlane")
+    if not ctx:
+        return
+    eq = np.asarray(equation, dtype=np.float64).ravel()
+    if eq.size != 4:
+        raise ValueError(f"glClipPlane needs 4 coefficients, got {eq.size}")
+    i = _plane_index(ctx, "glClipPlane", plane)
+    if i is None:
+        return
+    mv = ctx.stacks[c.GL_MODELVIEW].top
+    try:
+        inv = np.linalg.inv(mv)
+    except np.linalg.LinAlgError:
+        inv = np.zeros((4, 4))  # a singular modelview: GL leaves the result undefined
+    ctx.state.transform.clip_planes[i] = tuple(float(x) for x in eq @ inv)
+
+
+def glGetClipPlane(plane):
+    ctx = changing("glGetClipPlane")
+    if not ctx:
+        return None
+    i = _plane_index(ctx, "glGetClipPlane", plane)
+    return None if i is None else np.array(ctx.state.transform.clip_planes[i], dtype=np.float64)
+
+
+__all__ = [n for n in globals() if n.startswith("gl")]
