@@ -41,6 +41,7 @@ class Renderer:
         self._vaos = {}
         self._applied = {}
         self._mvp_serials = None
+        self._stipple_carry = 0.0
         self._mvp = None
 
     def begin_batch(self):
@@ -80,8 +81,9 @@ class Renderer:
         self._vbo = self._upload(self._vbo, vertices)
         self._ibo = self._upload(self._ibo, all_idx)
         offsets = np.cumsum([0] + [len(p[1]) for p in pieces])
-        for (cls, idx, restart, cpu_culled), offset in zip(pieces, offsets):
-            key = key_for(state, cls)
+        self._stipple_carry = 0.0  # the stipple counter runs on across the pieces of one flush
+        for (cls, idx, restart, cpu_culled, facing), offset in zip(pieces, offsets):
+            key = key_for(state, cls, facing)
             if key.line_stipple:  # its own vertices and indices, then the batch's back
                 segment_vertices, counters = self._stipple_counters(vertices, idx.reshape(-1, 2), restart)
                 self._vbo = self._upload(self._vbo, segment_vertices)
@@ -98,8 +100,10 @@ class Renderer:
                 self._ibo = self._upload(self._ibo, all_idx)
 
     def _pieces(self, vertices, groups):
-        """(vertices, [(class, indices, stipple restart flags of line segments, culled on the CPU)])
-        in draw order; unfilled flat-shaded polygons add vertices recoloured by their provoking one."""
+        """(vertices, [(class, indices, stipple restart flags of line segments, culled on the CPU,
+        facing)]) in draw order.  Unfilled polygons are culled on the CPU, split by face where
+        two-sided lighting needs it (``facing``), and when flat-shaded add vertices recoloured by
+        their provoking one."""
         state = self.ctx.state
         flat = state.lighting.shade_model == c.GL_FLAT
         unfilled_mode = (state.polygon.mode_front, state.polygon.mode_back) != (c.GL_FILL, c.GL_FILL)
@@ -107,22 +111,21 @@ class Renderer:
         base = len(vertices)
         for cls, ranges in groups:
             if cls == TRIANGLE_CLASS and unfilled_mode:
-                parts = unfilled(ranges, self._window_xy(vertices[:, :4].astype(np.float64)), state)
-                for sub, mode in ((TRIANGLE_CLASS, c.GL_FILL), (LINE_CLASS, c.GL_LINE), (POINT_CLASS, c.GL_POINT)):
-                    idx, provoking, restart = parts[mode]
-                    if not len(idx):
-                        continue
+                split = state.enable.caps[c.GL_LIGHTING] and state.lighting.two_side
+                parts = unfilled(ranges, self._window_xy(vertices[:, :4].astype(np.float64)), state, split)
+                for mode, facing, idx, provoking, restart in parts:
+                    sub = {c.GL_FILL: TRIANGLE_CLASS, c.GL_LINE: LINE_CLASS, c.GL_POINT: POINT_CLASS}[mode]
                     if flat and sub != TRIANGLE_CLASS:
                         copies = vertices[idx].copy()
                         copies[:, 4:8] = vertices[provoking, 4:8]
                         extra.append(copies)
                         idx = np.arange(base, base + len(idx), dtype=np.uint32)
                         base += len(idx)
-                    pieces.append((sub, idx, restart, True))
+                    pieces.append((sub, idx, restart, True, facing))
             else:
                 idx = run_indices(ranges, flat)
                 restart = line_restarts(ranges) if cls == LINE_CLASS else None
-                pieces.append((cls, idx, restart, False))
+                pieces.append((cls, idx, restart, False, None))
         if extra:
             vertices = np.concatenate([vertices, *extra])
         return vertices, pieces
@@ -223,12 +226,13 @@ class Renderer:
         win = self._window_xy(vertices[segments.ravel(), :4].astype(np.float64)).reshape(-1, 2, 2)
         steps = np.ceil(np.abs(win[:, 1] - win[:, 0]).max(axis=1))
         counter = np.zeros(len(segments))
-        run = 0.0
+        run = self._stipple_carry
         for k in range(len(segments)):  # a running sum that restarts: short, and only for stippled lines
             if restart[k]:
                 run = 0.0
             counter[k] = run
             run += steps[k]
+        self._stipple_carry = run
         zeros = np.zeros(len(segments))
         per_segment = np.stack([counter, win[:, 0, 0], win[:, 0, 1], zeros, win[:, 1, 0], win[:, 1, 1], zeros, zeros],
                                axis=1)

@@ -52,6 +52,7 @@ class ShaderKey:
     lights: tuple = ()            # per enabled light, in order: (positional, spot, attenuated)
     local_viewer: bool = False
     two_side: bool = False        # only for polygons: points and lines are always front-facing
+    facing: int = 0               # two-sided outlines of unfilled polygons: 1 front, 2 back
     separate_specular: bool = False
     color_material: int = 0       # COLOR_MATERIAL_CODES of the tracked property, 0 when off
     cm_front: bool = False
@@ -69,19 +70,22 @@ def _light_descriptor(light):
     return (positional, light.spot_cutoff != 180.0, positional and tuple(light.attenuation) != (1.0, 0.0, 0.0))
 
 
-def key_for(state, prim):
-    """The key for drawing primitives of class ``prim`` with ``state``, with irrelevant fields zeroed."""
+def key_for(state, prim, facing=None):
+    """The key for drawing primitives of class ``prim`` with ``state``, with irrelevant fields zeroed.
+    ``facing`` (True front, False back) marks the outlines and vertices of unfilled polygons, whose
+    face was decided on the CPU."""
     caps = state.enable.caps
     lm = state.lighting
     lighting = caps[c.GL_LIGHTING]
     fields = {}
     if lighting:
-        two_side = lm.two_side and prim == TRIANGLE_CLASS
+        two_side = lm.two_side and (prim == TRIANGLE_CLASS or facing is not None)
         cm = COLOR_MATERIAL_CODES[lm.color_material_mode] if caps[c.GL_COLOR_MATERIAL] else 0
         fields = dict(
             lighting=True,
             lights=tuple(_light_descriptor(lm.lights[i]) for i in range(len(lm.lights)) if caps[c.GL_LIGHT0 + i]),
             local_viewer=lm.local_viewer, two_side=two_side,
+            facing=0 if not two_side or facing is None else (1 if facing else 2),
             separate_specular=lm.color_control == c.GL_SEPARATE_SPECULAR_COLOR,
             color_material=cm,
             cm_front=bool(cm) and lm.color_material_face in (c.GL_FRONT, c.GL_FRONT_AND_BACK),

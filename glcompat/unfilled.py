@@ -40,7 +40,8 @@ def split_by_face(tris, window_xy, state):
     p = window_xy[tris]
     area = ((p[:, 1, 0] - p[:, 0, 0]) * (p[:, 2, 1] - p[:, 0, 1])
             - (p[:, 2, 0] - p[:, 0, 0]) * (p[:, 1, 1] - p[:, 0, 1]))
-    front = (area > 0) if state.polygon.front_face == c.GL_CCW else (area < 0)
+    # A zero-area triangle counts as clockwise, as in Mesa's draw module.
+    front = (area > 0) if state.polygon.front_face == c.GL_CCW else (area <= 0)
     keep = np.ones(len(tris), bool)
     if state.enable.caps[c.GL_CULL_FACE]:
         cull = state.polygon.cull_face
@@ -51,32 +52,51 @@ def split_by_face(tris, window_xy, state):
     return keep, front
 
 
-def unfilled(ranges, window_xy, state):
-    """The fill-class ranges in the polygon mode of each triangle's face, as {mode: (vertex indices,
-    provoking vertex of each index's polygon, where the stipple counter restarts)}: triangles for
-    GL_FILL, segment ends for GL_LINE, points for GL_POINT.  Flat shading colours a polygon's outline
-    with its provoking vertex; the stipple counter restarts with each glBegin."""
+def unfilled(ranges, window_xy, state, split_faces):
+    """The fill-class ranges in the polygon mode of each triangle's face, as a list of runs in Mesa's
+    order: (mode, front-facing or None, vertex indices, provoking vertex of each index's polygon,
+    where the stipple counter restarts).  A run is a stretch of consecutive triangles drawn alike:
+    triangles for GL_FILL, segment ends for GL_LINE, points for GL_POINT.  With ``split_faces``
+    (two-sided lighting colours an outline by its face) a run also keeps to one face.
+
+    Flat shading colours a polygon's outline with its provoking vertex; the stipple counter restarts
+    with each glBegin and otherwise runs on in Mesa's emission order, across runs."""
     parts = [triangles_with_edge_flags(*r) for r in ranges]
     tris, flags = np.concatenate([t for t, _ in parts]), np.concatenate([f for _, f in parts])
     primitive = np.repeat(np.arange(len(parts)), [len(t) for t, _ in parts])  # glBegin of each triangle
     keep, front = split_by_face(tris, window_xy, state)
     mode = np.where(front, state.polygon.mode_front, state.polygon.mode_back)
-    out = {}
-    for m in (c.GL_FILL, c.GL_LINE, c.GL_POINT):
-        sel = keep & (mode == m)
-        t, f, prim = tris[sel], flags[sel], primitive[sel]
-        provoking = np.repeat(t[:, 2:3], 3, axis=1)  # last in every triangle of the decomposition
-        if m == c.GL_FILL:
-            idx, prov = t.ravel(), provoking.ravel()
-        elif m == c.GL_LINE:
-            # Mesa emits a triangle's edges as 2, 0, 1 (v2->v0, v0->v1, v1->v2); the order shows in
-            # line stipple, whose counter runs on through all of a primitive's outline.
-            edges = np.stack([t, np.roll(t, -1, axis=1)], axis=2)[:, _EDGE_ORDER]   # (n, 3, 2)
-            f = f[:, _EDGE_ORDER]
-            idx, prov = edges[f].ravel(), np.repeat(provoking[f], 2)
-            edge_prim = np.repeat(prim, 3).reshape(-1, 3)[f]
-            restart = np.r_[True, edge_prim[1:] != edge_prim[:-1]] if len(edge_prim) else edge_prim
-        else:
-            idx, prov = t[f].ravel(), provoking[f].ravel()
-        out[m] = (idx.astype(np.uint32), prov, restart if m == c.GL_LINE else None)
-    return out
+    tris, flags, primitive, mode, front = tris[keep], flags[keep], primitive[keep], mode[keep], front[keep]
+    label = mode * 2 + (front if split_faces else 0)
+    bounds = np.flatnonzero(np.diff(label)) + 1
+    runs = []
+    first_edge_seen = set()
+    for lo, hi in zip(np.r_[0, bounds], np.r_[bounds, len(tris)]):
+        m = int(mode[lo])
+        idx, prov, restart = _emit(m, tris[lo:hi], flags[lo:hi], primitive[lo:hi], first_edge_seen)
+        if len(idx):
+            runs.append((m, bool(front[lo]) if split_faces else None, idx, prov, restart))
+    return runs
+
+
+def _emit(mode, tris, flags, primitive, started):
+    """(indices, provoking vertex per index, stipple restarts) of the triangles drawn in ``mode``;
+    ``started`` holds the primitives whose outline has begun (the counter restarts at their first edge)."""
+    provoking = np.repeat(tris[:, 2:3], 3, axis=1)  # last in every triangle of the decomposition
+    restart = None
+    if mode == c.GL_FILL:
+        idx, prov = tris.ravel(), provoking.ravel()
+    elif mode == c.GL_LINE:
+        # Mesa emits a triangle's edges as 2, 0, 1 (v2->v0, v0->v1, v1->v2); the order shows in line
+        # stipple, whose counter runs on through all of a primitive's outline.
+        edges = np.stack([tris, np.roll(tris, -1, axis=1)], axis=2)[:, _EDGE_ORDER]   # (n, 3, 2)
+        flags = flags[:, _EDGE_ORDER]
+        idx, prov = edges[flags].ravel(), np.repeat(provoking[flags], 2)
+        edge_primitive = np.repeat(primitive, 3).reshape(-1, 3)[flags]
+        restart = np.r_[True, edge_primitive[1:] != edge_primitive[:-1]] if len(edge_primitive) else edge_primitive
+        for k in np.flatnonzero(restart):
+            restart[k] = edge_primitive[k] not in started
+            started.add(int(edge_primitive[k]))
+    else:
+        idx, prov = tris[flags].ravel(), provoking[flags].ravel()
+    return idx.astype(np.uint32), prov, restart

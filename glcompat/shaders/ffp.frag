@@ -64,14 +64,19 @@ void main() {
         discard;
 #endif
 #if LIGHTING && TWO_SIDE
-    vec4 color = gl_FrontFacing ? v_color : v_back_color;
+#if FACING
+    const bool front = FACING == 1;   // an unfilled polygon's outline: its face is known
+#else
+    bool front = gl_FrontFacing;
+#endif
+    vec4 color = front ? v_color : v_back_color;
 #else
     vec4 color = v_color;
 #endif
 #if LIGHTING && SEPARATE_SPECULAR
     // Colour sum (GL 1.5, 3.9): the secondary colour is added after texturing.
 #if TWO_SIDE
-    vec4 specular = gl_FrontFacing ? v_specular : v_back_specular;
+    vec4 specular = front ? v_specular : v_back_specular;
 #else
     vec4 specular = v_specular;
 #endif

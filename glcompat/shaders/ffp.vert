@@ -149,13 +149,13 @@ void main() {
     n *= u_rescale;
 #endif
     vec4 secondary;
-    lit(eye.xyz, n, effective(u_front, CM_FRONT), v_color, secondary);
+    lit(eye.xyz, n, effective(u_front, CM_FRONT != 0), v_color, secondary);
 #if SEPARATE_SPECULAR
     v_specular = secondary;
 #endif
 #if TWO_SIDE
     vec4 back_secondary;
-    lit(eye.xyz, -n, effective(u_back, CM_BACK), v_back_color, back_secondary);
+    lit(eye.xyz, -n, effective(u_back, CM_BACK != 0), v_back_color, back_secondary);
 #if SEPARATE_SPECULAR
     v_back_specular = back_secondary;
 #endif
