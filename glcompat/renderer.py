@@ -313,8 +313,9 @@ class Renderer:
 def _write(program, name, value):
     """Set a uniform the program uses (the compiler drops unused ones) from floats, in GLSL layout."""
     uniform = program.get(name, None)
-    if uniform is not None:
-        uniform.write(np.asarray(value, dtype=np.float32).tobytes())
+    if uniform is not None:  # arrays may have lost unused trailing elements
+        data = np.asarray(value, dtype=np.float32).ravel()
+        uniform.write(data[: uniform.array_length * uniform.dimension].tobytes())
 
 
 def rasterized_width(size):

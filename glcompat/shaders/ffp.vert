@@ -166,7 +166,7 @@ void main() {
 #endif
 #if FOG_MODE
 #if FOG_FROM_COORD
-    v_fogcoord = a_fogcoord;
+    v_fogcoord = abs(a_fogcoord);   // Mesa takes the magnitude of an explicit coordinate too
 #else
     v_fogcoord = abs(eye.z);   // Mesa's (and most drivers') eye-plane distance
 #endif
