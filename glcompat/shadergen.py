@@ -12,7 +12,7 @@ from importlib import resources
 
 from . import constants as c
 from .assembly import LINE_CLASS, POINT_CLASS, TRIANGLE_CLASS
-from .state import MAX_CLIP_PLANES
+from .state import LIGHTING_HINT, MAX_CLIP_PLANES
 
 PRIM_NAMES = {TRIANGLE_CLASS: "PRIM_TRIANGLES", LINE_CLASS: "PRIM_LINES", POINT_CLASS: "PRIM_POINTS"}
 COLOR_MATERIAL_CODES = {c.GL_AMBIENT: 1, c.GL_DIFFUSE: 2, c.GL_SPECULAR: 3, c.GL_EMISSION: 4,
@@ -59,6 +59,7 @@ class ShaderKey:
     cm_back: bool = False
     normalize: bool = False
     rescale_normal: bool = False
+    per_fragment_lighting: bool = False  # glcompat's lighting hint at GL_NICEST (never with GL_FLAT)
     fog_mode: int = 0             # FOG_CODES, 0 when fog is off
     fog_from_coord: bool = False  # GL_FOG_COORD_SRC == GL_FOG_COORD
     alpha_func: int = 0           # COMPARE_CODES, 0 when the test is off or GL_ALWAYS
@@ -92,6 +93,7 @@ def key_for(state, prim, facing=None):
             cm_back=bool(cm) and two_side and lm.color_material_face in (c.GL_BACK, c.GL_FRONT_AND_BACK),
             normalize=caps[c.GL_NORMALIZE],
             rescale_normal=caps[c.GL_RESCALE_NORMAL] and not caps[c.GL_NORMALIZE],
+            per_fragment_lighting=state.hint.hints[LIGHTING_HINT] == c.GL_NICEST and lm.shade_model != c.GL_FLAT,
         )
     if caps[c.GL_FOG]:
         fields["fog_mode"] = FOG_CODES[state.fog.mode]
@@ -140,7 +142,9 @@ def _template(name):
 def sources(key):
     """The (vertex, fragment) GLSL for ``key``."""
     d = defines(key)
-    return tuple(_template(n).replace("//@DEFINES", d) for n in ("ffp.vert", "ffp.frag"))
+    lighting = _template("lighting.glsl")
+    return tuple(_template(n).replace("//@DEFINES", d).replace("//@LIGHTING", lighting)
+                 for n in ("ffp.vert", "ffp.frag"))
 
 
 class ProgramCache:

@@ -151,12 +151,17 @@ class TransformState:  # GL_TRANSFORM_BIT
     clip_planes: list = field(default_factory=lambda: [(0.0, 0.0, 0.0, 0.0)] * MAX_CLIP_PLANES)  # eye space
 
 
+# glcompat's own hint targets (outside every registered GL enum range): GL_NICEST asks for the
+# per-fragment variant of a computation GL does per vertex; the default matches GL (and Mesa).
+LIGHTING_HINT = 0x7F0001
+
+
 @dataclass
 class HintState:  # GL_HINT_BIT
     hints: dict = field(default_factory=lambda: {
         c.GL_PERSPECTIVE_CORRECTION_HINT: c.GL_DONT_CARE, c.GL_POINT_SMOOTH_HINT: c.GL_DONT_CARE,
         c.GL_LINE_SMOOTH_HINT: c.GL_DONT_CARE, c.GL_POLYGON_SMOOTH_HINT: c.GL_DONT_CARE,
-        c.GL_FOG_HINT: c.GL_DONT_CARE})
+        c.GL_FOG_HINT: c.GL_DONT_CARE, LIGHTING_HINT: c.GL_DONT_CARE})
 
 
 LIGHT_CAPS = tuple(c.GL_LIGHT0 + i for i in range(MAX_LIGHTS))

@@ -280,3 +280,57 @@ def test_vertex_colours_match_float64_reference(ctx, local_viewer):
     img = ctx.read_pixels()[::-1].astype(float) / 255  # rows bottom first
     worst = max(float(np.abs(img[py, px] - expected[px, py]).max()) for px, py in expected)
     assert worst <= 1.0 / 255 + 1e-6, worst
+
+
+def _sphere_reference(size, center, radius, material, lights):
+    """Per pixel, the float64 lighting of the exact sphere seen through an orthographic camera."""
+    out = np.zeros((size, size, 4))
+    mask = np.zeros((size, size), bool)
+    for py in range(size):
+        for px in range(size):
+            dx, dy = px + 0.5 - center[0], py + 0.5 - center[1]
+            r2 = radius * radius - dx * dx - dy * dy
+            if r2 <= radius * radius * 0.04:  # leave out the silhouette, where the mesh and sphere differ most
+                continue
+            dz = math.sqrt(r2)
+            n = np.array([dx, dy, dz]) / radius
+            eye = np.array([center[0] + dx, center[1] + dy, center[2] + dz])
+            out[py, px] = reference_lit(eye, n, material, lights, (0.2, 0.2, 0.2, 1))
+            mask[py, px] = True
+    return out, mask
+
+
+@pytest.mark.parametrize("stacks", [8, 16])
+def test_per_fragment_lighting_removes_most_error(ctx, stacks):
+    """The same coarse sphere lit per vertex (GL's and Mesa's way) and per fragment (glcompat's
+    lighting hint), each compared per pixel with the float64 lighting of the exact sphere."""
+    size, center, radius = 64, (32.0, 32.0, -40.0), 26.0
+    material = dict(ambient=(0.2, 0.2, 0.2, 1), diffuse=(0.6, 0.4, 0.3, 1), specular=(0.9, 0.9, 0.9, 1),
+                    emission=(0, 0, 0, 1), shininess=40.0)
+    lights = [dict(position=(-0.4, 0.5, 1.0, 0.0), ambient=(0, 0, 0, 1), diffuse=(1, 1, 1, 1), specular=(1, 1, 1, 1))]
+    reference, mask = _sphere_reference(size, center, radius, material, lights)
+    errors = {}
+    for hint in (c.GL_DONT_CARE, c.GL_NICEST):
+        gl.glHint(glcompat.LIGHTING_HINT, hint)
+        gl.glMatrixMode(c.GL_PROJECTION)
+        gl.glLoadIdentity()
+        gl.glOrtho(0, size, 0, size, 1, 100)
+        gl.glMatrixMode(c.GL_MODELVIEW)
+        gl.glLoadIdentity()
+        gl.glClear(c.GL_COLOR_BUFFER_BIT | c.GL_DEPTH_BUFFER_BIT)
+        gl.glEnable(c.GL_DEPTH_TEST)
+        gl.glEnable(c.GL_LIGHTING)
+        _light(gl, position=lights[0]["position"], ambient=(0, 0, 0, 1), diffuse=(1, 1, 1, 1))
+        for k in ("ambient", "diffuse", "specular", "emission"):
+            gl.glMaterialfv(c.GL_FRONT, getattr(c, f"GL_{k.upper()}"), material[k])
+        gl.glMaterialf(c.GL_FRONT, c.GL_SHININESS, material["shininess"])
+        gl.glTranslatef(*center)
+        sphere(gl, radius=radius, slices=2 * stacks, stacks=stacks)
+        img = ctx.read_pixels()[::-1].astype(float) / 255
+        diff = np.abs(img - reference)[mask][:, :3]
+        errors[hint] = (float(diff.mean()), float(diff.max()))
+    per_vertex, per_fragment = errors[c.GL_DONT_CARE], errors[c.GL_NICEST]
+    print(f"stacks={stacks}: per-vertex mean {per_vertex[0] * 255:.2f}/255 max {per_vertex[1] * 255:.1f}/255; "
+          f"per-fragment mean {per_fragment[0] * 255:.2f}/255 max {per_fragment[1] * 255:.1f}/255")
+    assert per_fragment[0] < per_vertex[0] / 3
+    assert per_fragment[1] < per_vertex[1] / 2

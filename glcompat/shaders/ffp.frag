@@ -9,15 +9,23 @@
 #endif
 
 VARYING vec4 v_color;
-#if LIGHTING && TWO_SIDE
+#if LIGHTING && PER_FRAGMENT_LIGHTING
+in vec3 v_eye;
+in vec3 v_normal;
+in vec4 v_material_color;
+#elif LIGHTING
+#if TWO_SIDE
 VARYING vec4 v_back_color;
 #endif
-#if LIGHTING && SEPARATE_SPECULAR
+#if SEPARATE_SPECULAR
 VARYING vec4 v_specular;
 #if TWO_SIDE
 VARYING vec4 v_back_specular;
 #endif
 #endif
+#endif
+
+//@LIGHTING
 
 #if FOG_MODE
 in float v_fogcoord;
@@ -69,17 +77,29 @@ void main() {
 #else
     bool front = gl_FrontFacing;
 #endif
+#endif
+#if LIGHTING && PER_FRAGMENT_LIGHTING
+    vec4 color, specular;
+    vec3 n = normalize(v_normal);
+#if TWO_SIDE
+    if (!front)
+        lit(v_eye, -n, effective(u_back, CM_BACK != 0, v_material_color), color, specular);
+    else
+#endif
+    lit(v_eye, n, effective(u_front, CM_FRONT != 0, v_material_color), color, specular);
+#elif LIGHTING && TWO_SIDE
     vec4 color = front ? v_color : v_back_color;
+#if SEPARATE_SPECULAR
+    vec4 specular = front ? v_specular : v_back_specular;
+#endif
 #else
     vec4 color = v_color;
+#if LIGHTING && SEPARATE_SPECULAR
+    vec4 specular = v_specular;
+#endif
 #endif
 #if LIGHTING && SEPARATE_SPECULAR
     // Colour sum (GL 1.5, 3.9): the secondary colour is added after texturing.
-#if TWO_SIDE
-    vec4 specular = front ? v_specular : v_back_specular;
-#else
-    vec4 specular = v_specular;
-#endif
     color.rgb = min(color.rgb + specular.rgb, 1.0);
 #endif
 #if FOG_MODE

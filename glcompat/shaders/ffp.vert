@@ -22,13 +22,19 @@ uniform mat4 u_modelview;
 #endif
 
 VARYING vec4 v_color;
-#if LIGHTING && TWO_SIDE
+#if LIGHTING && PER_FRAGMENT_LIGHTING
+out vec3 v_eye;
+out vec3 v_normal;
+out vec4 v_material_color;
+#elif LIGHTING
+#if TWO_SIDE
 VARYING vec4 v_back_color;
 #endif
-#if LIGHTING && SEPARATE_SPECULAR
+#if SEPARATE_SPECULAR
 VARYING vec4 v_specular;
 #if TWO_SIDE
 VARYING vec4 v_back_specular;
+#endif
 #endif
 #endif
 
@@ -52,89 +58,11 @@ uniform vec4 u_clip_plane[6];   // eye space
 #endif
 
 #if LIGHTING
-// GL 1.5, section 2.14.1, evaluated as Mesa's fixed-function vertex program does it.
 uniform mat3 u_normal_matrix;    // inverse transpose of the modelview's upper 3x3
 uniform float u_rescale;
-uniform vec4 u_model_ambient;
-uniform vec4 u_light_ambient[NUM_LIGHTS];
-uniform vec4 u_light_diffuse[NUM_LIGHTS];
-uniform vec4 u_light_specular[NUM_LIGHTS];
-uniform vec4 u_light_position[NUM_LIGHTS];   // eye space; positional lights divided by w
-uniform vec4 u_light_spot[NUM_LIGHTS];       // normalized direction, cos(cutoff)
-uniform vec4 u_light_params[NUM_LIGHTS];     // attenuation k0, k1, k2, spot exponent
+#endif
 
-struct Material { vec4 ambient; vec4 diffuse; vec4 specular; vec4 emission; float shininess; };
-uniform Material u_front;
-uniform Material u_back;
-
-// GL_COLOR_MATERIAL: the vertex colour stands in for the tracked property of the tracked faces.
-Material effective(Material m, bool tracked) {
-#if COLOR_MATERIAL
-    if (tracked) {
-#if COLOR_MATERIAL == CM_AMBIENT || COLOR_MATERIAL == CM_AMBIENT_AND_DIFFUSE
-        m.ambient = a_color;
-#endif
-#if COLOR_MATERIAL == CM_DIFFUSE || COLOR_MATERIAL == CM_AMBIENT_AND_DIFFUSE
-        m.diffuse = a_color;
-#endif
-#if COLOR_MATERIAL == CM_SPECULAR
-        m.specular = a_color;
-#endif
-#if COLOR_MATERIAL == CM_EMISSION
-        m.emission = a_color;
-#endif
-    }
-#endif
-    return m;
-}
-
-void light(int i, bool positional, bool spot, bool attenuated, vec3 eye, vec3 n, Material m,
-           inout vec3 color, inout vec3 specular) {
-    vec3 vp;
-    float att = 1.0;
-    if (positional) {
-        vec3 d = u_light_position[i].xyz - eye;
-        float dist = length(d);
-        vp = d / dist;
-        if (attenuated) {
-            vec4 k = u_light_params[i];
-            att = 1.0 / (k.x + k.y * dist + k.z * dist * dist);
-        }
-    } else {
-        vp = normalize(u_light_position[i].xyz);
-    }
-    if (spot) {
-        float s = dot(-vp, u_light_spot[i].xyz);
-        att *= s >= u_light_spot[i].w ? pow(max(s, 0.0), u_light_params[i].w) : 0.0;
-    }
-    color += att * m.ambient.rgb * u_light_ambient[i].rgb;
-    float ndotl = dot(n, vp);
-    if (ndotl > 0.0) {
-        color += att * ndotl * m.diffuse.rgb * u_light_diffuse[i].rgb;
-#if LOCAL_VIEWER
-        vec3 h = normalize(vp + normalize(-eye));
-#else
-        vec3 h = normalize(vp + vec3(0.0, 0.0, 1.0));
-#endif
-        float ndoth = max(dot(n, h), 0.0);
-        float f = m.shininess == 0.0 ? 1.0 : pow(ndoth, m.shininess);
-        specular += att * f * m.specular.rgb * u_light_specular[i].rgb;
-    }
-}
-
-void lit(vec3 eye, vec3 n, Material m, out vec4 primary, out vec4 secondary) {
-    vec3 color = m.emission.rgb + m.ambient.rgb * u_model_ambient.rgb;
-    vec3 specular = vec3(0.0);
-    APPLY_LIGHTS
-#if SEPARATE_SPECULAR
-    primary = vec4(clamp(color, 0.0, 1.0), clamp(m.diffuse.a, 0.0, 1.0));
-    secondary = vec4(clamp(specular, 0.0, 1.0), 0.0);
-#else
-    primary = vec4(clamp(color + specular, 0.0, 1.0), clamp(m.diffuse.a, 0.0, 1.0));
-    secondary = vec4(0.0);
-#endif
-}
-#endif
+//@LIGHTING
 
 void main() {
     gl_Position = u_mvp * a_position;
@@ -148,16 +76,23 @@ void main() {
 #elif RESCALE_NORMAL
     n *= u_rescale;
 #endif
+#if PER_FRAGMENT_LIGHTING
+    v_eye = eye.xyz;
+    v_normal = n;
+    v_material_color = a_color;
+    v_color = vec4(0.0);
+#else
     vec4 secondary;
-    lit(eye.xyz, n, effective(u_front, CM_FRONT != 0), v_color, secondary);
+    lit(eye.xyz, n, effective(u_front, CM_FRONT != 0, a_color), v_color, secondary);
 #if SEPARATE_SPECULAR
     v_specular = secondary;
 #endif
 #if TWO_SIDE
     vec4 back_secondary;
-    lit(eye.xyz, -n, effective(u_back, CM_BACK != 0), v_back_color, back_secondary);
+    lit(eye.xyz, -n, effective(u_back, CM_BACK != 0, a_color), v_back_color, back_secondary);
 #if SEPARATE_SPECULAR
     v_back_specular = back_secondary;
+#endif
 #endif
 #endif
 #else
