@@ -13,7 +13,9 @@ from .backends import create_loader
 from .errors import ContextError
 from .matrix import MatrixStack
 from .rawgl import RawGL
-from .state import State
+from .pixels import UnpackState
+from .state import MAX_TEXTURE_UNITS, State
+from .textures import TextureStore
 
 _current = None
 
@@ -72,15 +74,19 @@ class Context:
         self.state.viewport.viewport = (0, 0, self.width, self.height)
         self.state.scissor.box = (0, 0, self.width, self.height)
         # Mesa's depths (GL asks for at least 32, 2 and 2), so that overflow happens where it does there.
+        self.texture_stacks = [MatrixStack(10) for _ in range(MAX_TEXTURE_UNITS)]  # one per unit
         self.stacks = {c.GL_MODELVIEW: MatrixStack(32), c.GL_PROJECTION: MatrixStack(32),
-                       c.GL_TEXTURE: MatrixStack(10)}
+                       c.GL_TEXTURE: self.texture_stacks[0]}  # GL_TEXTURE: the active unit's
+        self.unpack, self.pack = UnpackState(), UnpackState()
+        self.textures = TextureStore(self.raw)
         self.attrib_stack = []
         self.error = c.GL_NO_ERROR
         self.error_message = ("", "")
         self.in_begin = False
         self.begin_mode = None
         self.begin_start = 0
-        self.saved_current = ((1.0, 1.0, 1.0, 1.0), (0.0, 0.0, 1.0), (0.0, 0.0, 0.0, 1.0), 0.0)
+        self.saved_current = ((1.0, 1.0, 1.0, 1.0), (0.0, 0.0, 1.0), (0.0, 0.0, 0.0, 1.0), 0.0,
+                              ((0.0, 0.0, 0.0, 1.0),) * (MAX_TEXTURE_UNITS - 1))
         self._fbo, self._rbos = None, ()
         self._make_framebuffer()
         self.renderer = Renderer(self)

@@ -8,7 +8,7 @@ _CLASSES = {"triangles": TRIANGLE_CLASS, "lines": LINE_CLASS, "points": POINT_CL
 
 def shader_key(primitive="triangles"):
     """The state key a draw of ``primitive`` ('triangles', 'lines', 'points') would use now."""
-    return key_for(_context.current().state, _CLASSES[primitive])
+    return key_for(_context.current(), _CLASSES[primitive])
 
 
 def shader_source(primitive="triangles"):

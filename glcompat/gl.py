@@ -10,6 +10,8 @@ from .glapi.fragment import *  # noqa: F401,F403
 from .glapi.lighting import *  # noqa: F401,F403
 from .glapi.query import *  # noqa: F401,F403
 from .glapi.raster import *  # noqa: F401,F403
+from .glapi.texenv import *  # noqa: F401,F403
+from .glapi.texture import *  # noqa: F401,F403
 from .glapi.transform import *  # noqa: F401,F403
 from .glapi.vertex import *  # noqa: F401,F403
 
@@ -31,12 +33,6 @@ glPolygonStipple glGetPolygonStipple
 
 # Parts of GL 1.x that later glcompat features cover; until then they fail loudly.
 NOT_EMULATED_YET = """
-glGenTextures glBindTexture glDeleteTextures glIsTexture glTexImage1D glTexImage2D
-glTexImage3D glTexSubImage1D glTexSubImage2D glTexSubImage3D glCopyTexImage2D glCopyTexSubImage2D
-glGetTexImage glTexParameterf glTexParameteri glTexParameterfv glTexParameteriv glGenerateMipmap
-glTexEnvf glTexEnvi glTexEnvfv glTexEnviv glTexGenf glTexGeni glTexGend glTexGenfv glTexGeniv
-glTexGendv glActiveTexture glClientActiveTexture glMultiTexCoord1f glMultiTexCoord2f
-glMultiTexCoord3f glMultiTexCoord4f glMultiTexCoord2fv glPixelStorei glPixelStoref
 glGenLists glNewList glEndList glCallList glCallLists glListBase glDeleteLists glIsList
 glEnableClientState glDisableClientState glVertexPointer glColorPointer glNormalPointer
 glTexCoordPointer glFogCoordPointer glInterleavedArrays glDrawArrays glDrawElements

@@ -22,6 +22,17 @@ SIGNATURES = {
     "glStencilFunc": (None, _u, _i, _u), "glStencilOp": (None, _u, _u, _u), "glStencilMask": (None, _u),
     "glBlendFuncSeparate": (None, _u, _u, _u, _u), "glBlendEquationSeparate": (None, _u, _u),
     "glBlendColor": (None, _f, _f, _f, _f), "glLogicOp": (None, _u),
+    "glGenTextures": (None, _i, _p), "glDeleteTextures": (None, _i, _p), "glBindTexture": (None, _u, _u),
+    "glActiveTexture": (None, _u),
+    "glTexImage1D": (None, _u, _i, _i, _i, _i, _u, _u, _p),
+    "glTexImage2D": (None, _u, _i, _i, _i, _i, _i, _u, _u, _p),
+    "glTexImage3D": (None, _u, _i, _i, _i, _i, _i, _i, _u, _u, _p),
+    "glTexSubImage1D": (None, _u, _i, _i, _i, _u, _u, _p),
+    "glTexSubImage2D": (None, _u, _i, _i, _i, _i, _i, _u, _u, _p),
+    "glTexSubImage3D": (None, _u, _i, _i, _i, _i, _i, _i, _i, _u, _u, _p),
+    "glGetTexImage": (None, _u, _i, _u, _u, _p), "glGenerateMipmap": (None, _u),
+    "glTexParameteri": (None, _u, _u, _i), "glTexParameterf": (None, _u, _u, _f),
+    "glTexParameterfv": (None, _u, _u, _p), "glTexParameteriv": (None, _u, _u, _p),
 }
 
 

@@ -9,22 +9,24 @@ import numpy as np
 
 from . import constants as c
 from .assembly import LINE_CLASS, POINT_CLASS, TRIANGLE_CLASS, line_restarts, run_indices, runs
-from .glapi.vertex import VERTEX_FLOATS
-from .shadergen import ProgramCache, key_for, needs_eye
-from .state import CLIP_CAPS
+from .glapi.vertex import BASE_FLOATS
+from .shadergen import ProgramCache, key_for, needs_eye, needs_normal
+from .state import CLIP_CAPS, TEXTURE_TARGET_CAPS
+from .texunits import unit_texture
 from .unfilled import unfilled
 
 _MODES = {TRIANGLE_CLASS: 0x0004, LINE_CLASS: 0x0001, POINT_CLASS: 0x0000}
-_ATTRS = ("a_position", "a_color", "a_normal", "a_fogcoord", "a_texcoord0")
+_ATTRS = ("a_position", "a_color", "a_normal", "a_fogcoord")
 _PROGRAM_POINT_SIZE = 0x8642
 
 
 class Batch:
-    __slots__ = ("data", "ranges")
+    __slots__ = ("data", "ranges", "units")
 
     def __init__(self):
-        self.data = []     # flat floats, VERTEX_FLOATS per vertex
+        self.data = []     # flat floats, BASE_FLOATS + 4 * units per vertex
         self.ranges = []   # [mode, first vertex, vertex count] per glBegin/glEnd
+        self.units = 1     # texture coordinate sets per vertex
 
     def clear(self):
         self.data.clear()
@@ -44,8 +46,26 @@ class Renderer:
         self._stipple_carry = 0.0
         self._mvp = None
 
-    def begin_batch(self):
+    def begin_batch(self, units):
+        """The batch to add a primitive with ``units`` texture coordinate sets to."""
+        if self.batch.units != units:
+            self.flush()
+            self.batch.units = units
         return self.batch
+
+    def texture_units(self):
+        """Texture coordinate sets the vertices of a new primitive carry: up to the last unit with a
+        texture target enabled (the state cannot change inside glBegin/glEnd)."""
+        enables = self.ctx.state.texture_enables.units
+        for i in range(len(enables) - 1, 0, -1):
+            if any(enables[i][t] for t in TEXTURE_TARGET_CAPS):
+                return i + 1
+        return 1
+
+    def core_wraps(self, tex):
+        """The wrap modes GL gets: GL_CLAMP is GL_CLAMP_TO_BORDER plus a coordinate clamp in the shader."""
+        s = tex.sampler
+        return tuple(c.GL_CLAMP_TO_BORDER if w == c.GL_CLAMP else w for w in (s.wrap_s, s.wrap_t, s.wrap_r))
 
     def rebind(self):
         """After a context switch or framebuffer change: bind ours, forget what was applied."""
@@ -65,7 +85,7 @@ class Renderer:
             return
         self.ctx.activate()
         try:
-            vertices = _as_vertices(batch.data)
+            vertices = _as_vertices(batch.data, BASE_FLOATS + 4 * batch.units)
             self._draw(vertices, runs(batch.ranges))
         finally:
             batch.clear()
@@ -83,7 +103,7 @@ class Renderer:
         offsets = np.cumsum([0] + [len(p[1]) for p in pieces])
         self._stipple_carry = 0.0  # the stipple counter runs on across the pieces of one flush
         for (cls, idx, restart, cpu_culled, facing), offset in zip(pieces, offsets):
-            key = key_for(state, cls, facing)
+            key = key_for(self.ctx, cls, facing)
             if key.line_stipple:  # its own vertices and indices, then the batch's back
                 segment_vertices, counters = self._stipple_counters(vertices, idx.reshape(-1, 2), restart)
                 self._vbo = self._upload(self._vbo, segment_vertices)
@@ -93,7 +113,9 @@ class Renderer:
             program = self.programs.get(key)
             self._set_uniforms(program, cls, key)
             self._apply_raster(cls, cpu_culled)
-            self._vao(program, key.line_stipple).render(_MODES[cls], vertices=len(idx), first=int(offset))
+            self._bind_textures(key)
+            self._vao(program, key.line_stipple, len(vertices[0]) // 4 - 3).render(
+                _MODES[cls], vertices=len(idx), first=int(offset))
             self.stats["draw_calls"] += 1
             if key.line_stipple:
                 self._vbo = self._upload(self._vbo, vertices)
@@ -142,11 +164,12 @@ class Renderer:
         buf.write(data)
         return buf
 
-    def _vao(self, program, stipple):
-        key = (id(program), stipple)
+    def _vao(self, program, stipple, units):
+        key = (id(program), stipple, units)
         vao = self._vaos.get(key)
         if vao is None:
-            content = [(self._vbo, "4f 4f 3f 1f 4f", *_ATTRS)]
+            content = [(self._vbo, "4f 4f 3f 1f" + " 4f" * units, *_ATTRS,
+                        *(f"a_texcoord{i}" for i in range(units)))]
             if stipple:
                 content.append((self._sbo, "4f 4f", "a_stipple", "a_stipple_end"))
             vao = self.ctx.mgl.vertex_array(program, content, index_buffer=self._ibo,
@@ -174,8 +197,13 @@ class Renderer:
             program["u_stipple_pattern"].value = state.line.stipple_pattern
         if needs_eye(key):
             _write(program, "u_modelview", self.ctx.stacks[c.GL_MODELVIEW].top.T)
+        if needs_normal(key):
+            self._set_normal_matrix(program)
         if key.lighting:
             self._set_lighting(program, key)
+        for i, unit in enumerate(key.units):
+            if unit is not None:
+                self._set_unit(program, i)
         if key.fog_mode:
             fog = state.fog
             scale = 1.0 / (fog.end - fog.start) if fog.end != fog.start else -1.0  # as Mesa: f = z - end
@@ -186,8 +214,7 @@ class Renderer:
         if key.clip_planes:
             _write(program, "u_clip_plane", state.transform.clip_planes)
 
-    def _set_lighting(self, program, key):
-        lm, caps = self.ctx.state.lighting, self.ctx.state.enable.caps
+    def _set_normal_matrix(self, program):
         mv3 = self.ctx.stacks[c.GL_MODELVIEW].top[:3, :3]
         try:
             inv = np.linalg.inv(mv3)
@@ -196,6 +223,30 @@ class Renderer:
         _write(program, "u_normal_matrix", inv)  # column-major bytes of inv.T
         norm = float(np.linalg.norm(inv[2]))
         _write(program, "u_rescale", 1.0 / norm if norm else 1.0)
+
+    def _set_unit(self, program, i):
+        unit = self.ctx.state.texture.units[i]
+        _write(program, "u_texmat" + str(i), self.ctx.texture_stacks[i].top.T)
+        _write(program, f"u_object_plane{i}", unit.object_plane)
+        _write(program, f"u_eye_plane{i}", unit.eye_plane)
+        _write(program, f"u_env_color{i}", unit.env.color)
+        sampler = program.get(f"u_sampler{i}", None)
+        if sampler is not None:
+            sampler.value = i
+
+    def _bind_textures(self, key):
+        raw, store = self.ctx.raw, self.ctx.textures
+        for i, unit in enumerate(key.units):
+            if unit is None:
+                continue
+            tex = unit_texture(self.ctx, i)
+            raw.glActiveTexture(c.GL_TEXTURE0 + i)
+            raw.glBindTexture(tex.target, store.gl_texture(tex))
+            store.apply_sampler(tex, self.core_wraps(tex))
+        raw.glActiveTexture(c.GL_TEXTURE0)
+
+    def _set_lighting(self, program, key):
+        lm, caps = self.ctx.state.lighting, self.ctx.state.enable.caps
         _write(program, "u_model_ambient", lm.model_ambient)
         lights = [lm.lights[i] for i in range(len(lm.lights)) if caps[c.GL_LIGHT0 + i]]
         if lights:
@@ -323,9 +374,9 @@ def rasterized_width(size):
     return float(max(1, int(size + 0.5)))
 
 
-def _as_vertices(data):
+def _as_vertices(data, width):
     try:
-        return np.array(data, dtype=np.float32).reshape(-1, VERTEX_FLOATS)
+        return np.array(data, dtype=np.float32).reshape(-1, width)
     except (TypeError, ValueError):
         bad = next((v for v in data if not isinstance(v, (int, float, np.number))), None)
         raise TypeError(f"glVertex/glColor/glNormal/glTexCoord need numbers, got {bad!r} "

@@ -12,7 +12,9 @@ from importlib import resources
 
 from . import constants as c
 from .assembly import LINE_CLASS, POINT_CLASS, TRIANGLE_CLASS
+from . import texunits as tx
 from .state import LIGHTING_HINT, MAX_CLIP_PLANES
+from .texunits import unit_key, unit_texture
 
 PRIM_NAMES = {TRIANGLE_CLASS: "PRIM_TRIANGLES", LINE_CLASS: "PRIM_LINES", POINT_CLASS: "PRIM_POINTS"}
 COLOR_MATERIAL_CODES = {c.GL_AMBIENT: 1, c.GL_DIFFUSE: 2, c.GL_SPECULAR: 3, c.GL_EMISSION: 4,
@@ -64,6 +66,7 @@ class ShaderKey:
     fog_from_coord: bool = False  # GL_FOG_COORD_SRC == GL_FOG_COORD
     alpha_func: int = 0           # COMPARE_CODES, 0 when the test is off or GL_ALWAYS
     clip_planes: int = 0          # bit i: GL_CLIP_PLANEi enabled
+    units: tuple = ()             # per texture unit up to the last one in use: a UnitKey, or None
 
 
 def _light_descriptor(light):
@@ -71,10 +74,23 @@ def _light_descriptor(light):
     return (positional, light.spot_cutoff != 180.0, positional and tuple(light.attenuation) != (1.0, 0.0, 0.0))
 
 
-def key_for(state, prim, facing=None):
-    """The key for drawing primitives of class ``prim`` with ``state``, with irrelevant fields zeroed.
-    ``facing`` (True front, False back) marks the outlines and vertices of unfilled polygons, whose
-    face was decided on the CPU."""
+def texture_units(ctx):
+    """The UnitKey (or None) of each texture unit up to the last one that samples a texture."""
+    units = [None] * len(ctx.state.texture.units)
+    for i in range(len(units)):
+        tex = unit_texture(ctx, i)
+        if tex is not None:
+            units[i] = unit_key(ctx, i, tex)
+    while units and units[-1] is None:
+        units.pop()
+    return tuple(units)
+
+
+def key_for(ctx, prim, facing=None):
+    """The key for drawing primitives of class ``prim`` with the state of ``ctx``, with irrelevant
+    fields zeroed.  ``facing`` (True front, False back) marks the outlines and vertices of unfilled
+    polygons, whose face was decided on the CPU."""
+    state = ctx.state
     caps = state.enable.caps
     lm = state.lighting
     lighting = caps[c.GL_LIGHTING]
@@ -91,16 +107,19 @@ def key_for(state, prim, facing=None):
             color_material=cm,
             cm_front=bool(cm) and lm.color_material_face in (c.GL_FRONT, c.GL_FRONT_AND_BACK),
             cm_back=bool(cm) and two_side and lm.color_material_face in (c.GL_BACK, c.GL_FRONT_AND_BACK),
-            normalize=caps[c.GL_NORMALIZE],
-            rescale_normal=caps[c.GL_RESCALE_NORMAL] and not caps[c.GL_NORMALIZE],
             per_fragment_lighting=state.hint.hints[LIGHTING_HINT] == c.GL_NICEST and lm.shade_model != c.GL_FLAT,
         )
+    units = texture_units(ctx)
+    if lighting or tx.needs_normal(units):
+        fields["normalize"] = caps[c.GL_NORMALIZE]
+        fields["rescale_normal"] = caps[c.GL_RESCALE_NORMAL] and not caps[c.GL_NORMALIZE]
     if caps[c.GL_FOG]:
         fields["fog_mode"] = FOG_CODES[state.fog.mode]
         fields["fog_from_coord"] = state.fog.coord_src == c.GL_FOG_COORD
     if caps[c.GL_ALPHA_TEST]:
         fields["alpha_func"] = COMPARE_CODES.get(state.blend.alpha_func, 0)
     fields["clip_planes"] = sum(1 << i for i in range(MAX_CLIP_PLANES) if caps[c.GL_CLIP_PLANE0 + i])
+    fields["units"] = units
     return ShaderKey(
         prim=prim,
         shade_flat=state.lighting.shade_model == c.GL_FLAT and prim != POINT_CLASS,
@@ -111,7 +130,12 @@ def key_for(state, prim, facing=None):
 
 def needs_eye(key):
     """Does the vertex stage need the eye-space position?"""
-    return key.lighting or (key.fog_mode and not key.fog_from_coord) or key.clip_planes != 0
+    return (key.lighting or (key.fog_mode and not key.fog_from_coord) or key.clip_planes != 0
+            or tx.needs_eye(key.units))
+
+
+def needs_normal(key):
+    return key.lighting or tx.needs_normal(key.units)
 
 
 def defines(key):
@@ -125,6 +149,8 @@ def defines(key):
                              for i, (p, s, a) in enumerate(value))
             lines.append(f"#define APPLY_LIGHTS {calls}")
             continue
+        elif name == "units":
+            continue
         elif name == "clip_planes":
             distances = " ".join(f"gl_ClipDistance[{i}] = dot(u_clip_plane[{i}], eye);"
                                  for i in range(MAX_CLIP_PLANES) if value >> i & 1)
@@ -132,6 +158,7 @@ def defines(key):
             value = int(value != 0)
         lines.append(f"#define {name.upper()} {int(value) if not isinstance(value, str) else value}")
     lines.append(f"#define NEEDS_EYE {int(bool(needs_eye(key)))}")
+    lines.append(f"#define NEEDS_NORMAL {int(bool(needs_normal(key)))}")
     return "\n".join(lines)
 
 
@@ -143,8 +170,13 @@ def sources(key):
     """The (vertex, fragment) GLSL for ``key``."""
     d = defines(key)
     lighting = _template("lighting.glsl")
-    return tuple(_template(n).replace("//@DEFINES", d).replace("//@LIGHTING", lighting)
-                 for n in ("ffp.vert", "ffp.frag"))
+    vs = (_template("ffp.vert").replace("//@DEFINES", d).replace("//@LIGHTING", lighting)
+          .replace("//@TEXTURE_DECL", tx.vertex_declarations(key.units))
+          .replace("//@TEXTURE_MAIN", tx.vertex_main(key.units)))
+    fs = (_template("ffp.frag").replace("//@DEFINES", d).replace("//@LIGHTING", lighting)
+          .replace("//@TEXTURE_DECL", tx.fragment_declarations(key.units))
+          .replace("//@TEXTURE_MAIN", tx.fragment_main(key.units)))
+    return vs, fs
 
 
 class ProgramCache:

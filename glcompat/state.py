@@ -16,6 +16,7 @@ class CurrentState:  # GL_CURRENT_BIT (the current vertex values live in the imm
     normal: tuple = (0.0, 0.0, 1.0)
     texcoord: tuple = (0.0, 0.0, 0.0, 1.0)
     fog_coord: float = 0.0
+    multi_texcoords: tuple = ((0.0, 0.0, 0.0, 1.0),) * 7   # units 1..7
 
 
 @dataclass
@@ -164,6 +165,52 @@ class HintState:  # GL_HINT_BIT
         c.GL_FOG_HINT: c.GL_DONT_CARE, LIGHTING_HINT: c.GL_DONT_CARE})
 
 
+MAX_TEXTURE_UNITS = 8
+TEXTURE_TARGET_CAPS = (c.GL_TEXTURE_1D, c.GL_TEXTURE_2D, c.GL_TEXTURE_3D, c.GL_TEXTURE_CUBE_MAP)
+TEXGEN_CAPS = (c.GL_TEXTURE_GEN_S, c.GL_TEXTURE_GEN_T, c.GL_TEXTURE_GEN_R, c.GL_TEXTURE_GEN_Q)
+TEXGEN_COORDS = (c.GL_S, c.GL_T, c.GL_R, c.GL_Q)
+
+
+@dataclass
+class TexEnv:
+    mode: int = c.GL_MODULATE
+    color: tuple = (0.0, 0.0, 0.0, 0.0)
+    combine_rgb: int = c.GL_MODULATE
+    combine_alpha: int = c.GL_MODULATE
+    source_rgb: tuple = (c.GL_TEXTURE, c.GL_PREVIOUS, c.GL_CONSTANT)
+    source_alpha: tuple = (c.GL_TEXTURE, c.GL_PREVIOUS, c.GL_CONSTANT)
+    operand_rgb: tuple = (c.GL_SRC_COLOR, c.GL_SRC_COLOR, c.GL_SRC_ALPHA)
+    operand_alpha: tuple = (c.GL_SRC_ALPHA, c.GL_SRC_ALPHA, c.GL_SRC_ALPHA)
+    rgb_scale: float = 1.0
+    alpha_scale: float = 1.0
+
+
+def _unit_planes():
+    return [(1.0, 0.0, 0.0, 0.0), (0.0, 1.0, 0.0, 0.0), (0.0, 0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 0.0)]
+
+
+@dataclass
+class TextureUnit:
+    bindings: dict = field(default_factory=lambda: {t: 0 for t in TEXTURE_TARGET_CAPS})
+    env: TexEnv = field(default_factory=TexEnv)
+    texgen_mode: list = field(default_factory=lambda: [c.GL_EYE_LINEAR] * 4)
+    object_plane: list = field(default_factory=_unit_planes)
+    eye_plane: list = field(default_factory=_unit_planes)   # eye space (transformed at the call)
+
+
+@dataclass
+class TextureState:  # GL_TEXTURE_BIT (with the enables below)
+    units: list = field(default_factory=lambda: [TextureUnit() for _ in range(MAX_TEXTURE_UNITS)])
+    active: int = 0
+    client_active: int = 0
+
+
+@dataclass
+class TextureEnables:  # saved by both GL_TEXTURE_BIT and GL_ENABLE_BIT
+    units: list = field(default_factory=lambda: [{cap: False for cap in TEXTURE_TARGET_CAPS + TEXGEN_CAPS}
+                                                 for _ in range(MAX_TEXTURE_UNITS)])
+
+
 LIGHT_CAPS = tuple(c.GL_LIGHT0 + i for i in range(MAX_LIGHTS))
 CLIP_CAPS = tuple(c.GL_CLIP_PLANE0 + i for i in range(MAX_CLIP_PLANES))
 
@@ -171,7 +218,7 @@ CLIP_CAPS = tuple(c.GL_CLIP_PLANE0 + i for i in range(MAX_CLIP_PLANES))
 CAPS = (c.GL_DEPTH_TEST, c.GL_CULL_FACE, c.GL_SCISSOR_TEST, c.GL_LINE_STIPPLE, c.GL_BLEND,
         c.GL_DITHER, c.GL_POINT_SMOOTH, c.GL_LINE_SMOOTH, c.GL_POLYGON_SMOOTH, c.GL_NORMALIZE,
         c.GL_RESCALE_NORMAL, c.GL_POLYGON_OFFSET_FILL, c.GL_POLYGON_OFFSET_LINE,
-        c.GL_POLYGON_OFFSET_POINT, c.GL_LIGHTING, c.GL_TEXTURE_2D, c.GL_FOG, c.GL_ALPHA_TEST,
+        c.GL_POLYGON_OFFSET_POINT, c.GL_LIGHTING, c.GL_FOG, c.GL_ALPHA_TEST,
         c.GL_STENCIL_TEST, c.GL_COLOR_LOGIC_OP, c.GL_POLYGON_STIPPLE, c.GL_COLOR_MATERIAL) + LIGHT_CAPS + CLIP_CAPS
 
 # Caps that default to on.
@@ -197,6 +244,8 @@ class State:
     lighting: LightingState = field(default_factory=LightingState)
     fog: FogState = field(default_factory=FogState)
     blend: BlendState = field(default_factory=BlendState)
+    texture: TextureState = field(default_factory=TextureState)
+    texture_enables: TextureEnables = field(default_factory=TextureEnables)
     transform: TransformState = field(default_factory=TransformState)
     hint: HintState = field(default_factory=HintState)
     enable: EnableState = field(default_factory=EnableState)
@@ -221,9 +270,9 @@ ATTRIB_GROUPS = {
     c.GL_LIGHTING_BIT: (("lighting",), (c.GL_LIGHTING, c.GL_COLOR_MATERIAL) + LIGHT_CAPS),
     c.GL_TRANSFORM_BIT: (("transform",), (c.GL_NORMALIZE, c.GL_RESCALE_NORMAL) + CLIP_CAPS),
     c.GL_HINT_BIT: (("hint",), ()),
-    c.GL_ENABLE_BIT: (("enable",), ()),
+    c.GL_ENABLE_BIT: (("enable", "texture_enables"), ()),
     c.GL_FOG_BIT: (("fog",), (c.GL_FOG,)),
-    c.GL_TEXTURE_BIT: ((), (c.GL_TEXTURE_2D,)),
+    c.GL_TEXTURE_BIT: (("texture", "texture_enables"), ()),
 }
 
 

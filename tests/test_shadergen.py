@@ -5,20 +5,23 @@ from glcompat import constants as c
 from glcompat import gl
 from glcompat.assembly import LINE_CLASS, POINT_CLASS, TRIANGLE_CLASS
 from glcompat.shadergen import ShaderKey, key_for, sources
-from glcompat.state import State
 
 
-def test_irrelevant_fields_are_zeroed():
-    s = State()
+def test_irrelevant_fields_are_zeroed(ctx):
+    s = ctx.state
     s.lighting.shade_model = c.GL_FLAT
     s.enable.caps[c.GL_LINE_STIPPLE] = True
-    assert key_for(s, TRIANGLE_CLASS) == ShaderKey(prim=TRIANGLE_CLASS, shade_flat=True, line_stipple=False)
-    assert key_for(s, TRIANGLE_CLASS).lights == ()  # lighting is off: no light matters
-    assert key_for(s, POINT_CLASS) == ShaderKey(prim=POINT_CLASS)            # a point has one colour
-    assert key_for(s, LINE_CLASS) == ShaderKey(prim=LINE_CLASS, shade_flat=True, line_stipple=True)
-    s2 = State()
-    s2.enable.caps[c.GL_LINE_STIPPLE] = True
-    assert key_for(s2, TRIANGLE_CLASS) == key_for(State(), TRIANGLE_CLASS)  # stipple cannot matter
+    assert key_for(ctx, TRIANGLE_CLASS) == ShaderKey(prim=TRIANGLE_CLASS, shade_flat=True, line_stipple=False)
+    assert key_for(ctx, TRIANGLE_CLASS).lights == ()  # lighting is off: no light matters
+    assert key_for(ctx, POINT_CLASS) == ShaderKey(prim=POINT_CLASS)            # a point has one colour
+    assert key_for(ctx, LINE_CLASS) == ShaderKey(prim=LINE_CLASS, shade_flat=True, line_stipple=True)
+    s.lighting.shade_model = c.GL_SMOOTH
+    assert key_for(ctx, TRIANGLE_CLASS) == ShaderKey()  # stipple cannot matter to triangles
+    s.lighting.two_side = True
+    s.fog.mode = c.GL_LINEAR
+    assert key_for(ctx, TRIANGLE_CLASS) == ShaderKey()  # nor two-sided lighting nor fog mode while off
+    s.enable.caps[c.GL_LIGHTING] = True
+    assert key_for(ctx, LINE_CLASS).two_side is False and key_for(ctx, TRIANGLE_CLASS).two_side
 
 
 def test_defines_select_features():

@@ -11,13 +11,16 @@ from .common import changing, check_enum, enum_name, finite_numbers
 
 # Capabilities whose feature is not emulated yet: enabling one must not silently draw something else.
 NOT_EMULATED_CAPS = {
-    c.GL_TEXTURE_2D: "texturing", c.GL_POLYGON_STIPPLE: "polygon stipple", c.GL_POINT_SMOOTH: "antialiased points",
+    c.GL_POLYGON_STIPPLE: "polygon stipple", c.GL_POINT_SMOOTH: "antialiased points",
     c.GL_LINE_SMOOTH: "antialiased lines", c.GL_POLYGON_SMOOTH: "antialiased polygons",
 }
 
 
+UNIT_CAPS = st.TEXTURE_TARGET_CAPS + st.TEXGEN_CAPS  # per texture unit: the active one's
+
+
 def _cap(ctx, name, cap):
-    if cap in st.CAPS:
+    if cap in st.CAPS or cap in UNIT_CAPS:
         return True
     record(ctx, c.GL_INVALID_ENUM, name, f"cap {enum_name(cap)} is not a capability glcompat knows")
     return False
@@ -42,14 +45,23 @@ def _set_cap(ctx, cap, on):
         from .lighting import sync_color_material
 
         sync_color_material(ctx)  # the material keeps the colour it tracked
-    ctx.state.enable.caps[cap] = on
+    if cap in UNIT_CAPS:
+        ctx.state.texture_enables.units[ctx.state.texture.active][cap] = on
+    else:
+        ctx.state.enable.caps[cap] = on
 
 
 def glIsEnabled(cap):
     ctx = changing("glIsEnabled")
     if ctx and _cap(ctx, "glIsEnabled", cap):
-        return int(ctx.state.enable.caps[cap])
+        return int(is_enabled(ctx, cap))
     return 0
+
+
+def is_enabled(ctx, cap):
+    if cap in UNIT_CAPS:
+        return ctx.state.texture_enables.units[ctx.state.texture.active][cap]
+    return ctx.state.enable.caps[cap]
 
 
 _CLEAR_BITS = c.GL_COLOR_BUFFER_BIT | c.GL_DEPTH_BUFFER_BIT | c.GL_STENCIL_BUFFER_BIT
@@ -251,15 +263,16 @@ def glPopAttrib():
     st.pop_groups(ctx.state, saved)
     if saved[0] & c.GL_CURRENT_BIT:
         cur = ctx.state.current
-        vertex.restore_current((cur.color, cur.normal, cur.texcoord, cur.fog_coord))
+        vertex.restore_current((cur.color, cur.normal, cur.texcoord, cur.fog_coord, cur.multi_texcoords))
 
 
 def sync_current(ctx):
     """Copy the immediate-mode current values into the state (for glGet and glPushAttrib)."""
     cur = ctx.state.current
-    color, normal, tex, fog = vertex.save_current()
+    color, normal, tex, fog, others = vertex.save_current()
     cur.color, cur.normal, cur.texcoord = (tuple(float(x) for x in v) for v in (color, normal, tex))
     cur.fog_coord = float(fog)
+    cur.multi_texcoords = tuple(tuple(float(x) for x in v) for v in others)
 
 
 __all__ = [n for n in globals() if n.startswith("gl")]

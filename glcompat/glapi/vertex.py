@@ -3,7 +3,9 @@
 The hot path is deliberately plain.  The current colour, normal and texture coordinate are module
 globals (swapped on make_current), and glVertex only extends the current context's pending vertex
 list with 16 floats: position (4), colour (4), normal (3) with the fog coordinate (1), texture
-coordinate (4).  glEnd records the
+coordinate (4) -- and 4 more for each further texture unit that the primitive's state uses (the
+layout is fixed at glBegin, when the state cannot change: ``_tex`` then holds every unit's
+coordinates, and glTexCoord and glMultiTexCoord keep it so).  glEnd records the
 range; the renderer turns whole batches into vertex buffers at the next flush.  Outside glBegin/glEnd
 the vertex calls extend a scratch list that is thrown away, which is what GL's "undefined" amounts to
 in Mesa (nothing is drawn).
@@ -13,25 +15,57 @@ from .. import context as _context
 from ..assembly import INDEPENDENT_SIZE, MIN_VERTICES
 from ..errors import raise_pending, record
 
-VERTEX_FLOATS = 16
+BASE_FLOATS = 12          # position, colour, normal and fog coordinate
+MAX_TEXTURE_UNITS = 8
+_DEFAULT_TEX = (0.0, 0.0, 0.0, 1.0)
 
 _color = (1.0, 1.0, 1.0, 1.0)
 _fog = 0.0
 _normal = (0.0, 0.0, 1.0, _fog)  # the normal and the fog coordinate travel together
-_tex = (0.0, 0.0, 0.0, 1.0)
+_tex = _DEFAULT_TEX              # unit 0's coordinates, then those of units 1.._units-1
+_tex_rest = ()                   # the part of _tex after unit 0
+_units = 1                       # texture coordinate sets in the vertex layout
+_multi = [_DEFAULT_TEX] * MAX_TEXTURE_UNITS   # current coordinates of units 1.. (unit 0 lives in _tex)
 _scratch = []
 _ext = _scratch.extend
 
 
 def save_current():
-    """The current vertex values (colour, normal, texture coordinate, fog coordinate)."""
-    return _color, _normal[:3], _tex, _fog
+    """The current vertex values (colour, normal, unit 0's texture coordinate, fog coordinate,
+    the other units' texture coordinates)."""
+    return _color, _normal[:3], _tex[:4], _fog, tuple(_multi[1:])
 
 
 def restore_current(values):
-    global _color, _normal, _tex, _fog
-    _color, normal, _tex, _fog = values
+    global _color, _normal, _fog
+    _color, normal, tex0, _fog, others = values
     _normal = tuple(normal) + (_fog,)
+    _multi[1:] = list(others)
+    set_layout(_units, tex0)
+
+
+def set_layout(units, tex0=None):
+    """Vertices carry ``units`` texture coordinate sets from now on (glBegin decides)."""
+    global _units, _tex, _tex_rest
+    tex0 = _tex[:4] if tex0 is None else tuple(tex0)
+    _units = units
+    _tex_rest = tuple(x for k in range(1, units) for x in _multi[k])
+    _tex = tex0 + _tex_rest
+
+
+def vertex_floats():
+    return BASE_FLOATS + 4 * _units
+
+
+def set_multi(unit, stqr):
+    """glMultiTexCoord: the current coordinates of ``unit``."""
+    global _tex
+    if unit == 0:
+        _tex = stqr + _tex_rest
+    else:
+        _multi[unit] = stqr
+        if unit < _units:
+            set_layout(_units)
 
 
 def _bind_sink(extend):
@@ -48,7 +82,8 @@ def glBegin(mode):
     if mode not in MIN_VERTICES:
         return record(ctx, c.GL_INVALID_ENUM, "glBegin",
                       f"mode must be one of GL_POINTS..GL_POLYGON (0-9), got {mode!r}")
-    batch = ctx.renderer.begin_batch()
+    batch = ctx.renderer.begin_batch(ctx.renderer.texture_units())
+    set_layout(batch.units)
     ctx.in_begin = True
     ctx.begin_mode = mode
     ctx.begin_start = len(batch.data)
@@ -69,11 +104,12 @@ def glEnd():
 def _end_range(ctx):
     batch = ctx.renderer.batch
     start, mode = ctx.begin_start, ctx.begin_mode
-    count = (len(batch.data) - start) // VERTEX_FLOATS
+    width = vertex_floats()
+    count = (len(batch.data) - start) // width
     if count < MIN_VERTICES[mode]:
         del batch.data[start:]
         return
-    first = start // VERTEX_FLOATS
+    first = start // width
     ranges = batch.ranges
     size = INDEPENDENT_SIZE.get(mode)
     if size and ranges and ranges[-1][0] == mode and ranges[-1][2] % size == 0 \
@@ -149,13 +185,13 @@ def glNormal3fv(v):
 
 def glTexCoord2f(s, t):
     global _tex
-    _tex = (s, t, 0.0, 1.0)
+    _tex = (s, t, 0.0, 1.0) + _tex_rest
 
 
 def glTexCoord2fv(v):
     global _tex
     s, t = v
-    _tex = (s, t, 0.0, 1.0)
+    _tex = (s, t, 0.0, 1.0) + _tex_rest
 
 
 # Conversions of integer components to floats (GL 2.1 spec, table 2.9).
@@ -193,7 +229,7 @@ def _set_fog(f):
 
 def _set_tex(stqr):
     global _tex
-    _tex = stqr
+    _tex = stqr + _tex_rest
 
 
 def _vertex(xyzw):
@@ -207,12 +243,26 @@ def _make(name, n, conv, pad, sink, vector):
         def call(v):
             if len(v) != n:
                 raise ValueError(f"{name} needs {n} values, got {len(v)}")
-            sink(tuple(conv(x) for x in v) + defaults)
+            return sink(tuple(conv(x) for x in v) + defaults)
     else:
         def call(*args):
             if len(args) != n:
                 raise TypeError(f"{name} takes {n} arguments, got {len(args)}")
-            sink(tuple(conv(x) for x in args) + defaults)
+            return sink(tuple(conv(x) for x in args) + defaults)
+    call.__name__ = call.__qualname__ = name
+    return call
+
+
+def _multi_tex(name, n, conv, vector):
+    coord = _make(name, n, conv, _DEFAULT_TEX, lambda stqr: stqr, vector)
+
+    def call(target, *args):
+        unit = int(target) - c.GL_TEXTURE0
+        if not 0 <= unit < MAX_TEXTURE_UNITS:
+            ctx = _context.current()
+            return record(ctx, c.GL_INVALID_ENUM, name,
+                          f"target must be GL_TEXTURE0..GL_TEXTURE{MAX_TEXTURE_UNITS - 1}, got {target!r}")
+        set_multi(unit, coord(*args))
     call.__name__ = call.__qualname__ = name
     return call
 
@@ -228,6 +278,10 @@ def _families():
             for vector in (False, True):
                 made[f"glTexCoord{n}{suffix}{'v' if vector else ''}"] = _make(
                     f"glTexCoord{n}{suffix}", n, conv, (0.0, 0.0, 0.0, 1.0), _set_tex, vector)
+        for n in (1, 2, 3, 4):
+            for vector in (False, True):
+                made[f"glMultiTexCoord{n}{suffix}{'v' if vector else ''}"] = _multi_tex(
+                    f"glMultiTexCoord{n}{suffix}", n, conv, vector)
     for suffix, conv in COLOR_CONVERSIONS.items():
         for n in (3, 4):
             for vector in (False, True):

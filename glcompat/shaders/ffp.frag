@@ -62,6 +62,8 @@ int stipple_index() {
 }
 #endif
 
+//@TEXTURE_DECL
+
 out vec4 f_color;
 
 void main() {
@@ -98,6 +100,8 @@ void main() {
     vec4 specular = v_specular;
 #endif
 #endif
+    vec4 primary = color;
+//@TEXTURE_MAIN
 #if LIGHTING && SEPARATE_SPECULAR
     // Colour sum (GL 1.5, 3.9): the secondary colour is added after texturing.
     color.rgb = min(color.rgb + specular.rgb, 1.0);

@@ -7,7 +7,6 @@ in vec4 a_position;
 in vec4 a_color;
 in vec3 a_normal;
 in float a_fogcoord;
-in vec4 a_texcoord0;
 
 uniform mat4 u_mvp;
 
@@ -57,7 +56,9 @@ flat out vec2 v_stipple_end;
 uniform vec4 u_clip_plane[6];   // eye space
 #endif
 
-#if LIGHTING
+//@TEXTURE_DECL
+
+#if NEEDS_NORMAL
 uniform mat3 u_normal_matrix;    // inverse transpose of the modelview's upper 3x3
 uniform float u_rescale;
 #endif
@@ -69,13 +70,16 @@ void main() {
 #if NEEDS_EYE
     vec4 eye = u_modelview * a_position;
 #endif
-#if LIGHTING
+#if NEEDS_NORMAL
     vec3 n = u_normal_matrix * a_normal;
 #if NORMALIZE
     n = normalize(n);
 #elif RESCALE_NORMAL
     n *= u_rescale;
 #endif
+    vec3 tn = n;
+#endif
+#if LIGHTING
 #if PER_FRAGMENT_LIGHTING
     v_eye = eye.xyz;
     v_normal = n;
@@ -109,6 +113,7 @@ void main() {
 #if CLIP_PLANES
     CLIP_DISTANCES
 #endif
+//@TEXTURE_MAIN
 #if PRIM == PRIM_POINTS
     gl_PointSize = u_point_size;
 #endif
