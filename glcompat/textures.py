@@ -89,11 +89,21 @@ def store(rgba, internal):
         values = values.copy()
         values[..., 3] = 1.0
     full = 16 if wide else 8
-    out = np.empty(values.shape, np.float64)
+    out = np.empty(values.shape, np.uint32)
     for i, b in enumerate(bits[: values.shape[-1]]):
-        q = float_to_unorm(values[..., i], b)
-        out[..., i] = q if b == full else np.rint(q * ((1 << full) - 1) / ((1 << b) - 1))
+        out[..., i] = _replicate(float_to_unorm(values[..., i], b).astype(np.uint32), b, full)
     return out.astype(np.uint16 if wide else np.uint8), _CORE_FORMATS[comps, wide]
+
+
+def _replicate(q, bits, full):
+    """A ``bits``-bit value widened to ``full`` bits by repeating its bits, as Mesa's format
+    conversions do (5 bits 11100 -> 8 bits 11100111)."""
+    out = np.zeros_like(q)
+    shift = full - bits
+    while shift > -bits:
+        out |= (q << shift) if shift >= 0 else (q >> -shift)
+        shift -= bits
+    return out
 
 
 @dataclass
@@ -226,8 +236,8 @@ class TextureStore:
         tex.applied.pop("swizzle", None)
 
     def read(self, tex, face, level):
-        """The stored texels of one image as RGBA floats (depth, height, width, 4), as GL 1.x
-        returns them from glGetTexImage (the swizzle applied: LUMINANCE reads back as L, L, L, 1)."""
+        """The stored texels of one image as RGBA floats (depth, height, width, 4), as glGetTexImage
+        sees them: luminance and intensity in R with G = B = 0, a missing alpha 1."""
         info = tex.levels[face, level]
         base, bits = INTERNAL_FORMATS[info.internal]
         comps = BASE_FORMATS[base][0]
@@ -239,8 +249,11 @@ class TextureStore:
         self.raw.glGetTexImage(face, level, fmt, gl_type, out.ctypes.data)
         values = out.astype(np.float32) / (65535.0 if wide else 255.0)
         rgba = np.zeros(values.shape[:3] + (4,), np.float32)
-        for i, sw in enumerate(BASE_FORMATS[base][1]):
-            rgba[..., i] = 1.0 if sw == _ONE else 0.0 if sw == _ZERO else values[..., sw - _R]
+        rgba[..., 3] = 1.0
+        for channel, i in zip(BASE_FORMATS[base][2], range(comps)):
+            rgba[..., channel] = values[..., i]
+        if base == c.GL_RGB:
+            rgba[..., 3] = 1.0
         return rgba
 
     def apply_sampler(self, tex, wraps):

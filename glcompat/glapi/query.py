@@ -10,7 +10,7 @@ from .. import constants as c
 from .. import context as _context
 from .. import matrix as m
 from ..errors import record
-from ..state import CAPS
+from ..state import CAPS, MAX_TEXTURE_UNITS, TEXGEN_CAPS, TEXTURE_TARGET_CAPS
 from .common import changing, enum_name
 from .raster import MAX_ATTRIB_STACK_DEPTH, sync_current
 
@@ -75,6 +75,27 @@ def _table():
         t[target] = ((lambda k: s(lambda st: [st.hint.hints[k]]))(target), None)
     for cap in CAPS:
         t.setdefault(cap, ((lambda k: s(lambda st: [int(st.enable.caps[k])]))(cap), None))
+    active = lambda st: st.texture.units[st.texture.active]  # noqa: E731
+    for cap in TEXTURE_TARGET_CAPS + TEXGEN_CAPS:
+        t[cap] = ((lambda k: s(lambda st: [int(st.texture_enables.units[st.texture.active][k])]))(cap), None)
+    for target, pname in ((c.GL_TEXTURE_1D, c.GL_TEXTURE_BINDING_1D), (c.GL_TEXTURE_2D, c.GL_TEXTURE_BINDING_2D),
+                          (c.GL_TEXTURE_3D, c.GL_TEXTURE_BINDING_3D),
+                          (c.GL_TEXTURE_CUBE_MAP, c.GL_TEXTURE_BINDING_CUBE_MAP)):
+        t[pname] = ((lambda k: s(lambda st: [active(st).bindings[k]]))(target), None)
+    t[c.GL_ACTIVE_TEXTURE] = (s(lambda st: [c.GL_TEXTURE0 + st.texture.active]), None)
+    t[c.GL_CLIENT_ACTIVE_TEXTURE] = (s(lambda st: [c.GL_TEXTURE0 + st.texture.client_active]), None)
+    for pname, value in ((c.GL_MAX_TEXTURE_UNITS, MAX_TEXTURE_UNITS), (c.GL_MAX_TEXTURE_COORDS, MAX_TEXTURE_UNITS),
+                         (c.GL_MAX_TEXTURE_IMAGE_UNITS, MAX_TEXTURE_UNITS), (c.GL_MAX_3D_TEXTURE_SIZE, 2048),
+                         (c.GL_MAX_CUBE_MAP_TEXTURE_SIZE, 16384), (c.GL_MAX_LIGHTS, 8), (c.GL_MAX_CLIP_PLANES, 6)):
+        t[pname] = ((lambda v: lambda ctx: [v])(value), None)
+    t[c.GL_TEXTURE_ENV_COLOR] = (s(lambda st: active(st).env.color), _NORMALIZED)
+    t[c.GL_CURRENT_TEXTURE_COORDS] = (lambda ctx: ([ctx.state.current.texcoord] + list(
+        ctx.state.current.multi_texcoords))[ctx.state.texture.active], None)
+    for pname in ("ALIGNMENT", "ROW_LENGTH", "SKIP_PIXELS", "SKIP_ROWS", "IMAGE_HEIGHT", "SKIP_IMAGES"):
+        for which in ("unpack", "pack"):
+            field = pname.lower()
+            t[getattr(c, f"GL_{which.upper()}_{pname}")] = (
+                (lambda w, f: lambda ctx: [getattr(getattr(ctx, w), f)])(which, field), None)
     return t
 
 

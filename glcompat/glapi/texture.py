@@ -429,3 +429,63 @@ def glClientActiveTexture(texture):
 glActiveTextureARB, glClientActiveTextureARB = glActiveTexture, glClientActiveTexture
 
 __all__ = [n for n in globals() if n.startswith("gl")]
+
+
+# --- queries ---------------------------------------------------------------------------------------------
+
+def _level_values(tex, target, level):
+    info = tex.levels.get((target, int(level)))
+    if info is None:
+        return {c.GL_TEXTURE_WIDTH: 0, c.GL_TEXTURE_HEIGHT: 0, c.GL_TEXTURE_DEPTH: 0,
+                c.GL_TEXTURE_INTERNAL_FORMAT: 1, c.GL_TEXTURE_BORDER: 0}
+    base, bits = INTERNAL_FORMATS[info.internal]
+    sizes = dict(zip(BASE_CHANNELS[base], bits))
+    return {c.GL_TEXTURE_WIDTH: info.width, c.GL_TEXTURE_HEIGHT: info.height, c.GL_TEXTURE_DEPTH: info.depth,
+            c.GL_TEXTURE_INTERNAL_FORMAT: info.internal, c.GL_TEXTURE_BORDER: 0,
+            **{pname: sizes.get(ch, 0) for ch, pname in _SIZE_PNAMES.items()}}
+
+
+BASE_CHANNELS = {c.GL_ALPHA: "A", c.GL_LUMINANCE: "L", c.GL_LUMINANCE_ALPHA: "LA", c.GL_INTENSITY: "I",
+                 c.GL_RGB: "RGB", c.GL_RGBA: "RGBA"}
+_SIZE_PNAMES = {"R": c.GL_TEXTURE_RED_SIZE, "G": c.GL_TEXTURE_GREEN_SIZE, "B": c.GL_TEXTURE_BLUE_SIZE,
+                "A": c.GL_TEXTURE_ALPHA_SIZE, "L": c.GL_TEXTURE_LUMINANCE_SIZE, "I": c.GL_TEXTURE_INTENSITY_SIZE}
+
+
+def glGetTexLevelParameteriv(target, level, pname):
+    ctx = changing("glGetTexLevelParameteriv")
+    if not ctx:
+        return None
+    if target not in _IMAGE_TARGETS[1] + _IMAGE_TARGETS[2] + _IMAGE_TARGETS[3]:
+        return record(ctx, c.GL_INVALID_ENUM, "glGetTexLevelParameteriv", f"target {enum_name(target)}")
+    values = _level_values(bound(ctx, _object_target(target)), target, level)
+    if pname not in values:
+        return record(ctx, c.GL_INVALID_ENUM, "glGetTexLevelParameteriv", f"pname {enum_name(pname)}")
+    return np.int32(values[pname])
+
+
+def glGetTexLevelParameterfv(target, level, pname):
+    value = glGetTexLevelParameteriv(target, level, pname)
+    return None if value is None else np.float32(value)
+
+
+def glGetTexParameterfv(target, pname):
+    ctx = changing("glGetTexParameterfv")
+    if not ctx or not check_enum(ctx, "glGetTexParameterfv", target, st.TEXTURE_TARGET_CAPS, "target"):
+        return None
+    if pname not in _PARAMS:
+        return record(ctx, c.GL_INVALID_ENUM, "glGetTexParameterfv", f"pname {enum_name(pname)}")
+    field = _PARAMS[pname][0]
+    value = getattr(bound(ctx, target).sampler, field, 1.0)
+    return np.array(value, np.float32) if field == "border_color" else np.float32(value)
+
+
+def glGetTexParameteriv(target, pname):
+    value = glGetTexParameterfv(target, pname)
+    if value is None:
+        return None
+    if pname == c.GL_TEXTURE_BORDER_COLOR:
+        return np.trunc(value.astype(np.float64) * 2147483647).astype(np.int32)
+    return np.int32(value)
+
+
+__all__ = [n for n in globals() if n.startswith("gl")]
