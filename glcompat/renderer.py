@@ -72,6 +72,8 @@ class Renderer:
         self.ctx.bind_framebuffer()
         self._applied.clear()
         self.ctx.raw.glEnable(_PROGRAM_POINT_SIZE)
+        # moderngl turns seamless cube-map filtering on; GL 1.x filters each face on its own
+        self.ctx.raw.glDisable(c.GL_TEXTURE_CUBE_MAP_SEAMLESS)
 
     # --- drawing -------------------------------------------------------------------------------
 
