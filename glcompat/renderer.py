@@ -88,6 +88,7 @@ class Renderer:
         self.ctx.activate()
         try:
             vertices = _as_vertices(batch.data, BASE_FLOATS + 4 * batch.units)
+            vertices = self._reduce_texcoords(batch, vertices)
             self._draw(vertices, runs(batch.ranges))
         finally:
             batch.clear()
@@ -153,6 +154,39 @@ class Renderer:
         if extra:
             vertices = np.concatenate([vertices, *extra])
         return vertices, pieces
+
+    # Beyond this magnitude float32 keeps less than 1/4096 of a repeat period.
+    _REDUCE_ABOVE = 4096.0
+
+    def _reduce_texcoords(self, batch, vertices):
+        """Large coordinates on repeating axes lose their fraction in float32.  Where a unit repeats
+        an axis, takes the coordinate as given (no texgen) and has an identity texture matrix, each
+        glBegin/glEnd range is shifted by a whole number of periods (an even one for mirrored
+        repeat) computed in float64 from the Python floats, so that only the fraction reaches GL."""
+        axes = []
+        for i in range(batch.units):
+            tex = unit_texture(self.ctx, i)
+            if tex is None or not np.array_equal(self.ctx.texture_stacks[i].top, np.eye(4)):
+                continue
+            enables = self.ctx.state.texture_enables.units[i]
+            s = tex.sampler
+            for k, (wrap, gen) in enumerate(((s.wrap_s, c.GL_TEXTURE_GEN_S), (s.wrap_t, c.GL_TEXTURE_GEN_T),
+                                             (s.wrap_r, c.GL_TEXTURE_GEN_R))):
+                if wrap in (c.GL_REPEAT, c.GL_MIRRORED_REPEAT) and not enables[gen]:
+                    axes.append((BASE_FLOATS + 4 * i + k, 2.0 if wrap == c.GL_MIRRORED_REPEAT else 1.0))
+        columns = [col for col, _ in axes]
+        if not columns or np.abs(vertices[:, columns]).max(initial=0.0) <= self._REDUCE_ABOVE:
+            return vertices
+        exact = np.array(batch.data, dtype=np.float64).reshape(vertices.shape)
+        for _mode, first, count in batch.ranges:
+            rows = exact[first:first + count]
+            for col, period in axes:
+                q = rows[:, col - col % 4 + 3]   # the unit's q: GL divides by it, so shift by k * q
+                with np.errstate(divide="ignore", invalid="ignore"):
+                    k = np.floor(np.min(rows[:, col] / q) / period) * period
+                if np.isfinite(k):
+                    rows[:, col] -= k * q
+        return exact.astype(np.float32)
 
     def _upload(self, buf, array):
         data = np.ascontiguousarray(array)

@@ -532,12 +532,13 @@ def test_sphere_map_with_m_zero_is_finite(ctx):
 
 
 def test_large_repeat_coordinates_keep_their_fraction(mesa, ctx):
-    """Coordinates near 1e5 + 0.5 with GL_REPEAT: float32 keeps about 1/128 of a texel period there.
-    glcompat reduces each primitive's coordinates by a whole number of periods in float64 first,
-    so it draws what coordinates near 0.5 draw; Mesa draws a coarser pattern."""
+    """Coordinates near 1e5 + 0.5 with GL_REPEAT: float32 keeps 1/128 of a period there, coarser
+    than the 1/256 of a texel of this texture.  glcompat reduces each primitive's coordinates by a
+    whole number of periods in float64 first, so it draws what coordinates near 0.5 draw; Mesa,
+    which rounds them to float32, draws a coarser pattern."""
     def draw(g, offset):
         ortho(g)
-        make_texture(g, texels(16, 1, 3, seed=40), mag="GL_NEAREST")
+        make_texture(g, texels(256, 1, 3, seed=40), mag="GL_NEAREST")
         g.glEnable(g.GL_TEXTURE_2D)
         textured_quad(g, s=(offset + 0.013, offset + 0.987), t=(0.0, 1.0), color=(1, 1, 1, 1))
     reference, _ = mesa.render(lambda g, u: draw(g, 0.0), 64, 64)
@@ -548,8 +549,8 @@ def test_large_repeat_coordinates_keep_their_fraction(mesa, ctx):
     ours_err = np.abs(far_ours.astype(int) - reference).max(axis=2)
     mesa_err = np.abs(far_mesa.astype(int) - reference).max(axis=2)
     print(f"pixels off the near-origin image: glcompat {(ours_err > 1).mean():.4f}, Mesa {(mesa_err > 1).mean():.4f}")
-    assert (ours_err > 1).mean() <= (mesa_err > 1).mean()
     assert (ours_err > 1).mean() < 0.001
+    assert (mesa_err > 1).mean() > 0.1   # so the case is hard: float32 alone loses it
 
 
 def test_image_data_size_is_checked(ctx):
