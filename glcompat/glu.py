@@ -4,7 +4,10 @@ import numpy as np
 
 from . import constants as c
 from . import context as _context
+from . import glu_mipmap as mip
+from . import glu_quadrics as quad
 from . import matrix as m
+from . import pixels as px
 from .errors import DESCRIPTIONS, unsupported
 from .glapi import transform as _t
 from .glapi.common import changing, finite_numbers
@@ -58,7 +61,7 @@ def gluUnProject(winX, winY, winZ, model=None, proj=None, view=None):
 
 GLU_ERRORS = {
     100900: b"invalid enumerant", 100901: b"invalid value", 100902: b"out of memory",
-    100904: b"invalid operation",
+    100903: b"incompatible gl version", 100904: b"invalid operation",
 }
 
 
@@ -77,14 +80,138 @@ gluEndCurve gluNurbsCurve gluNurbsProperty gluNewTess gluDeleteTess gluTessBegin
 gluTessEndPolygon gluTessBeginContour gluTessEndContour gluTessVertex gluTessCallback gluTessProperty
 gluPickMatrix
 """.split()
-NOT_EMULATED_YET = """
-gluBuild1DMipmaps gluBuild2DMipmaps gluScaleImage gluNewQuadric gluDeleteQuadric gluQuadricNormals
-gluQuadricTexture gluQuadricDrawStyle gluQuadricOrientation gluSphere gluCylinder gluDisk gluPartialDisk
-""".split()
 for _name in NOT_EMULATED:
     globals()[_name] = unsupported(_name)
-for _name in NOT_EMULATED_YET:
-    globals()[_name] = unsupported(_name, "is not emulated yet")
 del _name
+
+
+# --- mipmaps and scaling (SGI's algorithms, see glu_mipmap) ------------------------------------------------
+
+def gluScaleImage(format, widthin, heightin, typein, datain, widthout, heightout, typeout, dataout):
+    """Scale ``datain`` into the writable buffer ``dataout`` (a numpy array or ctypes array, as in
+    PyOpenGL); returns 0 or a GLU error code.  The GL_UNPACK_* state applies to the input."""
+    ctx = _context.current()
+    code, out = mip.scale_image(format, int(widthin), int(heightin), typein, datain, int(widthout),
+                                int(heightout), typeout, ctx.unpack)
+    if code == 0 and out:
+        view = memoryview(dataout).cast("B")
+        if view.nbytes < len(out):
+            raise ValueError(f"gluScaleImage: dataout holds {view.nbytes} bytes, the image needs {len(out)}")
+        view[: len(out)] = out
+    return code
+
+
+def _mipmap_args(format, type):
+    if format not in px.FORMAT_LAYOUT or type not in px.TYPE_DTYPES:
+        return mip.GLU_INVALID_ENUM
+    return 0
+
+
+def _unpacked(ctx, data, width, height, format, type):
+    unpack = ctx.unpack
+    raw = px.as_bytes(data, type)
+    *_, needed = px.layout(unpack, width, height, 1, format, type)
+    if len(raw) < needed:
+        raise ValueError(f"the data holds {len(raw)} bytes, a {width} x {height} image needs {needed}")
+    return px.unpack_image(raw, unpack, width, height, 1, format, type)[0]
+
+
+def _upload_levels(ctx, upload, levels, format, type):
+    """Give each level to GL tightly packed, the caller's pixel-store state restored afterwards."""
+    saved = ctx.unpack
+    ctx.unpack = px.UnpackState()
+    ctx.unpack.alignment = 1
+    try:
+        for level, image in enumerate(levels):
+            upload(level, image)
+    finally:
+        ctx.unpack = saved
+
+
+def gluBuild2DMipmaps(target, internalFormat, width, height, format, type, data):
+    """Every mipmap level of ``data`` (scaled to libGLU's nearest powers of two first); 0 or a
+    GLU error code, as libGLU returns."""
+    from .glapi.texture import glTexImage2D
+
+    code = _mipmap_args(format, type)
+    if code:
+        return code
+    if width < 1 or height < 1:
+        return mip.GLU_INVALID_VALUE
+    ctx = _context.current()
+    levels = mip.mipmap_levels_2d(_unpacked(ctx, data, int(width), int(height), format, type), int(width), int(height))
+    _upload_levels(ctx, lambda lvl, img: glTexImage2D(target, lvl, internalFormat, img.shape[1], img.shape[0], 0,
+                                                      format, type, img), levels, format, type)
+    return 0
+
+
+def gluBuild1DMipmaps(target, internalFormat, width, format, type, data):
+    from .glapi.texture import glTexImage1D
+
+    code = _mipmap_args(format, type)
+    if code:
+        return code
+    if width < 1:
+        return mip.GLU_INVALID_VALUE
+    ctx = _context.current()
+    components = _unpacked(ctx, data, int(width), 1, format, type)
+    levels = mip.mipmap_levels_1d(components, type, int(width))
+    _upload_levels(ctx, lambda lvl, img: glTexImage1D(target, lvl, internalFormat, img.shape[1], 0, format,
+                                                      c.GL_UNSIGNED_SHORT, img), levels, format, type)
+    return 0
+
+
+# --- quadrics (SGI's quad.c, see glu_quadrics) -------------------------------------------------------------
+
+def gluNewQuadric():
+    return quad.Quadric()
+
+
+def gluDeleteQuadric(quadric):
+    pass  # a Python object: nothing to free
+
+
+def _quadric_enum(name, quadric, value, allowed, field):
+    if value not in allowed:
+        return quadric.error(quad.GLU_INVALID_ENUM)
+    setattr(quadric, field, int(value))
+
+
+def gluQuadricNormals(quadric, normals):
+    _quadric_enum("gluQuadricNormals", quadric, normals, (quad.GLU_SMOOTH, quad.GLU_FLAT, quad.GLU_NONE), "normals")
+
+
+def gluQuadricDrawStyle(quadric, draw):
+    _quadric_enum("gluQuadricDrawStyle", quadric, draw,
+                  (quad.GLU_POINT, quad.GLU_LINE, quad.GLU_FILL, quad.GLU_SILHOUETTE), "draw_style")
+
+
+def gluQuadricOrientation(quadric, orientation):
+    _quadric_enum("gluQuadricOrientation", quadric, orientation, (quad.GLU_OUTSIDE, quad.GLU_INSIDE), "orientation")
+
+
+def gluQuadricTexture(quadric, texture):
+    quadric.texture = bool(texture)
+
+
+def gluQuadricCallback(quadric, which, callback):
+    if which == quad.GLU_ERROR:
+        quadric.error_callback = callback
+
+
+def gluSphere(quadric, radius, slices, stacks):
+    quad.sphere(quadric, float(radius), int(slices), int(stacks))
+
+
+def gluCylinder(quadric, base, top, height, slices, stacks):
+    quad.cylinder(quadric, float(base), float(top), float(height), int(slices), int(stacks))
+
+
+def gluDisk(quadric, inner, outer, slices, loops):
+    quad.partial_disk(quadric, float(inner), float(outer), int(slices), int(loops), 0.0, 360.0)
+
+
+def gluPartialDisk(quadric, inner, outer, slices, loops, start, sweep):
+    quad.partial_disk(quadric, float(inner), float(outer), int(slices), int(loops), float(start), float(sweep))
 
 __all__ = [n for n in globals() if n.startswith(("glu", "GLU_"))]

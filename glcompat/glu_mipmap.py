@@ -39,15 +39,34 @@ def compute_log(value):
     return n
 
 
-def _coverage(n_in, n_out):
-    """(n_out, n_in) float32 weights: how much of input texel l output texel j's box covers, the box
-    being [j, j+1) * n_in / n_out (libGLU's scale_internal_*: whole texels count 1, partial ones
-    their covered part)."""
+def _sgi_coverage(n_in, n_out, clamp):
+    """The weights libGLU's scale_internal_<type> gives each input texel, as its bookkeeping makes
+    them: box edges stepped in float32 (integer part and fraction apart), and -- along y only --
+    the last edge clamped to the last row.  That clamp is why libGLU's scaling drops the last row's
+    share when the height keeps or divides evenly (a one-row image comes out black); glcompat does
+    the same, so that its mipmaps are libGLU's."""
     conv = np.float32(n_in) / np.float32(n_out)
-    lo = (np.arange(n_out, dtype=np.float32) * conv)[:, None]
-    hi = (np.arange(1, n_out + 1, dtype=np.float32) * conv)[:, None]
-    left = np.arange(n_in, dtype=np.float32)[None, :]
-    return np.clip(np.minimum(hi, left + 1) - np.maximum(lo, left), 0, None).astype(np.float32), conv
+    conv_int = int(np.floor(conv))
+    conv_frac = np.float32(conv - np.float32(conv_int))
+    lo_i, lo_f, hi_i, hi_f = 0, np.float32(0), conv_int, conv_frac
+    weights = np.zeros((n_out, n_in), np.float32)
+    for i in range(n_out):
+        if clamp and hi_i >= n_in:
+            hi_i = n_in - 1
+        if hi_i > lo_i:
+            weights[i, lo_i] += np.float32(1) - lo_f
+            weights[i, lo_i + 1:hi_i] += 1
+            if hi_i < n_in:
+                weights[i, hi_i] += hi_f
+        else:
+            weights[i, lo_i] += hi_f - lo_f
+        lo_i, lo_f = hi_i, hi_f
+        hi_i += conv_int
+        hi_f = np.float32(hi_f + conv_frac)
+        if hi_f > 1:
+            hi_f = np.float32(hi_f - np.float32(1))
+            hi_i += 1
+    return weights, conv
 
 
 def scale_in_type(image, w_out, h_out):
@@ -55,8 +74,8 @@ def scale_in_type(image, w_out, h_out):
     h_in, w_in = image.shape[:2]
     if w_in == 2 * w_out and h_in == 2 * h_out:
         return halve(image)
-    wy, convy = _coverage(h_in, h_out)
-    wx, convx = _coverage(w_in, w_out)
+    wy, convy = _sgi_coverage(h_in, h_out, clamp=True)
+    wx, convx = _sgi_coverage(w_in, w_out, clamp=False)
     totals = np.einsum("ij,jkc,lk->ilc", wy, image.astype(np.float32), wx, dtype=np.float32)
     out = totals / np.float32(convx * convy)
     if np.issubdtype(image.dtype, np.integer):
