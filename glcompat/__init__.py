@@ -8,7 +8,7 @@
 """
 from .context import Context, create_context, current as current_context, make_current
 from .errors import ContextError, GLError
-from .state import LIGHTING_HINT
+from .state import LIGHTING_HINT, TEXGEN_HINT
 
 __version__ = "0.1.0"
 
@@ -17,4 +17,4 @@ __version__ = "0.1.0"
 ERROR_CHECKING = True
 
 __all__ = ["Context", "ContextError", "GLError", "create_context", "current_context", "make_current",
-           "ERROR_CHECKING", "LIGHTING_HINT"]
+           "ERROR_CHECKING", "LIGHTING_HINT", "TEXGEN_HINT"]

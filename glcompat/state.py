@@ -155,6 +155,7 @@ class TransformState:  # GL_TRANSFORM_BIT
 # glcompat's own hint targets (outside every registered GL enum range): GL_NICEST asks for the
 # per-fragment variant of a computation GL does per vertex; the default matches GL (and Mesa).
 LIGHTING_HINT = 0x7F0001
+TEXGEN_HINT = 0x7F0002
 
 
 @dataclass
@@ -162,7 +163,7 @@ class HintState:  # GL_HINT_BIT
     hints: dict = field(default_factory=lambda: {
         c.GL_PERSPECTIVE_CORRECTION_HINT: c.GL_DONT_CARE, c.GL_POINT_SMOOTH_HINT: c.GL_DONT_CARE,
         c.GL_LINE_SMOOTH_HINT: c.GL_DONT_CARE, c.GL_POLYGON_SMOOTH_HINT: c.GL_DONT_CARE,
-        c.GL_FOG_HINT: c.GL_DONT_CARE, LIGHTING_HINT: c.GL_DONT_CARE})
+        c.GL_FOG_HINT: c.GL_DONT_CARE, LIGHTING_HINT: c.GL_DONT_CARE, TEXGEN_HINT: c.GL_DONT_CARE})
 
 
 MAX_TEXTURE_UNITS = 8

@@ -8,6 +8,7 @@ matrix per vertex, as GL does.
 from dataclasses import dataclass
 
 from . import constants as c
+from .state import TEXGEN_HINT
 from .textures import INTERNAL_FORMATS
 
 TARGET_CODES = {c.GL_TEXTURE_1D: 1, c.GL_TEXTURE_2D: 2, c.GL_TEXTURE_3D: 3, c.GL_TEXTURE_CUBE_MAP: 4}
@@ -29,6 +30,7 @@ class UnitKey:
     alpha: tuple
     texgen: tuple    # TEXGEN_CODES for S, T, R, Q (0: the vertex's own coordinate)
     clamp: int       # bit k: axis k wraps GL_CLAMP, so the coordinate is clamped to [0, 1]
+    per_fragment: bool = False  # texgen from the interpolated eye position and normal (the hint)
 
 
 def _classic(mode, base):
@@ -115,7 +117,8 @@ def unit_key(ctx, i, tex):
     s = tex.sampler
     wraps = (s.wrap_s, s.wrap_t, s.wrap_r) if tex.target != c.GL_TEXTURE_CUBE_MAP else ()
     clamp = sum(1 << k for k, w in enumerate(wraps) if w == c.GL_CLAMP)
-    return UnitKey(TARGET_CODES[tex.target], rgb, alpha, texgen, clamp)
+    per_fragment = state.hint.hints[TEXGEN_HINT] == c.GL_NICEST and any(g in (3, 4, 5) for g in texgen)
+    return UnitKey(TARGET_CODES[tex.target], rgb, alpha, texgen, clamp, per_fragment)
 
 
 # --- GLSL --------------------------------------------------------------------------------------------
@@ -128,8 +131,12 @@ def needs_eye(units):
     return any(g in (2, 3, 4) for u in units if u for g in u.texgen)
 
 
+def _per_fragment(units):
+    return any(u.per_fragment for u in units if u)
+
+
 def vertex_declarations(units):
-    out = []
+    out = ["out vec3 v_tg_eye;\nout vec3 v_tg_normal;"] if _per_fragment(units) else []
     for i, u in enumerate(units):
         if u is None:
             continue
@@ -141,40 +148,59 @@ def vertex_declarations(units):
     return "\n".join(out)
 
 
-def vertex_main(units):
-    """GLSL run after ``eye`` (eye position) and ``tn`` (eye normal) are known."""
-    out = []
-    if any(g in (3, 4) for u in units if u for g in u.texgen):
-        out.append("""    vec3 u_hat = normalize(eye.xyz);
+_REFLECTION = """    vec3 u_hat = normalize(EYE);
     vec3 refl = u_hat - 2.0 * dot(tn, u_hat) * tn;
     // sphere map: m = 2 sqrt(rx^2 + ry^2 + (rz + 1)^2); m = 0 (r = (0, 0, -1)) gives s = t = 1/2
     float m2 = dot(refl + vec3(0.0, 0.0, 1.0), refl + vec3(0.0, 0.0, 1.0));
-    float inv_m = m2 > 0.0 ? 0.5 * inversesqrt(m2) : 0.0;""")
+    float inv_m = m2 > 0.0 ? 0.5 * inversesqrt(m2) : 0.0;"""
+
+
+def _texgen(i, u, coords, eye):
+    """Statements that overwrite the generated components of ``coords``."""
+    out = []
+    for k, g in enumerate(u.texgen):
+        expr = {1: f"dot(u_object_plane{i}[{k}], a_position)", 2: f"dot(u_eye_plane{i}[{k}], {eye})",
+                3: f"refl.{'xy'[min(k, 1)]} * inv_m + 0.5", 4: f"refl.{'xyz'[min(k, 2)]}",
+                5: f"tn.{'xyz'[min(k, 2)]}"}.get(g)
+        if expr:
+            out.append(f"    {coords}.{'stpq'[k]} = {expr};")
+    return out
+
+
+def vertex_main(units):
+    """GLSL run after ``eye`` (eye position) and ``tn`` (eye normal) are known."""
+    out = []
+    if any(g in (3, 4) for u in units if u and not u.per_fragment for g in u.texgen):
+        out.append(_REFLECTION.replace("EYE", "eye.xyz"))
+    if _per_fragment(units):
+        out.append("    v_tg_eye = eye.xyz;\n    v_tg_normal = tn;")
     for i, u in enumerate(units):
         if u is None:
             continue
         out.append(f"    vec4 tc{i} = a_texcoord{i};")
-        for k, g in enumerate(u.texgen):
-            comp = "stpq"[k]
-            expr = {1: f"dot(u_object_plane{i}[{k}], a_position)", 2: f"dot(u_eye_plane{i}[{k}], eye)",
-                    3: f"refl.{'xy'[min(k, 1)]} * inv_m + 0.5", 4: f"refl.{'xyz'[min(k, 2)]}",
-                    5: f"tn.{'xyz'[min(k, 2)]}"}.get(g)
-            if expr:
-                out.append(f"    tc{i}.{comp} = {expr};")
-        out.append(f"    v_tex{i} = u_texmat{i} * tc{i};")
+        if u.per_fragment:   # object-linear coordinates are linear: exact when interpolated
+            out += [line for line in _texgen(i, u, f"tc{i}", "eye") if "u_object_plane" in line]
+            out.append(f"    v_tex{i} = tc{i};")
+        else:
+            out += _texgen(i, u, f"tc{i}", "eye")
+            out.append(f"    v_tex{i} = u_texmat{i} * tc{i};")
     return "\n".join(out)
 
 
 def fragment_declarations(units):
-    out = []
+    out = ["in vec3 v_tg_eye;\nin vec3 v_tg_normal;"] if _per_fragment(units) else []
     for i, u in enumerate(units):
         if u is not None:
             out.append(f"in vec4 v_tex{i};\nuniform {_SAMPLERS[u.target]} u_sampler{i};\nuniform vec4 u_env_color{i};")
+            if u.per_fragment:
+                out.append(f"uniform mat4 u_texmat{i};")
+                if any(g == 2 for g in u.texgen):
+                    out.append(f"uniform vec4 u_eye_plane{i}[4];")
     return "\n".join(out)
 
 
 def _coords(i, u):
-    tc = f"v_tex{i}"
+    tc = f"tcf{i}" if u.per_fragment else f"v_tex{i}"
     if u.target == 4:
         return f"{tc}.stp"
     swz = {1: "s", 2: "st", 3: "stp"}[u.target]
@@ -209,6 +235,14 @@ def _function(func, args):
 def fragment_main(units):
     """GLSL that turns ``color`` (the primary colour, also in ``primary``) into the textured colour."""
     out = []
+    if _per_fragment(units):
+        out.append("    vec3 tn = normalize(v_tg_normal);\n    vec4 tg_eye = vec4(v_tg_eye, 1.0);")
+        out.append(_REFLECTION.replace("EYE", "v_tg_eye"))
+    for i, u in enumerate(units):
+        if u is not None and u.per_fragment:
+            out.append(f"    vec4 tcf{i} = v_tex{i};")
+            out += [line for line in _texgen(i, u, f"tcf{i}", "tg_eye") if "u_object_plane" not in line]
+            out.append(f"    tcf{i} = u_texmat{i} * tcf{i};")
     for i, u in enumerate(units):
         if u is not None:
             out.append(f"    vec4 tex{i} = texture(u_sampler{i}, {_coords(i, u)});")

@@ -612,3 +612,53 @@ def test_bind_wrong_target_and_names(ctx):
     assert gl.glGetIntegerv(c.GL_TEXTURE_BINDING_2D) == tex
     gl.glDeleteTextures([tex])
     assert gl.glGetIntegerv(c.GL_TEXTURE_BINDING_2D) == 0 and gl.glIsTexture(tex) == 0
+
+
+@pytest.mark.parametrize("slices,stacks", [(16, 8), (32, 16)])
+def test_per_fragment_sphere_map_removes_most_error(ctx, slices, stacks):
+    """Sphere-map texgen on a coarse sphere, per vertex (GL's and Mesa's way) and per fragment
+    (glcompat's texgen hint), against the float64 sphere-map formula on the exact sphere.  A
+    gradient texture turns (s, t) into (R, G), so the error is read in texels of a 256-texel map."""
+    size, centre, radius = 64, np.array([32.0, 32.0, -60.0]), 26.0
+    ramp = np.arange(256, dtype=np.uint8)
+    gradient = np.stack([np.tile(ramp, (256, 1)), np.tile(ramp[:, None], (1, 256)), np.zeros((256, 256), np.uint8)], -1)
+    yy, xx = np.mgrid[0:size, 0:size] + 0.5
+    dx, dy = xx - centre[0], yy - centre[1]
+    r2 = radius ** 2 - dx ** 2 - dy ** 2
+    mask = r2 > (0.5 * radius) ** 2   # away from the rim, where grazing reflections magnify any error
+    dz = np.sqrt(np.where(mask, r2, 0))
+    n = np.stack([dx, dy, dz], -1) / radius
+    p = np.stack([xx, yy, centre[2] + dz], -1)
+    u = p / np.linalg.norm(p, axis=-1, keepdims=True)
+    r = u - 2 * (n * u).sum(-1, keepdims=True) * n
+    m = 2 * np.sqrt(r[..., 0] ** 2 + r[..., 1] ** 2 + (r[..., 2] + 1) ** 2)
+    expected = np.stack([r[..., 0] / m + 0.5, r[..., 1] / m + 0.5], -1) * 256 - 0.5   # in texels
+    errors = {}
+    for hint in (c.GL_DONT_CARE, c.GL_NICEST):
+        gl.glHint(glcompat.TEXGEN_HINT, hint)
+        gl.glMatrixMode(c.GL_PROJECTION)
+        gl.glLoadIdentity()
+        gl.glOrtho(0, size, 0, size, 1, 200)
+        gl.glMatrixMode(c.GL_MODELVIEW)
+        gl.glLoadIdentity()
+        gl.glClear(c.GL_COLOR_BUFFER_BIT | c.GL_DEPTH_BUFFER_BIT)
+        gl.glEnable(c.GL_DEPTH_TEST)
+        make_texture(gl, gradient, mag="GL_LINEAR", min_="GL_LINEAR")
+        gl.glTexParameteri(c.GL_TEXTURE_2D, c.GL_TEXTURE_WRAP_S, c.GL_CLAMP_TO_EDGE)
+        gl.glTexParameteri(c.GL_TEXTURE_2D, c.GL_TEXTURE_WRAP_T, c.GL_CLAMP_TO_EDGE)
+        gl.glTexEnvi(c.GL_TEXTURE_ENV, c.GL_TEXTURE_ENV_MODE, c.GL_REPLACE)
+        gl.glEnable(c.GL_TEXTURE_2D)
+        for coord in (c.GL_S, c.GL_T):
+            gl.glTexGeni(coord, c.GL_TEXTURE_GEN_MODE, c.GL_SPHERE_MAP)
+        gl.glEnable(c.GL_TEXTURE_GEN_S)
+        gl.glEnable(c.GL_TEXTURE_GEN_T)
+        gl.glTranslatef(*centre)
+        sphere(gl, radius=radius, slices=slices, stacks=stacks)
+        img = ctx.read_pixels()[::-1].astype(float)
+        err = np.abs(img[..., :2] - expected)[mask]
+        errors[hint] = (float(err.mean()), float(np.percentile(err, 99)))
+    per_vertex, per_fragment = errors[c.GL_DONT_CARE], errors[c.GL_NICEST]
+    print(f"sphere map, {slices}x{stacks} sphere, error in texels of a 256-texel map: per-vertex mean {per_vertex[0]:.2f} "
+          f"p99 {per_vertex[1]:.1f}; per-fragment mean {per_fragment[0]:.2f} p99 {per_fragment[1]:.1f}")
+    assert per_fragment[0] < per_vertex[0] / 2.5
+    assert per_fragment[1] < per_vertex[1] / 4
