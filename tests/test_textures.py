@@ -662,3 +662,43 @@ def test_per_fragment_sphere_map_removes_most_error(ctx, slices, stacks):
           f"p99 {per_vertex[1]:.1f}; per-fragment mean {per_fragment[0]:.2f} p99 {per_fragment[1]:.1f}")
     assert per_fragment[0] < per_vertex[0] / 2.5
     assert per_fragment[1] < per_vertex[1] / 4
+
+
+def test_generate_mipmap_parameter(differential):
+    def scene(g, u):
+        _mip_texture(g, levels={0})
+        g.glTexParameteri(g.GL_TEXTURE_2D, g.GL_GENERATE_MIPMAP, g.GL_TRUE)
+        img = texels(16, 16, 3, seed=50)
+        g.glTexSubImage2D(g.GL_TEXTURE_2D, 0, 0, 0, 16, 16, g.GL_RGB, g.GL_UNSIGNED_BYTE, img)  # regenerates
+        g.glTexParameteri(g.GL_TEXTURE_2D, g.GL_TEXTURE_MIN_FILTER, g.GL_LINEAR_MIPMAP_LINEAR)
+        g.glEnable(g.GL_TEXTURE_2D)
+        _minified(g, u)
+    differential(scene)
+
+
+def test_texture_attributes_push_and_pop(differential):
+    def scene(g, u):
+        ortho(g)
+        a = make_texture(g, texels(4, 4, 3, seed=60))
+        g.glEnable(g.GL_TEXTURE_2D)
+        g.glPushAttrib(g.GL_TEXTURE_BIT)
+        b = make_texture(g, texels(4, 4, 3, seed=61))
+        g.glTexEnvi(g.GL_TEXTURE_ENV, g.GL_TEXTURE_ENV_MODE, g.GL_ADD)
+        g.glDisable(g.GL_TEXTURE_2D)
+        textured_quad(g, 4, 4, 30, 30)
+        g.glPopAttrib()      # texture a, MODULATE and GL_TEXTURE_2D on again
+        textured_quad(g, 34, 34, 60, 60)
+        assert g.glGetIntegerv(g.GL_TEXTURE_BINDING_2D) == a and b
+    differential(scene)
+
+
+def test_texture_parameter_queries(ctx):
+    make_texture(gl, texels(4, 2, 3))
+    gl.glTexParameteri(c.GL_TEXTURE_2D, c.GL_TEXTURE_WRAP_S, c.GL_MIRRORED_REPEAT)
+    gl.glTexParameterfv(c.GL_TEXTURE_2D, c.GL_TEXTURE_BORDER_COLOR, (0.25, 0.5, 1.5, -1))
+    assert gl.glGetTexParameteriv(c.GL_TEXTURE_2D, c.GL_TEXTURE_WRAP_S) == c.GL_MIRRORED_REPEAT
+    assert gl.glGetTexParameterfv(c.GL_TEXTURE_2D, c.GL_TEXTURE_BORDER_COLOR).tolist() == [0.25, 0.5, 1.0, 0.0]
+    assert gl.glGetTexLevelParameteriv(c.GL_TEXTURE_2D, 0, c.GL_TEXTURE_WIDTH) == 4
+    assert gl.glGetTexLevelParameteriv(c.GL_TEXTURE_2D, 0, c.GL_TEXTURE_HEIGHT) == 2
+    assert gl.glGetTexLevelParameteriv(c.GL_TEXTURE_2D, 1, c.GL_TEXTURE_WIDTH) == 0
+    assert gl.glGetIntegerv(c.GL_MAX_TEXTURE_UNITS) == 8
