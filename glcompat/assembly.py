@@ -34,8 +34,16 @@ _QUAD_FLAT = np.array([0, 1, 3, 1, 2, 3])
 _QUAD_STRIP = np.array([2, 0, 3, 0, 1, 3])
 
 
-def indices(mode, first, count, flat=False):
-    """Vertex indices (uint32, flat) of the independent primitives of one glBegin/glEnd range."""
+def indices(mode, first, count, flat=False, elements=None):
+    """Vertex indices (uint32, flat) of the independent primitives of one range: ``count``
+    vertices from ``first``, or -- for glDrawElements -- the vertices ``elements`` lists."""
+    local = _local_indices(mode, count, flat)
+    if elements is not None:
+        return np.asarray(elements, dtype=np.uint32)[local]
+    return (local + first).astype(np.uint32)
+
+
+def _local_indices(mode, count, flat):
     n = count
     if mode == c.GL_TRIANGLES:
         idx = np.arange(n - n % 3)
@@ -63,7 +71,7 @@ def indices(mode, first, count, flat=False):
         idx = np.stack([i, (i + 1) % n], axis=1)
     else:  # GL_POINTS
         idx = np.arange(n)
-    return (idx.ravel() + first).astype(np.uint32)
+    return idx.ravel()
 
 
 def runs(ranges):
@@ -78,17 +86,22 @@ def runs(ranges):
     return out
 
 
+def range_indices(rng, flat=False):
+    """indices() of a range [mode, first, count] or [mode, first, count, elements]."""
+    return indices(rng[0], rng[1], rng[2], flat, rng[3] if len(rng) > 3 else None)
+
+
 def run_indices(ranges, flat=False):
     if len(ranges) == 1:
-        return indices(*ranges[0], flat)
-    return np.concatenate([indices(*r, flat) for r in ranges])
+        return range_indices(ranges[0], flat)
+    return np.concatenate([range_indices(r, flat) for r in ranges])
 
 
 def line_restarts(ranges):
     """Per segment of ``run_indices(ranges)``: does the stipple counter restart there?  Every
     segment of GL_LINES, the first segment of each strip or loop."""
     flags = []
-    for mode, _first, count in ranges:
+    for mode, _first, count, *_ in ranges:
         if mode == c.GL_LINES:
             flags.append(np.ones(count // 2, bool))
         else:

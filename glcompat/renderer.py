@@ -33,13 +33,40 @@ class Batch:
         self.ranges.clear()
 
 
+class Geometry:
+    """Vertices and ranges kept in GPU buffers, drawn again and again (a display list's geometry)."""
+
+    def __init__(self, vertices, ranges):
+        self.vertices = vertices
+        self.ranges = ranges
+        self._vbo = None
+        self._ibos = {}
+
+    def buffers(self, mgl, vertices, indices, flat):
+        """The vertex buffer, and the index buffer for filled polygons shaded ``flat`` or not
+        (flat and smooth quads are split differently)."""
+        if self._vbo is None:
+            self._vbo = mgl.buffer(np.ascontiguousarray(vertices).tobytes())
+        ibo = self._ibos.get(flat)
+        if ibo is None:
+            ibo = self._ibos[flat] = mgl.buffer(np.ascontiguousarray(indices).tobytes())
+        return self._vbo, ibo
+
+    def release(self, renderer):
+        buffers = [b for b in [self._vbo, *self._ibos.values()] if b is not None]
+        renderer.forget(*buffers)
+        for b in buffers:
+            b.release()
+        self._vbo, self._ibos = None, {}
+
+
 class Renderer:
     def __init__(self, ctx):
         self.ctx = ctx
         self.batch = Batch()
         self.stats = {"programs_compiled": 0, "cache_hits": 0, "draw_calls": 0, "flushes": 0, "vertices": 0}
         self.programs = ProgramCache(ctx.mgl, self.stats)
-        self._vbo = self._ibo = self._sbo = None
+        self._vbo = self._ibo = self._sbo = self._svbo = self._sibo = None
         self._vaos = {}
         self._applied = {}
         self._mvp_serials = None
@@ -93,36 +120,46 @@ class Renderer:
         finally:
             batch.clear()
 
-    def _draw(self, vertices, groups):
+    def draw(self, vertices, ranges, geometry=None):
+        """Draw ``vertices`` (float32, one row per vertex in the batch layout) as ``ranges`` now:
+        vertex arrays and display lists come here.  ``geometry`` keeps the buffers on the GPU."""
+        self.flush()
+        self.ctx.activate()
+        self._draw(vertices, runs(ranges), geometry)
+
+    def _draw(self, vertices, groups, geometry=None):
         state = self.ctx.state
         self.stats["flushes"] += 1
         self.stats["vertices"] += len(vertices)
-        vertices, pieces = self._pieces(vertices, groups)
+        drawn, pieces = self._pieces(vertices, groups)
         if not pieces:
             return
         all_idx = np.concatenate([p[1] for p in pieces]) if len(pieces) > 1 else pieces[0][1]
-        self._vbo = self._upload(self._vbo, vertices)
-        self._ibo = self._upload(self._ibo, all_idx)
+        p = state.polygon
+        if geometry is not None and (p.mode_front, p.mode_back) == (c.GL_FILL, c.GL_FILL):
+            vbo, ibo = geometry.buffers(self.ctx.mgl, vertices, all_idx, state.lighting.shade_model == c.GL_FLAT)
+        else:
+            vbo = self._vbo = self._upload(self._vbo, drawn)
+            ibo = self._ibo = self._upload(self._ibo, all_idx)
+        units = drawn.shape[1] // 4 - 3
         offsets = np.cumsum([0] + [len(p[1]) for p in pieces])
         self._stipple_carry = 0.0  # the stipple counter runs on across the pieces of one flush
         for (cls, idx, restart, cpu_culled, facing), offset in zip(pieces, offsets):
             key = key_for(self.ctx, cls, facing)
-            if key.line_stipple:  # its own vertices and indices, then the batch's back
-                segment_vertices, counters = self._stipple_counters(vertices, idx.reshape(-1, 2), restart)
-                self._vbo = self._upload(self._vbo, segment_vertices)
-                self._sbo = self._upload(self._sbo, counters)
-                self._ibo = self._upload(self._ibo, np.arange(len(idx), dtype=np.uint32))
+            piece_vbo, piece_ibo, sbo = vbo, ibo, None
+            if key.line_stipple:  # its own vertices and indices
+                segment_vertices, counters = self._stipple_counters(drawn, idx.reshape(-1, 2), restart)
+                piece_vbo = self._svbo = self._upload(self._svbo, segment_vertices)
+                sbo = self._sbo = self._upload(self._sbo, counters)
+                piece_ibo = self._sibo = self._upload(self._sibo, np.arange(len(idx), dtype=np.uint32))
                 offset = 0
             program = self.programs.get(key)
             self._set_uniforms(program, cls, key)
             self._apply_raster(cls, cpu_culled)
             self._bind_textures(key)
-            self._vao(program, key.line_stipple, len(vertices[0]) // 4 - 3).render(
+            self._vao(program, piece_vbo, piece_ibo, sbo, units).render(
                 _MODES[cls], vertices=len(idx), first=int(offset))
             self.stats["draw_calls"] += 1
-            if key.line_stipple:
-                self._vbo = self._upload(self._vbo, vertices)
-                self._ibo = self._upload(self._ibo, all_idx)
 
     def _pieces(self, vertices, groups):
         """(vertices, [(class, indices, stipple restart flags of line segments, culled on the CPU,
@@ -178,7 +215,7 @@ class Renderer:
         if not columns or np.abs(vertices[:, columns]).max(initial=0.0) <= self._REDUCE_ABOVE:
             return vertices
         exact = np.array(batch.data, dtype=np.float64).reshape(vertices.shape)
-        for _mode, first, count in batch.ranges:
+        for _mode, first, count, *_ in batch.ranges:
             rows = exact[first:first + count]
             for col, period in axes:
                 q = rows[:, col - col % 4 + 3]   # the unit's q: GL divides by it, so shift by k * q
@@ -200,18 +237,23 @@ class Renderer:
         buf.write(data)
         return buf
 
-    def _vao(self, program, stipple, units):
-        key = (id(program), stipple, units)
+    def _vao(self, program, vbo, ibo, sbo, units):
+        key = (id(program), id(vbo), id(ibo), id(sbo), units)
         vao = self._vaos.get(key)
         if vao is None:
-            content = [(self._vbo, "4f 4f 3f 1f" + " 4f" * units, *_ATTRS,
-                        *(f"a_texcoord{i}" for i in range(units)))]
-            if stipple:
-                content.append((self._sbo, "4f 4f", "a_stipple", "a_stipple_end"))
-            vao = self.ctx.mgl.vertex_array(program, content, index_buffer=self._ibo,
-                                            index_element_size=4, skip_errors=True)
+            content = [(vbo, "4f 4f 3f 1f" + " 4f" * units, *_ATTRS, *(f"a_texcoord{i}" for i in range(units)))]
+            if sbo is not None:
+                content.append((sbo, "4f 4f", "a_stipple", "a_stipple_end"))
+            vao = self.ctx.mgl.vertex_array(program, content, index_buffer=ibo, index_element_size=4,
+                                            skip_errors=True)
             self._vaos[key] = vao
         return vao
+
+    def forget(self, *buffers):
+        """Drop the vertex arrays that use ``buffers`` (before those are released)."""
+        ids = {id(b) for b in buffers}
+        for key in [k for k in self._vaos if ids & set(k[1:4])]:
+            self._vaos.pop(key).release()
 
     def _mvp_matrix(self):
         stacks = self.ctx.stacks
@@ -391,7 +433,7 @@ class Renderer:
         for vao in self._vaos.values():
             vao.release()
         self._vaos.clear()
-        for buf in (self._vbo, self._ibo, self._sbo):
+        for buf in (self._vbo, self._ibo, self._sbo, self._svbo, self._sibo):
             if buf is not None:
                 buf.release()
         self.programs.release()

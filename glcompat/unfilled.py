@@ -17,9 +17,9 @@ _QUAD_STRIP_FLAGS = np.array([[1, 0, 1], [1, 1, 0]], bool)  # (2,0,3) (0,1,3)
 _EDGE_ORDER = [2, 0, 1]
 
 
-def triangles_with_edge_flags(mode, first, count):
+def triangles_with_edge_flags(mode, first, count, elements=None):
     """(triangles (n, 3) of vertex indices, edge flags (n, 3)) for one fill-class range."""
-    tris = indices(mode, first, count, flat=True).reshape(-1, 3)
+    tris = indices(mode, first, count, True, elements).reshape(-1, 3)
     n = len(tris)
     if mode == c.GL_QUADS:
         flags = np.tile(_QUAD_FLAGS, (n // 2, 1))
