@@ -83,6 +83,11 @@ class Context:
         self.error = c.GL_NO_ERROR
         self.error_message = ("", "")
         self.in_begin = False
+        self.begin_batch = None
+        self.compiling = None      # the DisplayList being compiled by glNewList, if any
+        self.lists = {}            # display list name -> DisplayList
+        self.list_base = 0
+        self.list_depth = 0
         self.begin_mode = None
         self.begin_start = 0
         self.saved_current = ((1.0, 1.0, 1.0, 1.0), (0.0, 0.0, 1.0), (0.0, 0.0, 0.0, 1.0), 0.0,

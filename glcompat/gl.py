@@ -7,6 +7,7 @@ else in silence.
 from .constants import *  # noqa: F401,F403  (every GL enumerant, as in PyOpenGL)
 from .errors import GLError, unsupported
 from .glapi.fragment import *  # noqa: F401,F403
+from .glapi.lists import *  # noqa: F401,F403
 from .glapi.lighting import *  # noqa: F401,F403
 from .glapi.query import *  # noqa: F401,F403
 from .glapi.raster import *  # noqa: F401,F403
@@ -33,7 +34,6 @@ glPolygonStipple glGetPolygonStipple
 
 # Parts of GL 1.x that later glcompat features cover; until then they fail loudly.
 NOT_EMULATED_YET = """
-glGenLists glNewList glEndList glCallList glCallLists glListBase glDeleteLists glIsList
 glEnableClientState glDisableClientState glVertexPointer glColorPointer glNormalPointer
 glTexCoordPointer glFogCoordPointer glInterleavedArrays glDrawArrays glDrawElements
 glDrawRangeElements glMultiDrawArrays glArrayElement glGenBuffers glBindBuffer glBufferData
@@ -45,4 +45,16 @@ for _name in NOT_EMULATED:
 for _name in NOT_EMULATED_YET:
     globals().setdefault(_name, unsupported(_name, "is not emulated yet"))
 
+
+def _wrap_for_lists():
+    """Every call GL compiles into display lists records itself while one is being compiled."""
+    from .glapi.lists import compilable, compiled_in_lists
+
+    for name, value in list(globals().items()):
+        if name.startswith("gl") and callable(value) and compiled_in_lists(name) \
+                and getattr(value, "__module__", "").startswith("glcompat.glapi"):
+            globals()[name] = compilable(value)
+
+
+_wrap_for_lists()
 del _name

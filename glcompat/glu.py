@@ -15,6 +15,10 @@ from .glapi.query import glGetDoublev, glGetIntegerv
 from .glu_constants import *  # noqa: F401,F403
 
 
+from .glapi.lists import compilable  # noqa: E402
+
+
+@compilable
 def gluPerspective(fovy, aspect, zNear, zFar):
     ctx = changing("gluPerspective")
     if ctx:
@@ -23,6 +27,7 @@ def gluPerspective(fovy, aspect, zNear, zFar):
             _t._stack(ctx).mult(mat)
 
 
+@compilable
 def gluLookAt(eyeX, eyeY, eyeZ, centerX, centerY, centerZ, upX, upY, upZ):
     ctx = changing("gluLookAt")
     if ctx:
@@ -30,6 +35,7 @@ def gluLookAt(eyeX, eyeY, eyeZ, centerX, centerY, centerZ, upX, upY, upZ):
         _t._stack(ctx).mult(m.look_at(v[0:3], v[3:6], v[6:9]))
 
 
+@compilable
 def gluOrtho2D(left, right, bottom, top):
     _t.glOrtho(left, right, bottom, top, -1.0, 1.0)
 

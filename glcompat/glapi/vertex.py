@@ -82,7 +82,8 @@ def glBegin(mode):
     if mode not in MIN_VERTICES:
         return record(ctx, c.GL_INVALID_ENUM, "glBegin",
                       f"mode must be one of GL_POINTS..GL_POLYGON (0-9), got {mode!r}")
-    batch = ctx.renderer.begin_batch(ctx.renderer.texture_units())
+    owner = ctx.compiling or ctx.renderer   # a display list being compiled takes the geometry
+    batch = ctx.begin_batch = owner.begin_batch(ctx.renderer.texture_units())
     set_layout(batch.units)
     ctx.in_begin = True
     ctx.begin_mode = mode
@@ -102,7 +103,7 @@ def glEnd():
 
 
 def _end_range(ctx):
-    batch = ctx.renderer.batch
+    batch = ctx.begin_batch
     start, mode = ctx.begin_start, ctx.begin_mode
     width = vertex_floats()
     count = (len(batch.data) - start) // width

@@ -1,0 +1,313 @@
+"""Display lists (GL 1.5, 5.4): glNewList ... glCallLists.
+
+While a list is compiled, every GL call that GL puts into lists is recorded with its arguments (see
+``compilable`` in ``glcompat.gl``); geometry from glBegin/glEnd and from vertex-array draws is kept
+as vertices and ranges, uploaded to GPU buffers once and drawn again without Python per vertex.
+Current values a primitive did not set inside the list (its colour, normal, texture or fog
+coordinate) are the ones current when the list is called, as GL says: the list marks them NaN and
+fills them in at the call.
+"""
+import builtins
+import math
+
+import numpy as np
+
+from .. import constants as c
+from .. import context as _context
+from ..errors import record
+from ..renderer import Batch, Geometry, _as_vertices
+from . import vertex
+from .common import changing, enum_name
+
+MAX_LIST_NESTING = 64
+_NAN = float("nan")
+_MARKERS = ((_NAN,) * 4, (_NAN,) * 3, (_NAN,) * 4, _NAN, ((_NAN,) * 4,) * (vertex.MAX_TEXTURE_UNITS - 1))
+
+
+class DisplayList:
+    def __init__(self):
+        self.ops = []
+        self.batch = Batch()
+
+    # compiling
+    def begin_batch(self, units):
+        if self.batch.units != units:
+            self.close_batch()
+            self.batch.units = units
+        return self.batch
+
+    def close_batch(self):
+        b = self.batch
+        if b.ranges:
+            self.add_geometry(_as_vertices(b.data, vertex.BASE_FLOATS + 4 * b.units), [list(r) for r in b.ranges])
+        b.clear()
+
+    def add_geometry(self, vertices, ranges):
+        self.ops.append(("geometry", ListGeometry(vertices, ranges)))
+
+    def record(self, fn, args):
+        self.close_batch()
+        self.ops.append(("call", fn, args))
+
+    def release(self, renderer):
+        for op in self.ops:
+            if op[0] == "geometry":
+                op[1].release(renderer)
+        self.ops.clear()
+
+
+class ListGeometry:
+    """A display list's vertices, with the columns it leaves to the current values at the call."""
+
+    def __init__(self, vertices, ranges):
+        self.vertices = vertices
+        self.ranges = ranges
+        nan = np.isnan(vertices)
+        # column blocks: colour 4:8, normal 8:11, fog 11, then 4 per texture unit
+        blocks = [(4, 8), (8, 11), (11, 12)] + [(12 + 4 * i, 16 + 4 * i) for i in range((vertices.shape[1] - 12) // 4)]
+        self.inherited = [(a, b) for a, b in blocks if nan[:, a].any()]
+        self.geometry = Geometry(vertices, ranges)
+        self._last = None  # (current values, filled-in geometry)
+
+    def draw(self, renderer):
+        units = renderer.texture_units()
+        width = vertex.BASE_FLOATS + 4 * units
+        if not self.inherited and self.vertices.shape[1] >= width:
+            return renderer.draw(self.vertices, self.ranges, self.geometry)
+        color, normal, tex0, fog, others = vertex.save_current()
+        current = np.array(tuple(color) + tuple(normal) + (fog,) + tuple(tex0)
+                           + tuple(x for t in others for x in t), dtype=np.float32)[: max(width, self.vertices.shape[1]) - 4]
+        key = current.tobytes()
+        if self._last is None or self._last[0] != key:
+            v = self.vertices
+            if v.shape[1] < width:  # the call enables more texture units than the compile did
+                pad = np.tile(current[v.shape[1] - 4:width - 4], (len(v), 1))
+                v = np.concatenate([v, pad], axis=1)
+            else:
+                v = v.copy()
+            for a, b in self.inherited:
+                rows = np.isnan(v[:, a])
+                v[np.ix_(rows, np.arange(a, b))] = current[a - 4:b - 4]
+            if self._last is not None:
+                self._last[1].release(renderer)
+            self._last = (key, Geometry(v, self.ranges))
+        geometry = self._last[1]
+        renderer.draw(geometry.vertices, self.ranges, geometry)
+
+    def release(self, renderer):
+        self.geometry.release(renderer)
+        if self._last is not None:
+            self._last[1].release(renderer)
+
+
+def glGenLists(range):
+    ctx = changing("glGenLists")
+    if not ctx:
+        return 0
+    n = int(range)
+    if n < 0:
+        return record(ctx, c.GL_INVALID_VALUE, "glGenLists", f"range must be >= 0, got {n}") or 0
+    if n == 0:
+        return 0
+    first = max(ctx.lists, default=0) + 1
+    for name in builtins.range(first, first + n):
+        ctx.lists[name] = None  # reserved, no list yet
+    return first
+
+
+def glNewList(list, mode):
+    ctx = _context.current()
+    if ctx.in_begin or ctx.compiling is not None:
+        return record(ctx, c.GL_INVALID_OPERATION, "glNewList",
+                      "glNewList inside glBegin/glEnd or inside another glNewList")
+    if int(list) == 0:
+        return record(ctx, c.GL_INVALID_VALUE, "glNewList", "list must be a nonzero name")
+    if mode not in (c.GL_COMPILE, c.GL_COMPILE_AND_EXECUTE):
+        return record(ctx, c.GL_INVALID_ENUM, "glNewList", f"mode must be GL_COMPILE or GL_COMPILE_AND_EXECUTE, got {enum_name(mode)}")
+    ctx.renderer.flush()
+    ctx.compiling = DisplayList()
+    ctx.compile_name, ctx.compile_mode = int(list), int(mode)
+    ctx.compile_saved = vertex.save_current()
+    vertex.restore_current(_MARKERS)
+
+
+def glEndList():
+    ctx = _context.current()
+    if ctx.compiling is None or ctx.in_begin:
+        return record(ctx, c.GL_INVALID_OPERATION, "glEndList", "glEndList without glNewList (or inside glBegin/glEnd)")
+    dl = ctx.compiling
+    dl.close_batch()
+    final = vertex.save_current()
+    if any(not _unset(v) for v in final):
+        dl.ops.append(("current", final))
+    ctx.compiling = None
+    vertex.restore_current(ctx.compile_saved)
+    old = ctx.lists.get(ctx.compile_name)
+    if old is not None:
+        old.release(ctx.renderer)
+    ctx.lists[ctx.compile_name] = dl
+    if ctx.compile_mode == c.GL_COMPILE_AND_EXECUTE:
+        _execute(ctx, dl)
+
+
+def _unset(value):
+    """Is a current value still the compile-time NaN marker (the list did not set it)?"""
+    if isinstance(value, float):
+        return math.isnan(value)
+    if value and isinstance(value[0], tuple):
+        return all(_unset(v) for v in value)
+    return all(math.isnan(x) for x in value)
+
+
+def _execute(ctx, dl):
+    if ctx.list_depth >= MAX_LIST_NESTING:
+        return  # GL: deeper calls are ignored
+    ctx.list_depth += 1
+    try:
+        for op in dl.ops:
+            kind = op[0]
+            if kind == "geometry":
+                op[1].draw(ctx.renderer)
+            elif kind == "call":
+                op[1](*op[2])
+            elif kind == "list":
+                call_list(ctx, op[1])
+            else:  # the current values the list set, merged with the ones it left alone
+                merged = [cur if _unset(new) else new for new, cur in zip(op[1], vertex.save_current())]
+                merged[4] = tuple(cur if _unset(new) else new for new, cur in zip(op[1][4], vertex.save_current()[4]))
+                vertex.restore_current(tuple(merged))
+    finally:
+        ctx.list_depth -= 1
+
+
+def call_list(ctx, name):
+    dl = ctx.lists.get(int(name))
+    if dl is not None:
+        _execute(ctx, dl)
+
+
+def glCallList(list):
+    ctx = _context.current()
+    if ctx.compiling is not None:
+        ctx.compiling.close_batch()
+        ctx.compiling.ops.append(("list", int(list)))
+        if ctx.compile_mode == c.GL_COMPILE:
+            return
+    if ctx.in_begin and ctx.compiling is None:
+        return record(ctx, c.GL_INVALID_OPERATION, "glCallList", "glCallList between glBegin and glEnd")
+    call_list(ctx, list)
+
+
+_CALL_TYPES = {c.GL_BYTE: np.int8, c.GL_UNSIGNED_BYTE: np.uint8, c.GL_SHORT: np.int16, c.GL_UNSIGNED_SHORT: np.uint16,
+               c.GL_INT: np.int32, c.GL_UNSIGNED_INT: np.uint32, c.GL_FLOAT: np.float32}
+_MULTI_BYTE = {c.GL_2_BYTES: 2, c.GL_3_BYTES: 3, c.GL_4_BYTES: 4}
+
+
+def _names(n, gl_type, lists):
+    if isinstance(lists, str):
+        lists = lists.encode("latin-1")
+    if gl_type in _MULTI_BYTE:
+        k = _MULTI_BYTE[gl_type]
+        raw = np.frombuffer(bytes(lists), np.uint8)[: n * k].reshape(-1, k).astype(np.int64)
+        return (raw * (256 ** np.arange(k - 1, -1, -1))).sum(axis=1)
+    if isinstance(lists, (bytes, bytearray)):
+        return np.frombuffer(bytes(lists), _CALL_TYPES[gl_type])[:n].astype(np.int64)
+    return np.asarray(lists, dtype=_CALL_TYPES[gl_type]).ravel()[:n].astype(np.int64)
+
+
+def glCallLists(*args):
+    """glCallLists(n, type, lists) as in C, or glCallLists(lists) as PyOpenGL also takes (a string
+    or bytes is GL_UNSIGNED_BYTE, an array its own type)."""
+    ctx = _context.current()
+    if len(args) == 1:
+        lists = args[0]
+        if isinstance(lists, (str, bytes, bytearray)):
+            gl_type, n = c.GL_UNSIGNED_BYTE, len(lists)
+        else:
+            arr = np.asarray(lists)
+            gl_type = {np.dtype(v): k for k, v in _CALL_TYPES.items()}.get(arr.dtype, c.GL_UNSIGNED_INT)
+            n = arr.size
+    elif len(args) == 3:
+        n, gl_type, lists = int(args[0]), int(args[1]), args[2]
+    else:
+        raise TypeError(f"glCallLists takes (lists) or (n, type, lists), got {len(args)} arguments")
+    if n < 0:
+        return record(ctx, c.GL_INVALID_VALUE, "glCallLists", f"n must be >= 0, got {n}")
+    if gl_type not in _CALL_TYPES and gl_type not in _MULTI_BYTE:
+        return record(ctx, c.GL_INVALID_ENUM, "glCallLists", f"type {enum_name(gl_type)} is not a list-name type")
+    names = _names(n, gl_type, lists) + ctx.list_base
+    for name in names:
+        glCallList(int(name))
+
+
+def glListBase(base):
+    ctx = changing("glListBase")
+    if ctx:
+        ctx.list_base = int(base)
+
+
+def glDeleteLists(list, range):
+    ctx = changing("glDeleteLists")
+    if not ctx:
+        return
+    if int(range) < 0:
+        return record(ctx, c.GL_INVALID_VALUE, "glDeleteLists", f"range must be >= 0, got {range}")
+    for name in builtins.range(int(list), int(list) + int(range)):
+        dl = ctx.lists.pop(name, None)
+        if dl is not None:
+            dl.release(ctx.renderer)
+
+
+def glIsList(list):
+    ctx = changing("glIsList")
+    return int(bool(ctx) and ctx.lists.get(int(list)) is not None)
+
+
+__all__ = [n for n in globals() if n.startswith("gl")]
+
+
+# Calls GL executes at once even while a list is compiled (GL 1.5, 5.4), and the immediate-mode and
+# array calls whose geometry the list keeps by itself.
+NOT_COMPILED = {
+    "glGenLists", "glNewList", "glEndList", "glCallList", "glCallLists", "glDeleteLists", "glIsList",
+    "glFeedbackBuffer", "glSelectBuffer", "glRenderMode", "glReadPixels", "glPixelStorei", "glPixelStoref",
+    "glFlush", "glFinish", "glIsEnabled", "glGetError", "glGenTextures", "glDeleteTextures", "glIsTexture",
+    "glAreTexturesResident", "glEnableClientState", "glDisableClientState", "glVertexPointer",
+    "glColorPointer", "glNormalPointer", "glTexCoordPointer", "glFogCoordPointer", "glInterleavedArrays",
+    "glClientActiveTexture", "glClientActiveTextureARB", "glGenBuffers", "glDeleteBuffers", "glBindBuffer",
+    "glBufferData", "glBufferSubData", "glIsBuffer", "glGetBufferSubData", "glPushClientAttrib",
+    "glPopClientAttrib",
+    "glBegin", "glEnd", "glArrayElement", "glDrawArrays", "glDrawElements", "glDrawRangeElements",
+    "glMultiDrawArrays",
+}
+IMMEDIATE_PREFIXES = ("glVertex", "glColor3", "glColor4", "glNormal3", "glTexCoord", "glMultiTexCoord",
+                      "glFogCoord", "glRect", "glGet")
+
+
+def compiled_in_lists(name):
+    return name not in NOT_COMPILED and not name.startswith(IMMEDIATE_PREFIXES)
+
+
+def compilable(fn):
+    """``fn`` as it behaves with display lists: recorded (its arguments copied) while a list is
+    compiled, executed otherwise."""
+    def call(*args):
+        ctx = _context._current
+        if ctx is not None and ctx.compiling is not None:
+            ctx.compiling.record(fn, tuple(_frozen(a) for a in args))
+            return None
+        return fn(*args)
+    call.__name__ = call.__qualname__ = fn.__name__
+    call.__doc__ = fn.__doc__
+    call.__wrapped__ = fn
+    return call
+
+
+def _frozen(arg):
+    if isinstance(arg, np.ndarray):
+        return arg.copy()
+    if isinstance(arg, (list, tuple)):
+        return np.array(arg) if arg and not isinstance(arg[0], (str, bytes)) else tuple(arg)
+    if isinstance(arg, (bytearray, memoryview)):
+        return bytes(arg)
+    return arg
