@@ -6,6 +6,7 @@ else in silence.
 """
 from .constants import *  # noqa: F401,F403  (every GL enumerant, as in PyOpenGL)
 from .errors import GLError, unsupported
+from .glapi.arrays import *  # noqa: F401,F403
 from .glapi.fragment import *  # noqa: F401,F403
 from .glapi.lists import *  # noqa: F401,F403
 from .glapi.lighting import *  # noqa: F401,F403
@@ -34,10 +35,7 @@ glPolygonStipple glGetPolygonStipple
 
 # Parts of GL 1.x that later glcompat features cover; until then they fail loudly.
 NOT_EMULATED_YET = """
-glEnableClientState glDisableClientState glVertexPointer glColorPointer glNormalPointer
-glTexCoordPointer glFogCoordPointer glInterleavedArrays glDrawArrays glDrawElements
-glDrawRangeElements glMultiDrawArrays glArrayElement glGenBuffers glBindBuffer glBufferData
-glBufferSubData glDeleteBuffers
+glMapBuffer glUnmapBuffer glPushClientAttrib glPopClientAttrib glSecondaryColor3f glSecondaryColorPointer
 """.split()
 
 for _name in NOT_EMULATED:

@@ -1,0 +1,495 @@
+"""Vertex arrays (GL 1.5, 2.8) and buffer objects (2.9): client state, pointers, the draw calls.
+
+A draw gathers the enabled arrays (client memory or buffer objects) into glcompat's vertex layout
+with numpy -- colour and normal integers normalized as GL says, the current values where an array
+is off -- and hands vertices and ranges to the renderer, or to the display list being compiled.
+"""
+import ctypes
+
+import numpy as np
+
+from .. import constants as c
+from .. import context as _context
+from ..errors import record
+from . import vertex
+from .common import changing, enum_name
+
+_TYPES = {c.GL_BYTE: np.int8, c.GL_UNSIGNED_BYTE: np.uint8, c.GL_SHORT: np.int16, c.GL_UNSIGNED_SHORT: np.uint16,
+          c.GL_INT: np.int32, c.GL_UNSIGNED_INT: np.uint32, c.GL_FLOAT: np.float32, c.GL_DOUBLE: np.float64}
+# array -> (allowed sizes, allowed types, normalized integers)
+_KINDS = {
+    "vertex": ((2, 3, 4), (c.GL_SHORT, c.GL_INT, c.GL_FLOAT, c.GL_DOUBLE), False),
+    "color": ((3, 4), tuple(_TYPES), True),
+    "normal": ((3,), (c.GL_BYTE, c.GL_SHORT, c.GL_INT, c.GL_FLOAT, c.GL_DOUBLE), True),
+    "texcoord": ((1, 2, 3, 4), (c.GL_SHORT, c.GL_INT, c.GL_FLOAT, c.GL_DOUBLE), False),
+    "fog": ((1,), (c.GL_FLOAT, c.GL_DOUBLE), False),
+}
+_CAPS = {c.GL_VERTEX_ARRAY: "vertex", c.GL_COLOR_ARRAY: "color", c.GL_NORMAL_ARRAY: "normal",
+         c.GL_TEXTURE_COORD_ARRAY: "texcoord", c.GL_FOG_COORD_ARRAY: "fog"}
+_NOT_EMULATED_ARRAYS = {c.GL_EDGE_FLAG_ARRAY: "edge flags", c.GL_INDEX_ARRAY: "colour index",
+                        c.GL_SECONDARY_COLOR_ARRAY: "secondary colours"}
+
+
+class ArrayPointer:
+    __slots__ = ("enabled", "size", "type", "stride", "data", "buffer", "offset")
+
+    def __init__(self, size=4):
+        self.enabled, self.size, self.type, self.stride = False, size, c.GL_FLOAT, 0
+        self.data, self.buffer, self.offset = None, None, 0
+
+
+class ClientState:
+    """The vertex-array state of a context and its buffer objects."""
+
+    def __init__(self):
+        self.arrays = {"vertex": ArrayPointer(4), "color": ArrayPointer(4), "normal": ArrayPointer(3),
+                       "fog": ArrayPointer(1)}
+        self.texcoords = [ArrayPointer(4) for _ in range(vertex.MAX_TEXTURE_UNITS)]
+        self.buffers = {}          # name -> bytearray
+        self.next_buffer = 1
+        self.array_buffer = 0      # GL_ARRAY_BUFFER binding
+        self.element_buffer = 0    # GL_ELEMENT_ARRAY_BUFFER binding
+
+    def pointer(self, kind, unit):
+        return self.texcoords[unit] if kind == "texcoord" else self.arrays[kind]
+
+
+def _client(ctx):
+    if not hasattr(ctx, "client"):
+        ctx.client = ClientState()
+    return ctx.client
+
+
+# --- client state and pointers -----------------------------------------------------------------------
+
+def _client_state(name, on):
+    def call(array):
+        ctx = changing(name)
+        if not ctx:
+            return
+        if array in _NOT_EMULATED_ARRAYS:
+            if on:
+                raise NotImplementedError(f"{name}({enum_name(array)}): {_NOT_EMULATED_ARRAYS[array]} arrays are not emulated")
+            return
+        if array not in _CAPS:
+            return record(ctx, c.GL_INVALID_ENUM, name, f"array {enum_name(array)} is not a vertex array")
+        _client(ctx).pointer(_CAPS[array], ctx.state.texture.client_active).enabled = on
+    call.__name__ = call.__qualname__ = name
+    return call
+
+
+glEnableClientState = _client_state("glEnableClientState", True)
+glDisableClientState = _client_state("glDisableClientState", False)
+
+
+def _set_pointer(ctx, name, kind, size, gl_type, stride, pointer):
+    sizes, types, _ = _KINDS[kind]
+    if size not in sizes:
+        return record(ctx, c.GL_INVALID_VALUE, name, f"size must be one of {sizes}, got {size}")
+    if gl_type not in types:
+        return record(ctx, c.GL_INVALID_ENUM, name, f"type {enum_name(gl_type)} is not accepted by {name}")
+    if stride < 0:
+        return record(ctx, c.GL_INVALID_VALUE, name, f"stride must be >= 0, got {stride}")
+    client = _client(ctx)
+    p = client.pointer(kind, ctx.state.texture.client_active)
+    p.size, p.type, p.stride = int(size), int(gl_type), int(stride)
+    if client.array_buffer and _offset(pointer) is not None:
+        p.buffer, p.offset, p.data = client.array_buffer, _offset(pointer), None
+    else:
+        # like PyOpenGL: arrays and sequences become the declared type, bytes are taken as they are
+        p.buffer, p.offset = None, 0
+        p.data = bytes(pointer) if isinstance(pointer, (bytes, bytearray, memoryview)) else \
+            np.ascontiguousarray(np.asarray(pointer).astype(_TYPES[gl_type], copy=False)).tobytes()
+
+
+def glVertexPointer(size, type, stride, pointer):
+    ctx = changing("glVertexPointer")
+    if ctx:
+        _set_pointer(ctx, "glVertexPointer", "vertex", int(size), type, int(stride), pointer)
+
+
+def glColorPointer(size, type, stride, pointer):
+    ctx = changing("glColorPointer")
+    if ctx:
+        _set_pointer(ctx, "glColorPointer", "color", int(size), type, int(stride), pointer)
+
+
+def glNormalPointer(type, stride, pointer):
+    ctx = changing("glNormalPointer")
+    if ctx:
+        _set_pointer(ctx, "glNormalPointer", "normal", 3, type, int(stride), pointer)
+
+
+def glTexCoordPointer(size, type, stride, pointer):
+    ctx = changing("glTexCoordPointer")
+    if ctx:
+        _set_pointer(ctx, "glTexCoordPointer", "texcoord", int(size), type, int(stride), pointer)
+
+
+def glFogCoordPointer(type, stride, pointer):
+    ctx = changing("glFogCoordPointer")
+    if ctx:
+        _set_pointer(ctx, "glFogCoordPointer", "fog", 1, type, int(stride), pointer)
+
+
+# PyOpenGL's typed shorthands: glVertexPointerf(array) takes the size from the array's last axis.
+def _typed(setter, gl_type, fixed_size=None):
+    def call(array):
+        a = np.asarray(array)
+        size = fixed_size or (a.shape[-1] if a.ndim > 1 else 1)
+        if fixed_size is None:
+            return setter(size, gl_type, 0, a)
+        return setter(gl_type, 0, a)
+    return call
+
+
+glVertexPointerf, glVertexPointerd = _typed(glVertexPointer, c.GL_FLOAT), _typed(glVertexPointer, c.GL_DOUBLE)
+glColorPointerf, glColorPointerd = _typed(glColorPointer, c.GL_FLOAT), _typed(glColorPointer, c.GL_DOUBLE)
+glColorPointerub = _typed(glColorPointer, c.GL_UNSIGNED_BYTE)
+glNormalPointerf, glNormalPointerd = _typed(glNormalPointer, c.GL_FLOAT, 3), _typed(glNormalPointer, c.GL_DOUBLE, 3)
+glTexCoordPointerf, glTexCoordPointerd = _typed(glTexCoordPointer, c.GL_FLOAT), _typed(glTexCoordPointer, c.GL_DOUBLE)
+
+# glInterleavedArrays formats: (texcoord size, colour (size, type), normal?, vertex size), GL 1.5 table 2.5
+_INTERLEAVED = {
+    c.GL_V2F: (0, None, False, 2), c.GL_V3F: (0, None, False, 3),
+    c.GL_C4UB_V2F: (0, (4, c.GL_UNSIGNED_BYTE), False, 2), c.GL_C4UB_V3F: (0, (4, c.GL_UNSIGNED_BYTE), False, 3),
+    c.GL_C3F_V3F: (0, (3, c.GL_FLOAT), False, 3), c.GL_N3F_V3F: (0, None, True, 3),
+    c.GL_C4F_N3F_V3F: (0, (4, c.GL_FLOAT), True, 3), c.GL_T2F_V3F: (2, None, False, 3),
+    c.GL_T4F_V4F: (4, None, False, 4), c.GL_T2F_C4UB_V3F: (2, (4, c.GL_UNSIGNED_BYTE), False, 3),
+    c.GL_T2F_C3F_V3F: (2, (3, c.GL_FLOAT), False, 3), c.GL_T2F_N3F_V3F: (2, None, True, 3),
+    c.GL_T2F_C4F_N3F_V3F: (2, (4, c.GL_FLOAT), True, 3), c.GL_T4F_C4F_N3F_V4F: (4, (4, c.GL_FLOAT), True, 4),
+}
+
+
+def glInterleavedArrays(format, stride, pointer):
+    ctx = changing("glInterleavedArrays")
+    if not ctx:
+        return
+    if format not in _INTERLEAVED:
+        return record(ctx, c.GL_INVALID_ENUM, "glInterleavedArrays", f"format {enum_name(format)}")
+    if stride < 0:
+        return record(ctx, c.GL_INVALID_VALUE, "glInterleavedArrays", f"stride must be >= 0, got {stride}")
+    tsize, color, normal, vsize = _INTERLEAVED[format]
+    csize = 0 if color is None else (4 if color[1] == c.GL_UNSIGNED_BYTE else 4 * color[0])
+    total = 4 * tsize + csize + 12 * normal + 4 * vsize
+    stride = int(stride) or total
+    client = _client(ctx)
+    in_buffer = bool(client.array_buffer) and _offset(pointer) is not None
+    base = _offset(pointer) if in_buffer else 0
+    raw = None if in_buffer else (bytes(pointer) if isinstance(pointer, (bytes, bytearray, memoryview))
+                                  else np.ascontiguousarray(np.asarray(pointer, dtype=np.float32)).tobytes())
+    offset = 0
+    unit = ctx.state.texture.client_active
+
+    def set_array(kind, size, gl_type, on):
+        nonlocal offset
+        p = client.pointer(kind, unit)
+        p.enabled = on
+        if on:
+            p.size, p.type, p.stride = size, gl_type, stride
+            p.buffer, p.offset, p.data = (client.array_buffer, base + offset, None) if in_buffer else (None, offset, raw)
+    set_array("texcoord", tsize, c.GL_FLOAT, tsize > 0)
+    offset += 4 * tsize
+    set_array("color", color[0] if color else 4, color[1] if color else c.GL_FLOAT, color is not None)
+    offset += csize
+    set_array("normal", 3, c.GL_FLOAT, normal)
+    offset += 12 * normal
+    set_array("vertex", vsize, c.GL_FLOAT, True)
+    client.arrays["fog"].enabled = False
+
+
+# --- gathering -----------------------------------------------------------------------------------------
+
+def _read(ctx, name, p, rows, normalized):
+    """Array ``p``'s components at element indices ``rows`` as float32 (n, size) -- integers mapped
+    to [0, 1] or [-1, 1] where ``normalized`` (colours, normals) -- or None after an error."""
+    dtype = np.dtype(_TYPES[p.type])
+    element = dtype.itemsize * p.size
+    stride = p.stride or element
+    raw = ctx.client.buffers.get(p.buffer) if p.buffer else p.data
+    if raw is None:
+        record(ctx, c.GL_INVALID_OPERATION, name, "an enabled array has no data (buffer deleted?)")
+        return None
+    base = p.offset
+    count = int(rows.max()) + 1 if len(rows) else 0
+    needed = base + (count - 1) * stride + element if count else 0
+    if needed > len(raw):
+        record(ctx, c.GL_INVALID_OPERATION, name,
+               f"the arrays hold {len(raw)} bytes but element {count - 1} needs {needed}")
+        return None
+    buf = np.frombuffer(raw, dtype=np.uint8)
+    view = np.lib.stride_tricks.as_strided(buf[base:], shape=(count, element), strides=(stride, 1))
+    values = view[rows].copy().view(dtype).reshape(len(rows), p.size)
+    if not (normalized and np.issubdtype(dtype, np.integer)):
+        return values.astype(np.float32)
+    info = np.iinfo(dtype)
+    v = values.astype(np.float64)
+    return (v / info.max if info.min == 0 else (2.0 * v + 1.0) / (2.0 ** (8 * dtype.itemsize) - 1)).astype(np.float32)
+
+
+def gather(ctx, name, rows):
+    """The vertices (len(rows), BASE_FLOATS + 4 * units) the arrays give at element indices ``rows``."""
+    client = _client(ctx)
+    p_vertex = client.arrays["vertex"]
+    units = ctx.renderer.texture_units()
+    color, normal, tex0, fog, others = vertex.save_current()
+    current_tex = [tex0] + list(others)
+    out = np.empty((len(rows), vertex.BASE_FLOATS + 4 * units), np.float32)
+    out[:, 0:4] = (0.0, 0.0, 0.0, 1.0)
+    out[:, 4:8] = color
+    out[:, 8:11] = normal
+    out[:, 11] = fog
+    for i in range(units):
+        out[:, 12 + 4 * i:16 + 4 * i] = current_tex[i]
+    blocks = [(p_vertex, 0, False), (client.arrays["color"], 4, True), (client.arrays["normal"], 8, True),
+              (client.arrays["fog"], 11, False)] + [(client.texcoords[i], 12 + 4 * i, False) for i in range(units)]
+    for p, col, normalized in blocks:
+        if not p.enabled:
+            continue
+        values = _read(ctx, name, p, rows, normalized)
+        if values is None:
+            return None
+        if col == 4 or col >= 12:   # a short colour or texture coordinate: GL fills in 0, 0, (0,) 1
+            out[:, col:col + 4] = (0.0, 0.0, 0.0, 1.0)
+        out[:, col:col + p.size] = values
+    return out
+
+
+def _draw(ctx, name, mode, rows, ranges):
+    if not _client(ctx).arrays["vertex"].enabled:
+        return None  # GL draws nothing without a vertex array
+    vertices = gather(ctx, name, rows)
+    if vertices is None:
+        return None
+    if ctx.compiling is not None:  # a vertex-array draw in a display list: the list keeps the data
+        ctx.compiling.close_batch()
+        ctx.compiling.add_geometry(vertices, ranges)
+        return None
+    ctx.renderer.draw(vertices, ranges)
+
+
+_MODES = tuple(range(10))
+
+
+def _offset(pointer):
+    """A buffer offset as PyOpenGL passes it (None, an int, or ctypes.c_void_p), else None."""
+    if pointer is None:
+        return 0
+    if isinstance(pointer, (int, np.integer)):
+        return int(pointer)
+    if isinstance(pointer, ctypes.c_void_p):
+        return pointer.value or 0
+    return None
+
+
+def _check_draw(ctx, name, mode, count):
+    if ctx.in_begin:
+        record(ctx, c.GL_INVALID_OPERATION, name, f"{name} between glBegin and glEnd")
+        return False
+    if mode not in _MODES:
+        record(ctx, c.GL_INVALID_ENUM, name, f"mode must be GL_POINTS..GL_POLYGON, got {enum_name(mode)}")
+        return False
+    if count < 0:
+        record(ctx, c.GL_INVALID_VALUE, name, f"count must be >= 0, got {count}")
+        return False
+    return True
+
+
+def glDrawArrays(mode, first, count):
+    ctx = _context.current()
+    first, count = int(first), int(count)
+    if not _check_draw(ctx, "glDrawArrays", mode, count) or count == 0:
+        return
+    if first < 0:
+        return record(ctx, c.GL_INVALID_VALUE, "glDrawArrays", f"first must be >= 0, got {first}")
+    _draw(ctx, "glDrawArrays", mode, np.arange(first, first + count), [[int(mode), 0, count]])
+
+
+def glMultiDrawArrays(mode, first, count, drawcount=None):
+    ctx = _context.current()
+    firsts = np.atleast_1d(np.asarray(first, dtype=np.int64))
+    counts = np.atleast_1d(np.asarray(count, dtype=np.int64))
+    n = len(counts) if drawcount is None else int(drawcount)
+    if n < 0:
+        return record(ctx, c.GL_INVALID_VALUE, "glMultiDrawArrays", f"drawcount must be >= 0, got {n}")
+    for f, k in zip(firsts[:n], counts[:n]):
+        glDrawArrays(mode, int(f), int(k))
+
+
+_INDEX_TYPES = {c.GL_UNSIGNED_BYTE: np.uint8, c.GL_UNSIGNED_SHORT: np.uint16, c.GL_UNSIGNED_INT: np.uint32}
+
+
+def _element_indices(ctx, name, count, gl_type, indices):
+    if gl_type not in _INDEX_TYPES:
+        record(ctx, c.GL_INVALID_ENUM, name, f"type must be GL_UNSIGNED_BYTE, _SHORT or _INT, got {enum_name(gl_type)}")
+        return None
+    client = _client(ctx)
+    dtype = np.dtype(_INDEX_TYPES[gl_type])
+    if client.element_buffer and _offset(indices) is not None:
+        raw = client.buffers.get(client.element_buffer, b"")
+        start = _offset(indices)
+        if start + count * dtype.itemsize > len(raw):
+            record(ctx, c.GL_INVALID_OPERATION, name, "the element buffer is too short for count indices")
+            return None
+        return np.frombuffer(bytes(raw[start:start + count * dtype.itemsize]), dtype).astype(np.int64)
+    if isinstance(indices, (bytes, bytearray, memoryview)):
+        values = np.frombuffer(bytes(indices), dtype)
+    else:
+        values = np.asarray(indices).astype(dtype, copy=False).ravel()
+    if len(values) < count:
+        record(ctx, c.GL_INVALID_VALUE, name, f"indices holds {len(values)} values, count is {count}")
+        return None
+    return values[:count].astype(np.int64)
+
+
+def glDrawElements(mode, count, type, indices):
+    ctx = _context.current()
+    count = int(count)
+    if not _check_draw(ctx, "glDrawElements", mode, count) or count == 0:
+        return
+    elements = _element_indices(ctx, "glDrawElements", count, type, indices)
+    if elements is None:
+        return
+    rows, local = np.unique(elements, return_inverse=True)
+    _draw(ctx, "glDrawElements", mode, rows, [[int(mode), 0, count, local.astype(np.uint32)]])
+
+
+def glDrawRangeElements(mode, start, end, count, type, indices):
+    ctx = _context.current()
+    if int(end) < int(start):
+        return record(ctx, c.GL_INVALID_VALUE, "glDrawRangeElements", f"end {end} is less than start {start}")
+    glDrawElements(mode, count, type, indices)
+
+
+def glArrayElement(i):
+    """One vertex from the enabled arrays, as if by glColor/glNormal/glTexCoord/glVertex calls."""
+    ctx = _context.current()
+    client = _client(ctx)
+    if not client.arrays["vertex"].enabled and not ctx.in_begin:
+        return
+    row = gather(ctx, "glArrayElement", np.array([int(i)]))
+    if row is None:
+        return
+    r = [float(x) for x in row[0]]
+    if client.arrays["color"].enabled:
+        vertex.glColor4f(*r[4:8])
+    if client.arrays["normal"].enabled:
+        vertex.glNormal3f(*r[8:11])
+    for unit in range((len(r) - vertex.BASE_FLOATS) // 4):
+        if client.texcoords[unit].enabled:
+            vertex.set_multi(unit, tuple(r[12 + 4 * unit:16 + 4 * unit]))
+    if client.arrays["vertex"].enabled:
+        vertex.glVertex4f(*r[0:4])
+
+
+# --- buffer objects (GL 1.5) ------------------------------------------------------------------------------
+
+_BUFFER_TARGETS = (c.GL_ARRAY_BUFFER, c.GL_ELEMENT_ARRAY_BUFFER)
+_USAGES = (c.GL_STREAM_DRAW, c.GL_STREAM_READ, c.GL_STREAM_COPY, c.GL_STATIC_DRAW, c.GL_STATIC_READ,
+           c.GL_STATIC_COPY, c.GL_DYNAMIC_DRAW, c.GL_DYNAMIC_READ, c.GL_DYNAMIC_COPY)
+
+
+def glGenBuffers(n):
+    ctx = changing("glGenBuffers")
+    if not ctx:
+        return None
+    if int(n) < 0:
+        return record(ctx, c.GL_INVALID_VALUE, "glGenBuffers", f"n must be >= 0, got {n}")
+    client = _client(ctx)
+    names = list(range(client.next_buffer, client.next_buffer + int(n)))
+    client.next_buffer += int(n)
+    return names[0] if int(n) == 1 else np.array(names, dtype=np.uint32)
+
+
+def _target_field(ctx, name, target):
+    if target == c.GL_ARRAY_BUFFER:
+        return "array_buffer"
+    if target == c.GL_ELEMENT_ARRAY_BUFFER:
+        return "element_buffer"
+    record(ctx, c.GL_INVALID_ENUM, name, f"target must be GL_ARRAY_BUFFER or GL_ELEMENT_ARRAY_BUFFER, got {enum_name(target)}")
+    return None
+
+
+def glBindBuffer(target, buffer):
+    ctx = changing("glBindBuffer")
+    field = ctx and _target_field(ctx, "glBindBuffer", target)
+    if field:
+        client = _client(ctx)
+        name = int(buffer)
+        if name and name not in client.buffers:
+            client.buffers[name] = bytearray()
+            client.next_buffer = max(client.next_buffer, name + 1)
+        setattr(client, field, name)
+
+
+def _bound(ctx, name, target):
+    field = _target_field(ctx, name, target)
+    if field is None:
+        return None
+    bound = getattr(_client(ctx), field)
+    if not bound:
+        record(ctx, c.GL_INVALID_OPERATION, name, f"no buffer is bound to {enum_name(target)}")
+        return None
+    return bound
+
+
+def glBufferData(target, size, data=None, usage=c.GL_STATIC_DRAW):
+    """As PyOpenGL: glBufferData(target, size, data, usage), or glBufferData(target, data, usage)."""
+    ctx = changing("glBufferData")
+    if not ctx:
+        return
+    if not isinstance(size, (int, np.integer)):   # PyOpenGL's (target, data, usage) form
+        size, data, usage = None, size, data if data is not None else usage
+    if usage not in _USAGES:
+        return record(ctx, c.GL_INVALID_ENUM, "glBufferData", f"usage {enum_name(usage)}")
+    name = _bound(ctx, "glBufferData", target)
+    if name is None:
+        return
+    raw = b"" if data is None else (bytes(data) if isinstance(data, (bytes, bytearray, memoryview))
+                                    else np.ascontiguousarray(np.asarray(data)).tobytes())
+    size = len(raw) if size is None else int(size)
+    if size < 0:
+        return record(ctx, c.GL_INVALID_VALUE, "glBufferData", f"size must be >= 0, got {size}")
+    if data is not None and len(raw) < size:
+        return record(ctx, c.GL_INVALID_VALUE, "glBufferData", f"data holds {len(raw)} bytes, size is {size}")
+    _client(ctx).buffers[name] = bytearray(raw[:size]) if data is not None else bytearray(size)
+
+
+def glBufferSubData(target, offset, size, data=None):
+    ctx = changing("glBufferSubData")
+    if not ctx:
+        return
+    if data is None:  # PyOpenGL's (target, offset, data) form
+        size, data = None, size
+    name = _bound(ctx, "glBufferSubData", target)
+    if name is None:
+        return
+    raw = bytes(data) if isinstance(data, (bytes, bytearray, memoryview)) else np.ascontiguousarray(np.asarray(data)).tobytes()
+    size = len(raw) if size is None else int(size)
+    buf = _client(ctx).buffers[name]
+    if offset < 0 or size < 0 or offset + size > len(buf) or len(raw) < size:
+        return record(ctx, c.GL_INVALID_VALUE, "glBufferSubData",
+                      f"bytes {offset}..{offset + size} do not fit the buffer's {len(buf)} (or the data's {len(raw)})")
+    buf[offset:offset + size] = raw[:size]
+
+
+def glDeleteBuffers(n, buffers=None):
+    ctx = changing("glDeleteBuffers")
+    if not ctx:
+        return
+    names = np.atleast_1d(np.asarray(n if buffers is None else buffers)).ravel()
+    client = _client(ctx)
+    for name in (int(x) for x in names):
+        if name and client.buffers.pop(name, None) is not None:
+            if client.array_buffer == name:
+                client.array_buffer = 0
+            if client.element_buffer == name:
+                client.element_buffer = 0
+
+
+def glIsBuffer(buffer):
+    ctx = changing("glIsBuffer")
+    return int(bool(ctx) and int(buffer) in _client(ctx).buffers)
+
+
+__all__ = [n for n in globals() if n.startswith("gl")]

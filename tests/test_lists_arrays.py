@@ -1,0 +1,327 @@
+"""Display lists, vertex arrays and buffer objects against Mesa (and against immediate mode)."""
+import ctypes
+
+import numpy as np
+import pytest
+
+import glcompat
+from glcompat import constants as c
+from glcompat import gl
+from scenes import ortho, perspective
+from test_immediate import COLORS, PRIMITIVES, RING
+from test_textures import make_texture, texels
+
+
+def _unit_quad(g):
+    g.glBegin(g.GL_QUADS)
+    g.glTexCoord2f(0, 0); g.glVertex2f(0, 0)
+    g.glTexCoord2f(1, 0); g.glVertex2f(1, 0)
+    g.glTexCoord2f(1, 1); g.glVertex2f(1, 1)
+    g.glTexCoord2f(0, 1); g.glVertex2f(0, 1)
+    g.glEnd()
+
+
+def test_list_takes_the_current_colour_at_the_call(differential):
+    def scene(g, u):
+        ortho(g)
+        quad = g.glGenLists(1)
+        g.glNewList(quad, g.GL_COMPILE)
+        _unit_quad(g)
+        g.glEndList()
+        for i, col in enumerate(COLORS[:6]):
+            g.glColor3f(*col)
+            g.glPushMatrix()
+            g.glTranslatef(3.3 + 10 * i, 5.2 + 8 * i, 0)
+            g.glScalef(8.2, 7.3, 1)
+            g.glCallList(quad)
+            g.glPopMatrix()
+    *_, stats = differential(scene)
+
+
+def test_list_with_state_changes_and_textures(differential):
+    def scene(g, u):
+        ortho(g)
+        tex = make_texture(g, texels(4, 4, 3, seed=70))
+        g.glBindTexture(g.GL_TEXTURE_2D, 0)
+        obj = g.glGenLists(1)
+        g.glNewList(obj, g.GL_COMPILE)
+        g.glColor3f(1, 0.5, 0.2)                       # sets the current colour for what follows
+        g.glBindTexture(g.GL_TEXTURE_2D, tex)
+        g.glEnable(g.GL_TEXTURE_2D)
+        g.glPushMatrix()
+        g.glScalef(20, 20, 1)
+        _unit_quad(g)
+        g.glTranslatef(1.2, 0.2, 0)
+        g.glRotatef(15, 0, 0, 1)
+        _unit_quad(g)
+        g.glPopMatrix()
+        g.glDisable(g.GL_TEXTURE_2D)
+        g.glEndList()
+        assert g.glIsEnabled(g.GL_TEXTURE_2D) == 0      # GL_COMPILE executes nothing
+        g.glColor3f(0, 0, 1)
+        g.glTranslatef(2.7, 2.3, 0)      # texel edges off the pixel centres
+        g.glCallList(obj)
+        g.glTranslatef(5.1, 30.2, 0)
+        g.glCallList(obj)
+        g.glRectf(-2, -2, 3, 3)                        # the list left the colour (1, 0.5, 0.2) current
+    differential(scene)
+
+
+def test_compile_and_execute_nesting_and_call_lists(differential):
+    def scene(g, u):
+        ortho(g)
+        base = g.glGenLists(3)
+        g.glNewList(base, g.GL_COMPILE_AND_EXECUTE)    # drawn now, and again below
+        g.glBegin(g.GL_TRIANGLES)
+        g.glColor3f(0.9, 0.2, 0.1); g.glVertex2f(2.2, 2.3); g.glVertex2f(12.1, 2.4); g.glVertex2f(6.3, 10.2)
+        g.glEnd()
+        g.glEndList()
+        g.glNewList(base + 1, g.GL_COMPILE)
+        g.glTranslatef(12, 0, 0)
+        g.glCallList(base)                             # nested: resolved when called
+        g.glEndList()
+        g.glNewList(base + 2, g.GL_COMPILE)
+        g.glTranslatef(0, 12, 0)
+        g.glCallList(base + 1)
+        g.glEndList()
+        g.glListBase(base)
+        g.glCallLists(5, g.GL_UNSIGNED_BYTE, bytes([1, 2, 2, 1, 0]))
+        g.glCallLists(np.array([2, 2], np.uint32))
+    differential(scene)
+
+
+def test_list_redefined_and_deleted(ctx):
+    n = gl.glGenLists(2)
+    assert gl.glIsList(n) == 0
+    gl.glNewList(n, c.GL_COMPILE)
+    gl.glColor3f(1, 0, 0)
+    gl.glEndList()
+    assert gl.glIsList(n) == 1 and gl.glIsList(n + 1) == 0
+    gl.glDeleteLists(n, 2)
+    assert gl.glIsList(n) == 0
+    gl.glCallList(n)          # an undefined list does nothing
+    gl.glCallList(12345)
+
+
+LIST_ERRORS = [
+    (lambda: gl.glNewList(0, c.GL_COMPILE), c.GL_INVALID_VALUE),
+    (lambda: gl.glNewList(1, c.GL_FILL), c.GL_INVALID_ENUM),
+    (lambda: gl.glEndList(), c.GL_INVALID_OPERATION),
+    (lambda: gl.glGenLists(-1), c.GL_INVALID_VALUE),
+    (lambda: gl.glCallLists(2, c.GL_DOUBLE, [1, 2]), c.GL_INVALID_ENUM),
+    (lambda: (gl.glNewList(1, c.GL_COMPILE), gl.glNewList(2, c.GL_COMPILE)), c.GL_INVALID_OPERATION),
+]
+
+
+@pytest.mark.parametrize("call,err", LIST_ERRORS)
+def test_list_errors(ctx, call, err):
+    with pytest.raises(glcompat.GLError) as info:
+        call()
+    assert info.value.err == err
+
+
+def test_quadric_in_a_lit_display_list(differential):
+    def scene(g, u):
+        perspective(g, u)
+        g.glEnable(g.GL_DEPTH_TEST)
+        g.glEnable(g.GL_LIGHTING)
+        g.glEnable(g.GL_LIGHT0)
+        g.glEnable(g.GL_COLOR_MATERIAL)
+        ball = g.glGenLists(1)
+        g.glNewList(ball, g.GL_COMPILE)
+        q = u.gluNewQuadric()
+        u.gluSphere(q, 0.5, 16, 12)
+        g.glEndList()
+        for i, col in enumerate(COLORS[:3]):
+            g.glColor3f(*col)
+            g.glPushMatrix()
+            g.glTranslatef(-1 + i, 0.3 * i - 0.3, 0)
+            g.glCallList(ball)
+            g.glPopMatrix()
+    *_, stats = differential(scene)
+    assert stats["vertices"] > 0
+
+
+# --- vertex arrays --------------------------------------------------------------------------------------
+
+def _arrays_for(prim):
+    pts = np.array(PRIMITIVES[prim], np.float32)
+    cols = np.array(COLORS[:len(pts)], np.float32)
+    return pts, cols
+
+
+@pytest.mark.parametrize("prim", sorted(PRIMITIVES))
+def test_draw_arrays_matches_mesa(differential, prim):
+    pts, cols = _arrays_for(prim)
+
+    def scene(g, u):
+        ortho(g)
+        g.glPointSize(2)
+        g.glEnableClientState(g.GL_VERTEX_ARRAY)
+        g.glEnableClientState(g.GL_COLOR_ARRAY)
+        g.glVertexPointer(2, g.GL_FLOAT, 0, pts)
+        g.glColorPointer(3, g.GL_FLOAT, 0, cols)
+        g.glDrawArrays(getattr(g, prim), 0, len(pts))
+    differential(scene)
+
+
+@pytest.mark.parametrize("index_type", ["GL_UNSIGNED_BYTE", "GL_UNSIGNED_SHORT", "GL_UNSIGNED_INT"])
+def test_draw_elements_with_types_and_strides(differential, index_type):
+    # interleaved: x, y (float) then an RGBA ubyte colour, 12 bytes a vertex
+    dtype = np.dtype([("pos", np.float32, 2), ("col", np.uint8, 4)])
+    verts = np.zeros(len(RING), dtype)
+    verts["pos"] = RING
+    verts["col"] = (np.array(COLORS) * 255).astype(np.uint8).tolist() and \
+        np.hstack([(np.array(COLORS) * 255).astype(np.uint8), np.full((len(RING), 1), 255, np.uint8)])
+    raw = verts.tobytes()
+    elements = np.array([0, 1, 2, 0, 2, 3, 4, 5, 6, 4, 6, 7, 1, 3, 5], dtype={"GL_UNSIGNED_BYTE": np.uint8,
+                        "GL_UNSIGNED_SHORT": np.uint16, "GL_UNSIGNED_INT": np.uint32}[index_type])
+
+    def scene(g, u):
+        ortho(g)
+        g.glEnableClientState(g.GL_VERTEX_ARRAY)
+        g.glEnableClientState(g.GL_COLOR_ARRAY)
+        g.glVertexPointer(2, g.GL_FLOAT, 12, raw)
+        g.glColorPointer(4, g.GL_UNSIGNED_BYTE, 12, raw[8:])
+        g.glDrawElements(g.GL_TRIANGLES, len(elements), getattr(g, index_type), elements)
+    differential(scene)
+
+
+def test_texture_normal_and_fog_arrays_with_lighting(differential):
+    pts = np.array([(-1, -1, 0), (1, -1, 0.2), (1, 1, 0), (-1, 1, -0.3)], np.float64)
+    normals = np.array([(0, 0, 1), (0.3, 0, 1), (0, 0.3, 1), (-0.2, -0.2, 1)], np.float32)
+    tcs = np.array([(0, 0), (1, 0), (1, 1), (0, 1)], np.int16)
+
+    def scene(g, u):
+        perspective(g, u)
+        g.glEnable(g.GL_LIGHTING)
+        g.glEnable(g.GL_LIGHT0)
+        g.glEnable(g.GL_NORMALIZE)
+        make_texture(g, texels(4, 4, 3, seed=80))
+        g.glEnable(g.GL_TEXTURE_2D)
+        g.glEnableClientState(g.GL_VERTEX_ARRAY)
+        g.glEnableClientState(g.GL_NORMAL_ARRAY)
+        g.glEnableClientState(g.GL_TEXTURE_COORD_ARRAY)
+        g.glVertexPointer(3, g.GL_DOUBLE, 0, pts)
+        g.glNormalPointer(g.GL_FLOAT, 0, normals)
+        g.glTexCoordPointer(2, g.GL_SHORT, 0, tcs)
+        g.glDrawArrays(g.GL_QUADS, 0, 4)
+    differential(scene)
+
+
+@pytest.mark.parametrize("fmt", ["GL_V2F", "GL_C4UB_V3F", "GL_C3F_V3F", "GL_N3F_V3F", "GL_T2F_V3F", "GL_T2F_C3F_V3F",
+                                 "GL_T2F_C4F_N3F_V3F", "GL_C4F_N3F_V3F", "GL_T4F_C4F_N3F_V4F"])
+def test_interleaved_arrays(differential, fmt):
+    rng = np.random.default_rng(3)
+    layout = {"GL_V2F": (0, 0, 0, 2), "GL_C4UB_V3F": (0, -1, 0, 3), "GL_C3F_V3F": (0, 3, 0, 3),
+              "GL_N3F_V3F": (0, 0, 3, 3), "GL_T2F_V3F": (2, 0, 0, 3), "GL_T2F_C3F_V3F": (2, 3, 0, 3),
+              "GL_T2F_C4F_N3F_V3F": (2, 4, 3, 3), "GL_C4F_N3F_V3F": (0, 4, 3, 3),
+              "GL_T4F_C4F_N3F_V4F": (4, 4, 3, 4)}[fmt]
+    t, col, n, v = layout
+    rows = []
+    for (x, y), cc in zip(RING[:4], COLORS):
+        row = b""
+        row += np.array([x / 64, y / 64, 0, 1][:t], np.float32).tobytes()
+        if col == -1:
+            row += (np.array(list(cc) + [1]) * 255).astype(np.uint8).tobytes()
+        elif col:
+            row += np.array((list(cc) + [0.8])[:col], np.float32).tobytes()
+        row += np.array([0, 0.2, 1][:n], np.float32).tobytes()
+        row += np.array([(x - 32) / 30, (y - 32) / 30, 0.1, 1][:v], np.float32).tobytes()
+        rows.append(row)
+    data = b"".join(rows)
+    del rng
+
+    def scene(g, u):
+        g.glEnable(g.GL_LIGHTING) if n else None
+        g.glEnable(g.GL_LIGHT0) if n else None
+        if t:
+            make_texture(g, texels(4, 4, 3, seed=81))
+            g.glEnable(g.GL_TEXTURE_2D)
+        g.glInterleavedArrays(getattr(g, fmt), 0, data)
+        g.glDrawArrays(g.GL_QUADS, 0, 4)
+    differential(scene)
+
+
+def test_array_element_and_multi_draw(differential):
+    pts = np.array(RING, np.float32)
+    cols = np.array(COLORS, np.float32)
+
+    def scene(g, u):
+        ortho(g)
+        g.glEnableClientState(g.GL_VERTEX_ARRAY)
+        g.glEnableClientState(g.GL_COLOR_ARRAY)
+        g.glVertexPointer(2, g.GL_FLOAT, 0, pts)
+        g.glColorPointer(3, g.GL_FLOAT, 0, cols)
+        g.glBegin(g.GL_TRIANGLES)
+        for i in (0, 2, 4, 1, 5, 7):
+            g.glArrayElement(i)
+        g.glEnd()
+        g.glTranslatef(3, 4, 0)
+        g.glMultiDrawArrays(g.GL_LINE_STRIP, [0, 4], [4, 4], 2)
+    differential(scene)
+
+
+def test_buffer_objects_with_offsets(differential):
+    pts = np.array(RING, np.float32)
+    cols = (np.array(COLORS) * 255).astype(np.uint8)
+    elements = np.array([0, 1, 2, 3, 4, 5, 6, 7], np.uint16)
+
+    def scene(g, u):
+        ortho(g)
+        vbo, ibo = g.glGenBuffers(2)
+        g.glBindBuffer(g.GL_ARRAY_BUFFER, vbo)
+        g.glBufferData(g.GL_ARRAY_BUFFER, pts.nbytes + cols.nbytes, None, g.GL_STATIC_DRAW)
+        g.glBufferSubData(g.GL_ARRAY_BUFFER, 0, pts.nbytes, pts)
+        g.glBufferSubData(g.GL_ARRAY_BUFFER, pts.nbytes, cols.nbytes, cols)
+        g.glEnableClientState(g.GL_VERTEX_ARRAY)
+        g.glEnableClientState(g.GL_COLOR_ARRAY)
+        g.glVertexPointer(2, g.GL_FLOAT, 0, None)
+        g.glColorPointer(3, g.GL_UNSIGNED_BYTE, 0, ctypes.c_void_p(pts.nbytes))   # offsets, as PyOpenGL takes them
+        g.glBindBuffer(g.GL_ELEMENT_ARRAY_BUFFER, ibo)
+        g.glBufferData(g.GL_ELEMENT_ARRAY_BUFFER, elements.nbytes, elements, g.GL_STATIC_DRAW)
+        g.glDrawElements(g.GL_POLYGON, 8, g.GL_UNSIGNED_SHORT, None)
+        g.glTranslatef(1.5, 2.5, 0)
+        g.glDrawElements(g.GL_LINE_LOOP, 6, g.GL_UNSIGNED_SHORT, ctypes.c_void_p(2 * 2))  # into the buffer
+        g.glBindBuffer(g.GL_ARRAY_BUFFER, 0)
+        g.glBindBuffer(g.GL_ELEMENT_ARRAY_BUFFER, 0)
+    differential(scene)
+
+
+def test_arrays_compiled_into_a_list(differential):
+    pts = np.array(RING, np.float32)
+
+    def scene(g, u):
+        cols = np.array(COLORS, np.float32)   # each side gets its own, the scene changes it
+        ortho(g)
+        g.glEnableClientState(g.GL_VERTEX_ARRAY)
+        g.glEnableClientState(g.GL_COLOR_ARRAY)
+        g.glVertexPointer(2, g.GL_FLOAT, 0, pts)
+        g.glColorPointer(3, g.GL_FLOAT, 0, cols)
+        lst = g.glGenLists(1)
+        g.glNewList(lst, g.GL_COMPILE)
+        g.glDrawArrays(g.GL_TRIANGLE_FAN, 0, 8)      # the data is taken now, at compile time
+        g.glEndList()
+        cols[:] = 0                                   # later changes to the array do not reach the list
+        g.glCallList(lst)
+        g.glDisableClientState(g.GL_COLOR_ARRAY)
+    differential(scene)
+
+
+def test_array_errors(ctx):
+    for call, err in ((lambda: gl.glVertexPointer(5, c.GL_FLOAT, 0, [0] * 10), c.GL_INVALID_VALUE),
+                      (lambda: gl.glVertexPointer(3, c.GL_UNSIGNED_BYTE, 0, [0] * 9), c.GL_INVALID_ENUM),
+                      (lambda: gl.glColorPointer(3, c.GL_FLOAT, -4, [0] * 9), c.GL_INVALID_VALUE),
+                      (lambda: gl.glDrawArrays(12, 0, 3), c.GL_INVALID_ENUM),
+                      (lambda: gl.glDrawArrays(c.GL_TRIANGLES, 0, -1), c.GL_INVALID_VALUE),
+                      (lambda: gl.glBufferData(c.GL_ARRAY_BUFFER, 4, None, c.GL_STATIC_DRAW), c.GL_INVALID_OPERATION),
+                      (lambda: gl.glEnableClientState(c.GL_TEXTURE_2D), c.GL_INVALID_ENUM)):
+        with pytest.raises(glcompat.GLError) as info:
+            call()
+        assert info.value.err == err
+    gl.glEnableClientState(c.GL_VERTEX_ARRAY)
+    gl.glVertexPointer(3, c.GL_FLOAT, 0, np.zeros(9, np.float32))
+    with pytest.raises(glcompat.GLError, match="element 5 needs"):   # reading past the array is caught
+        gl.glDrawArrays(c.GL_TRIANGLES, 0, 6)
+    with pytest.raises(NotImplementedError, match="edge flags"):
+        gl.glEnableClientState(c.GL_EDGE_FLAG_ARRAY)
