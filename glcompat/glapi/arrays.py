@@ -350,7 +350,11 @@ def glDrawElements(mode, count, type, indices):
     elements = _element_indices(ctx, "glDrawElements", count, type, indices)
     if elements is None:
         return
-    rows, local = np.unique(elements, return_inverse=True)
+    lo, hi = int(elements.min()), int(elements.max())
+    if hi - lo < 4 * count:   # the usual mesh: gather the span, no sort
+        rows, local = np.arange(lo, hi + 1), elements - lo
+    else:
+        rows, local = np.unique(elements, return_inverse=True)
     _draw(ctx, "glDrawElements", mode, rows, [[int(mode), 0, count, local.astype(np.uint32)]])
 
 
