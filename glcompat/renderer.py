@@ -71,6 +71,7 @@ class Renderer:
         self._applied = {}
         self._mvp_serials = None
         self._stipple_carry = 0.0
+        self.keys = {}   # what key_for and texture_units gave since the last key-relevant change
         self._mvp = None
 
     def begin_batch(self, units):
@@ -83,6 +84,25 @@ class Renderer:
     def texture_units(self):
         """Texture coordinate sets the vertices of a new primitive carry: up to the last unit with a
         texture target enabled (the state cannot change inside glBegin/glEnd)."""
+        units = self.keys.get("units")
+        if units is None:
+            units = self.keys["units"] = self._texture_units()
+        return units
+
+    def key(self, cls, facing):
+        k = (cls, facing)
+        key = self.keys.get(k)
+        if key is None:
+            key = self.keys[k] = key_for(self.ctx, cls, facing)
+        return key
+
+    def unit_texture(self, i):
+        k = ("tex", i)
+        if k not in self.keys:
+            self.keys[k] = unit_texture(self.ctx, i)
+        return self.keys[k]
+
+    def _texture_units(self):
         enables = self.ctx.state.texture_enables.units
         for i in range(len(enables) - 1, 0, -1):
             if any(enables[i][t] for t in TEXTURE_TARGET_CAPS):
@@ -98,6 +118,7 @@ class Renderer:
         """After a context switch or framebuffer change: bind ours, forget what was applied."""
         self.ctx.bind_framebuffer()
         self._applied.clear()
+        self.keys.clear()
         self.ctx.raw.glEnable(_PROGRAM_POINT_SIZE)
         # moderngl turns seamless cube-map filtering on; GL 1.x filters each face on its own
         self.ctx.raw.glDisable(c.GL_TEXTURE_CUBE_MAP_SEAMLESS)
@@ -145,7 +166,7 @@ class Renderer:
         offsets = np.cumsum([0] + [len(p[1]) for p in pieces])
         self._stipple_carry = 0.0  # the stipple counter runs on across the pieces of one flush
         for (cls, idx, restart, cpu_culled, facing), offset in zip(pieces, offsets):
-            key = key_for(self.ctx, cls, facing)
+            key = self.key(cls, facing)
             piece_vbo, piece_ibo, sbo = vbo, ibo, None
             if key.line_stipple:  # its own vertices and indices
                 segment_vertices, counters = self._stipple_counters(drawn, idx.reshape(-1, 2), restart)
@@ -155,8 +176,12 @@ class Renderer:
                 offset = 0
             program = self.programs.get(key)
             self._set_uniforms(program, cls, key)
-            self._apply_raster(cls, cpu_culled)
-            self._bind_textures(key)
+            if ("raster", cls, cpu_culled) not in self.keys:   # raster state changes drop the keys
+                self._apply_raster(cls, cpu_culled)
+                self.keys["raster", cls, cpu_culled] = True
+            if self.keys.get("bound") != key.units:   # glBindTexture drops it
+                self._bind_textures(key)
+                self.keys["bound"] = key.units
             self._vao(program, piece_vbo, piece_ibo, sbo, units).render(
                 _MODES[cls], vertices=len(idx), first=int(offset))
             self.stats["draw_calls"] += 1
@@ -200,9 +225,11 @@ class Renderer:
         an axis, takes the coordinate as given (no texgen) and has an identity texture matrix, each
         glBegin/glEnd range is shifted by a whole number of periods (an even one for mirrored
         repeat) computed in float64 from the Python floats, so that only the fraction reaches GL."""
+        if np.abs(vertices[:, BASE_FLOATS:]).max(initial=0.0) <= self._REDUCE_ABOVE:
+            return vertices
         axes = []
         for i in range(batch.units):
-            tex = unit_texture(self.ctx, i)
+            tex = self.unit_texture(i)
             if tex is None or not np.array_equal(self.ctx.texture_stacks[i].top, np.eye(4)):
                 continue
             enables = self.ctx.state.texture_enables.units[i]
@@ -232,9 +259,7 @@ class Renderer:
                 buf.release()
                 self._vaos.clear()
             buf = self.ctx.mgl.buffer(reserve=max(1 << 16, 1 << (data.nbytes - 1).bit_length()), dynamic=True)
-        else:
-            buf.orphan()
-        buf.write(data)
+        buf.write(data)  # no orphaning: on llvmpipe a new store costs more than waiting for the old
         return buf
 
     def _vao(self, program, vbo, ibo, sbo, units):
@@ -266,17 +291,26 @@ class Renderer:
         return self._mvp
 
     def _set_uniforms(self, program, cls, key):
+        """The matrix uniforms every draw (matrix calls keep the keys); the rest once a program
+        until the next change that drops the cached keys."""
         state = self.ctx.state
         program["u_mvp"].write(self._mvp_matrix())
+        if needs_eye(key):
+            _write(program, "u_modelview", self.ctx.stacks[c.GL_MODELVIEW].top.T)
+        if needs_normal(key):
+            self._set_normal_matrix(program)
+        for i, unit in enumerate(key.units):
+            if unit is not None:
+                _write(program, f"u_texmat{i}", self.ctx.texture_stacks[i].top.T)
+        done = ("uniforms", id(program))
+        if done in self.keys:
+            return
+        self.keys[done] = True
         if cls == POINT_CLASS:
             program["u_point_size"].value = rasterized_width(state.point.size)
         if key.line_stipple:
             program["u_stipple_factor"].value = state.line.stipple_factor
             program["u_stipple_pattern"].value = state.line.stipple_pattern
-        if needs_eye(key):
-            _write(program, "u_modelview", self.ctx.stacks[c.GL_MODELVIEW].top.T)
-        if needs_normal(key):
-            self._set_normal_matrix(program)
         if key.lighting:
             self._set_lighting(program, key)
         for i, unit in enumerate(key.units):
@@ -304,7 +338,6 @@ class Renderer:
 
     def _set_unit(self, program, i):
         unit = self.ctx.state.texture.units[i]
-        _write(program, "u_texmat" + str(i), self.ctx.texture_stacks[i].top.T)
         _write(program, f"u_object_plane{i}", unit.object_plane)
         _write(program, f"u_eye_plane{i}", unit.eye_plane)
         _write(program, f"u_env_color{i}", unit.env.color)
@@ -317,7 +350,7 @@ class Renderer:
         for i, unit in enumerate(key.units):
             if unit is None:
                 continue
-            tex = unit_texture(self.ctx, i)
+            tex = self.unit_texture(i)
             raw.glActiveTexture(c.GL_TEXTURE0 + i)
             raw.glBindTexture(tex.target, store.gl_texture(tex))
             store.apply_sampler(tex, self.core_wraps(tex))
@@ -453,8 +486,8 @@ def rasterized_width(size):
 
 
 def _as_vertices(data, width):
-    try:
-        return np.array(data, dtype=np.float32).reshape(-1, width)
+    try:  # fromiter: a third faster than np.array on a list of Python floats
+        return np.fromiter(data, np.float32, len(data)).reshape(-1, width)
     except (TypeError, ValueError):
         bad = next((v for v in data if not isinstance(v, (int, float, np.number))), None)
         raise TypeError(f"glVertex/glColor/glNormal/glTexCoord need numbers, got {bad!r} "

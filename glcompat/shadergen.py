@@ -14,7 +14,7 @@ from . import constants as c
 from .assembly import LINE_CLASS, POINT_CLASS, TRIANGLE_CLASS
 from . import texunits as tx
 from .state import LIGHTING_HINT, MAX_CLIP_PLANES
-from .texunits import unit_key, unit_texture
+from .texunits import unit_key
 
 PRIM_NAMES = {TRIANGLE_CLASS: "PRIM_TRIANGLES", LINE_CLASS: "PRIM_LINES", POINT_CLASS: "PRIM_POINTS"}
 COLOR_MATERIAL_CODES = {c.GL_AMBIENT: 1, c.GL_DIFFUSE: 2, c.GL_SPECULAR: 3, c.GL_EMISSION: 4,
@@ -78,7 +78,7 @@ def texture_units(ctx):
     """The UnitKey (or None) of each texture unit up to the last one that samples a texture."""
     units = [None] * len(ctx.state.texture.units)
     for i in range(len(units)):
-        tex = unit_texture(ctx, i)
+        tex = ctx.renderer.unit_texture(i)
         if tex is not None:
             units[i] = unit_key(ctx, i, tex)
     while units and units[-1] is None:

@@ -97,6 +97,9 @@ def unit_texture(ctx, i):
     from .glapi.texture import bound
 
     enables = ctx.state.texture_enables.units[i]
+    if not (enables[c.GL_TEXTURE_2D] or enables[c.GL_TEXTURE_1D] or enables[c.GL_TEXTURE_3D]
+            or enables[c.GL_TEXTURE_CUBE_MAP]):
+        return None
     for target in _PRIORITY:
         if enables[target]:
             tex = bound(ctx, target, i)

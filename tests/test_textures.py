@@ -702,3 +702,19 @@ def test_texture_parameter_queries(ctx):
     assert gl.glGetTexLevelParameteriv(c.GL_TEXTURE_2D, 0, c.GL_TEXTURE_HEIGHT) == 2
     assert gl.glGetTexLevelParameteriv(c.GL_TEXTURE_2D, 1, c.GL_TEXTURE_WIDTH) == 0
     assert gl.glGetIntegerv(c.GL_MAX_TEXTURE_UNITS) == 8
+
+
+def test_many_textures_alike_one_after_another(differential):
+    """Objects that differ only in which (same-format) texture they bind and where they are: the
+    cached shader key stays, the bindings must not."""
+    def scene(g, u):
+        ortho(g)
+        names = [make_texture(g, texels(4, 4, 3, seed=90 + i)) for i in range(4)]
+        g.glEnable(g.GL_TEXTURE_2D)
+        for i in range(12):
+            g.glBindTexture(g.GL_TEXTURE_2D, names[i % 4])
+            g.glPushMatrix()
+            g.glTranslatef(2.31 + 15 * (i % 4), 2.23 + 20 * (i // 4), 0)   # no texel edge on a pixel centre
+            textured_quad(g, 0, 0, 12.37, 16.29)
+            g.glPopMatrix()
+    differential(scene)

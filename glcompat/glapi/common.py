@@ -6,14 +6,18 @@ from .. import context as _context
 from ..errors import record
 
 
-def changing(name):
+def changing(name, affects_key=True):
     """The current context, ready for a state change by ``name``: a call between glBegin and glEnd
-    is GL_INVALID_OPERATION (returns None); otherwise pending geometry is drawn with the old state."""
+    is GL_INVALID_OPERATION (returns None); otherwise pending geometry is drawn with the old state.
+    Unless the caller says the change cannot alter the shader key (matrix calls), the renderer's
+    cached keys are dropped."""
     ctx = _context.current()
     if ctx.in_begin:
         record(ctx, c.GL_INVALID_OPERATION, name, f"{name} is not allowed between glBegin and glEnd")
         return None
     ctx.renderer.flush()
+    if affects_key:
+        ctx.renderer.keys.clear()
     return ctx
 
 

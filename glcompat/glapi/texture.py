@@ -49,10 +49,26 @@ def glGenTextures(n):
     return names[0] if int(n) == 1 else np.array(names, dtype=np.uint32)
 
 
+def _signature(tex):
+    """What of a bound texture the shader key sees: switching between textures alike keeps the key."""
+    s = tex.sampler
+    return tex.target, tex.base_format(), tex.complete(), c.GL_CLAMP in (s.wrap_s, s.wrap_t, s.wrap_r)
+
+
 def glBindTexture(target, texture):
-    ctx = changing("glBindTexture")
+    ctx = changing("glBindTexture", affects_key=False)
     if not ctx or not check_enum(ctx, "glBindTexture", target, st.TEXTURE_TARGET_CAPS, "target"):
         return
+    before = _signature(bound(ctx, target))
+    _bind(ctx, target, texture)
+    if _signature(bound(ctx, target)) != before:
+        ctx.renderer.keys.clear()
+    else:  # the key stands; only which texture is sampled changes
+        ctx.renderer.keys.pop(("tex", ctx.state.texture.active), None)
+        ctx.renderer.keys.pop("bound", None)
+
+
+def _bind(ctx, target, texture):
     name = int(texture)
     if name:
         tex = ctx.textures.objects.get(name)

@@ -14,13 +14,13 @@ def _stack(ctx):
 
 
 def glMatrixMode(mode):
-    ctx = changing("glMatrixMode")
+    ctx = changing("glMatrixMode", affects_key=False)
     if ctx and check_enum(ctx, "glMatrixMode", mode, MATRIX_MODES, "mode"):
         ctx.state.transform.matrix_mode = int(mode)
 
 
 def glLoadIdentity():
-    ctx = changing("glLoadIdentity")
+    ctx = changing("glLoadIdentity", affects_key=False)
     if ctx:
         _stack(ctx).load(np.eye(4))
 
@@ -34,7 +34,7 @@ def _matrix_arg(name, values):
 
 def _load(name):
     def call(matrix):
-        ctx = changing(name)
+        ctx = changing(name, affects_key=False)
         if ctx:
             _stack(ctx).load(_matrix_arg(name, matrix))
     call.__name__ = call.__qualname__ = name
@@ -43,7 +43,7 @@ def _load(name):
 
 def _mult(name):
     def call(matrix):
-        ctx = changing(name)
+        ctx = changing(name, affects_key=False)
         if ctx:
             _stack(ctx).mult(_matrix_arg(name, matrix))
     call.__name__ = call.__qualname__ = name
@@ -56,7 +56,7 @@ glMultMatrixf, glMultMatrixd = _mult("glMultMatrixf"), _mult("glMultMatrixd")
 
 def _transposed(name, op):
     def call(matrix):
-        ctx = changing(name)
+        ctx = changing(name, affects_key=False)
         if ctx:
             getattr(_stack(ctx), op)(_matrix_arg(name, matrix).T.copy())
     call.__name__ = call.__qualname__ = name
@@ -73,7 +73,7 @@ def _multiplier(name, build, nargs):
     def call(*args):
         if len(args) != nargs:
             raise TypeError(f"{name} takes {nargs} arguments, got {len(args)}")
-        ctx = changing(name)
+        ctx = changing(name, affects_key=False)
         if ctx:
             mat = build(*finite_numbers(ctx, name, args))
             if mat is not None:
@@ -92,7 +92,7 @@ glRotated = _multiplier("glRotated", m.rotate, 4)
 
 def _volume(name, build):
     def call(left, right, bottom, top, near, far):
-        ctx = changing(name)
+        ctx = changing(name, affects_key=False)
         if not ctx:
             return
         l, r, b, t, n, f = finite_numbers(ctx, name, (left, right, bottom, top, near, far))
@@ -110,14 +110,14 @@ glOrtho = _volume("glOrtho", m.ortho)
 
 
 def glPushMatrix():
-    ctx = changing("glPushMatrix")
+    ctx = changing("glPushMatrix", affects_key=False)
     if ctx and not _stack(ctx).push():
         record(ctx, c.GL_STACK_OVERFLOW, "glPushMatrix",
                f"the matrix stack is full ({_stack(ctx).max_depth} entries)")
 
 
 def glPopMatrix():
-    ctx = changing("glPopMatrix")
+    ctx = changing("glPopMatrix", affects_key=False)
     if ctx and not _stack(ctx).pop():
         record(ctx, c.GL_STACK_UNDERFLOW, "glPopMatrix", "the matrix stack holds only one matrix")
 
