@@ -80,8 +80,9 @@ def big_mesh(subdivisions):
     import trimesh
 
     mesh = trimesh.creation.icosphere(subdivisions=subdivisions)
-    return (np.ascontiguousarray(mesh.vertices, np.float32), np.ascontiguousarray(mesh.vertex_normals, np.float32),
-            np.ascontiguousarray(mesh.faces, np.uint32).ravel())
+    vertices = np.ascontiguousarray(mesh.vertices, np.float32)
+    normals = vertices / np.linalg.norm(vertices, axis=1, keepdims=True)   # a unit sphere's normals
+    return vertices, np.ascontiguousarray(normals, np.float32), np.ascontiguousarray(mesh.faces, np.uint32).ravel()
 
 
 def mesh_setup(g):

@@ -41,6 +41,7 @@ class Geometry:
         self.ranges = ranges
         self._vbo = None
         self._ibos = {}
+        self.pieces = {}   # flat shading? -> what Renderer._pieces made of the ranges
 
     def buffers(self, mgl, vertices, indices, flat):
         """The vertex buffer, and the index buffer for filled polygons shaded ``flat`` or not
@@ -152,13 +153,21 @@ class Renderer:
         state = self.ctx.state
         self.stats["flushes"] += 1
         self.stats["vertices"] += len(vertices)
-        drawn, pieces = self._pieces(vertices, groups)
-        if not pieces:
-            return
-        all_idx = np.concatenate([p[1] for p in pieces]) if len(pieces) > 1 else pieces[0][1]
         p = state.polygon
-        if geometry is not None and (p.mode_front, p.mode_back) == (c.GL_FILL, c.GL_FILL):
-            vbo, ibo = geometry.buffers(self.ctx.mgl, vertices, all_idx, state.lighting.shade_model == c.GL_FLAT)
+        filled = (p.mode_front, p.mode_back) == (c.GL_FILL, c.GL_FILL)
+        flat = state.lighting.shade_model == c.GL_FLAT
+        cached = geometry.pieces.get(flat) if geometry is not None and filled else None
+        if cached is None:
+            drawn, pieces = self._pieces(vertices, groups)
+            if not pieces:
+                return
+            all_idx = np.concatenate([p[1] for p in pieces]) if len(pieces) > 1 else pieces[0][1]
+            if geometry is not None and filled:   # filled: the pieces depend on the shading alone
+                geometry.pieces[flat] = (drawn, pieces, all_idx)
+        else:
+            drawn, pieces, all_idx = cached
+        if geometry is not None and filled:
+            vbo, ibo = geometry.buffers(self.ctx.mgl, vertices, all_idx, flat)
         else:
             vbo = self._vbo = self._upload(self._vbo, drawn)
             ibo = self._ibo = self._upload(self._ibo, all_idx)
