@@ -7,6 +7,7 @@
     ctx.save("out.png")
 """
 from .context import Context, create_context, current as current_context, make_current
+from .errata import BookModeWarning, book_mode
 from .errors import ContextError, GLError
 from .state import LIGHTING_HINT, TEXGEN_HINT
 
@@ -17,4 +18,4 @@ __version__ = "0.1.0"
 ERROR_CHECKING = True
 
 __all__ = ["Context", "ContextError", "GLError", "create_context", "current_context", "make_current",
-           "ERROR_CHECKING", "LIGHTING_HINT", "TEXGEN_HINT"]
+           "ERROR_CHECKING", "LIGHTING_HINT", "TEXGEN_HINT", "book_mode", "BookModeWarning"]

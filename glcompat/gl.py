@@ -4,6 +4,9 @@ A call that glcompat does not emulate is still defined, and raises NotImplemente
 itself, so a program fails at the call that needs the missing feature and never draws something
 else in silence.
 """
+import ctypes
+import sys
+
 from .constants import *  # noqa: F401,F403  (every GL enumerant, as in PyOpenGL)
 from .errors import GLError, unsupported
 from .glapi.arrays import *  # noqa: F401,F403
@@ -56,3 +59,19 @@ def _wrap_for_lists():
 
 _wrap_for_lists()
 del _name
+
+# The C type names, as PyOpenGL exports them.
+GLbyte, GLubyte, GLshort, GLushort = ctypes.c_byte, ctypes.c_ubyte, ctypes.c_short, ctypes.c_ushort
+GLint, GLuint, GLsizei, GLenum, GLbitfield = ctypes.c_int, ctypes.c_uint, ctypes.c_int, ctypes.c_uint, ctypes.c_uint
+GLfloat, GLdouble, GLclampf, GLclampd = ctypes.c_float, ctypes.c_double, ctypes.c_float, ctypes.c_double
+GLboolean = ctypes.c_ubyte
+
+__all__ = [n for n in globals() if n.startswith(("gl", "GL"))]
+
+
+def __getattr__(name):
+    """The chapter's misspelled names: an AttributeError saying the right one, or in book mode the
+    right value (see glcompat.errata)."""
+    from . import errata
+
+    return errata.module_getattr(sys.modules[__name__], name)

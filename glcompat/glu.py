@@ -221,3 +221,12 @@ def gluPartialDisk(quadric, inner, outer, slices, loops, start, sweep):
     quad.partial_disk(quadric, float(inner), float(outer), int(slices), int(loops), float(start), float(sweep))
 
 __all__ = [n for n in globals() if n.startswith(("glu", "GLU_"))]
+
+
+def __getattr__(name):
+    """The chapter's gluBuild2Dmipmaps: see glcompat.errata."""
+    import sys
+
+    from . import errata
+
+    return errata.module_getattr(sys.modules[__name__], name)

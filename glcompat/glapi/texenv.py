@@ -114,6 +114,8 @@ def _tex_gen(name, vector):
         ctx = changing(name)
         if not ctx or not check_enum(ctx, name, coord, st.TEXGEN_COORDS, "coord"):
             return
+        if pname in TEXGEN_MODES:   # the chapter's glTexGenfv(GL_S, GL_SPHERE_MAP, 0)
+            return _mode_as_pname(ctx, name, coord, pname)
         i = st.TEXGEN_COORDS.index(coord)
         unit = ctx.state.texture.units[ctx.state.texture.active]
         if pname == c.GL_TEXTURE_GEN_MODE:
@@ -144,6 +146,18 @@ def _tex_gen(name, vector):
             record(ctx, c.GL_INVALID_ENUM, name, f"pname {enum_name(pname)} is not a texgen parameter")
     call.__name__ = call.__qualname__ = name
     return call
+
+
+def _mode_as_pname(ctx, name, coord, mode):
+    from .. import errata
+
+    printed = f"{name}({enum_name(coord).split(' ')[0]}, {enum_name(mode).split(' ')[0]}, 0)"
+    correct = f"glTexGeni({enum_name(coord).split(' ')[0]}, GL_TEXTURE_GEN_MODE, {enum_name(mode).split(' ')[0]})"
+    if not errata.enabled():
+        return record(ctx, c.GL_INVALID_ENUM, name, f"pname {enum_name(mode)} is a mode, not a parameter: "
+                      f"{printed} is {correct} in GL (or call glcompat.book_mode())")
+    errata.warn_once(printed, correct)
+    glTexGeni(coord, c.GL_TEXTURE_GEN_MODE, mode)
 
 
 glTexGenf, glTexGeni, glTexGend = (_tex_gen(n, False) for n in ("glTexGenf", "glTexGeni", "glTexGend"))

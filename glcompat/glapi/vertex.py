@@ -122,8 +122,20 @@ def _end_range(ctx):
 
 # --- glVertex ----------------------------------------------------------------------------------
 
-def glVertex2f(x, y):
+def glVertex2f(x, y, *extra):
+    if extra:  # the chapter's glVertex2f(x1, y1, z1)
+        return _vertex2f_with_z(x, y, extra)
     _ext((x, y, 0.0, 1.0)); _ext(_color); _ext(_normal); _ext(_tex)
+
+
+def _vertex2f_with_z(x, y, extra):
+    from .. import errata
+
+    if not errata.enabled() or len(extra) != 1:
+        raise TypeError(f"glVertex2f takes 2 coordinates, got {2 + len(extra)}: "
+                        f"{errata.CALLS['glVertex2f'] if len(extra) == 1 else 'use glVertex3f or glVertex4f'}")
+    errata.warn_once("glVertex2f(x1, y1, z1)", "glVertex3f(x1, y1, z1)")
+    glVertex3f(x, y, extra[0])
 
 
 def glVertex3f(x, y, z):
