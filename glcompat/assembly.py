@@ -2,10 +2,12 @@
 profile draws, split the way Mesa's draw module splits them and ordered so that GL 1.x's flat-shading
 vertex is last in every primitive (the core profile's default provoking vertex).
 
-  quads       (0,1,2) (0,2,3)          smooth: the diagonal Mesa interpolates across
-              (0,1,3) (1,2,3)          flat: provoking vertex 3 last in both (the colour is constant,
-                                       so the diagonal cannot show)
-  quad strip  (2,0,3) (0,1,3) per quad provoking vertex 2j+3
+  quads       (0,1,2) (0,2,3)          smooth, when Mesa's draw module need not clip
+              (0,1,3) (1,2,3)          flat (provoking vertex 3 last in both), or when it clips
+                                       (its pipeline's decomposition); ``flat`` below selects this
+  quad strip  (0,1,3) (0,3,2) per quad when Mesa need not clip (flat: (0,1,3) (2,0,3), the
+              provoking vertex 2j+3 last), (2,0,3) (0,1,3) when it clips: the same two
+              triangles, drawn in the other order, which shows where a strip folds over itself
   polygon     (i+1, i+2, 0)            provoking vertex 0: a polygon is flat-shaded by its first vertex
   line loop   strip + (n-1, 0)         the closing segment takes vertex 0's colour
 """
@@ -31,19 +33,22 @@ INDEPENDENT_SIZE = {c.GL_POINTS: 1, c.GL_LINES: 2, c.GL_TRIANGLES: 3, c.GL_QUADS
 
 _QUAD = np.array([0, 1, 2, 0, 2, 3])
 _QUAD_FLAT = np.array([0, 1, 3, 1, 2, 3])
-_QUAD_STRIP = np.array([2, 0, 3, 0, 1, 3])
+_QUAD_STRIP = np.array([0, 1, 3, 0, 3, 2])
+_QUAD_STRIP_FLAT = np.array([0, 1, 3, 2, 0, 3])
+_QUAD_STRIP_CLIPPED = np.array([2, 0, 3, 0, 1, 3])
 
 
-def indices(mode, first, count, flat=False, elements=None):
+def indices(mode, first, count, flat=False, elements=None, clipped=False):
     """Vertex indices (uint32, flat) of the independent primitives of one range: ``count``
-    vertices from ``first``, or -- for glDrawElements -- the vertices ``elements`` lists."""
-    local = _local_indices(mode, count, flat)
+    vertices from ``first``, or -- for glDrawElements -- the vertices ``elements`` lists.
+    ``clipped``: Mesa draws the range through its clipping pipeline (see the table above)."""
+    local = _local_indices(mode, count, flat, clipped)
     if elements is not None:
         return np.asarray(elements, dtype=np.uint32)[local]
     return (local + first).astype(np.uint32)
 
 
-def _local_indices(mode, count, flat):
+def _local_indices(mode, count, flat, clipped=False):
     n = count
     if mode == c.GL_TRIANGLES:
         idx = np.arange(n - n % 3)
@@ -55,9 +60,10 @@ def _local_indices(mode, count, flat):
         i = np.arange(n - 2)
         idx = np.stack([np.zeros_like(i), i + 1, i + 2], axis=1)
     elif mode == c.GL_QUADS:
-        idx = (np.arange(n // 4)[:, None] * 4 + (_QUAD_FLAT if flat else _QUAD)).ravel()
+        idx = (np.arange(n // 4)[:, None] * 4 + (_QUAD_FLAT if flat or clipped else _QUAD)).ravel()
     elif mode == c.GL_QUAD_STRIP:
-        idx = (np.arange((n - 2) // 2)[:, None] * 2 + _QUAD_STRIP).ravel()
+        pattern = _QUAD_STRIP_CLIPPED if clipped else (_QUAD_STRIP_FLAT if flat else _QUAD_STRIP)
+        idx = (np.arange((n - 2) // 2)[:, None] * 2 + pattern).ravel()
     elif mode == c.GL_POLYGON:
         i = np.arange(n - 2)
         idx = np.stack([i + 1, i + 2, np.zeros_like(i)], axis=1)
@@ -86,15 +92,15 @@ def runs(ranges):
     return out
 
 
-def range_indices(rng, flat=False):
+def range_indices(rng, flat=False, clipped=False):
     """indices() of a range [mode, first, count] or [mode, first, count, elements]."""
-    return indices(rng[0], rng[1], rng[2], flat, rng[3] if len(rng) > 3 else None)
+    return indices(rng[0], rng[1], rng[2], flat, rng[3] if len(rng) > 3 else None, clipped)
 
 
-def run_indices(ranges, flat=False):
+def run_indices(ranges, flat=False, clipped=False):
     if len(ranges) == 1:
-        return range_indices(ranges[0], flat)
-    return np.concatenate([range_indices(r, flat) for r in ranges])
+        return range_indices(ranges[0], flat, clipped)
+    return np.concatenate([range_indices(r, flat, clipped) for r in ranges])
 
 
 def line_restarts(ranges):

@@ -8,7 +8,7 @@ with the GL calls themselves, diffed against what was last applied.
 import numpy as np
 
 from . import constants as c
-from .assembly import LINE_CLASS, POINT_CLASS, TRIANGLE_CLASS, line_restarts, run_indices, runs
+from .assembly import LINE_CLASS, POINT_CLASS, TRIANGLE_CLASS, line_restarts, range_indices, run_indices, runs
 from .glapi.vertex import BASE_FLOATS
 from .shadergen import ProgramCache, key_for, needs_eye, needs_normal
 from .state import CLIP_CAPS, TEXTURE_TARGET_CAPS
@@ -41,16 +41,16 @@ class Geometry:
         self.ranges = ranges
         self._vbo = None
         self._ibos = {}
-        self.pieces = {}   # flat shading? -> what Renderer._pieces made of the ranges
+        self.pieces = {}   # quad layout (flat, clipped) -> what Renderer._pieces made of the ranges
 
-    def buffers(self, mgl, vertices, indices, flat):
-        """The vertex buffer, and the index buffer for filled polygons shaded ``flat`` or not
-        (flat and smooth quads are split differently)."""
+    def buffers(self, mgl, vertices, indices, layout):
+        """The vertex buffer, and the index buffer for filled polygons in ``layout`` (how quads are
+        split: it depends on flat shading and on clipping)."""
         if self._vbo is None:
             self._vbo = mgl.buffer(np.ascontiguousarray(vertices).tobytes())
-        ibo = self._ibos.get(flat)
+        ibo = self._ibos.get(layout)
         if ibo is None:
-            ibo = self._ibos[flat] = mgl.buffer(np.ascontiguousarray(indices).tobytes())
+            ibo = self._ibos[layout] = mgl.buffer(np.ascontiguousarray(indices).tobytes())
         return self._vbo, ibo
 
     def release(self, renderer):
@@ -156,18 +156,19 @@ class Renderer:
         p = state.polygon
         filled = (p.mode_front, p.mode_back) == (c.GL_FILL, c.GL_FILL)
         flat = state.lighting.shade_model == c.GL_FLAT
-        cached = geometry.pieces.get(flat) if geometry is not None and filled else None
+        layout = (flat, tuple(self._quads_clipped(vertices, [r]) for _, rs in groups for r in rs))
+        cached = geometry.pieces.get(layout) if geometry is not None and filled else None
         if cached is None:
             drawn, pieces = self._pieces(vertices, groups)
             if not pieces:
                 return
             all_idx = np.concatenate([p[1] for p in pieces]) if len(pieces) > 1 else pieces[0][1]
-            if geometry is not None and filled:   # filled: the pieces depend on the shading alone
-                geometry.pieces[flat] = (drawn, pieces, all_idx)
+            if geometry is not None and filled:   # filled: the pieces depend on shading and clipping alone
+                geometry.pieces[layout] = (drawn, pieces, all_idx)
         else:
             drawn, pieces, all_idx = cached
         if geometry is not None and filled:
-            vbo, ibo = geometry.buffers(self.ctx.mgl, vertices, all_idx, flat)
+            vbo, ibo = geometry.buffers(self.ctx.mgl, vertices, all_idx, layout)
         else:
             vbo = self._vbo = self._upload(self._vbo, drawn)
             ibo = self._ibo = self._upload(self._ibo, all_idx)
@@ -219,7 +220,9 @@ class Renderer:
                         base += len(idx)
                     pieces.append((sub, idx, restart, True, facing))
             else:
-                idx = run_indices(ranges, flat)
+                # Mesa decides how to split quads per draw, that is per glBegin/glEnd range
+                idx = np.concatenate([range_indices(r, flat, self._quads_clipped(vertices, [r])) for r in ranges]) \
+                    if cls == TRIANGLE_CLASS else run_indices(ranges, flat)
                 restart = line_restarts(ranges) if cls == LINE_CLASS else None
                 pieces.append((cls, idx, restart, False, None))
         if extra:
@@ -387,6 +390,23 @@ class Renderer:
         for prefix, mat in (("u_front", lm.front), ("u_back", lm.back)):
             for f in ("ambient", "diffuse", "specular", "emission", "shininess"):
                 _write(program, f"{prefix}.{f}", getattr(mat, f))
+
+    def _quads_clipped(self, vertices, ranges):
+        """Does a draw of these quads go through Mesa's clipping pipeline?  Mesa splits quads and
+        quad strips one way when it need not clip the draw and another when it must (a vertex
+        outside the view volume, or user clip planes), which shows in smooth shading and where
+        quads are not convex (see assembly); glcompat decides the same way."""
+        rows = [np.arange(r[1], r[1] + r[2]) if len(r) < 4 else r[3] for r in ranges
+                if r[0] in (c.GL_QUADS, c.GL_QUAD_STRIP)]
+        if not rows:
+            return False
+        if any(self.ctx.state.enable.caps[cap] for cap in CLIP_CAPS):
+            return True
+        stacks = self.ctx.stacks
+        mvp = stacks[c.GL_PROJECTION].top @ stacks[c.GL_MODELVIEW].top
+        clip = vertices[np.concatenate(rows), :4].astype(np.float64) @ mvp.T
+        w = clip[:, 3:4]
+        return bool((np.abs(clip[:, :3]) > w).any())
 
     def _stipple_counters(self, vertices, segments, restart):
         """Stippled lines as independent segments, each with its own two vertices carrying the

@@ -19,7 +19,7 @@ _EDGE_ORDER = [2, 0, 1]
 
 def triangles_with_edge_flags(mode, first, count, elements=None):
     """(triangles (n, 3) of vertex indices, edge flags (n, 3)) for one fill-class range."""
-    tris = indices(mode, first, count, True, elements).reshape(-1, 3)
+    tris = indices(mode, first, count, True, elements, clipped=True).reshape(-1, 3)  # the pipeline's split
     n = len(tris)
     if mode == c.GL_QUADS:
         flags = np.tile(_QUAD_FLAGS, (n // 2, 1))
