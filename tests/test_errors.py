@@ -1,5 +1,6 @@
 """Every error path: the GL error each bad call sets (as the GL 1.5 spec says, and as Mesa does),
 GLError in checking mode, NotImplementedError for what glcompat does not emulate."""
+import numpy as np
 import pytest
 
 import glcompat
@@ -161,3 +162,70 @@ def test_python_type_errors(ctx, call):
     gl.glEnd()
     img = ctx.read_pixels()
     assert tuple(img[60, 2]) == (0, 255, 0, 255) and not img[2, 60].any()
+
+
+def _clean_frame_is_clean(ctx):
+    """After bad input, a plain frame draws as on a fresh context."""
+    gl.glMatrixMode(c.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glMatrixMode(c.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glViewport(0, 0, 64, 64)
+    gl.glClearColor(0, 0, 0, 0)
+    gl.glClear(c.GL_COLOR_BUFFER_BIT)
+    gl.glBegin(c.GL_TRIANGLES)
+    gl.glColor3f(0, 1, 0)
+    gl.glVertex2f(-1, -1); gl.glVertex2f(1, -1); gl.glVertex2f(-1, 1)
+    gl.glEnd()
+    img = ctx.read_pixels()
+    assert tuple(img[60, 2]) == (0, 255, 0, 255) and not img[2, 60].any()
+    assert np.isfinite(img).all()
+
+
+NAN, INF = float("nan"), float("inf")
+BAD_DRAWS = {
+    "nan_vertex": lambda: (gl.glBegin(c.GL_TRIANGLES), gl.glVertex3f(NAN, 0, 0), gl.glVertex3f(1, 0, 0),
+                           gl.glVertex3f(0, 1, 0), gl.glEnd()),
+    "inf_vertex": lambda: (gl.glBegin(c.GL_QUADS), gl.glVertex2f(INF, 0), gl.glVertex2f(1, -INF), gl.glVertex2f(1, 1),
+                           gl.glVertex2f(0, 1), gl.glEnd()),
+    "nan_color": lambda: (gl.glBegin(c.GL_TRIANGLES), gl.glColor3f(NAN, 0.5, INF), gl.glVertex2f(0, 0),
+                          gl.glVertex2f(1, 0), gl.glVertex2f(0, 1), gl.glEnd()),
+    "nan_matrix": lambda: (gl.glLoadMatrixf([NAN] * 16), gl.glRectf(0, 0, 1, 1)),
+    "inf_rotate": lambda: (gl.glRotatef(INF, 0, 0, 1), gl.glRectf(0, 0, 1, 1)),
+    "singular_modelview": lambda: (gl.glScalef(0, 0, 0), gl.glRectf(0, 0, 1, 1)),
+    "zero_viewport": lambda: (gl.glViewport(0, 0, 0, 0), gl.glRectf(-1, -1, 1, 1)),
+    "huge_viewport": lambda: (gl.glViewport(-100000, -100000, 10 ** 9, 10 ** 9), gl.glRectf(-1, -1, 1, 1)),
+    "nan_fog_and_depth": lambda: (gl.glEnable(c.GL_FOG), gl.glFogf(c.GL_FOG_START, NAN), gl.glRectf(0, 0, 1, 1),
+                                  gl.glDisable(c.GL_FOG)),
+}
+
+
+@pytest.mark.parametrize("name", sorted(BAD_DRAWS))
+def test_bad_numbers_never_damage_later_frames(ctx, name):
+    try:
+        BAD_DRAWS[name]()
+        ctx.read_pixels()
+    except (glcompat.GLError, TypeError, ValueError):
+        pass  # a clear error is fine too; a crash or a hang is not
+    _clean_frame_is_clean(ctx)
+
+
+BAD_TYPES = [
+    lambda: (gl.glBegin(c.GL_POINTS), gl.glVertex3fv("abc"), gl.glEnd()), lambda: gl.glColor4fv(None), lambda: gl.glLoadMatrixd(np.zeros((3, 3))),
+    lambda: gl.glMultMatrixf("x" * 16), lambda: gl.glLightfv(c.GL_LIGHT0, c.GL_POSITION, (1, 2)),
+    lambda: gl.glTexImage2D(c.GL_TEXTURE_2D, 0, c.GL_RGB, 2, 2, 0, c.GL_RGB, c.GL_UNSIGNED_BYTE, ["a"] * 12),
+    lambda: gl.glClipPlane(c.GL_CLIP_PLANE0, (1, 2, 3)), lambda: gl.glFogfv(c.GL_FOG_COLOR, None),
+    lambda: gl.glViewport(None, 0, 1, 1), lambda: gl.glDrawElements(c.GL_TRIANGLES, 3, c.GL_UNSIGNED_INT, "abc"),
+]
+
+
+@pytest.mark.parametrize("call", BAD_TYPES)
+def test_python_kinds_of_bad_input(ctx, call):
+    """A clear error -- at the call, or for vertex data at the next draw (glVertex only appends) --
+    and a clean frame after it."""
+    with pytest.raises((TypeError, ValueError, glcompat.GLError)):
+        call()
+        gl.glBegin(c.GL_POINTS)
+        gl.glEnd()
+        ctx.read_pixels()
+    _clean_frame_is_clean(ctx)

@@ -1,5 +1,5 @@
 """Helpers shared by the GL entry points: the current context, the glBegin/glEnd rule, enum checks."""
-import math
+import numpy as np
 
 from .. import constants as c
 from .. import context as _context
@@ -38,13 +38,20 @@ def check_enum(ctx, name, value, allowed, what):
 
 
 def finite_numbers(ctx, name, values, what="arguments"):
-    """Floats of ``values``; TypeError for non-numbers.  Returns None (and no error) never: GL accepts
-    NaN and infinity, the callers decide what they mean."""
+    """Floats of ``values``, or TypeError for non-numbers.  NaN and infinity pass: GL takes them,
+    each caller decides what they mean."""
     try:
         return [float(v) for v in values]
     except (TypeError, ValueError):
         raise TypeError(f"{name}: {what} must be numbers, got {values!r}") from None
 
 
-def is_finite(values):
-    return all(math.isfinite(v) for v in values)
+def number_array(name, values):
+    """A float64 array of a vector argument; TypeError for None, strings and other non-numbers
+    (numpy would turn None into NaN without a word)."""
+    if values is None or isinstance(values, (str, bytes)):
+        raise TypeError(f"{name}: expected a sequence or array of numbers, got {values!r}")
+    try:
+        return np.atleast_1d(np.asarray(values, dtype=np.float64)).ravel()
+    except (TypeError, ValueError):
+        raise TypeError(f"{name}: expected a sequence or array of numbers, got {values!r}") from None

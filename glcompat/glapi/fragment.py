@@ -4,7 +4,7 @@ import numpy as np
 from .. import constants as c
 from .. import state as st
 from ..errors import record
-from .common import changing, check_enum, enum_name, finite_numbers
+from .common import changing, check_enum, enum_name, finite_numbers, number_array
 from .raster import COMPARE_FUNCS
 
 # --- fog -------------------------------------------------------------------------------------------
@@ -21,7 +21,7 @@ def _fog(name, vector, integer):
             return
         if pname not in _FOG_SIZES or (not vector and _FOG_SIZES[pname] != 1):
             return record(ctx, c.GL_INVALID_ENUM, name, f"pname {enum_name(pname)} is not accepted by {name}")
-        values = list(np.asarray(param, dtype=np.float64).ravel()) if vector else [param]
+        values = list(number_array(name, param)) if vector else [param]
         values = finite_numbers(ctx, name, values[:_FOG_SIZES[pname]])
         fog = ctx.state.fog
         if pname == c.GL_FOG_MODE:
@@ -153,7 +153,7 @@ def glClipPlane(plane, equation):
     ctx = changing("glClipPlane")
     if not ctx:
         return
-    eq = np.asarray(equation, dtype=np.float64).ravel()
+    eq = number_array("glClipPlane", equation)
     if eq.size != 4:
         raise ValueError(f"glClipPlane needs 4 coefficients, got {eq.size}")
     i = _plane_index(ctx, "glClipPlane", plane)

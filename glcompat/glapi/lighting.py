@@ -9,7 +9,7 @@ from .. import constants as c
 from .. import state as st
 from ..errors import record
 from . import vertex
-from .common import changing, check_enum, enum_name
+from .common import changing, check_enum, enum_name, number_array
 
 _COLOR_PARAMS = (c.GL_AMBIENT, c.GL_DIFFUSE, c.GL_SPECULAR)
 _LIGHT_SIZES = {c.GL_AMBIENT: 4, c.GL_DIFFUSE: 4, c.GL_SPECULAR: 4, c.GL_POSITION: 4, c.GL_SPOT_DIRECTION: 3,
@@ -33,7 +33,7 @@ def _params(name, pname, params, sizes, vector, integer, colors=()):
     if pname not in sizes or (not vector and sizes[pname] != 1):
         record(ctx, c.GL_INVALID_ENUM, name, f"pname {enum_name(pname)} is not accepted by {name}")
         return None, None
-    values = [params] if not vector else list(np.asarray(params, dtype=np.float64).ravel())
+    values = [params] if not vector else list(number_array(name, params))
     if len(values) < sizes[pname]:
         raise ValueError(f"{name}({enum_name(pname)}) needs {sizes[pname]} values, got {len(values)}")
     try:

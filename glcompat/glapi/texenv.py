@@ -5,7 +5,7 @@ import numpy as np
 from .. import constants as c
 from .. import state as st
 from ..errors import record
-from .common import changing, check_enum, enum_name, finite_numbers
+from .common import changing, check_enum, enum_name, finite_numbers, number_array
 
 ENV_MODES = (c.GL_MODULATE, c.GL_REPLACE, c.GL_DECAL, c.GL_BLEND, c.GL_ADD, c.GL_COMBINE)
 COMBINE_RGB = (c.GL_REPLACE, c.GL_MODULATE, c.GL_ADD, c.GL_ADD_SIGNED, c.GL_INTERPOLATE, c.GL_SUBTRACT,
@@ -37,7 +37,7 @@ def _tex_env(name, vector):
         if not check_enum(ctx, name, target, (c.GL_TEXTURE_ENV,), "target"):
             return
         env = _env(ctx)
-        values = finite_numbers(ctx, name, np.atleast_1d(np.asarray(param, dtype=np.float64)).ravel()
+        values = finite_numbers(ctx, name, number_array(name, param)
                                 if vector else [param])
         if pname == c.GL_TEXTURE_ENV_COLOR:
             if not vector or len(values) < 4:
@@ -129,7 +129,7 @@ def _tex_gen(name, vector):
         elif pname in (c.GL_OBJECT_PLANE, c.GL_EYE_PLANE):
             if not vector:
                 return record(ctx, c.GL_INVALID_ENUM, name, f"{enum_name(pname)} takes 4 values (the v form)")
-            plane = np.asarray(param, dtype=np.float64).ravel()
+            plane = number_array(name, param)
             if plane.size < 4:
                 raise ValueError(f"{name}({enum_name(pname)}) needs 4 values, got {plane.size}")
             plane = plane[:4]

@@ -13,7 +13,7 @@ from .. import pixels as px
 from .. import state as st
 from ..errors import record
 from ..textures import CUBE_FACES, INTERNAL_FORMATS, MIPMAP_FILTERS, Level, TextureObject
-from .common import changing, check_enum, enum_name, finite_numbers
+from .common import changing, check_enum, enum_name, finite_numbers, number_array
 
 MAX_SIZES = {c.GL_TEXTURE_1D: 16384, c.GL_TEXTURE_2D: 16384, c.GL_TEXTURE_3D: 2048,
              c.GL_TEXTURE_CUBE_MAP: 16384}
@@ -364,7 +364,7 @@ def _tex_parameter(name, vector):
             return record(ctx, c.GL_INVALID_ENUM, name, f"pname {enum_name(pname)} is not a texture parameter")
         tex = bound(ctx, target)
         field, allowed = _PARAMS[pname]
-        values = finite_numbers(ctx, name, np.atleast_1d(np.asarray(param, dtype=np.float64)).ravel()
+        values = finite_numbers(ctx, name, number_array(name, param)
                                 if vector else [param])
         if field == "border_color":
             if len(values) < 4:
