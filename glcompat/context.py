@@ -50,20 +50,24 @@ def make_current(ctx):
     return ctx
 
 
-def create_context(width=256, height=256, backend="auto"):
+def create_context(width=256, height=256, backend="auto", loader=None):
     """A new Context of ``width`` x ``height`` pixels, made current.  ``backend``: 'auto', 'egl'
-    (moderngl on headless EGL) or 'osmesa' (Mesa's OSMesa through ctypes)."""
-    ctx = Context(width, height, backend)
+    (moderngl on headless EGL) or 'osmesa' (Mesa's OSMesa through ctypes); 'window' with the
+    ``loader`` of a window's current context (glcompat.glut makes those)."""
+    ctx = Context(width, height, backend, loader)
     make_current(ctx)
     return ctx
 
 
 class Context:
-    def __init__(self, width, height, backend="auto"):
+    def __init__(self, width, height, backend="auto", loader=None):
         from .renderer import Renderer
 
         _check_size(width, height)
-        self.backend, self.loader, self._native_current = create_loader(backend)
+        if loader is not None:  # a window's context, made by its toolkit
+            self.backend, self.loader, self._native_current = backend, loader, loader.current_native
+        else:
+            self.backend, self.loader, self._native_current = create_loader(backend)
         self.mgl = moderngl.create_context(standalone=True, context=self.loader, require=330)
         self.raw = RawGL(self.loader)
         self.closed = False
@@ -162,6 +166,28 @@ class Context:
         self.raw.glPixelStorei(c.GL_PACK_ALIGNMENT, 1)
         self.raw.glReadPixels(x, y, w, h, fmt, gl_type, out.ctypes.data)
         return out
+
+    def present(self):
+        """Copy the framebuffer to the window's own (its back buffer), for a swap to show."""
+        self._check_open("present")
+        self.renderer.flush()
+        raw = self.raw
+        raw.glBindFramebuffer(c.GL_READ_FRAMEBUFFER, self._fbo)
+        raw.glBindFramebuffer(c.GL_DRAW_FRAMEBUFFER, 0)
+        raw.glDisable(c.GL_SCISSOR_TEST)
+        raw.glBlitFramebuffer(0, 0, self.width, self.height, 0, 0, self.width, self.height,
+                              c.GL_COLOR_BUFFER_BIT, c.GL_NEAREST)
+        self.renderer.rebind()
+
+    def read_window(self):
+        """The window's back buffer as an (H, W, 4) uint8 array, top row first."""
+        self._check_open("read_window")
+        out = np.empty((self.height, self.width, 4), np.uint8)
+        self.raw.glBindFramebuffer(c.GL_READ_FRAMEBUFFER, 0)
+        self.raw.glPixelStorei(c.GL_PACK_ALIGNMENT, 1)
+        self.raw.glReadPixels(0, 0, self.width, self.height, c.GL_RGBA, c.GL_UNSIGNED_BYTE, out.ctypes.data)
+        self.renderer.rebind()
+        return out[::-1].copy()
 
     def save(self, path):
         """Write the framebuffer to ``path`` as a PNG."""

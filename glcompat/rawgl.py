@@ -24,6 +24,7 @@ SIGNATURES = {
     "glBlendColor": (None, _f, _f, _f, _f), "glLogicOp": (None, _u),
     "glGenTextures": (None, _i, _p), "glDeleteTextures": (None, _i, _p), "glBindTexture": (None, _u, _u),
     "glActiveTexture": (None, _u),
+    "glBlitFramebuffer": (None, _i, _i, _i, _i, _i, _i, _i, _i, _u, _u),
     "glTexImage1D": (None, _u, _i, _i, _i, _i, _u, _u, _p),
     "glTexImage2D": (None, _u, _i, _i, _i, _i, _i, _u, _u, _p),
     "glTexImage3D": (None, _u, _i, _i, _i, _i, _i, _i, _u, _u, _p),

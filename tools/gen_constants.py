@@ -8,7 +8,7 @@ import re
 import sys
 from pathlib import Path
 
-DEFINE = re.compile(r"^#define\s+((?:GL|GLU)_[A-Za-z0-9_]+)\s+(0x[0-9A-Fa-f]+|-?\d+)[uUlL]*\s*$")
+DEFINE = re.compile(r"^#define\s+((?:GL|GLU|GLUT)_[A-Za-z0-9_]+)\s+(0x[0-9A-Fa-f]+|-?\d+)[uUlL]*\s*$")
 
 
 def collect(paths, prefix):
@@ -36,8 +36,11 @@ def main():
     gl = {k: v for k, v in gl.items() if not k.startswith("GLU_")}
     write(root / "constants.py", gl, "gl.h and glext.h")
     glu = collect([inc / "glu.h"], "GLU_")
+    glu = {k: v for k, v in glu.items() if not k.startswith("GLUT_")}
     write(root / "glu_constants.py", glu, "glu.h")
-    print(len(gl), "GL constants,", len(glu), "GLU constants")
+    glut = collect([inc / "freeglut_std.h", inc / "freeglut_ext.h"], "GLUT_")
+    write(root / "glut_constants.py", glut, "freeglut_std.h and freeglut_ext.h")
+    print(len(gl), "GL constants,", len(glu), "GLU constants,", len(glut), "GLUT constants")
 
 
 if __name__ == "__main__":

@@ -1,0 +1,491 @@
+"""``glcompat.glut``: the GLUT calls classic programs use, with GLUT's constants.
+
+Headless by default: glutCreateWindow makes an offscreen glcompat context of the window's size and
+glutMainLoop runs a given number of frames (``configure(frames=..., out=...)``, or the environment
+variables GLCOMPAT_FRAMES / GLCOMPAT_OUT), saving each as a PNG when asked, on a virtual clock of
+60 frames a second so that runs repeat exactly.  With ``configure(window=True)`` (or
+GLCOMPAT_WINDOW=1) windows are real, through glfw: a core-profile context glcompat draws into,
+double buffered, with keyboard, mouse and resize events delivered to the callbacks.
+"""
+import math
+import os
+import time
+from pathlib import Path
+
+import numpy as np
+
+from . import gl, glu
+from .glut_constants import *  # noqa: F401,F403
+from .glut_constants import (GLUT_DOWN, GLUT_ELAPSED_TIME, GLUT_INIT_WINDOW_HEIGHT, GLUT_INIT_WINDOW_WIDTH,
+                             GLUT_INIT_WINDOW_X, GLUT_INIT_WINDOW_Y, GLUT_SCREEN_HEIGHT, GLUT_SCREEN_WIDTH,
+                             GLUT_UP, GLUT_VISIBLE, GLUT_WINDOW_HEIGHT, GLUT_WINDOW_WIDTH, GLUT_WINDOW_X,
+                             GLUT_WINDOW_Y)
+
+
+class _Options:
+    def __init__(self):
+        self.frames = int(os.environ.get("GLCOMPAT_FRAMES", "1"))
+        self.out = os.environ.get("GLCOMPAT_OUT") or None
+        self.window = os.environ.get("GLCOMPAT_WINDOW", "") not in ("", "0")
+        self.seconds = None
+
+
+options = _Options()
+
+
+def configure(frames=None, out=None, window=None, seconds=None):
+    """How glutMainLoop runs: ``frames`` to draw (headless), where to save them (``out``, a folder),
+    real windows (``window=True``), or a time limit in ``seconds`` (windows)."""
+    if frames is not None:
+        options.frames = int(frames)
+    if out is not None:
+        options.out = str(out)
+    if window is not None:
+        options.window = bool(window)
+    if seconds is not None:
+        options.seconds = float(seconds)
+
+
+class Window:
+    def __init__(self, ident, title, size, position):
+        import glcompat
+
+        self.id, self.title = ident, title
+        self.width, self.height = size
+        self.x, self.y = position
+        self.callbacks = {}
+        self.redisplay = True
+        self.handle = None
+        self.frame_ms = 0.0
+        if options.window:
+            self.handle = _glfw_window(title, size, position)
+            self.context = glcompat.create_context(self.width, self.height, backend="window",
+                                                   loader=_GlfwLoader(self.handle))
+            _wire_events(self)
+        else:
+            self.context = glcompat.create_context(self.width, self.height)
+        self.shown = False
+
+    def present(self):
+        """glutSwapBuffers: the frame to the window (or kept for saving, headless)."""
+        if self.handle is not None:
+            self.context.present()
+            import glfw
+            glfw.swap_buffers(self.handle)
+
+
+_state = {"mode": 0, "size": (300, 300), "position": (-1, -1), "windows": {}, "current": None,
+          "leave": False, "timers": [], "idle": None, "start": None, "clock": 0.0, "next_id": 1}
+
+
+def _current():
+    win = _state["windows"].get(_state["current"])
+    if win is None:
+        raise RuntimeError("no current GLUT window: call glutCreateWindow first")
+    return win
+
+
+# --- initialisation and windows -------------------------------------------------------------------
+
+def glutInit(*args):
+    _state["start"] = time.perf_counter()
+    return list(args[0]) if args and isinstance(args[0], (list, tuple)) else list(args)
+
+
+def glutInitDisplayMode(mode):
+    _state["mode"] = int(mode)
+
+
+def glutInitWindowSize(width, height):
+    _state["size"] = (int(width), int(height))
+
+
+def glutInitWindowPosition(x, y):
+    _state["position"] = (int(x), int(y))
+
+
+def glutCreateWindow(title=b""):
+    if _state["start"] is None:
+        _state["start"] = time.perf_counter()
+    ident = _state["next_id"]
+    _state["next_id"] += 1
+    title = title.decode() if isinstance(title, bytes) else str(title)
+    _state["windows"][ident] = Window(ident, title, _state["size"], _state["position"])
+    _state["current"] = ident
+    return ident
+
+
+def glutDestroyWindow(window):
+    win = _state["windows"].pop(int(window), None)
+    if win is not None:
+        win.context.close()
+        if win.handle is not None:
+            import glfw
+            glfw.destroy_window(win.handle)
+    if _state["current"] == int(window):
+        _state["current"] = next(iter(_state["windows"]), None)
+
+
+def glutSetWindow(window):
+    import glcompat
+
+    _state["current"] = int(window)
+    glcompat.make_current(_current().context)
+
+
+def glutGetWindow():
+    return _state["current"] or 0
+
+
+def glutSetWindowTitle(title):
+    win = _current()
+    win.title = title.decode() if isinstance(title, bytes) else str(title)
+    if win.handle is not None:
+        import glfw
+        glfw.set_window_title(win.handle, win.title)
+
+
+def glutReshapeWindow(width, height):
+    win = _current()
+    _resize(win, int(width), int(height))
+    if win.handle is not None:
+        import glfw
+        glfw.set_window_size(win.handle, win.width, win.height)
+
+
+def glutFullScreen():
+    win = _current()
+    if win.handle is not None:
+        import glfw
+        monitor = glfw.get_primary_monitor()
+        mode = glfw.get_video_mode(monitor)
+        glfw.set_window_monitor(win.handle, monitor, 0, 0, mode.size.width, mode.size.height, mode.refresh_rate)
+    else:  # headless: the "screen" is the window's own size
+        pass
+
+
+def _resize(win, width, height):
+    win.width, win.height = max(width, 1), max(height, 1)
+    win.context.resize(win.width, win.height)
+    _reshape(win)
+
+
+def _reshape(win):
+    reshape = win.callbacks.get("reshape")
+    if reshape is not None:
+        reshape(win.width, win.height)
+    else:
+        gl.glViewport(0, 0, win.width, win.height)
+    win.redisplay = True
+
+
+# --- callbacks -------------------------------------------------------------------------------------
+
+def _register(kind):
+    def call(func):
+        _current().callbacks[kind] = func
+    call.__name__ = "glut" + kind[0].upper() + kind[1:] + "Func"
+    return call
+
+
+glutDisplayFunc = _register("display")
+glutReshapeFunc = _register("reshape")
+glutKeyboardFunc = _register("keyboard")
+glutKeyboardUpFunc = _register("keyboardUp")
+glutSpecialFunc = _register("special")
+glutSpecialUpFunc = _register("specialUp")
+glutMouseFunc = _register("mouse")
+glutMotionFunc = _register("motion")
+glutPassiveMotionFunc = _register("passiveMotion")
+glutVisibilityFunc = _register("visibility")
+glutEntryFunc = _register("entry")
+
+
+def glutIdleFunc(func):
+    _state["idle"] = func
+
+
+def glutTimerFunc(msecs, func, value):
+    _state["timers"].append((_now() + int(msecs) / 1000.0, func, value))
+
+
+def glutPostRedisplay():
+    _current().redisplay = True
+
+
+def glutSwapBuffers():
+    gl.glFlush()
+    _current().present()
+
+
+def glutLeaveMainLoop():
+    _state["leave"] = True
+
+
+def _now():
+    """Seconds since glutInit: the virtual clock headless (1/60 s a frame), the real one in windows."""
+    if options.window:
+        return time.perf_counter() - (_state["start"] or time.perf_counter())
+    return _state["clock"]
+
+
+def glutGet(what):
+    win = _state["windows"].get(_state["current"])
+    values = {
+        GLUT_ELAPSED_TIME: int(_now() * 1000),
+        GLUT_WINDOW_WIDTH: win.width if win else 0, GLUT_WINDOW_HEIGHT: win.height if win else 0,
+        GLUT_WINDOW_X: win.x if win else 0, GLUT_WINDOW_Y: win.y if win else 0,
+        GLUT_SCREEN_WIDTH: 1920, GLUT_SCREEN_HEIGHT: 1080,
+        GLUT_INIT_WINDOW_WIDTH: _state["size"][0], GLUT_INIT_WINDOW_HEIGHT: _state["size"][1],
+        GLUT_INIT_WINDOW_X: _state["position"][0], GLUT_INIT_WINDOW_Y: _state["position"][1],
+    }
+    if what not in values:
+        raise NotImplementedError(f"glutGet({what}) is not emulated")
+    return values[what]
+
+
+# --- the main loop -----------------------------------------------------------------------------------
+
+def _frame(windows):
+    now = _now()
+    due = [t for t in _state["timers"] if t[0] <= now]
+    _state["timers"] = [t for t in _state["timers"] if t[0] > now]
+    for _, func, value in sorted(due, key=lambda t: t[0]):
+        func(value)
+    for win in windows:
+        glutSetWindow(win.id)
+        if not win.shown:
+            win.shown = True
+            _reshape(win)
+            visibility = win.callbacks.get("visibility")
+            if visibility is not None:
+                visibility(GLUT_VISIBLE)
+        if win.redisplay and "display" in win.callbacks:
+            win.redisplay = False
+            t = time.perf_counter()
+            win.callbacks["display"]()
+            win.frame_ms = (time.perf_counter() - t) * 1000
+    if _state["idle"] is not None:
+        _state["idle"]()
+
+
+def glutMainLoop():
+    """Headless: draw ``options.frames`` frames (saving them to ``options.out``); with windows, run
+    until the windows close, glutLeaveMainLoop is called or ``options.seconds`` pass."""
+    _state["leave"] = False
+    if any(win.handle is not None for win in _state["windows"].values()):
+        return _window_loop()
+    out = Path(options.out) if options.out else None
+    if out is not None:
+        out.mkdir(parents=True, exist_ok=True)
+    for frame in range(options.frames):
+        _frame(list(_state["windows"].values()))
+        if out is not None:
+            for win in _state["windows"].values():
+                suffix = f"_w{win.id}" if len(_state["windows"]) > 1 else ""
+                win.context.save(out / f"frame{suffix}_{frame:04d}.png")
+        _state["clock"] += 1.0 / 60.0
+        if _state["leave"] or not _state["windows"]:
+            break
+
+
+def _window_loop():
+    import glfw
+
+    start = time.perf_counter()
+    while _state["windows"] and not _state["leave"]:
+        glfw.poll_events()
+        for win in list(_state["windows"].values()):
+            if win.handle is not None and glfw.window_should_close(win.handle):
+                glutDestroyWindow(win.id)
+        _frame(list(_state["windows"].values()))
+        if options.seconds is not None and time.perf_counter() - start > options.seconds:
+            break
+
+
+def reset():
+    """Forget every window and callback (between programs run in one process)."""
+    for ident in list(_state["windows"]):
+        glutDestroyWindow(ident)
+    _state.update({"mode": 0, "size": (300, 300), "position": (-1, -1), "current": None, "leave": False,
+                   "timers": [], "idle": None, "start": None, "clock": 0.0})
+
+
+# --- real windows (glfw) ---------------------------------------------------------------------------
+
+def _glfw_window(title, size, position):
+    import glfw
+
+    if not glfw.init():
+        raise RuntimeError("glfw could not start: is there a display (DISPLAY, or Xvfb)?")
+    glfw.window_hint(glfw.CONTEXT_VERSION_MAJOR, 3)
+    glfw.window_hint(glfw.CONTEXT_VERSION_MINOR, 3)
+    glfw.window_hint(glfw.OPENGL_PROFILE, glfw.OPENGL_CORE_PROFILE)
+    handle = glfw.create_window(size[0], size[1], title, None, None)
+    if not handle:
+        raise RuntimeError("glfw could not open a 3.3 core-profile window")
+    if position[0] >= 0:
+        glfw.set_window_pos(handle, *position)
+    glfw.make_context_current(handle)
+    return handle
+
+
+class _GlfwLoader:
+    """The moderngl loader of a glfw window's context."""
+
+    def __init__(self, handle):
+        import glfw
+
+        self.handle = handle
+        self._glfw = glfw
+
+    def load_opengl_function(self, name):
+        return self._glfw.get_proc_address(name) or 0
+
+    def __enter__(self):
+        self._glfw.make_context_current(self.handle)
+
+    def __exit__(self, *exc):
+        return None
+
+    def release(self):
+        return None
+
+    def current_native(self):
+        import ctypes
+        current = self._glfw.get_current_context()
+        return ctypes.cast(current, ctypes.c_void_p).value if current else None
+
+
+def _wire_events(win):
+    import glfw
+
+    def special_or_key(key):
+        mapping = {glfw.KEY_LEFT: GLUT_KEY_LEFT, glfw.KEY_RIGHT: GLUT_KEY_RIGHT, glfw.KEY_UP: GLUT_KEY_UP,  # noqa: F405
+                   glfw.KEY_DOWN: GLUT_KEY_DOWN, glfw.KEY_PAGE_UP: GLUT_KEY_PAGE_UP,  # noqa: F405
+                   glfw.KEY_PAGE_DOWN: GLUT_KEY_PAGE_DOWN, glfw.KEY_HOME: GLUT_KEY_HOME,  # noqa: F405
+                   glfw.KEY_END: GLUT_KEY_END, glfw.KEY_INSERT: GLUT_KEY_INSERT}  # noqa: F405
+        mapping.update({glfw.KEY_F1 + i: GLUT_KEY_F1 + i for i in range(12)})  # noqa: F405
+        return mapping.get(key)
+
+    def on_key(handle, key, scancode, action, mods):
+        x, y = (int(v) for v in glfw.get_cursor_pos(handle))
+        special = special_or_key(key)
+        if action not in (glfw.PRESS, glfw.REPEAT):
+            return
+        if special is not None and "special" in win.callbacks:
+            win.callbacks["special"](special, x, y)
+        elif key == glfw.KEY_ESCAPE and "keyboard" in win.callbacks:
+            win.callbacks["keyboard"](b"\x1b", x, y)
+        elif key in (glfw.KEY_ENTER, glfw.KEY_TAB, glfw.KEY_BACKSPACE) and "keyboard" in win.callbacks:
+            win.callbacks["keyboard"]({glfw.KEY_ENTER: b"\r", glfw.KEY_TAB: b"\t", glfw.KEY_BACKSPACE: b"\b"}[key], x, y)
+
+    def on_char(handle, codepoint):
+        if "keyboard" in win.callbacks:
+            x, y = (int(v) for v in glfw.get_cursor_pos(handle))
+            win.callbacks["keyboard"](chr(codepoint).encode("utf-8", "replace"), x, y)
+
+    def on_mouse(handle, button, action, mods):
+        if "mouse" in win.callbacks:
+            x, y = (int(v) for v in glfw.get_cursor_pos(handle))
+            glut_button = {glfw.MOUSE_BUTTON_LEFT: 0, glfw.MOUSE_BUTTON_MIDDLE: 1, glfw.MOUSE_BUTTON_RIGHT: 2}.get(button, button)
+            win.callbacks["mouse"](glut_button, GLUT_DOWN if action == glfw.PRESS else GLUT_UP, x, y)
+
+    def on_motion(handle, x, y):
+        pressed = any(glfw.get_mouse_button(handle, b) == glfw.PRESS for b in range(3))
+        func = win.callbacks.get("motion" if pressed else "passiveMotion")
+        if func is not None:
+            func(int(x), int(y))
+
+    def on_resize(handle, width, height):
+        glutSetWindow(win.id)
+        _resize(win, width, height)
+
+    glfw.set_key_callback(win.handle, on_key)
+    glfw.set_char_callback(win.handle, on_char)
+    glfw.set_mouse_button_callback(win.handle, on_mouse)
+    glfw.set_cursor_pos_callback(win.handle, on_motion)
+    glfw.set_framebuffer_size_callback(win.handle, on_resize)
+
+
+# --- the shapes -------------------------------------------------------------------------------------
+
+def _quadric(style):
+    q = glu.gluNewQuadric()
+    glu.gluQuadricDrawStyle(q, style)
+    glu.gluQuadricNormals(q, glu.GLU_SMOOTH)
+    return q
+
+
+def glutSolidSphere(radius, slices, stacks):
+    glu.gluSphere(_quadric(glu.GLU_FILL), radius, slices, stacks)
+
+
+def glutWireSphere(radius, slices, stacks):
+    glu.gluSphere(_quadric(glu.GLU_LINE), radius, slices, stacks)
+
+
+def glutSolidCone(base, height, slices, stacks):
+    q = _quadric(glu.GLU_FILL)
+    glu.gluCylinder(q, base, 0.0, height, slices, stacks)
+    glu.gluQuadricOrientation(q, glu.GLU_INSIDE)
+    glu.gluDisk(q, 0.0, base, slices, 1)
+
+
+def glutWireCone(base, height, slices, stacks):
+    glu.gluCylinder(_quadric(glu.GLU_LINE), base, 0.0, height, slices, stacks)
+
+
+_CUBE_FACES = (((-1, 0, 0), (0, 1, 2, 3)), ((0, 1, 0), (3, 2, 6, 7)), ((1, 0, 0), (7, 6, 5, 4)),
+               ((0, -1, 0), (4, 5, 1, 0)), ((0, 0, 1), (5, 6, 2, 1)), ((0, 0, -1), (7, 4, 0, 3)))
+_CUBE_CORNERS = [(-1, -1, -1), (-1, -1, 1), (-1, 1, 1), (-1, 1, -1), (1, -1, -1), (1, -1, 1), (1, 1, 1), (1, 1, -1)]
+
+
+def _cube(size, mode):
+    h = size / 2.0
+    for normal, corners in _CUBE_FACES:
+        gl.glBegin(mode)
+        gl.glNormal3f(*normal)
+        for i in corners:
+            gl.glVertex3f(*(h * v for v in _CUBE_CORNERS[i]))
+        gl.glEnd()
+
+
+def glutSolidCube(size):
+    _cube(size, gl.GL_QUADS)
+
+
+def glutWireCube(size):
+    _cube(size, gl.GL_LINE_LOOP)
+
+
+def _torus(inner, outer, sides, rings, mode):
+    for i in range(rings):
+        theta, theta1 = 2 * math.pi * i / rings, 2 * math.pi * (i + 1) / rings
+        gl.glBegin(mode)
+        for j in range(sides + 1):
+            phi = 2 * math.pi * j / sides
+            for t in (theta1, theta):
+                dist = outer + inner * math.cos(phi)
+                gl.glNormal3f(math.cos(t) * math.cos(phi), -math.sin(t) * math.cos(phi), math.sin(phi))
+                gl.glVertex3f(math.cos(t) * dist, -math.sin(t) * dist, inner * math.sin(phi))
+        gl.glEnd()
+
+
+def glutSolidTorus(innerRadius, outerRadius, nsides, rings):
+    _torus(innerRadius, outerRadius, nsides, rings, gl.GL_QUAD_STRIP)
+
+
+def glutWireTorus(innerRadius, outerRadius, nsides, rings):
+    gl.glPushAttrib(gl.GL_POLYGON_BIT)
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+    _torus(innerRadius, outerRadius, nsides, rings, gl.GL_QUAD_STRIP)
+    gl.glPopAttrib()
+
+
+def _teapot(*args):
+    raise NotImplementedError("glutSolidTeapot/glutWireTeapot: the teapot is not emulated")
+
+
+glutSolidTeapot = glutWireTeapot = _teapot
+del np
