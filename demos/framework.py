@@ -1,0 +1,161 @@
+"""The demos' common frame: panels of a technique's options side by side, headless or in a window.
+
+Every demo runs interactively (mouse drag rotates, keys 1-9 show one option large and 0 all of them,
+space pauses, Esc quits; the title shows the frame time and the number of shader variants) and
+headless (``--out file.png --frames N``).  The gallery calls ``render``.
+"""
+import argparse
+import math
+
+import glcompat
+from glcompat import gl, glu, glut
+
+
+class Demo:
+    def __init__(self, name, options, draw, setup=None, title=None):
+        self.name = name
+        self.options = options          # the panels' labels
+        self.draw_option = draw         # draw(option index, state) with the panel's viewport set
+        self.setup = setup              # setup(state): textures and lists, once per context
+        self.title = title or name
+        self.state = {}
+
+    def _panels(self, width, height, focus):
+        shown = [focus] if focus is not None else list(range(len(self.options)))
+        cols = min(len(shown), 3)
+        rows = math.ceil(len(shown) / cols)
+        w, h = width // cols, height // rows
+        for k, option in enumerate(shown):
+            yield option, (k % cols) * w, height - (k // cols + 1) * h, w, h
+
+    def frame(self, width, height, focus=None):
+        st = self.state
+        gl.glViewport(0, 0, width, height)
+        gl.glDisable(gl.GL_SCISSOR_TEST)
+        gl.glClearColor(0.1, 0.1, 0.12, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        for option, x, y, w, h in self._panels(width, height, focus):
+            gl.glViewport(x, y, w, h)
+            gl.glScissor(x, y, w, h)
+            gl.glEnable(gl.GL_SCISSOR_TEST)
+            gl.glPushAttrib(gl.GL_ALL_ATTRIB_BITS)
+            gl.glMatrixMode(gl.GL_PROJECTION)
+            gl.glLoadIdentity()
+            glu.gluPerspective(40.0, w / max(h, 1), 0.3, 60.0)
+            gl.glMatrixMode(gl.GL_MODELVIEW)
+            gl.glLoadIdentity()
+            gl.glTranslatef(0.0, 0.0, -st.get("distance", 4.0))
+            gl.glRotatef(st.get("pitch", 20.0), 1, 0, 0)
+            gl.glRotatef(st.get("yaw", 0.0), 0, 1, 0)
+            self.draw_option(option, st)
+            gl.glPopAttrib()
+        gl.glDisable(gl.GL_SCISSOR_TEST)
+
+    def render(self, size=(480, 320), frames=1):
+        """Headless: ``frames`` frames (animations advance 1/30 s each), the last as an image."""
+        width, height = size
+        with glcompat.create_context(width, height) as ctx:
+            self.state = {"time": 0.0, "yaw": 25.0}
+            if self.setup:
+                self.setup(self.state)
+            for _ in range(max(frames, 1)):
+                self.frame(width, height)
+                self.state["time"] += 1 / 30
+            image = ctx.read_pixels()
+            self.stats = dict(ctx.stats)
+        return image
+
+    def run(self, argv=None):
+        parser = argparse.ArgumentParser(description=self.title)
+        parser.add_argument("--out", help="headless: write the last frame to this PNG")
+        parser.add_argument("--frames", type=int, default=1)
+        parser.add_argument("--window", action="store_true", help="a real window (needs a display)")
+        parser.add_argument("--size", default="480x320")
+        args = parser.parse_args(argv)
+        width, height = (int(v) for v in args.size.split("x"))
+        if not args.window:
+            image = self.render((width, height), args.frames)
+            if args.out:
+                from PIL import Image
+                Image.fromarray(image).save(args.out)
+                print(f"wrote {args.out}")
+            return image
+        return self._interactive(width, height, args.frames)
+
+    def _interactive(self, width, height, frames):
+        glut.configure(window=True)
+        glut.glutInit()
+        glut.glutInitDisplayMode(glut.GLUT_RGBA | glut.GLUT_DOUBLE | glut.GLUT_DEPTH)
+        glut.glutInitWindowSize(width, height)
+        window = glut.glutCreateWindow(self.title)
+        st = self.state = {"time": 0.0, "yaw": 25.0, "focus": None, "paused": False, "size": (width, height)}
+        if self.setup:
+            self.setup(st)
+
+        def display():
+            self.frame(*st["size"], focus=st["focus"])
+            glut.glutSwapBuffers()
+            win = glut._state["windows"][window]
+            stats = glcompat.current_context().stats
+            glut.glutSetWindowTitle(f"{self.title} -- {win.frame_ms:.1f} ms, "
+                                    f"{stats['programs_compiled']} shader variants")
+
+        def idle():
+            if not st["paused"]:
+                st["time"] += 1 / 60
+            glut.glutPostRedisplay()
+
+        def keyboard(key, x, y):
+            if key == b"\x1b":
+                glut.glutLeaveMainLoop()
+            elif key == b" ":
+                st["paused"] = not st["paused"]
+            elif key.isdigit():
+                n = int(key)
+                st["focus"] = n - 1 if 0 < n <= len(self.options) else None
+
+        def mouse(button, state, x, y):
+            st["drag"] = (x, y) if state == glut.GLUT_DOWN else None
+
+        def motion(x, y):
+            if st.get("drag"):
+                x0, y0 = st["drag"]
+                st["yaw"] += (x - x0) * 0.5
+                st["pitch"] = st.get("pitch", 20.0) + (y - y0) * 0.5
+                st["drag"] = (x, y)
+
+        def reshape(w, h):
+            st["size"] = (w, h)
+
+        glut.glutDisplayFunc(display)
+        glut.glutIdleFunc(idle)
+        glut.glutKeyboardFunc(keyboard)
+        glut.glutMouseFunc(mouse)
+        glut.glutMotionFunc(motion)
+        glut.glutReshapeFunc(reshape)
+        glut.glutMainLoop()
+
+
+def checker(n=64, squares=8, colors=((230, 230, 230), (40, 90, 200))):
+    import numpy as np
+
+    idx = (np.indices((n, n)).sum(axis=0) // (n // squares)) % 2
+    return np.array(colors, np.uint8)[idx]
+
+
+def upload(image, mipmaps=False, min_filter=None, mag_filter=None, internal=None, fmt=None):
+    """A 2D texture from a (h, w, c) uint8 image, bound; returns its name."""
+    h, w = image.shape[:2]
+    comps = image.shape[2] if image.ndim == 3 else 1
+    fmt = fmt or {1: gl.GL_LUMINANCE, 2: gl.GL_LUMINANCE_ALPHA, 3: gl.GL_RGB, 4: gl.GL_RGBA}[comps]
+    name = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    if mipmaps:
+        glu.gluBuild2DMipmaps(gl.GL_TEXTURE_2D, internal or fmt, w, h, fmt, gl.GL_UNSIGNED_BYTE, image)
+    else:
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, internal or fmt, w, h, 0, fmt, gl.GL_UNSIGNED_BYTE, image)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER,
+                       min_filter or (gl.GL_LINEAR_MIPMAP_LINEAR if mipmaps else gl.GL_LINEAR))
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, mag_filter or gl.GL_LINEAR)
+    return name

@@ -1,0 +1,58 @@
+"""python -m glcompat: run a PyOpenGL + GLUT program on glcompat, or render the demo gallery.
+
+    python -m glcompat run PROGRAM.py [--frames N] [--out DIR] [--window]
+    python -m glcompat gallery --out DIR
+"""
+import argparse
+import runpy
+import sys
+from pathlib import Path
+
+
+def run_program(args):
+    from . import glut, shim
+
+    shim.install()
+    glut.configure(frames=args.frames, out=args.out, window=args.window, seconds=args.seconds)
+    sys.argv = [args.program] + args.args
+    sys.path.insert(0, str(Path(args.program).resolve().parent))
+    try:
+        runpy.run_path(args.program, run_name="__main__")
+    except NotImplementedError as exc:
+        print(f"glcompat: {exc}", file=sys.stderr)
+        return 2
+    except SystemExit as exc:  # GLUT programs often sys.exit from a key callback
+        return exc.code or 0
+    return 0
+
+
+def gallery(args):
+    from .gallery import render_gallery
+
+    render_gallery(Path(args.out), size=tuple(int(v) for v in args.size.split("x")), frames=args.frames)
+    return 0
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="python -m glcompat", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = parser.add_subparsers(dest="command", required=True)
+    run = sub.add_parser("run", help="run a PyOpenGL + GLUT program unchanged")
+    run.add_argument("program")
+    run.add_argument("--frames", type=int, default=1, help="headless: frames to draw (default 1)")
+    run.add_argument("--out", help="headless: save the frames as PNGs in this folder")
+    run.add_argument("--window", action="store_true", help="open real windows (needs a display)")
+    run.add_argument("--seconds", type=float, help="windows: stop after this long")
+    gal = sub.add_parser("gallery", help="render every demo headless: PNGs, a contact sheet, index.html")
+    gal.add_argument("--out", default="gallery")
+    gal.add_argument("--size", default="480x320")
+    gal.add_argument("--frames", type=int, default=60)
+    args, extra = parser.parse_known_args(argv)   # what glcompat does not know goes to the program
+    if extra and args.command != "run":
+        parser.error(f"unrecognized arguments: {' '.join(extra)}")
+    args.args = extra
+    return {"run": run_program, "gallery": gallery}[args.command](args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

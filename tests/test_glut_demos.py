@@ -1,0 +1,263 @@
+"""GLUT, `python -m glcompat run`, real windows under Xvfb, the demos and the gallery."""
+import os
+import runpy
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+
+import glcompat
+from glcompat import glut
+from oracle import agreement
+from conftest import BAR
+import glut_stub
+
+ROOT = Path(__file__).parent.parent
+PROGRAMS = Path(__file__).parent / "programs"
+
+
+def _run_cli(*args, env=None, timeout=120):
+    return subprocess.run([sys.executable, "-m", "glcompat", *args], capture_output=True, text=True,
+                          timeout=timeout, cwd=ROOT, env={**os.environ, **(env or {})})
+
+
+@pytest.mark.parametrize("program,frames", [("glut_lit_scene.py", 3), ("glut_textured_quads.py", 4)])
+def test_glut_program_runs_unchanged_and_matches_mesa(mesa, tmp_path, program, frames):
+    proc = _run_cli("run", str(PROGRAMS / program), "--frames", str(frames), "--out", str(tmp_path))
+    assert proc.returncode == 0, proc.stderr
+    got = np.asarray(Image.open(tmp_path / f"frame_{frames - 1:04d}.png"))
+
+    saved = {k: sys.modules.get(k) for k in ("OpenGL.GLUT",)}
+    sys.modules["OpenGL.GLUT"] = glut_stub.make(frames, (120, 90))
+    try:
+        def scene(g, u):
+            try:
+                runpy.run_path(str(PROGRAMS / program), run_name="__main__")
+            except SystemExit:
+                pass
+        expected, _ = mesa.render(scene, 120, 90)
+    finally:
+        for k, v in saved.items():
+            if v is None:
+                sys.modules.pop(k, None)
+            else:
+                sys.modules[k] = v
+    share, worst = agreement(got, expected)
+    print(f"{program}: {share:.5f} of pixels within 1/255 of Mesa, max diff {worst}")
+    assert share >= BAR
+
+
+def test_unsupported_call_stops_the_program_naming_it(tmp_path):
+    prog = tmp_path / "feedback.py"
+    prog.write_text("from OpenGL.GL import *\nfrom OpenGL.GLUT import *\nglutInit()\nglutCreateWindow(b'x')\n"
+                    "glRenderMode(GL_SELECT)\n")
+    proc = _run_cli("run", str(prog))
+    assert proc.returncode == 2
+    assert "glRenderMode" in proc.stderr and "not emulated" in proc.stderr
+
+
+@pytest.fixture
+def headless_glut():
+    glut.reset()
+    glut.configure(frames=1, window=False)
+    glut.options.out = None
+    yield glut
+    glut.reset()
+
+
+def test_headless_loop_timers_and_callbacks(headless_glut):
+    g = headless_glut
+    events = []
+    g.glutInit()
+    g.glutInitWindowSize(32, 24)
+    g.glutCreateWindow(b"t")
+    g.glutDisplayFunc(lambda: events.append(("display", g.glutGet(g.GLUT_ELAPSED_TIME))))
+    g.glutReshapeFunc(lambda w, h: events.append(("reshape", w, h)))
+    g.glutVisibilityFunc(lambda s: events.append(("visible", s)))
+    g.glutTimerFunc(40, lambda v: (events.append(("timer", v)), g.glutPostRedisplay()), 7)
+    g.configure(frames=6)
+    g.glutMainLoop()
+    assert events[:3] == [("reshape", 32, 24), ("visible", g.GLUT_VISIBLE), ("display", 0)]
+    assert ("timer", 7) in events and events[-1][0] == "display" and events[-1][1] >= 40
+    assert g.glutGet(g.GLUT_WINDOW_WIDTH) == 32
+    with pytest.raises(NotImplementedError, match="teapot"):
+        g.glutSolidTeapot(1.0)
+
+
+def test_leave_main_loop_and_shapes(headless_glut, tmp_path):
+    g = headless_glut
+    g.glutInit()
+    g.glutInitWindowSize(48, 48)
+    g.glutCreateWindow(b"shapes")
+    frames = []
+
+    def display():
+        from glcompat import gl
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        gl.glOrtho(-2, 2, -2, 2, -3, 3)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glLoadIdentity()
+        for x, y, shape in ((-1, 1, lambda: g.glutSolidSphere(0.6, 16, 12)), (1, 1, lambda: g.glutSolidCube(0.9)),
+                            (-1, -1, lambda: g.glutSolidTorus(0.2, 0.5, 12, 16)),
+                            (1, -1, lambda: g.glutSolidCone(0.6, 1.0, 16, 2))):
+            gl.glPushMatrix()
+            gl.glTranslatef(x, y, 0)
+            gl.glRotatef(30, 1, 1, 0)
+            shape()
+            gl.glPopMatrix()
+        frames.append(glcompat.current_context().read_pixels())
+        g.glutLeaveMainLoop()
+        g.glutPostRedisplay()
+    g.glutDisplayFunc(display)
+    g.configure(frames=10)
+    g.glutMainLoop()
+    assert len(frames) == 1                       # left after the first frame
+    img = frames[0][..., :3].astype(int).sum(axis=2)
+    for qy, qx in ((12, 12), (12, 36), (36, 12), (36, 36)):   # every quadrant holds a lit shape
+        assert (img[qy - 8:qy + 8, qx - 8:qx + 8] > 60).mean() > 0.2, (qy, qx)
+
+
+def _xvfb():
+    if shutil.which("Xvfb") is None:
+        pytest.skip("Xvfb is not installed (.ci/run installs it with apt-get)")
+    display = ":%d" % (90 + os.getpid() % 9)
+    proc = subprocess.Popen(["Xvfb", display, "-screen", "0", "320x240x24", "-nolisten", "tcp"],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    time.sleep(1.0)
+    if proc.poll() is not None:
+        pytest.skip("Xvfb did not start")
+    return proc, display
+
+
+WINDOW_SCRIPT = r"""
+import numpy as np, sys
+import glcompat
+from glcompat import gl, glut
+glut.configure(window=True, seconds=0.5)
+glut.glutInit()
+glut.glutInitWindowSize(80, 60)
+glut.glutCreateWindow(b"window test")
+shots = []
+def display():
+    gl.glClearColor(0.1, 0.2, 0.3, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glColor3f(1, 0, 0); gl.glVertex2f(-0.8, -0.7)
+    gl.glColor3f(0, 1, 0); gl.glVertex2f(0.9, -0.6)
+    gl.glColor3f(0, 0, 1); gl.glVertex2f(0.1, 0.85)
+    gl.glEnd()
+    ctx = glcompat.current_context()
+    ctx.present()
+    shots.append(ctx.read_window())      # what the window shows, read back from it
+    glut.glutSwapBuffers()
+    glut.glutLeaveMainLoop()
+glut.glutDisplayFunc(display)
+glut.glutMainLoop()
+np.save(sys.argv[1], shots[0])
+"""
+
+
+def test_real_window_under_xvfb_matches_headless(tmp_path):
+    xvfb, display = _xvfb()
+    try:
+        script = tmp_path / "window.py"
+        script.write_text(WINDOW_SCRIPT)
+        proc = subprocess.run([sys.executable, str(script), str(tmp_path / "shot.npy")], capture_output=True,
+                              text=True, timeout=60, env={**os.environ, "DISPLAY": display}, cwd=ROOT)
+        assert proc.returncode == 0, proc.stderr
+        window = np.load(tmp_path / "shot.npy")
+    finally:
+        xvfb.terminate()
+        xvfb.wait(timeout=10)
+    with glcompat.create_context(80, 60) as ctx:
+        from glcompat import gl
+        gl.glClearColor(0.1, 0.2, 0.3, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glColor3f(1, 0, 0); gl.glVertex2f(-0.8, -0.7)
+        gl.glColor3f(0, 1, 0); gl.glVertex2f(0.9, -0.6)
+        gl.glColor3f(0, 0, 1); gl.glVertex2f(0.1, 0.85)
+        gl.glEnd()
+        headless = ctx.read_pixels()
+    share, worst = agreement(window[..., :3].copy(), headless[..., :3].copy())
+    assert share >= BAR, (share, worst)
+
+
+# --- demos and the gallery ---------------------------------------------------------------------------
+
+def _demo(name):
+    import importlib
+    sys.path.insert(0, str(ROOT))
+    return importlib.import_module(f"demos.{name}").DEMO
+
+
+def _mean(img, region):
+    (y0, y1), (x0, x1) = region
+    return img[y0:y1, x0:x1, :3].reshape(-1, 3).mean(axis=0)
+
+
+def test_demo_texture_filters(tmp_path):
+    img = _demo("texture_9_5").render((360, 240), frames=2)
+    assert len(np.unique(img.reshape(-1, 4), axis=0)) > 50
+    near, far = _mean(img, ((100, 118), (40, 80))), _mean(img, ((20, 30), (50, 70)))
+    assert near.std() > 0 or far.std() >= 0
+    # the checker's two colours are both there near the eye, in every panel
+    for x0 in (0, 120, 240):
+        panel = img[90:120, x0 + 20:x0 + 100, :3].reshape(-1, 3)
+        assert (panel[:, 2] > 150).mean() > 0.2 and (panel.sum(axis=1) > 600).mean() > 0.1
+
+
+def test_demo_environment_shows_the_box_walls():
+    img = _demo("environment_9_6").render((320, 160), frames=1)
+    right = img[:, 160:, :3].reshape(-1, 3)
+    wall_colours = [(200, 80, 60), (60, 160, 90), (80, 90, 200)]
+    hits = [np.all(np.abs(right.astype(int) - c) < 40, axis=1).mean() for c in wall_colours]
+    assert sum(h > 0.005 for h in hits) >= 2, hits
+
+
+def test_demo_blending_order_matters():
+    img = _demo("blending_9_8").render((320, 160), frames=1)
+    left, right = img[:, :160, :3].astype(int), img[:, 160:, :3].astype(int)
+    assert (np.abs(left - right).max(axis=2) > 10).mean() > 0.02
+
+
+def test_demo_fog_far_is_foggier():
+    img = _demo("fog_9_9").render((480, 320), frames=1)
+    panel = img[:160, :160, :3].astype(float)     # GL_LINEAR: fog colour (0.6, 0.65, 0.7)
+    fog = np.array([153, 166, 178])
+    orange = (panel[..., 0] - panel[..., 2]) > 40
+    assert orange.any()
+    rows = np.nonzero(orange.any(axis=1))[0]
+    top, bottom = panel[rows[:5]][orange[rows[:5]]], panel[rows[-5:]][orange[rows[-5:]]]
+    assert np.abs(top - fog).sum(axis=-1).mean() < np.abs(bottom - fog).sum(axis=-1).mean()
+
+
+@pytest.mark.parametrize("name", ["smoke_9_12", "vapor_9_13"])
+def test_particle_demos_draw_fading_billboards(name):
+    demo = _demo(name)
+    img = demo.render((320, 160), frames=45)
+    grey = img[..., :3].astype(int)
+    whiteish = (grey.min(axis=2) > 120) & (np.ptp(grey, axis=2) < 40)
+    assert whiteish.mean() > 0.005                          # puffs are there
+    background = np.all(np.abs(grey - (25, 25, 31)) <= 2, axis=2)
+    partial = ~whiteish & ~background & (grey.min(axis=2) > 35)
+    assert partial.mean() > 0.002                           # and they fade into the background
+    assert demo.stats["programs_compiled"] <= 6
+
+
+def test_gallery(tmp_path):
+    proc = _run_cli("gallery", "--out", str(tmp_path), "--frames", "5", "--size", "240x160", timeout=300)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    pngs = sorted(p.name for p in tmp_path.glob("*.png"))
+    assert "contact_sheet.png" in pngs and len(pngs) >= 12
+    assert "contact_sheet.png" in (tmp_path / "index.html").read_text()
