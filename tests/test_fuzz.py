@@ -117,6 +117,7 @@ def test_random_call_sequences_agree_with_mesa(mesa, seq):
         except NotImplementedError:   # glMaterial between glBegin and glEnd: documented as not emulated
             assume(False)
         image = ctx.read_pixels()
-    assert codes == expected_codes, (seq, codes, expected_codes)
+    assert codes == expected_codes, f"errors {codes} != Mesa's {expected_codes} for {seq!r}"
     share, worst = agreement(image, expected_image)
-    assert share >= 0.99, (seq, share, worst)   # 24x24: at most 5 pixels of rasterization ties
+    # 24x24: at most 5 pixels of rasterization ties
+    assert share >= 0.99, f"{share:.4f} of pixels agree (max diff {worst}) for {seq!r}"

@@ -10,7 +10,8 @@ import glcompat.shim
 from oracle import agreement
 from conftest import BAR
 
-PROGRAMS = sorted(p for p in (Path(__file__).parent / "programs").glob("*.py"))
+# The GLUT programs (glut_*.py) run through `python -m glcompat run`, see test_glut_demos.
+PROGRAMS = sorted(p for p in (Path(__file__).parent / "programs").glob("*.py") if not p.name.startswith("glut_"))
 
 
 def _load(path, name):

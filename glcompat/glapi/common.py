@@ -55,3 +55,11 @@ def number_array(name, values):
         return np.atleast_1d(np.asarray(values, dtype=np.float64)).ravel()
     except (TypeError, ValueError):
         raise TypeError(f"{name}: expected a sequence or array of numbers, got {values!r}") from None
+
+
+def integer_query(values, normalized):
+    """A float query's answer as glGet*iv gives it: normalized values (colours, depth range) map
+    [0, 1] to [0, 2^31 - 1] (GL 1.5, 6.1.2), others round to the nearest integer."""
+    v = np.asarray(values, dtype=np.float64)
+    out = (np.trunc(v * 2147483647) if normalized else np.round(v)).astype(np.int32)
+    return out[()] if out.ndim == 0 else out   # one value: a numpy scalar, as PyOpenGL returns

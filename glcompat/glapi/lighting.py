@@ -9,7 +9,7 @@ from .. import constants as c
 from .. import state as st
 from ..errors import record
 from . import vertex
-from .common import changing, check_enum, enum_name, number_array
+from .common import changing, check_enum, enum_name, integer_query, number_array
 
 _COLOR_PARAMS = (c.GL_AMBIENT, c.GL_DIFFUSE, c.GL_SPECULAR)
 _LIGHT_SIZES = {c.GL_AMBIENT: 4, c.GL_DIFFUSE: 4, c.GL_SPECULAR: 4, c.GL_POSITION: 4, c.GL_SPOT_DIRECTION: 3,
@@ -180,7 +180,7 @@ def _get(name, getter, sizes, integer):
         out = np.asarray(values, dtype=np.float64)
         if integer:
             colors = pname in _COLOR_PARAMS or pname == c.GL_EMISSION
-            out = (np.trunc(out * 2147483647) if colors else np.round(out)).astype(np.int32)
+            out = integer_query(out, colors)
         else:
             out = out.astype(np.float32)
         return out if out.size > 1 else out[0]

@@ -11,11 +11,10 @@ from .. import context as _context
 from .. import matrix as m
 from ..errors import record
 from ..state import CAPS, MAX_TEXTURE_UNITS, TEXGEN_CAPS, TEXTURE_TARGET_CAPS
-from .common import changing, enum_name
+from .common import changing, enum_name, integer_query
 from .raster import MAX_ATTRIB_STACK_DEPTH, sync_current
 
 _NORMALIZED = "normalized"
-_INT_MAX = 2147483647
 
 
 def _table():
@@ -118,7 +117,7 @@ def _get(name, pname, dtype):
     if dtype == np.uint8:
         out = (values != 0).astype(np.uint8)
     elif dtype == np.int32:
-        out = (np.trunc(values * _INT_MAX) if kind == _NORMALIZED else np.round(values)).astype(np.int32)
+        out = integer_query(values, kind == _NORMALIZED)
     else:
         out = values.astype(dtype)
     return out[0] if out.size == 1 else out

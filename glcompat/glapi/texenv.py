@@ -5,7 +5,7 @@ import numpy as np
 from .. import constants as c
 from .. import state as st
 from ..errors import record
-from .common import changing, check_enum, enum_name, finite_numbers, number_array
+from .common import changing, check_enum, enum_name, finite_numbers, integer_query, number_array
 
 ENV_MODES = (c.GL_MODULATE, c.GL_REPLACE, c.GL_DECAL, c.GL_BLEND, c.GL_ADD, c.GL_COMBINE)
 COMBINE_RGB = (c.GL_REPLACE, c.GL_MODULATE, c.GL_ADD, c.GL_ADD_SIGNED, c.GL_INTERPOLATE, c.GL_SUBTRACT,
@@ -99,9 +99,7 @@ def glGetTexEnviv(target, pname):
     value = glGetTexEnvfv(target, pname)
     if value is None:
         return None
-    if pname == c.GL_TEXTURE_ENV_COLOR:
-        return np.trunc(value.astype(np.float64) * 2147483647).astype(np.int32)
-    return np.int32(value)
+    return integer_query(value, pname == c.GL_TEXTURE_ENV_COLOR)
 
 
 # --- texgen ----------------------------------------------------------------------------------------------

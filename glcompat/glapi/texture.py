@@ -13,7 +13,7 @@ from .. import pixels as px
 from .. import state as st
 from ..errors import record
 from ..textures import CUBE_FACES, INTERNAL_FORMATS, MIPMAP_FILTERS, Level, TextureObject
-from .common import changing, check_enum, enum_name, finite_numbers, number_array
+from .common import changing, check_enum, enum_name, finite_numbers, integer_query, number_array
 
 MAX_SIZES = {c.GL_TEXTURE_1D: 16384, c.GL_TEXTURE_2D: 16384, c.GL_TEXTURE_3D: 2048,
              c.GL_TEXTURE_CUBE_MAP: 16384}
@@ -499,9 +499,7 @@ def glGetTexParameteriv(target, pname):
     value = glGetTexParameterfv(target, pname)
     if value is None:
         return None
-    if pname == c.GL_TEXTURE_BORDER_COLOR:
-        return np.trunc(value.astype(np.float64) * 2147483647).astype(np.int32)
-    return np.int32(value)
+    return integer_query(value, pname == c.GL_TEXTURE_BORDER_COLOR)
 
 
 __all__ = [n for n in globals() if n.startswith("gl")]

@@ -32,41 +32,23 @@ def _matrix_arg(name, values):
         raise TypeError(f"{name}: {exc}") from None
 
 
-def _load(name):
+def _matrix_call(name, op, transpose=False):
+    """glLoadMatrix / glMultMatrix and their transpose forms: ``op`` is the stack's load or mult."""
     def call(matrix):
         ctx = changing(name, affects_key=False)
         if ctx:
-            _stack(ctx).load(_matrix_arg(name, matrix))
+            mat = _matrix_arg(name, matrix)
+            getattr(_stack(ctx), op)(mat.T.copy() if transpose else mat)
     call.__name__ = call.__qualname__ = name
     return call
 
 
-def _mult(name):
-    def call(matrix):
-        ctx = changing(name, affects_key=False)
-        if ctx:
-            _stack(ctx).mult(_matrix_arg(name, matrix))
-    call.__name__ = call.__qualname__ = name
-    return call
-
-
-glLoadMatrixf, glLoadMatrixd = _load("glLoadMatrixf"), _load("glLoadMatrixd")
-glMultMatrixf, glMultMatrixd = _mult("glMultMatrixf"), _mult("glMultMatrixd")
-
-
-def _transposed(name, op):
-    def call(matrix):
-        ctx = changing(name, affects_key=False)
-        if ctx:
-            getattr(_stack(ctx), op)(_matrix_arg(name, matrix).T.copy())
-    call.__name__ = call.__qualname__ = name
-    return call
-
-
-glLoadTransposeMatrixf = _transposed("glLoadTransposeMatrixf", "load")
-glLoadTransposeMatrixd = _transposed("glLoadTransposeMatrixd", "load")
-glMultTransposeMatrixf = _transposed("glMultTransposeMatrixf", "mult")
-glMultTransposeMatrixd = _transposed("glMultTransposeMatrixd", "mult")
+glLoadMatrixf, glLoadMatrixd = _matrix_call("glLoadMatrixf", "load"), _matrix_call("glLoadMatrixd", "load")
+glMultMatrixf, glMultMatrixd = _matrix_call("glMultMatrixf", "mult"), _matrix_call("glMultMatrixd", "mult")
+glLoadTransposeMatrixf = _matrix_call("glLoadTransposeMatrixf", "load", transpose=True)
+glLoadTransposeMatrixd = _matrix_call("glLoadTransposeMatrixd", "load", transpose=True)
+glMultTransposeMatrixf = _matrix_call("glMultTransposeMatrixf", "mult", transpose=True)
+glMultTransposeMatrixd = _matrix_call("glMultTransposeMatrixd", "mult", transpose=True)
 
 
 def _multiplier(name, build, nargs):
