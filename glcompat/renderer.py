@@ -5,6 +5,8 @@ flushes first, so one batch is one state, and consecutive ranges of one primitiv
 indexed draw call.  The raw fixed-function state (viewport, depth, culling, masks, ...) is applied
 with the GL calls themselves, diffed against what was last applied.
 """
+import math
+
 import numpy as np
 
 from . import constants as c
@@ -319,7 +321,7 @@ class Renderer:
             return
         self.keys[done] = True
         if cls == POINT_CLASS:
-            program["u_point_size"].value = rasterized_width(state.point.size)
+            program["u_point_size"].value = rasterized_point_size(state.point.size)
         if key.line_stipple:
             program["u_stipple_factor"].value = state.line.stipple_factor
             program["u_stipple_pattern"].value = state.line.stipple_pattern
@@ -507,6 +509,11 @@ def _write(program, name, value):
     if uniform is not None:  # arrays may have lost unused trailing elements
         data = np.asarray(value, dtype=np.float32).ravel()
         uniform.write(data[: uniform.array_length * uniform.dimension].tobytes())
+
+
+def rasterized_point_size(size):
+    """Aliased points: GL rounds the size to an integer; Mesa rounds halves down (2.5 draws 2)."""
+    return float(max(1, math.ceil(size - 0.5)))
 
 
 def rasterized_width(size):

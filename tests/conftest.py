@@ -1,4 +1,5 @@
-import numpy as np
+import os
+
 import pytest
 
 from oracle import MesaOracle, agreement
@@ -35,7 +36,8 @@ def differential(mesa):
             got = context.read_pixels()
             stats = dict(context.stats)
         share, worst = agreement(got, expected, tol)
-        print(f"{getattr(scene, '__name__', 'scene')}: {share:.5f} of pixels within {tol}/255, max diff {worst}")
+        test = os.environ.get("PYTEST_CURRENT_TEST", "").split(" ")[0]
+        print(f"{test}: {share:.5f} of pixels within {tol}/255, max diff {worst}")
         assert expected.any(), "the Mesa image is blank: the scene draws nothing"
         assert share >= bar, f"only {share:.4%} of pixels within {tol}/255 of Mesa (max diff {worst})"
         return got, expected, share, worst, stats

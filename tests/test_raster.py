@@ -88,7 +88,7 @@ def test_color_mask(differential):
     differential(scene)
 
 
-@pytest.mark.parametrize("size", [1.0, 2.0, 3.4, 5.6, 8.0])
+@pytest.mark.parametrize("size", [1.0, 1.5, 2.0, 2.5, 3.4, 3.5, 5.6, 8.0])
 def test_point_size(differential, size):
     def scene(gl, glu):
         _projection(gl)
@@ -101,7 +101,7 @@ def test_point_size(differential, size):
     differential(scene)
 
 
-@pytest.mark.parametrize("width", [1.0, 2.0, 3.0, 4.4])
+@pytest.mark.parametrize("width", [1.0, 1.5, 2.0, 2.5, 3.0, 4.4])
 def test_line_width(differential, width):
     def scene(gl, glu):
         _projection(gl)
