@@ -2,7 +2,7 @@
 profile draws, split the way Mesa's draw module splits them and ordered so that GL 1.x's flat-shading
 vertex is last in every primitive (the core profile's default provoking vertex).
 
-  quads       (0,1,2) (0,2,3)          smooth, when Mesa's draw module need not clip
+  quads       (0,1,2) (0,2,3)          smooth, when Mesa's draw module need not clip the quad
               (0,1,3) (1,2,3)          flat (provoking vertex 3 last in both), or when it clips
                                        (its pipeline's decomposition); ``flat`` below selects this
   quad strip  (0,1,3) (0,3,2) per quad when Mesa need not clip (flat: (0,1,3) (2,0,3), the
@@ -41,7 +41,8 @@ _QUAD_STRIP_CLIPPED = np.array([2, 0, 3, 0, 1, 3])
 def indices(mode, first, count, flat=False, elements=None, clipped=False):
     """Vertex indices (uint32, flat) of the independent primitives of one range: ``count``
     vertices from ``first``, or -- for glDrawElements -- the vertices ``elements`` lists.
-    ``clipped``: Mesa draws the range through its clipping pipeline (see the table above)."""
+    ``clipped``: per quad (or for all), whether Mesa draws it through its clipping pipeline (see
+    the table above)."""
     local = _local_indices(mode, count, flat, clipped)
     if elements is not None:
         return np.asarray(elements, dtype=np.uint32)[local]
@@ -60,10 +61,14 @@ def _local_indices(mode, count, flat, clipped=False):
         i = np.arange(n - 2)
         idx = np.stack([np.zeros_like(i), i + 1, i + 2], axis=1)
     elif mode == c.GL_QUADS:
-        idx = (np.arange(n // 4)[:, None] * 4 + (_QUAD_FLAT if flat or clipped else _QUAD)).ravel()
+        quads = n // 4
+        pattern = np.where(_per_quad(clipped, quads)[:, None] | flat, _QUAD_FLAT, _QUAD)
+        idx = (np.arange(quads)[:, None] * 4 + pattern).ravel()
     elif mode == c.GL_QUAD_STRIP:
-        pattern = _QUAD_STRIP_CLIPPED if clipped else (_QUAD_STRIP_FLAT if flat else _QUAD_STRIP)
-        idx = (np.arange((n - 2) // 2)[:, None] * 2 + pattern).ravel()
+        quads = (n - 2) // 2
+        unclipped = _QUAD_STRIP_FLAT if flat else _QUAD_STRIP
+        pattern = np.where(_per_quad(clipped, quads)[:, None], _QUAD_STRIP_CLIPPED, unclipped)
+        idx = (np.arange(quads)[:, None] * 2 + pattern).ravel()
     elif mode == c.GL_POLYGON:
         i = np.arange(n - 2)
         idx = np.stack([i + 1, i + 2, np.zeros_like(i)], axis=1)
@@ -90,6 +95,12 @@ def runs(ranges):
         else:
             out.append((cls, [rng]))
     return out
+
+
+def _per_quad(clipped, quads):
+    """``clipped`` (one flag for all, or one per quad) as a flag per quad."""
+    flags = np.asarray(clipped, dtype=bool)
+    return np.broadcast_to(flags, (quads,)) if flags.ndim == 0 else flags[:quads]
 
 
 def range_indices(rng, flat=False, clipped=False):

@@ -158,7 +158,8 @@ class Renderer:
         p = state.polygon
         filled = (p.mode_front, p.mode_back) == (c.GL_FILL, c.GL_FILL)
         flat = state.lighting.shade_model == c.GL_FLAT
-        layout = (flat, tuple(self._quads_clipped(vertices, [r]) for _, rs in groups for r in rs))
+        layout = (flat, b"".join(np.asarray(self._quads_clipped(vertices, r)).tobytes()
+                                 for _, rs in groups for r in rs))
         cached = geometry.pieces.get(layout) if geometry is not None and filled else None
         if cached is None:
             drawn, pieces = self._pieces(vertices, groups)
@@ -223,7 +224,7 @@ class Renderer:
                     pieces.append((sub, idx, restart, True, facing))
             else:
                 # Mesa decides how to split quads per draw, that is per glBegin/glEnd range
-                idx = np.concatenate([range_indices(r, flat, self._quads_clipped(vertices, [r])) for r in ranges]) \
+                idx = np.concatenate([range_indices(r, flat, self._quads_clipped(vertices, r)) for r in ranges]) \
                     if cls == TRIANGLE_CLASS else run_indices(ranges, flat)
                 restart = line_restarts(ranges) if cls == LINE_CLASS else None
                 pieces.append((cls, idx, restart, False, None))
@@ -393,22 +394,27 @@ class Renderer:
             for f in ("ambient", "diffuse", "specular", "emission", "shininess"):
                 _write(program, f"{prefix}.{f}", getattr(mat, f))
 
-    def _quads_clipped(self, vertices, ranges):
-        """Does a draw of these quads go through Mesa's clipping pipeline?  Mesa splits quads and
-        quad strips one way when it need not clip the draw and another when it must (a vertex
-        outside the view volume, or user clip planes), which shows in smooth shading and where
-        quads are not convex (see assembly); glcompat decides the same way."""
-        rows = [np.arange(r[1], r[1] + r[2]) if len(r) < 4 else r[3] for r in ranges
-                if r[0] in (c.GL_QUADS, c.GL_QUAD_STRIP)]
-        if not rows:
+    def _quads_clipped(self, vertices, rng):
+        """Which quads of a GL_QUADS or GL_QUAD_STRIP range Mesa draws through its clipping
+        pipeline: those with a vertex outside the view volume, or all when user clip planes are on.
+        It splits those (0,1,3)(1,2,3) and the others (0,1,2)(0,2,3) (quad strips likewise change
+        their triangles' order), which shows in smooth shading and where quads are not convex; see
+        assembly.  False for other ranges."""
+        mode, first, count = rng[0], rng[1], rng[2]
+        if mode not in (c.GL_QUADS, c.GL_QUAD_STRIP):
             return False
+        quads = count // 4 if mode == c.GL_QUADS else max((count - 2) // 2, 0)
         if any(self.ctx.state.enable.caps[cap] for cap in CLIP_CAPS):
-            return True
+            return np.ones(quads, bool)
+        rows = np.arange(first, first + count) if len(rng) < 4 else rng[3]
         stacks = self.ctx.stacks
         mvp = stacks[c.GL_PROJECTION].top @ stacks[c.GL_MODELVIEW].top
-        clip = vertices[np.concatenate(rows), :4].astype(np.float64) @ mvp.T
-        w = clip[:, 3:4]
-        return bool((np.abs(clip[:, :3]) > w).any())
+        clip = vertices[rows, :4].astype(np.float64) @ mvp.T
+        outside = (np.abs(clip[:, :3]) > clip[:, 3:4]).any(axis=1)
+        if mode == c.GL_QUADS:
+            return outside[: quads * 4].reshape(quads, 4).any(axis=1)
+        j = np.arange(quads) * 2
+        return outside[j] | outside[j + 1] | outside[j + 2] | outside[j + 3]
 
     def _stipple_counters(self, vertices, segments, restart):
         """Stippled lines as independent segments, each with its own two vertices carrying the
