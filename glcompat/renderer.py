@@ -23,16 +23,23 @@ _PROGRAM_POINT_SIZE = 0x8642
 
 
 class Batch:
-    __slots__ = ("data", "ranges", "units")
+    __slots__ = ("data", "ranges", "units", "fmt", "barrier")
 
     def __init__(self):
         self.data = []     # flat floats, BASE_FLOATS + 4 * units per vertex
         self.ranges = []   # [mode, first vertex, vertex count] per glBegin/glEnd
         self.units = 1     # texture coordinate sets per vertex
+        # Mesa's vertex format since its last flush: the size of each attribute (see
+        # glapi.vertex.FORMAT_ATTRIBUTES); where one grows, Mesa ends its draw, and ``barrier`` (an
+        # offset into data) keeps glcompat from merging ranges across that point.
+        self.fmt = [0] * 6
+        self.barrier = 0
 
     def clear(self):
         self.data.clear()
         self.ranges.clear()
+        self.fmt[:] = [0] * 6
+        self.barrier = 0
 
 
 class Geometry:
@@ -395,11 +402,12 @@ class Renderer:
                 _write(program, f"{prefix}.{f}", getattr(mat, f))
 
     def _quads_clipped(self, vertices, rng):
-        """Which quads of a GL_QUADS or GL_QUAD_STRIP range Mesa draws through its clipping
-        pipeline: those with a vertex outside the view volume, or all when user clip planes are on.
-        It splits those (0,1,3)(1,2,3) and the others (0,1,2)(0,2,3) (quad strips likewise change
-        their triangles' order), which shows in smooth shading and where quads are not convex; see
-        assembly.  False for other ranges."""
+        """Does Mesa draw the quads of a GL_QUADS or GL_QUAD_STRIP range through its clipping
+        pipeline?  It does for a whole draw (one glBegin/glEnd, or consecutive ones of GL_QUADS,
+        which it merges as glcompat does) when one of its vertices lies outside the view volume, or
+        when user clip planes are on.  It then splits quads (0,1,3)(1,2,3), otherwise (0,1,2)(0,2,3)
+        (quad strips likewise change their triangles' order), which shows in smooth shading and
+        where quads are not convex; see assembly.  False for other ranges."""
         mode, first, count = rng[0], rng[1], rng[2]
         if mode not in (c.GL_QUADS, c.GL_QUAD_STRIP):
             return False
@@ -409,12 +417,11 @@ class Renderer:
         rows = np.arange(first, first + count) if len(rng) < 4 else rng[3]
         stacks = self.ctx.stacks
         mvp = stacks[c.GL_PROJECTION].top @ stacks[c.GL_MODELVIEW].top
-        clip = vertices[rows, :4].astype(np.float64) @ mvp.T
-        outside = (np.abs(clip[:, :3]) > clip[:, 3:4]).any(axis=1)
-        if mode == c.GL_QUADS:
-            return outside[: quads * 4].reshape(quads, 4).any(axis=1)
-        j = np.arange(quads) * 2
-        return outside[j] | outside[j + 1] | outside[j + 2] | outside[j + 3]
+        with np.errstate(invalid="ignore", over="ignore"):   # non-finite vertices: Mesa drops them
+            clip = vertices[rows, :4].astype(np.float64) @ mvp.T
+            outside = (np.abs(clip[:, :3]) > clip[:, 3:4]).any(axis=1)
+        used = quads * 4 if mode == c.GL_QUADS else quads * 2 + 2
+        return np.full(quads, bool(outside[:used].any()))
 
     def _stipple_counters(self, vertices, segments, restart):
         """Stippled lines as independent segments, each with its own two vertices carrying the

@@ -73,7 +73,6 @@ _CORE_FORMATS = {  # (components, 16-bit?) -> (internal format, format, type)
     (4, True): (c.GL_RGBA16, c.GL_RGBA, c.GL_UNSIGNED_SHORT),
 }
 
-TARGETS_1D, TARGETS_2D, TARGETS_3D = (c.GL_TEXTURE_1D,), (c.GL_TEXTURE_2D,), (c.GL_TEXTURE_3D,)
 CUBE_FACES = tuple(c.GL_TEXTURE_CUBE_MAP_POSITIVE_X + i for i in range(6))
 MIPMAP_FILTERS = (c.GL_NEAREST_MIPMAP_NEAREST, c.GL_LINEAR_MIPMAP_NEAREST, c.GL_NEAREST_MIPMAP_LINEAR,
                   c.GL_LINEAR_MIPMAP_LINEAR)

@@ -173,7 +173,9 @@ def test_real_window_under_xvfb_matches_headless(tmp_path):
         script = tmp_path / "window.py"
         script.write_text(WINDOW_SCRIPT)
         proc = subprocess.run([sys.executable, str(script), str(tmp_path / "shot.npy")], capture_output=True,
-                              text=True, timeout=60, env={**os.environ, "DISPLAY": display}, cwd=ROOT)
+                              text=True, timeout=60, env={**os.environ, "DISPLAY": display,
+                                   "PYTHONPATH": os.pathsep.join(filter(None, [str(ROOT), os.environ.get("PYTHONPATH")]))},
+                              cwd=ROOT)
         assert proc.returncode == 0, proc.stderr
         window = np.load(tmp_path / "shot.npy")
     finally:

@@ -171,3 +171,66 @@ def test_bad_vertex_value_is_a_type_error_and_later_frames_are_clean(ctx):
     glEnd()
     img = ctx.read_pixels()
     assert (img[60, 3] == (255, 0, 0, 255)).all() and not img[3, 60].any()
+
+
+# Two smooth-shaded quads, the first reaching outside the view volume: Mesa draws consecutive
+# glBegin(GL_QUADS) blocks as one draw and splits all of its quads the clipping pipeline's way,
+# which shows because the second quad's colours differ along both diagonals.
+_CLIPPED_QUAD = [((0.486, 0.25, 0.72), (-1.3, 1.2, 0)), ((0.486, 0.25, 0.72), (0.822, -0.875, 0.637)),
+                 ((0.497, 0.438, 0.485), (-0.81, 0.448, 0.323)), ((0.399, 0.525, 0.395), (-0.536, 0.632, 0.041))]
+_INSIDE_QUAD = [((0.624, 0.636, 0.194), (0.159, 0.075, 0.362)), ((0.344, 0.283, 0.778), (-0.71, -0.383, -0.759)),
+                ((0.545, 0.917, 0.816), (0.89, 0.069, -0.274)), ((0.505, 0.887, 0.226), (-0.561, 0.436, -0.844))]
+
+
+@pytest.mark.parametrize("order", ["clipped first", "inside first", "inside alone"])
+@pytest.mark.parametrize("blocks", [1, 2])
+@pytest.mark.parametrize("between", [None, "glTexCoord2f", "glColor4f", "glVertex4f"])
+def test_quad_split_is_chosen_per_draw(differential, order, blocks, between):
+    """Mesa ends a draw where its vertex format grows (``between`` the quads: a first texture
+    coordinate, four colour components after three, a fourth coordinate), so each part decides alone."""
+    quads = {"clipped first": [_CLIPPED_QUAD, _INSIDE_QUAD], "inside first": [_INSIDE_QUAD, _CLIPPED_QUAD],
+             "inside alone": [_INSIDE_QUAD]}[order]
+
+    def scene(gl, glu):
+        gl.glBegin(gl.GL_QUADS)
+        for k, quad in enumerate(quads):
+            if k and blocks == 2:
+                gl.glEnd()
+            if k and between == "glTexCoord2f":
+                gl.glTexCoord2f(0.25, 0.5)
+            if k and blocks == 2:
+                gl.glBegin(gl.GL_QUADS)
+            for colour, vertex in quad:
+                if k and between == "glColor4f":
+                    gl.glColor4f(*colour, 1.0)
+                else:
+                    gl.glColor3f(*colour)
+                if k and between == "glVertex4f":
+                    gl.glVertex4f(*vertex, 1.0)
+                else:
+                    gl.glVertex3f(*vertex)
+        gl.glEnd()
+    differential(scene, 48, 48)
+
+
+@pytest.mark.parametrize("after", [1, 2, 3])
+def test_quad_strip_goes_on_after_its_vertex_format_grows(differential, after):
+    """A first glTexCoord after six strip vertices: Mesa draws the two quads so far and carries the
+    last edge into a new draw, which one more vertex does not complete and two more do."""
+    points = [(0.595, 0.784, 0.203), (-0.945, 0.679, -0.886), (-0.381, -0.147, -0.896), (-0.221, 0.945, 0.914),
+              (-0.693, 0.421, 0.048), (-0.27, 0.136, -0.338), (-0.518, 0.234, -0.79), (0.5, -0.6, 0.1),
+              (0.2, -0.9, 0.3)]
+
+    def scene(gl, glu):
+        gl.glBegin(gl.GL_QUAD_STRIP)
+        for k, p in enumerate(points[:6 + after]):
+            if k == 6:
+                gl.glTexCoord2f(-1.3, -1.3)
+            gl.glColor3f(k / 9, 1 - k / 9, (k % 3) / 2)
+            gl.glVertex3f(*p)
+        gl.glEnd()
+        gl.glBegin(gl.GL_TRIANGLES)   # the next primitive draws as it should
+        gl.glColor3f(0.9, 0.9, 0.1)
+        gl.glVertex2f(0.3, 0.3); gl.glVertex2f(0.9, 0.35); gl.glVertex2f(0.6, 0.95)
+        gl.glEnd()
+    differential(scene, 48, 48)

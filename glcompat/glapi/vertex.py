@@ -89,6 +89,8 @@ def glBegin(mode):
     ctx.begin_mode = mode
     ctx.begin_start = len(batch.data)
     _bind_sink(batch.data.extend)
+    global _fmt
+    _fmt = _NO_FORMAT if ctx.compiling else batch.fmt
 
 
 def glEnd():
@@ -108,16 +110,68 @@ def _end_range(ctx):
     width = vertex_floats()
     count = (len(batch.data) - start) // width
     if count < MIN_VERTICES[mode]:
-        del batch.data[start:]
+        ranges = batch.ranges   # keep vertices a range already holds (carried over by _grow)
+        del batch.data[max(start, (ranges[-1][1] + ranges[-1][2]) * width if ranges else 0):]
         return
     first = start // width
+    _add_range(batch, mode, first, count, width)
+
+
+def _add_range(batch, mode, first, count, width):
     ranges = batch.ranges
     size = INDEPENDENT_SIZE.get(mode)
     if size and ranges and ranges[-1][0] == mode and ranges[-1][2] % size == 0 \
-            and ranges[-1][1] + ranges[-1][2] == first:
-        ranges[-1][2] += count  # consecutive independent primitives: one range
+            and ranges[-1][1] + ranges[-1][2] == first and batch.barrier <= ranges[-1][1] * width:
+        ranges[-1][2] += count  # consecutive independent primitives: one range, one draw in Mesa
     else:
         ranges.append([mode, first, count])
+
+
+# --- Mesa's vertex format ---------------------------------------------------------------------
+# Mesa's immediate mode keeps a vertex format: the attributes used since its last flush, each with
+# the most components given.  When a call needs more (the first glTexCoord, glVertex3f after
+# glVertex2f, glColor4f after glColor3f), Mesa draws the vertices it has and goes on in a new draw,
+# carrying an unfinished primitive's vertices over.  That matters where a draw decides something
+# for all its primitives: how Mesa splits quads (see Renderer._quads_clipped).  glcompat ends its
+# range there too, for GL_QUADS and GL_QUAD_STRIP, and merges no ranges across the point.
+
+FORMAT_ATTRIBUTES = ("position", "colour", "normal", "texcoord 0", "fog coordinate", "texcoord 1..")
+_NO_FORMAT = [4] * len(FORMAT_ATTRIBUTES)   # while a display list is compiled: nothing to track
+_fmt = [0] * len(FORMAT_ATTRIBUTES)          # the current batch's Batch.fmt, once a call binds it
+
+
+def _grow(attr, size):
+    global _fmt
+    ctx = _context._current
+    if ctx is None:           # current values set before a context exists: nothing drawn yet
+        return
+    if ctx.compiling:
+        _fmt = _NO_FORMAT
+        return
+    batch = ctx.renderer.batch
+    _fmt = batch.fmt
+    if _fmt[attr] >= size:
+        return
+    _fmt[attr] = size
+    if not batch.data:
+        return
+    if not ctx.in_begin:
+        batch.barrier = len(batch.data)
+        return
+    width = vertex_floats()
+    start, mode = ctx.begin_start, ctx.begin_mode
+    count = (len(batch.data) - start) // width
+    done = 0
+    if mode == c.GL_QUADS:
+        done = count - count % 4
+        keep = done              # no vertex carried over
+    elif mode == c.GL_QUAD_STRIP and count >= 4:
+        done = count - count % 2
+        keep = done - 2          # the last edge starts the next draw's strip
+    if done:
+        _add_range(batch, mode, start // width, done, width)
+        ctx.begin_start = start = start + keep * width
+    batch.barrier = start
 
 
 # --- glVertex ----------------------------------------------------------------------------------
@@ -125,6 +179,8 @@ def _end_range(ctx):
 def glVertex2f(x, y, *extra):
     if extra:  # the chapter's glVertex2f(x1, y1, z1)
         return _vertex2f_with_z(x, y, extra)
+    if _fmt[0] < 2:
+        _grow(0, 2)
     _ext((x, y, 0.0, 1.0)); _ext(_color); _ext(_normal); _ext(_tex)
 
 
@@ -139,24 +195,34 @@ def _vertex2f_with_z(x, y, extra):
 
 
 def glVertex3f(x, y, z):
+    if _fmt[0] < 3:
+        _grow(0, 3)
     _ext((x, y, z, 1.0)); _ext(_color); _ext(_normal); _ext(_tex)
 
 
 def glVertex4f(x, y, z, w):
+    if _fmt[0] < 4:
+        _grow(0, 4)
     _ext((x, y, z, w)); _ext(_color); _ext(_normal); _ext(_tex)
 
 
 def glVertex2fv(v):
+    if _fmt[0] < 2:
+        _grow(0, 2)
     x, y = v
     _ext((x, y, 0.0, 1.0)); _ext(_color); _ext(_normal); _ext(_tex)
 
 
 def glVertex3fv(v):
+    if _fmt[0] < 3:
+        _grow(0, 3)
     x, y, z = v
     _ext((x, y, z, 1.0)); _ext(_color); _ext(_normal); _ext(_tex)
 
 
 def glVertex4fv(v):
+    if _fmt[0] < 4:
+        _grow(0, 4)
     x, y, z, w = v
     _ext((x, y, z, w)); _ext(_color); _ext(_normal); _ext(_tex)
 
@@ -164,44 +230,60 @@ def glVertex4fv(v):
 # --- current values ----------------------------------------------------------------------------
 
 def glColor3f(r, g, b):
+    if _fmt[1] < 3:
+        _grow(1, 3)
     global _color
     _color = (r, g, b, 1.0)
 
 
 def glColor4f(r, g, b, a):
+    if _fmt[1] < 4:
+        _grow(1, 4)
     global _color
     _color = (r, g, b, a)
 
 
 def glColor3fv(v):
+    if _fmt[1] < 3:
+        _grow(1, 3)
     global _color
     r, g, b = v
     _color = (r, g, b, 1.0)
 
 
 def glColor4fv(v):
+    if _fmt[1] < 4:
+        _grow(1, 4)
     global _color
     r, g, b, a = v
     _color = (r, g, b, a)
 
 
 def glNormal3f(x, y, z):
+    if _fmt[2] < 3:
+        _grow(2, 3)
     global _normal
     _normal = (x, y, z, _fog)
 
 
 def glNormal3fv(v):
+    if _fmt[2] < 3:
+        _grow(2, 3)
     global _normal
     x, y, z = v
     _normal = (x, y, z, _fog)
 
 
 def glTexCoord2f(s, t):
+    if _fmt[3] < 2:
+        _grow(3, 2)
     global _tex
     _tex = (s, t, 0.0, 1.0) + _tex_rest
 
 
 def glTexCoord2fv(v):
+    if _fmt[3] < 2:
+        _grow(3, 2)
     global _tex
     s, t = v
     _tex = (s, t, 0.0, 1.0) + _tex_rest
@@ -249,18 +331,23 @@ def _vertex(xyzw):
     _ext(xyzw); _ext(_color); _ext(_normal); _ext(_tex)
 
 
-def _make(name, n, conv, pad, sink, vector):
-    """One entry point of a family: ``n`` components converted by ``conv`` and padded with ``pad``."""
+def _make(name, n, conv, pad, sink, vector, attr=None):
+    """One entry point of a family: ``n`` components converted by ``conv`` and padded with ``pad``,
+    of the vertex-format attribute ``attr`` (an index into FORMAT_ATTRIBUTES)."""
     defaults = pad[n:]
     if vector:
         def call(v):
             if len(v) != n:
                 raise ValueError(f"{name} needs {n} values, got {len(v)}")
+            if attr is not None and _fmt[attr] < n:
+                _grow(attr, n)
             return sink(tuple(conv(x) for x in v) + defaults)
     else:
         def call(*args):
             if len(args) != n:
                 raise TypeError(f"{name} takes {n} arguments, got {len(args)}")
+            if attr is not None and _fmt[attr] < n:
+                _grow(attr, n)
             return sink(tuple(conv(x) for x in args) + defaults)
     call.__name__ = call.__qualname__ = name
     return call
@@ -275,6 +362,9 @@ def _multi_tex(name, n, conv, vector):
             ctx = _context.current()
             return record(ctx, c.GL_INVALID_ENUM, name,
                           f"target must be GL_TEXTURE0..GL_TEXTURE{MAX_TEXTURE_UNITS - 1}, got {target!r}")
+        attr = 5 if unit else 3
+        if _fmt[attr] < n:
+            _grow(attr, n)
         set_multi(unit, coord(*args))
     call.__name__ = call.__qualname__ = name
     return call
@@ -286,11 +376,11 @@ def _families():
         for n in (2, 3, 4):
             for vector in (False, True):
                 made[f"glVertex{n}{suffix}{'v' if vector else ''}"] = _make(
-                    f"glVertex{n}{suffix}", n, conv, (0.0, 0.0, 0.0, 1.0), _vertex, vector)
+                    f"glVertex{n}{suffix}", n, conv, (0.0, 0.0, 0.0, 1.0), _vertex, vector, 0)
         for n in (1, 2, 3, 4):
             for vector in (False, True):
                 made[f"glTexCoord{n}{suffix}{'v' if vector else ''}"] = _make(
-                    f"glTexCoord{n}{suffix}", n, conv, (0.0, 0.0, 0.0, 1.0), _set_tex, vector)
+                    f"glTexCoord{n}{suffix}", n, conv, (0.0, 0.0, 0.0, 1.0), _set_tex, vector, 3)
         for n in (1, 2, 3, 4):
             for vector in (False, True):
                 made[f"glMultiTexCoord{n}{suffix}{'v' if vector else ''}"] = _multi_tex(
@@ -299,15 +389,15 @@ def _families():
         for n in (3, 4):
             for vector in (False, True):
                 made[f"glColor{n}{suffix}{'v' if vector else ''}"] = _make(
-                    f"glColor{n}{suffix}", n, conv, (0.0, 0.0, 0.0, 1.0), _set_color, vector)
+                    f"glColor{n}{suffix}", n, conv, (0.0, 0.0, 0.0, 1.0), _set_color, vector, 1)
     for suffix in ("f", "d"):
         for vector in (False, True):
             made[f"glFogCoord{suffix}{'v' if vector else ''}"] = _make(
-                f"glFogCoord{suffix}", 1, float, (), _set_fog, vector)
+                f"glFogCoord{suffix}", 1, float, (), _set_fog, vector, 4)
     for suffix, conv in NORMAL_CONVERSIONS.items():
         for vector in (False, True):
             made[f"glNormal3{suffix}{'v' if vector else ''}"] = _make(
-                f"glNormal3{suffix}", 3, conv, (), _set_normal, vector)
+                f"glNormal3{suffix}", 3, conv, (), _set_normal, vector, 2)
     return made
 
 
