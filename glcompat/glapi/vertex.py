@@ -89,8 +89,7 @@ def glBegin(mode):
     ctx.begin_mode = mode
     ctx.begin_start = len(batch.data)
     _bind_sink(batch.data.extend)
-    global _fmt
-    _fmt = _NO_FORMAT if ctx.compiling else batch.fmt
+    _bind_format(_NO_FORMAT if ctx.compiling else batch.fmt)
 
 
 def glEnd():
@@ -140,7 +139,13 @@ _NO_FORMAT = [4] * len(FORMAT_ATTRIBUTES)   # while a display list is compiled: 
 _fmt = [0] * len(FORMAT_ATTRIBUTES)          # the current batch's Batch.fmt, once a call binds it
 
 
+def _bind_format(fmt):
+    global _fmt
+    _fmt = fmt
+
+
 def _grow(attr, size):
+    """Attribute ``attr`` needs ``size`` components, more than the vertex format has."""
     global _fmt
     ctx = _context._current
     if ctx is None:           # current values set before a context exists: nothing drawn yet
@@ -230,61 +235,61 @@ def glVertex4fv(v):
 # --- current values ----------------------------------------------------------------------------
 
 def glColor3f(r, g, b):
+    global _color
     if _fmt[1] < 3:
         _grow(1, 3)
-    global _color
     _color = (r, g, b, 1.0)
 
 
 def glColor4f(r, g, b, a):
+    global _color
     if _fmt[1] < 4:
         _grow(1, 4)
-    global _color
     _color = (r, g, b, a)
 
 
 def glColor3fv(v):
+    global _color
     if _fmt[1] < 3:
         _grow(1, 3)
-    global _color
     r, g, b = v
     _color = (r, g, b, 1.0)
 
 
 def glColor4fv(v):
+    global _color
     if _fmt[1] < 4:
         _grow(1, 4)
-    global _color
     r, g, b, a = v
     _color = (r, g, b, a)
 
 
 def glNormal3f(x, y, z):
+    global _normal
     if _fmt[2] < 3:
         _grow(2, 3)
-    global _normal
     _normal = (x, y, z, _fog)
 
 
 def glNormal3fv(v):
+    global _normal
     if _fmt[2] < 3:
         _grow(2, 3)
-    global _normal
     x, y, z = v
     _normal = (x, y, z, _fog)
 
 
 def glTexCoord2f(s, t):
+    global _tex
     if _fmt[3] < 2:
         _grow(3, 2)
-    global _tex
     _tex = (s, t, 0.0, 1.0) + _tex_rest
 
 
 def glTexCoord2fv(v):
+    global _tex
     if _fmt[3] < 2:
         _grow(3, 2)
-    global _tex
     s, t = v
     _tex = (s, t, 0.0, 1.0) + _tex_rest
 
