@@ -403,8 +403,9 @@ class Renderer:
 
     def _quads_clipped(self, vertices, rng):
         """Does Mesa draw the quads of a GL_QUADS or GL_QUAD_STRIP range through its clipping
-        pipeline?  It does for a whole draw (one glBegin/glEnd, or consecutive ones of GL_QUADS,
-        which it merges as glcompat does) when one of its vertices lies outside the view volume, or
+        pipeline?  It does for a whole draw -- one glBegin/glEnd, or consecutive ones of GL_QUADS,
+        which it merges as glcompat does, cut where its vertex format grows (glapi.vertex._grow
+        ends glcompat's ranges there too) -- when one of its vertices lies outside the view volume, or
         when user clip planes are on.  It then splits quads (0,1,3)(1,2,3), otherwise (0,1,2)(0,2,3)
         (quad strips likewise change their triangles' order), which shows in smooth shading and
         where quads are not convex; see assembly.  False for other ranges."""
