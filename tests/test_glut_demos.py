@@ -4,7 +4,6 @@ import runpy
 import shutil
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
@@ -130,13 +129,16 @@ def test_leave_main_loop_and_shapes(headless_glut, tmp_path):
 def _xvfb():
     if shutil.which("Xvfb") is None:
         pytest.skip("Xvfb is not installed (.ci/run installs it with apt-get)")
-    display = ":%d" % (90 + os.getpid() % 9)
-    proc = subprocess.Popen(["Xvfb", display, "-screen", "0", "320x240x24", "-nolisten", "tcp"],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    time.sleep(1.0)
-    if proc.poll() is not None:
+    read, write = os.pipe()   # Xvfb picks a free display and writes its number here when ready
+    proc = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0", "320x240x24", "-nolisten", "tcp"],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, pass_fds=(write,))
+    os.close(write)
+    with os.fdopen(read) as pipe:
+        number = pipe.readline().strip()   # empty when Xvfb exits first
+    if not number:
+        proc.kill()
         pytest.skip("Xvfb did not start")
-    return proc, display
+    return proc, ":" + number
 
 
 WINDOW_SCRIPT = r"""
