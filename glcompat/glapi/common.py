@@ -37,6 +37,18 @@ def check_enum(ctx, name, value, allowed, what):
     return False
 
 
+def texture_unit(ctx, name, value, what="texture"):
+    """The unit index of ``value`` (GL_TEXTURE0 + i), or None after GL_INVALID_ENUM."""
+    from ..state import MAX_TEXTURE_UNITS
+
+    unit = int(value) - c.GL_TEXTURE0
+    if 0 <= unit < MAX_TEXTURE_UNITS:
+        return unit
+    record(ctx, c.GL_INVALID_ENUM, name,
+           f"{what} must be GL_TEXTURE0..GL_TEXTURE{MAX_TEXTURE_UNITS - 1}, got {enum_name(value)}")
+    return None
+
+
 def finite_numbers(ctx, name, values, what="arguments"):
     """Floats of ``values``, or TypeError for non-numbers.  NaN and infinity pass: GL takes them,
     each caller decides what they mean."""

@@ -13,7 +13,8 @@ from .. import pixels as px
 from .. import state as st
 from ..errors import record
 from ..textures import CUBE_FACES, INTERNAL_FORMATS, MIPMAP_FILTERS, Level, TextureObject
-from .common import changing, check_enum, enum_name, finite_numbers, integer_query, number_array
+from .common import (changing, check_enum, enum_name, finite_numbers, integer_query, number_array,
+                     texture_unit)
 
 MAX_SIZES = {c.GL_TEXTURE_1D: 16384, c.GL_TEXTURE_2D: 16384, c.GL_TEXTURE_3D: 2048,
              c.GL_TEXTURE_CUBE_MAP: 16384}
@@ -423,10 +424,9 @@ def glActiveTexture(texture):
     ctx = changing("glActiveTexture")
     if not ctx:
         return
-    unit = int(texture) - c.GL_TEXTURE0
-    if not 0 <= unit < st.MAX_TEXTURE_UNITS:
-        return record(ctx, c.GL_INVALID_ENUM, "glActiveTexture",
-                      f"texture must be GL_TEXTURE0..GL_TEXTURE{st.MAX_TEXTURE_UNITS - 1}, got {enum_name(texture)}")
+    unit = texture_unit(ctx, "glActiveTexture", texture)
+    if unit is None:
+        return
     ctx.state.texture.active = unit
     ctx.stacks[c.GL_TEXTURE] = ctx.texture_stacks[unit]
 
@@ -435,10 +435,9 @@ def glClientActiveTexture(texture):
     ctx = changing("glClientActiveTexture")
     if not ctx:
         return
-    unit = int(texture) - c.GL_TEXTURE0
-    if not 0 <= unit < st.MAX_TEXTURE_UNITS:
-        return record(ctx, c.GL_INVALID_ENUM, "glClientActiveTexture",
-                      f"texture must be GL_TEXTURE0..GL_TEXTURE{st.MAX_TEXTURE_UNITS - 1}, got {enum_name(texture)}")
+    unit = texture_unit(ctx, "glClientActiveTexture", texture)
+    if unit is None:
+        return
     ctx.state.texture.client_active = unit
 
 

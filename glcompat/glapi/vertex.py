@@ -14,9 +14,10 @@ from .. import constants as c
 from .. import context as _context
 from ..assembly import INDEPENDENT_SIZE, MIN_VERTICES
 from ..errors import raise_pending, record
+from ..state import MAX_TEXTURE_UNITS
+from .common import texture_unit
 
 BASE_FLOATS = 12          # position, colour, normal and fog coordinate
-MAX_TEXTURE_UNITS = 8
 _DEFAULT_TEX = (0.0, 0.0, 0.0, 1.0)
 
 _color = (1.0, 1.0, 1.0, 1.0)
@@ -362,11 +363,9 @@ def _multi_tex(name, n, conv, vector):
     coord = _make(name, n, conv, _DEFAULT_TEX, lambda stqr: stqr, vector)
 
     def call(target, *args):
-        unit = int(target) - c.GL_TEXTURE0
-        if not 0 <= unit < MAX_TEXTURE_UNITS:
-            ctx = _context.current()
-            return record(ctx, c.GL_INVALID_ENUM, name,
-                          f"target must be GL_TEXTURE0..GL_TEXTURE{MAX_TEXTURE_UNITS - 1}, got {target!r}")
+        unit = texture_unit(_context.current(), name, target, "target")
+        if unit is None:
+            return
         attr = 5 if unit else 3
         if _fmt[attr] < n:
             _grow(attr, n)
