@@ -1,4 +1,5 @@
 """GLUT, `python -m glcompat run`, real windows under Xvfb, the demos and the gallery."""
+import inspect
 import os
 import runpy
 import shutil
@@ -141,7 +142,18 @@ def _xvfb():
     return proc, ":" + number
 
 
-WINDOW_SCRIPT = r"""
+def draw_triangle(gl):
+    """The frame both the window and the headless context draw."""
+    gl.glClearColor(0.1, 0.2, 0.3, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glColor3f(1, 0, 0); gl.glVertex2f(-0.8, -0.7)
+    gl.glColor3f(0, 1, 0); gl.glVertex2f(0.9, -0.6)
+    gl.glColor3f(0, 0, 1); gl.glVertex2f(0.1, 0.85)
+    gl.glEnd()
+
+
+WINDOW_SCRIPT = inspect.getsource(draw_triangle) + r"""
 import numpy as np, sys
 import glcompat
 from glcompat import gl, glut
@@ -151,13 +163,7 @@ glut.glutInitWindowSize(80, 60)
 glut.glutCreateWindow(b"window test")
 shots = []
 def display():
-    gl.glClearColor(0.1, 0.2, 0.3, 1.0)
-    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
-    gl.glBegin(gl.GL_TRIANGLES)
-    gl.glColor3f(1, 0, 0); gl.glVertex2f(-0.8, -0.7)
-    gl.glColor3f(0, 1, 0); gl.glVertex2f(0.9, -0.6)
-    gl.glColor3f(0, 0, 1); gl.glVertex2f(0.1, 0.85)
-    gl.glEnd()
+    draw_triangle(gl)
     ctx = glcompat.current_context()
     ctx.present()
     shots.append(ctx.read_window())      # what the window shows, read back from it
@@ -184,14 +190,7 @@ def test_real_window_under_xvfb_matches_headless(tmp_path):
         xvfb.terminate()
         xvfb.wait(timeout=10)
     with glcompat.create_context(80, 60) as ctx:
-        from glcompat import gl
-        gl.glClearColor(0.1, 0.2, 0.3, 1.0)
-        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
-        gl.glBegin(gl.GL_TRIANGLES)
-        gl.glColor3f(1, 0, 0); gl.glVertex2f(-0.8, -0.7)
-        gl.glColor3f(0, 1, 0); gl.glVertex2f(0.9, -0.6)
-        gl.glColor3f(0, 0, 1); gl.glVertex2f(0.1, 0.85)
-        gl.glEnd()
+        draw_triangle(glcompat.gl)
         headless = ctx.read_pixels()
     share, worst = agreement(window[..., :3].copy(), headless[..., :3].copy())
     assert share >= BAR, (share, worst)
