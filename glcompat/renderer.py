@@ -165,11 +165,12 @@ class Renderer:
         p = state.polygon
         filled = (p.mode_front, p.mode_back) == (c.GL_FILL, c.GL_FILL)
         flat = state.lighting.shade_model == c.GL_FLAT
-        layout = (flat, b"".join(np.asarray(self._quads_clipped(vertices, r)).tobytes()
-                                 for _, rs in groups for r in rs))
+        with np.errstate(invalid="ignore", over="ignore"):   # non-finite vertices: Mesa drops them
+            clipped = [[self._quads_clipped(vertices, r) for r in rs] for _, rs in groups]
+        layout = (flat, b"".join(np.asarray(flags).tobytes() for group in clipped for flags in group))
         cached = geometry.pieces.get(layout) if geometry is not None and filled else None
         if cached is None:
-            drawn, pieces = self._pieces(vertices, groups)
+            drawn, pieces = self._pieces(vertices, groups, clipped)
             if not pieces:
                 return
             all_idx = np.concatenate([p[1] for p in pieces]) if len(pieces) > 1 else pieces[0][1]
@@ -206,17 +207,17 @@ class Renderer:
                 _MODES[cls], vertices=len(idx), first=int(offset))
             self.stats["draw_calls"] += 1
 
-    def _pieces(self, vertices, groups):
+    def _pieces(self, vertices, groups, clipped):
         """(vertices, [(class, indices, stipple restart flags of line segments, culled on the CPU,
-        facing)]) in draw order.  Unfilled polygons are culled on the CPU, split by face where
-        two-sided lighting needs it (``facing``), and when flat-shaded add vertices recoloured by
-        their provoking one."""
+        facing)]) in draw order; ``clipped`` holds _quads_clipped of each range, group by group.
+        Unfilled polygons are culled on the CPU, split by face where two-sided lighting needs it
+        (``facing``), and when flat-shaded add vertices recoloured by their provoking one."""
         state = self.ctx.state
         flat = state.lighting.shade_model == c.GL_FLAT
         unfilled_mode = (state.polygon.mode_front, state.polygon.mode_back) != (c.GL_FILL, c.GL_FILL)
         pieces, extra = [], []
         base = len(vertices)
-        for cls, ranges in groups:
+        for (cls, ranges), group_clipped in zip(groups, clipped):
             if cls == TRIANGLE_CLASS and unfilled_mode:
                 split = state.enable.caps[c.GL_LIGHTING] and state.lighting.two_side
                 parts = unfilled(ranges, self._window_xy(vertices[:, :4].astype(np.float64)), state, split)
@@ -231,7 +232,7 @@ class Renderer:
                     pieces.append((sub, idx, restart, True, facing))
             else:
                 # Mesa decides how to split quads per draw, that is per glBegin/glEnd range
-                idx = np.concatenate([range_indices(r, flat, self._quads_clipped(vertices, r)) for r in ranges]) \
+                idx = np.concatenate([range_indices(r, flat, f) for r, f in zip(ranges, group_clipped)]) \
                     if cls == TRIANGLE_CLASS else run_indices(ranges, flat)
                 restart = line_restarts(ranges) if cls == LINE_CLASS else None
                 pieces.append((cls, idx, restart, False, None))
@@ -418,9 +419,8 @@ class Renderer:
         rows = np.arange(first, first + count) if len(rng) < 4 else rng[3]
         stacks = self.ctx.stacks
         mvp = stacks[c.GL_PROJECTION].top @ stacks[c.GL_MODELVIEW].top
-        with np.errstate(invalid="ignore", over="ignore"):   # non-finite vertices: Mesa drops them
-            clip = vertices[rows, :4].astype(np.float64) @ mvp.T
-            outside = (np.abs(clip[:, :3]) > clip[:, 3:4]).any(axis=1)
+        clip = vertices[rows, :4].astype(np.float64) @ mvp.T   # the caller silences non-finite warnings
+        outside = (np.abs(clip[:, :3]) > clip[:, 3:4]).any(axis=1)
         used = quads * 4 if mode == c.GL_QUADS else quads * 2 + 2
         return np.full(quads, bool(outside[:used].any()))
 
