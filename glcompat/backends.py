@@ -69,6 +69,10 @@ class OSMesaLoader:
     def __exit__(self, *exc):
         return None
 
+    def release_current(self):
+        """Leave the calling thread with no current OSMesa context."""
+        self._lib.OSMesaMakeCurrent(None, None, 0, 0, 0)
+
     def release(self):
         if self._handle:
             self._lib.OSMesaDestroyContext(self._handle)
@@ -78,6 +82,20 @@ class OSMesaLoader:
 def osmesa_loader():
     loader = OSMesaLoader()
     return loader, loader.current_native
+
+
+def release_current(loader):
+    """Leave the calling thread with no current native context, so that another thread may make
+    ours current (EGL and OSMesa contexts are current in one thread at a time)."""
+    own = getattr(loader, "release_current", None)
+    if own is not None:
+        return own()
+    egl = ctypes.CDLL(ctypes.util.find_library("EGL") or "libEGL.so.1")
+    egl.eglGetCurrentDisplay.restype = ctypes.c_void_p
+    egl.eglMakeCurrent.argtypes = [ctypes.c_void_p] * 4
+    display = egl.eglGetCurrentDisplay()
+    if display:
+        egl.eglMakeCurrent(display, None, None, None)
 
 
 BACKENDS = {"egl": egl_loader, "osmesa": osmesa_loader}

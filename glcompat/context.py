@@ -1,51 +1,84 @@
 """The Context: a headless core-profile GL context, its offscreen framebuffer and the emulated state.
 
-``create_context`` makes one current; ``make_current`` switches; every GL call acts on the current
-one.  The framebuffer is RGBA8 colour with a 24-bit depth / 8-bit stencil renderbuffer.
+``create_context`` makes one current; ``make_current`` switches; every GL call acts on the calling
+thread's current one.  As in GL, a context is current per thread and in one thread at a time: its
+current vertex values and open glBegin batch belong to it (``Context.immediate``), and a call from a
+thread where no context is current is a ContextError.  The framebuffer is RGBA8 colour with a 24-bit depth / 8-bit stencil renderbuffer.
 """
 import ctypes
+import threading
 
 import moderngl
 import numpy as np
 
 from . import constants as c
-from .backends import create_loader
+from .backends import create_loader, release_current
 from .errors import ContextError
 from .matrix import MatrixStack
 from .rawgl import RawGL
 from .pixels import UnpackState
 from .state import MAX_TEXTURE_UNITS, State
 from .textures import TextureStore
-
-_current = None
+from .glapi.vertex import Immediate
 
 MAX_SIZE = 16384
 
 
+class _ThreadCurrent(threading.local):
+    ctx = None   # the calling thread's current Context
+
+
+_thread = _ThreadCurrent()
+
+
+def no_context_message():
+    return (f"no current glcompat context in this thread ({threading.current_thread().name}): call "
+            "glcompat.create_context() first.  A context is current per thread, as in GL: to use one "
+            "made in another thread, call glcompat.make_current(None) there and make_current(ctx) here")
+
+
 def current():
-    """The current Context (a ContextError if there is none or it was closed)."""
-    if _current is None:
-        raise ContextError("no current glcompat context: call glcompat.create_context() first")
-    return _current
+    """The calling thread's current Context (a ContextError if there is none)."""
+    ctx = _thread.ctx
+    if ctx is None:
+        from .glapi import vertex
+
+        vertex.note_thread()   # from now on the hot path looks up this thread's context too
+        raise ContextError(no_context_message())
+    return ctx
+
+
+def current_or_none():
+    return _thread.ctx
 
 
 def make_current(ctx):
-    """Make ``ctx`` the context GL calls act on."""
-    global _current
+    """Make ``ctx`` the context the calling thread's GL calls act on (None: none).  A context is
+    current in at most one thread at a time, as in GL: a context current in another thread is a
+    ContextError until that thread releases it with make_current(None)."""
     from .glapi import vertex
 
     if ctx is not None and ctx.closed:
         raise ContextError("make_current: this context was closed")
-    if _current is ctx and ctx is not None:
+    me = threading.get_ident()
+    if ctx is not None and ctx.thread not in (None, me):
+        raise ContextError(f"make_current: this context is current in another thread ({ctx.thread_name}); "
+                           "call glcompat.make_current(None) there first")
+    old = _thread.ctx
+    if old is ctx and ctx is not None:
         ctx.activate()
         return ctx
-    if _current is not None and not _current.closed:
-        _current.renderer.flush()
-        _current.saved_current = vertex.save_current()
-    _current = ctx
+    if old is not None:
+        if not old.closed:
+            old.renderer.flush()
+            if ctx is None:
+                old.release_native()
+        old.thread = None
+    _thread.ctx = ctx
+    vertex.bind(ctx.immediate if ctx is not None else None)
     if ctx is not None:
+        ctx.thread, ctx.thread_name = me, threading.current_thread().name
         ctx.activate()
-        vertex.restore_current(ctx.saved_current)
         ctx.renderer.rebind()
     return ctx
 
@@ -94,8 +127,8 @@ class Context:
         self.list_depth = 0
         self.begin_mode = None
         self.begin_start = 0
-        self.saved_current = ((1.0, 1.0, 1.0, 1.0), (0.0, 0.0, 1.0), (0.0, 0.0, 0.0, 1.0), 0.0,
-                              ((0.0, 0.0, 0.0, 1.0),) * (MAX_TEXTURE_UNITS - 1))
+        self.immediate = Immediate(self)   # current vertex values, and where glVertex puts vertices
+        self.thread, self.thread_name = None, ""   # the thread this context is current in
         self._fbo, self._rbos = None, ()
         self._make_framebuffer()
         self.renderer = Renderer(self)
@@ -107,6 +140,11 @@ class Context:
         if native != self._native or native is None:
             self.loader.__enter__()
             self._native = self._native_current()
+
+    def release_native(self):
+        """No native context current in the calling thread (make_current(None))."""
+        release_current(self.loader)
+        self._native = None
 
     # --- framebuffer -------------------------------------------------------------------------
 
@@ -147,7 +185,7 @@ class Context:
     def _check_open(self, what):
         if self.closed:
             raise ContextError(f"{what}: this context was closed")
-        if _current is not self:
+        if _thread.ctx is not self:
             make_current(self)
 
     def read_pixels(self):
@@ -214,19 +252,22 @@ class Context:
         return self.renderer.stats
 
     def close(self):
-        global _current
+        """Free the context's GL objects.  From the thread it is current in, or from any thread when
+        it is current in none."""
         if self.closed:
             return
-        if _current is self:
-            self.renderer.batch.clear()
+        if self.thread not in (None, threading.get_ident()):
+            raise ContextError(f"close: this context is current in another thread ({self.thread_name})")
+        mine = _thread.ctx is self
+        self.renderer.batch.clear()
         self.loader.__enter__()
         self._free_framebuffer()
         self.renderer.release()
         self.mgl.release()
         self.loader.release()
         self.closed = True
-        if _current is self:
-            _current = None
+        if mine:
+            make_current(None)
 
     def __enter__(self):
         return self

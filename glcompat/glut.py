@@ -348,6 +348,9 @@ class _GlfwLoader:
     def __exit__(self, *exc):
         return None
 
+    def release_current(self):
+        self._glfw.make_context_current(None)
+
     def release(self):
         return None
 

@@ -139,3 +139,122 @@ def test_many_contexts_do_not_leak():
         with glcompat.create_context(64, 64) as ctx:
             _triangle()
             ctx.read_pixels()
+
+
+# --- per-context state and the thread rule -------------------------------------------------------
+
+def _vertices(*points):
+    for x, y in points:
+        gl.glVertex2f(x, y)
+
+
+def test_switching_inside_begin_keeps_each_contexts_vertices_and_colour():
+    """make_current between glBegin and glEnd: the vertices and current values belong to the
+    context they were given to, as in GL, where each context has its own."""
+    a, b = glcompat.create_context(16, 16), glcompat.create_context(16, 16)
+    glcompat.make_current(a)
+    gl.glColor3f(1, 0, 0)
+    gl.glBegin(c.GL_TRIANGLES)
+    _vertices((-1, -1), (1, -1))          # two of a's three vertices
+    glcompat.make_current(b)
+    gl.glColor3f(0, 0, 1)
+    gl.glBegin(c.GL_TRIANGLES)
+    _vertices((1, 1), (-1, 1), (1, -1))
+    gl.glEnd()
+    glcompat.make_current(a)
+    _vertices((-1, 1))
+    gl.glEnd()
+    assert list(gl.glGetFloatv(c.GL_CURRENT_COLOR)) == [1, 0, 0, 1]
+    img_a, img_b = a.read_pixels(), b.read_pixels()
+    assert tuple(img_a[15, 0]) == (255, 0, 0, 255) and not img_a[0, 15].any()   # a's lower-left triangle only
+    assert tuple(img_b[0, 15]) == (0, 0, 255, 255) and not img_b[15, 0].any()   # b's upper-right one only
+    a.close()
+    b.close()
+
+
+def _in_thread(fn):
+    """Run ``fn`` in a new thread; return what it returned or raise what it raised."""
+    import threading
+
+    result = {}
+
+    def run():
+        try:
+            result["value"] = fn()
+        except BaseException as exc:  # handed to the caller
+            result["error"] = exc
+    t = threading.Thread(target=run)
+    t.start()
+    t.join(60)
+    assert not t.is_alive(), "the thread did not finish"
+    if "error" in result:
+        raise result["error"]
+    return result.get("value")
+
+
+def test_a_context_current_in_another_thread_is_a_clear_error():
+    ctx = glcompat.create_context(8, 8)
+    with pytest.raises(glcompat.ContextError, match="no current glcompat context in this thread"):
+        _in_thread(lambda: gl.glClear(c.GL_COLOR_BUFFER_BIT))
+    with pytest.raises(glcompat.ContextError, match="current in another thread"):
+        _in_thread(ctx.read_pixels)
+    with pytest.raises(glcompat.ContextError, match="current in another thread"):
+        _in_thread(lambda: glcompat.make_current(ctx))
+    with pytest.raises(glcompat.ContextError, match="no current glcompat context"):
+        _in_thread(lambda: gl.glColor3f(1, 0, 0))   # the hot path says so too, once a thread was seen
+    assert list(gl.glGetFloatv(c.GL_CURRENT_COLOR)) == [1, 1, 1, 1]   # and never reached this context
+    _triangle()
+    assert tuple(ctx.read_pixels()[7, 0]) == (255, 0, 0, 255)   # still usable here
+    ctx.close()
+
+
+def test_a_context_moves_to_another_thread_and_back():
+    ctx = glcompat.create_context(16, 16)
+    gl.glColor3f(0, 1, 0)
+    glcompat.make_current(None)
+
+    def draw_there():
+        glcompat.make_current(ctx)
+        assert list(gl.glGetFloatv(c.GL_CURRENT_COLOR)) == [0, 1, 0, 1]   # the context's own colour
+        gl.glBegin(c.GL_TRIANGLES)
+        _vertices((-1, -1), (1, -1), (-1, 1))
+        gl.glEnd()
+        image = ctx.read_pixels()
+        glcompat.make_current(None)
+        return image
+    there = _in_thread(draw_there)
+    assert tuple(there[15, 0]) == (0, 255, 0, 255)
+    glcompat.make_current(ctx)
+    assert (ctx.read_pixels() == there).all()
+    ctx.close()
+
+
+def test_two_threads_draw_at_once_each_on_its_own_context():
+    """Immediate mode in two threads at the same time: each context gets exactly its thread's
+    vertices and colours (the thread switch happens anywhere between the calls)."""
+    import threading
+
+    barrier = threading.Barrier(2)
+
+    def draw(color):
+        ctx = glcompat.create_context(32, 32)
+        barrier.wait()
+        for i in range(300):
+            gl.glColor3f(*color)
+            gl.glBegin(c.GL_POINTS)
+            gl.glVertex2f((i % 32 + 0.5) / 16 - 1, (i // 32 + 0.5) / 16 - 1)
+            gl.glEnd()
+        image = ctx.read_pixels()
+        ctx.close()
+        return image
+    results = {}
+    threads = [threading.Thread(target=lambda k=k: results.__setitem__(k, draw(k))) for k in ((1, 0, 0), (0, 0, 1))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join(60)
+    for color, image in results.items():
+        drawn = image[::-1].reshape(-1, 4)[:300]
+        assert (drawn == [255 * color[0], 0, 255 * color[2], 255]).all(), color
+        assert not image[::-1].reshape(-1, 4)[300:].any()
+    assert len(results) == 2

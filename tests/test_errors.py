@@ -210,8 +210,18 @@ def test_bad_numbers_never_damage_later_frames(ctx, name):
     _clean_frame_is_clean(ctx)
 
 
+def _between_begin_end(call, *args):
+    """``call(*args)`` inside glBegin/glEnd; glEnd runs even when the call raises (as a program's
+    own try/finally would: the primitive stays open after an exception, as in GL)."""
+    gl.glBegin(c.GL_POINTS)
+    try:
+        call(*args)
+    finally:
+        gl.glEnd()
+
+
 BAD_TYPES = [
-    lambda: (gl.glBegin(c.GL_POINTS), gl.glVertex3fv("abc"), gl.glEnd()), lambda: gl.glColor4fv(None), lambda: gl.glLoadMatrixd(np.zeros((3, 3))),
+    lambda: _between_begin_end(gl.glVertex3fv, "abc"), lambda: gl.glColor4fv(None), lambda: gl.glLoadMatrixd(np.zeros((3, 3))),
     lambda: gl.glMultMatrixf("x" * 16), lambda: gl.glLightfv(c.GL_LIGHT0, c.GL_POSITION, (1, 2)),
     lambda: gl.glTexImage2D(c.GL_TEXTURE_2D, 0, c.GL_RGB, 2, 2, 0, c.GL_RGB, c.GL_UNSIGNED_BYTE, ["a"] * 12),
     lambda: gl.glClipPlane(c.GL_CLIP_PLANE0, (1, 2, 3)), lambda: gl.glFogfv(c.GL_FOG_COLOR, None),

@@ -1,4 +1,5 @@
 """Immediate mode against Mesa: every primitive type, smooth and flat, every colour type."""
+import numpy as np
 import pytest
 
 
@@ -160,17 +161,22 @@ def test_vertex_outside_begin_is_ignored(ctx):
 
 
 def test_bad_vertex_value_is_a_type_error_and_later_frames_are_clean(ctx):
-    from glcompat.gl import glVertex2f, glBegin, glEnd, glColor3f, GL_TRIANGLES
+    """A bad value raises at the call (as PyOpenGL's ArgumentError does), stores nothing, and neither
+    the geometry buffered before it nor the next calls suffer."""
+    from glcompat.gl import glVertex2f, glBegin, glEnd, glColor3f, glColor4f, GL_TRIANGLES
     glBegin(GL_TRIANGLES)
-    glVertex2f("a", 0); glVertex2f(1, 0); glVertex2f(0, 1)
+    glColor3f(1, 0, 0); glVertex2f(-1, -1); glVertex2f(1, -1); glVertex2f(-1, 1)   # valid, kept
+    with pytest.raises(TypeError, match="glVertex2f"):
+        glVertex2f("a", 0)
     glEnd()
-    with pytest.raises(TypeError, match="glVertex"):
-        ctx.read_pixels()
+    for bad in (("a", 0, 0), (None, 0, 0), ("0.5", 0, 0), (np.zeros(2), 0, 0)):
+        with pytest.raises(TypeError, match="glColor"):
+            (glColor3f if len(bad) == 3 else glColor4f)(*bad)
     glBegin(GL_TRIANGLES)
-    glColor3f(1, 0, 0); glVertex2f(-1, -1); glVertex2f(1, -1); glVertex2f(-1, 1)
+    glVertex2f(1, 1); glVertex2f(-1, 1); glVertex2f(1, -1)   # still red: the bad colours stored nothing
     glEnd()
     img = ctx.read_pixels()
-    assert (img[60, 3] == (255, 0, 0, 255)).all() and not img[3, 60].any()
+    assert (img[60, 3] == (255, 0, 0, 255)).all() and (img[3, 60] == (255, 0, 0, 255)).all()
 
 
 # Two smooth-shaded quads, the first reaching outside the view volume: Mesa draws consecutive

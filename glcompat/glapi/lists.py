@@ -292,7 +292,7 @@ def compilable(fn):
     """``fn`` as it behaves with display lists: recorded (its arguments copied) while a list is
     compiled, executed otherwise."""
     def call(*args):
-        ctx = _context._current
+        ctx = _context.current_or_none()
         if ctx is not None and ctx.compiling is not None:
             ctx.compiling.record(fn, tuple(_frozen(a) for a in args))
             return None

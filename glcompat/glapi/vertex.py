@@ -1,77 +1,139 @@
 """Immediate mode: glBegin/glEnd, glVertex, glColor, glNormal, glTexCoord, glRect.
 
-The hot path is deliberately plain.  The current colour, normal and texture coordinate are module
-globals (swapped on make_current), and glVertex only extends the current context's pending vertex
-list with 16 floats: position (4), colour (4), normal (3) with the fog coordinate (1), texture
-coordinate (4) -- and 4 more for each further texture unit that the primitive's state uses (the
-layout is fixed at glBegin, when the state cannot change: ``_tex`` then holds every unit's
-coordinates, and glTexCoord and glMultiTexCoord keep it so).  glEnd records the
-range; the renderer turns whole batches into vertex buffers at the next flush.  Outside glBegin/glEnd
-the vertex calls extend a scratch list that is thrown away, which is what GL's "undefined" amounts to
-in Mesa (nothing is drawn).
+The hot path is deliberately plain.  Each context owns an ``Immediate``: its current colour, normal,
+fog and texture coordinates, and where its vertices go.  glVertex only extends that list with 16
+floats: position (4), colour (4), normal (3) with the fog coordinate (1), texture coordinate (4) --
+and 4 more for each further texture unit that the primitive's state uses (the layout is fixed at
+glBegin, when the state cannot change: ``tex`` then holds every unit's coordinates, and glTexCoord
+and glMultiTexCoord keep it so).  glEnd records the range; the renderer turns whole batches into
+vertex buffers at the next flush.  Outside glBegin/glEnd the vertex calls extend a scratch list that
+is thrown away, which is what GL's "undefined" amounts to in Mesa (nothing is drawn).
+
+Which Immediate a call uses: the calling thread's current context's (GL's rule: a context is current
+per thread).  While only one thread has ever made a context current, that is the module's ``_im``,
+swapped by make_current; once a second thread makes a context current or makes any other GL call,
+every call looks in a thread-local instead (``_threaded``), which costs a few tens of nanoseconds a
+call.  (So a thread whose very first GL calls are glColor/glVertex with no context of its own
+made current would reach the first thread's context: any other call first says there is none.)
 """
+import threading
+
 from .. import constants as c
 from .. import context as _context
 from ..assembly import INDEPENDENT_SIZE, MIN_VERTICES
-from ..errors import raise_pending, record
+from ..errors import ContextError, raise_pending, record
 from ..state import MAX_TEXTURE_UNITS
 from .common import texture_unit
 
 BASE_FLOATS = 12          # position, colour, normal and fog coordinate
 _DEFAULT_TEX = (0.0, 0.0, 0.0, 1.0)
+FORMAT_ATTRIBUTES = ("position", "colour", "normal", "texcoord 0", "fog coordinate", "texcoord 1..")
+_NO_FORMAT = (4,) * len(FORMAT_ATTRIBUTES)   # while a display list is compiled: nothing to track
 
-_color = (1.0, 1.0, 1.0, 1.0)
-_fog = 0.0
-_normal = (0.0, 0.0, 1.0, _fog)  # the normal and the fog coordinate travel together
-_tex = _DEFAULT_TEX              # unit 0's coordinates, then those of units 1.._units-1
-_tex_rest = ()                   # the part of _tex after unit 0
-_units = 1                       # texture coordinate sets in the vertex layout
-_multi = [_DEFAULT_TEX] * MAX_TEXTURE_UNITS   # current coordinates of units 1.. (unit 0 lives in _tex)
-_scratch = []
-_ext = _scratch.extend
+
+class Immediate:
+    """One context's current vertex values and the sink its vertices go to."""
+    __slots__ = ("color", "fog", "normal", "tex", "tex_rest", "units", "multi", "ext", "fmt", "scratch", "ctx")
+
+    def __init__(self, ctx=None):
+        self.ctx = ctx
+        self.color = (1.0, 1.0, 1.0, 1.0)
+        self.fog = 0.0
+        self.normal = (0.0, 0.0, 1.0, 0.0)   # the normal and the fog coordinate travel together
+        self.tex = _DEFAULT_TEX              # unit 0's coordinates, then those of units 1..units-1
+        self.tex_rest = ()                   # the part of tex after unit 0
+        self.units = 1                       # texture coordinate sets in the vertex layout
+        self.multi = [_DEFAULT_TEX] * MAX_TEXTURE_UNITS  # current coordinates of units 1.. (unit 0 is in tex)
+        self.scratch = []
+        self.ext = self.scratch.extend
+        # Mesa's vertex format (see _grow): the current batch's Batch.fmt once a call binds it; a
+        # fresh list of zeros makes the first call of each attribute bind it.
+        self.fmt = [0] * len(FORMAT_ATTRIBUTES)
+
+    def values(self):
+        """(colour, normal, unit 0's texture coordinate, fog coordinate, the other units' texture
+        coordinates)."""
+        return self.color, self.normal[:3], self.tex[:4], self.fog, tuple(self.multi[1:])
+
+    def set_values(self, values):
+        color, normal, tex0, self.fog, others = values
+        self.color = color
+        self.normal = tuple(normal) + (self.fog,)
+        self.multi[1:] = list(others)
+        self.set_layout(self.units, tex0)
+
+    def set_layout(self, units, tex0=None):
+        """Vertices carry ``units`` texture coordinate sets from now on (glBegin decides)."""
+        tex0 = self.tex[:4] if tex0 is None else tuple(tex0)
+        self.units = units
+        self.tex_rest = tuple(x for k in range(1, units) for x in self.multi[k])
+        self.tex = tex0 + self.tex_rest
+
+    def set_multi(self, unit, stqr):
+        """glMultiTexCoord: the current coordinates of ``unit``."""
+        if unit == 0:
+            self.tex = stqr + self.tex_rest
+        else:
+            self.multi[unit] = stqr
+            if unit < self.units:
+                self.set_layout(self.units)
+
+
+class _ThreadCurrent(threading.local):
+    im = None   # set in __init__ below, per thread
+
+
+_NONE = Immediate()              # no context current: every attribute's format is 0, so _grow runs
+_NONE.fmt = (0,) * len(FORMAT_ATTRIBUTES)
+_im = _NONE
+_threaded = False
+_tls = _ThreadCurrent()
+_ThreadCurrent.im = _NONE
+_first_thread = None
+
+
+def note_thread():
+    """A GL call from the calling thread: from the second thread on, calls look in the thread-local."""
+    global _threaded, _first_thread
+    me = threading.get_ident()
+    if _first_thread is None:
+        _first_thread = me
+    elif me != _first_thread:
+        _threaded = True
+
+
+def bind(im):
+    """make_current: the calling thread's vertex calls use ``im`` (None: no context)."""
+    global _im
+    note_thread()
+    im = _NONE if im is None else im
+    _tls.im = im
+    _im = im
+
+
+def _cur():
+    return _tls.im if _threaded else _im
 
 
 def save_current():
-    """The current vertex values (colour, normal, unit 0's texture coordinate, fog coordinate,
-    the other units' texture coordinates)."""
-    return _color, _normal[:3], _tex[:4], _fog, tuple(_multi[1:])
+    """The calling thread's current vertex values (see Immediate.values)."""
+    return _cur().values()
 
 
 def restore_current(values):
-    global _color, _normal, _fog
-    _color, normal, tex0, _fog, others = values
-    _normal = tuple(normal) + (_fog,)
-    _multi[1:] = list(others)
-    set_layout(_units, tex0)
+    _cur().set_values(values)
 
 
 def set_layout(units, tex0=None):
-    """Vertices carry ``units`` texture coordinate sets from now on (glBegin decides)."""
-    global _units, _tex, _tex_rest
-    tex0 = _tex[:4] if tex0 is None else tuple(tex0)
-    _units = units
-    _tex_rest = tuple(x for k in range(1, units) for x in _multi[k])
-    _tex = tex0 + _tex_rest
+    _cur().set_layout(units, tex0)
 
 
 def vertex_floats():
-    return BASE_FLOATS + 4 * _units
+    return BASE_FLOATS + 4 * _cur().units
 
 
 def set_multi(unit, stqr):
-    """glMultiTexCoord: the current coordinates of ``unit``."""
-    global _tex
-    if unit == 0:
-        _tex = stqr + _tex_rest
-    else:
-        _multi[unit] = stqr
-        if unit < _units:
-            set_layout(_units)
-
-
-def _bind_sink(extend):
-    global _ext
-    _ext = extend
+    _cur().set_multi(unit, stqr)
 
 
 # --- glBegin / glEnd ---------------------------------------------------------------------------
@@ -85,12 +147,13 @@ def glBegin(mode):
                       f"mode must be one of GL_POINTS..GL_POLYGON (0-9), got {mode!r}")
     owner = ctx.compiling or ctx.renderer   # a display list being compiled takes the geometry
     batch = ctx.begin_batch = owner.begin_batch(ctx.renderer.texture_units())
-    set_layout(batch.units)
+    im = ctx.immediate
+    im.set_layout(batch.units)
     ctx.in_begin = True
     ctx.begin_mode = mode
     ctx.begin_start = len(batch.data)
-    _bind_sink(batch.data.extend)
-    _bind_format(_NO_FORMAT if ctx.compiling else batch.fmt)
+    im.ext = batch.data.extend
+    im.fmt = _NO_FORMAT if ctx.compiling else batch.fmt
 
 
 def glEnd():
@@ -98,8 +161,9 @@ def glEnd():
     if not ctx.in_begin:
         return record(ctx, c.GL_INVALID_OPERATION, "glEnd", "glEnd called without a matching glBegin")
     ctx.in_begin = False
-    _bind_sink(_scratch.extend)
-    _scratch.clear()
+    im = ctx.immediate
+    im.ext = im.scratch.extend
+    im.scratch.clear()
     _end_range(ctx)
     raise_pending(ctx, "glEnd")
 
@@ -107,7 +171,7 @@ def glEnd():
 def _end_range(ctx):
     batch = ctx.begin_batch
     start, mode = ctx.begin_start, ctx.begin_mode
-    width = vertex_floats()
+    width = BASE_FLOATS + 4 * ctx.immediate.units
     count = (len(batch.data) - start) // width
     if count < MIN_VERTICES[mode]:
         ranges = batch.ranges   # keep vertices a range already holds (carried over by _grow)
@@ -135,36 +199,25 @@ def _add_range(batch, mode, first, count, width):
 # for all its primitives: how Mesa splits quads (see Renderer._quads_clipped).  glcompat ends its
 # range there too, for GL_QUADS and GL_QUAD_STRIP, and merges no ranges across the point.
 
-FORMAT_ATTRIBUTES = ("position", "colour", "normal", "texcoord 0", "fog coordinate", "texcoord 1..")
-_NO_FORMAT = [4] * len(FORMAT_ATTRIBUTES)   # while a display list is compiled: nothing to track
-_fmt = [0] * len(FORMAT_ATTRIBUTES)          # the current batch's Batch.fmt, once a call binds it
-
-
-def _bind_format(fmt):
-    global _fmt
-    _fmt = fmt
-
-
-def _grow(attr, size):
-    """Attribute ``attr`` needs ``size`` components, more than the vertex format has."""
-    global _fmt
-    ctx = _context._current
-    if ctx is None:           # current values set before a context exists: nothing drawn yet
-        return
+def _grow(im, attr, size):
+    """Attribute ``attr`` needs ``size`` components, more than the vertex format ``im.fmt`` has."""
+    if im is _NONE:
+        raise ContextError(_context.no_context_message())
+    ctx = im.ctx
     if ctx.compiling:
-        _fmt = _NO_FORMAT
+        im.fmt = _NO_FORMAT
         return
     batch = ctx.renderer.batch
-    _fmt = batch.fmt
-    if _fmt[attr] >= size:
+    fmt = im.fmt = batch.fmt
+    if fmt[attr] >= size:
         return
-    _fmt[attr] = size
+    fmt[attr] = size
     if not batch.data:
         return
     if not ctx.in_begin:
         batch.barrier = len(batch.data)
         return
-    width = vertex_floats()
+    width = BASE_FLOATS + 4 * im.units
     start, mode = ctx.begin_start, ctx.begin_mode
     count = (len(batch.data) - start) // width
     done = 0
@@ -180,14 +233,35 @@ def _grow(attr, size):
     batch.barrier = start
 
 
-# --- glVertex ----------------------------------------------------------------------------------
+def _not_numbers(name, args):
+    """The TypeError of a vertex call given something other than numbers (as PyOpenGL raises an
+    ArgumentError): raised before anything is stored, so the state and the batch stay as they were."""
+    for i, a in enumerate(args):
+        try:
+            float(a + 0.0)
+        except (TypeError, ValueError):
+            return TypeError(f"{name}: argument {i + 1} must be a number, got {a!r} ({type(a).__name__})")
+    return TypeError(f"{name}: arguments must be numbers, got {args!r}")
+
+
+# --- the hot entry points ----------------------------------------------------------------------
+# Written out rather than generated: each is a few bytecodes.  The current-value calls take
+# numbers only, ``float(x + 0.0)``: the addition refuses None, strings and sequences, float() arrays
+# of more than one value, so a bad value never becomes current and poisons later frames.  glVertex
+# checks with the addition alone (a tenth of its cost saved): an array there fails at the next flush.
 
 def glVertex2f(x, y, *extra):
     if extra:  # the chapter's glVertex2f(x1, y1, z1)
         return _vertex2f_with_z(x, y, extra)
-    if _fmt[0] < 2:
-        _grow(0, 2)
-    _ext((x, y, 0.0, 1.0)); _ext(_color); _ext(_normal); _ext(_tex)
+    im = _tls.im if _threaded else _im
+    if im.fmt[0] < 2:
+        _grow(im, 0, 2)
+    try:
+        v = (x + 0.0, y + 0.0, 0.0, 1.0)
+    except TypeError:
+        raise _not_numbers("glVertex2f", (x, y)) from None
+    ext = im.ext
+    ext(v); ext(im.color); ext(im.normal); ext(im.tex)
 
 
 def _vertex2f_with_z(x, y, extra):
@@ -201,98 +275,104 @@ def _vertex2f_with_z(x, y, extra):
 
 
 def glVertex3f(x, y, z):
-    if _fmt[0] < 3:
-        _grow(0, 3)
-    _ext((x, y, z, 1.0)); _ext(_color); _ext(_normal); _ext(_tex)
+    im = _tls.im if _threaded else _im
+    if im.fmt[0] < 3:
+        _grow(im, 0, 3)
+    try:
+        v = (x + 0.0, y + 0.0, z + 0.0, 1.0)
+    except TypeError:
+        raise _not_numbers("glVertex3f", (x, y, z)) from None
+    ext = im.ext
+    ext(v); ext(im.color); ext(im.normal); ext(im.tex)
 
 
 def glVertex4f(x, y, z, w):
-    if _fmt[0] < 4:
-        _grow(0, 4)
-    _ext((x, y, z, w)); _ext(_color); _ext(_normal); _ext(_tex)
+    im = _tls.im if _threaded else _im
+    if im.fmt[0] < 4:
+        _grow(im, 0, 4)
+    try:
+        v = (x + 0.0, y + 0.0, z + 0.0, w + 0.0)
+    except TypeError:
+        raise _not_numbers("glVertex4f", (x, y, z, w)) from None
+    ext = im.ext
+    ext(v); ext(im.color); ext(im.normal); ext(im.tex)
 
 
 def glVertex2fv(v):
-    if _fmt[0] < 2:
-        _grow(0, 2)
     x, y = v
-    _ext((x, y, 0.0, 1.0)); _ext(_color); _ext(_normal); _ext(_tex)
+    glVertex2f(x, y)
 
 
 def glVertex3fv(v):
-    if _fmt[0] < 3:
-        _grow(0, 3)
     x, y, z = v
-    _ext((x, y, z, 1.0)); _ext(_color); _ext(_normal); _ext(_tex)
+    glVertex3f(x, y, z)
 
 
 def glVertex4fv(v):
-    if _fmt[0] < 4:
-        _grow(0, 4)
     x, y, z, w = v
-    _ext((x, y, z, w)); _ext(_color); _ext(_normal); _ext(_tex)
+    glVertex4f(x, y, z, w)
 
 
 # --- current values ----------------------------------------------------------------------------
 
 def glColor3f(r, g, b):
-    global _color
-    if _fmt[1] < 3:
-        _grow(1, 3)
-    _color = (r, g, b, 1.0)
+    im = _tls.im if _threaded else _im
+    if im.fmt[1] < 3:
+        _grow(im, 1, 3)
+    try:
+        im.color = (float(r + 0.0), float(g + 0.0), float(b + 0.0), 1.0)
+    except TypeError:
+        raise _not_numbers("glColor3f", (r, g, b)) from None
 
 
 def glColor4f(r, g, b, a):
-    global _color
-    if _fmt[1] < 4:
-        _grow(1, 4)
-    _color = (r, g, b, a)
+    im = _tls.im if _threaded else _im
+    if im.fmt[1] < 4:
+        _grow(im, 1, 4)
+    try:
+        im.color = (float(r + 0.0), float(g + 0.0), float(b + 0.0), float(a + 0.0))
+    except TypeError:
+        raise _not_numbers("glColor4f", (r, g, b, a)) from None
 
 
 def glColor3fv(v):
-    global _color
-    if _fmt[1] < 3:
-        _grow(1, 3)
     r, g, b = v
-    _color = (r, g, b, 1.0)
+    glColor3f(r, g, b)
 
 
 def glColor4fv(v):
-    global _color
-    if _fmt[1] < 4:
-        _grow(1, 4)
     r, g, b, a = v
-    _color = (r, g, b, a)
+    glColor4f(r, g, b, a)
 
 
 def glNormal3f(x, y, z):
-    global _normal
-    if _fmt[2] < 3:
-        _grow(2, 3)
-    _normal = (x, y, z, _fog)
+    im = _tls.im if _threaded else _im
+    if im.fmt[2] < 3:
+        _grow(im, 2, 3)
+    try:
+        im.normal = (float(x + 0.0), float(y + 0.0), float(z + 0.0), im.fog)
+    except TypeError:
+        raise _not_numbers("glNormal3f", (x, y, z)) from None
 
 
 def glNormal3fv(v):
-    global _normal
-    if _fmt[2] < 3:
-        _grow(2, 3)
     x, y, z = v
-    _normal = (x, y, z, _fog)
+    glNormal3f(x, y, z)
 
 
 def glTexCoord2f(s, t):
-    global _tex
-    if _fmt[3] < 2:
-        _grow(3, 2)
-    _tex = (s, t, 0.0, 1.0) + _tex_rest
+    im = _tls.im if _threaded else _im
+    if im.fmt[3] < 2:
+        _grow(im, 3, 2)
+    try:
+        im.tex = (float(s + 0.0), float(t + 0.0), 0.0, 1.0) + im.tex_rest
+    except TypeError:
+        raise _not_numbers("glTexCoord2f", (s, t)) from None
 
 
 def glTexCoord2fv(v):
-    global _tex
-    if _fmt[3] < 2:
-        _grow(3, 2)
     s, t = v
-    _tex = (s, t, 0.0, 1.0) + _tex_rest
+    glTexCoord2f(s, t)
 
 
 # Conversions of integer components to floats (GL 2.1 spec, table 2.9).
@@ -306,35 +386,48 @@ def _signed(bits):
     return lambda v: (2.0 * v + 1.0) * scale
 
 
+def _number(v):
+    """float(v) for numbers only: PyOpenGL takes no strings, so neither does glcompat."""
+    if isinstance(v, (str, bytes)) or v is None:
+        raise TypeError(f"expected a number, got {v!r} ({type(v).__name__})")
+    return float(v)
+
+
 COLOR_CONVERSIONS = {"b": _signed(8), "s": _signed(16), "i": _signed(32), "ub": _unsigned(8),
-                     "us": _unsigned(16), "ui": _unsigned(32), "f": float, "d": float}
-COORD_CONVERSIONS = {"s": float, "i": float, "f": float, "d": float}
-NORMAL_CONVERSIONS = {"b": _signed(8), "s": _signed(16), "i": _signed(32), "f": float, "d": float}
+                     "us": _unsigned(16), "ui": _unsigned(32), "f": _number, "d": _number}
+COORD_CONVERSIONS = {"s": _number, "i": _number, "f": _number, "d": _number}
+NORMAL_CONVERSIONS = {"b": _signed(8), "s": _signed(16), "i": _signed(32), "f": _number, "d": _number}
 
 
-def _set_color(rgba):
-    global _color
-    _color = rgba
+def _set_color(im, rgba):
+    im.color = rgba
 
 
-def _set_normal(xyz):
-    global _normal
-    _normal = xyz + (_fog,)
+def _set_normal(im, xyz):
+    im.normal = xyz + (im.fog,)
 
 
-def _set_fog(f):
-    global _normal, _fog
-    _fog = f[0]
-    _normal = _normal[:3] + f
+def _set_fog(im, f):
+    im.fog = f[0]
+    im.normal = im.normal[:3] + f
 
 
-def _set_tex(stqr):
-    global _tex
-    _tex = stqr + _tex_rest
+def _set_tex(im, stqr):
+    im.tex = stqr + im.tex_rest
 
 
-def _vertex(xyzw):
-    _ext(xyzw); _ext(_color); _ext(_normal); _ext(_tex)
+def _vertex(im, xyzw):
+    ext = im.ext
+    ext(xyzw); ext(im.color); ext(im.normal); ext(im.tex)
+
+
+def _converted(name, n, conv, values, defaults):
+    if len(values) != n:
+        raise TypeError(f"{name} takes {n} values, got {len(values)}")
+    try:
+        return tuple(conv(x) for x in values) + defaults
+    except (TypeError, ValueError):
+        raise _not_numbers(name, tuple(values)) from None
 
 
 def _make(name, n, conv, pad, sink, vector, attr=None):
@@ -343,33 +436,35 @@ def _make(name, n, conv, pad, sink, vector, attr=None):
     defaults = pad[n:]
     if vector:
         def call(v):
-            if len(v) != n:
-                raise ValueError(f"{name} needs {n} values, got {len(v)}")
-            if attr is not None and _fmt[attr] < n:
-                _grow(attr, n)
-            return sink(tuple(conv(x) for x in v) + defaults)
+            values = _converted(name, n, conv, v, defaults)   # before anything changes
+            im = _cur()
+            if attr is not None and im.fmt[attr] < n:
+                _grow(im, attr, n)
+            return sink(im, values)
     else:
         def call(*args):
-            if len(args) != n:
-                raise TypeError(f"{name} takes {n} arguments, got {len(args)}")
-            if attr is not None and _fmt[attr] < n:
-                _grow(attr, n)
-            return sink(tuple(conv(x) for x in args) + defaults)
+            values = _converted(name, n, conv, args, defaults)
+            im = _cur()
+            if attr is not None and im.fmt[attr] < n:
+                _grow(im, attr, n)
+            return sink(im, values)
     call.__name__ = call.__qualname__ = name
     return call
 
 
 def _multi_tex(name, n, conv, vector):
-    coord = _make(name, n, conv, _DEFAULT_TEX, lambda stqr: stqr, vector)
+    coord = _make(name, n, conv, _DEFAULT_TEX, lambda im, stqr: stqr, vector)
 
     def call(target, *args):
         unit = texture_unit(_context.current(), name, target, "target")
         if unit is None:
             return
+        stqr = coord(*args)
+        im = _cur()
         attr = 5 if unit else 3
-        if _fmt[attr] < n:
-            _grow(attr, n)
-        set_multi(unit, coord(*args))
+        if im.fmt[attr] < n:
+            _grow(im, attr, n)
+        im.set_multi(unit, stqr)
     call.__name__ = call.__qualname__ = name
     return call
 
@@ -397,7 +492,7 @@ def _families():
     for suffix in ("f", "d"):
         for vector in (False, True):
             made[f"glFogCoord{suffix}{'v' if vector else ''}"] = _make(
-                f"glFogCoord{suffix}", 1, float, (), _set_fog, vector, 4)
+                f"glFogCoord{suffix}", 1, _number, (), _set_fog, vector, 4)
     for suffix, conv in NORMAL_CONVERSIONS.items():
         for vector in (False, True):
             made[f"glNormal3{suffix}{'v' if vector else ''}"] = _make(
