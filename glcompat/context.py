@@ -129,7 +129,7 @@ class Context:
         self.begin_start = 0
         self.immediate = Immediate(self)   # current vertex values, and where glVertex puts vertices
         self.thread, self.thread_name = None, ""   # the thread this context is current in
-        self._fbo, self._rbos = None, ()
+        self._fbo = None
         self._make_framebuffer()
         self.renderer = Renderer(self)
 
@@ -149,36 +149,112 @@ class Context:
     # --- framebuffer -------------------------------------------------------------------------
 
     def _make_framebuffer(self):
+        """RGBA8 colour in a renderbuffer; depth and stencil in a GL_DEPTH24_STENCIL8 texture, which
+        custom passes can sample (see renderpass)."""
         raw = self.raw
-        names = (ctypes.c_uint * 2)()
-        raw.glGenRenderbuffers(2, names)
-        for name, fmt in zip(names, (c.GL_RGBA8, c.GL_DEPTH24_STENCIL8)):
-            raw.glBindRenderbuffer(c.GL_RENDERBUFFER, name)
-            raw.glRenderbufferStorage(c.GL_RENDERBUFFER, fmt, self.width, self.height)
+        color = ctypes.c_uint()
+        raw.glGenRenderbuffers(1, ctypes.byref(color))
+        raw.glBindRenderbuffer(c.GL_RENDERBUFFER, color.value)
+        raw.glRenderbufferStorage(c.GL_RENDERBUFFER, c.GL_RGBA8, self.width, self.height)
+        depth = self._depth_stencil_texture()
         fbo = ctypes.c_uint()
         raw.glGenFramebuffers(1, ctypes.byref(fbo))
         raw.glBindFramebuffer(c.GL_FRAMEBUFFER, fbo.value)
-        raw.glFramebufferRenderbuffer(c.GL_FRAMEBUFFER, c.GL_COLOR_ATTACHMENT0, c.GL_RENDERBUFFER, names[0])
-        raw.glFramebufferRenderbuffer(c.GL_FRAMEBUFFER, c.GL_DEPTH_STENCIL_ATTACHMENT, c.GL_RENDERBUFFER, names[1])
+        raw.glFramebufferRenderbuffer(c.GL_FRAMEBUFFER, c.GL_COLOR_ATTACHMENT0, c.GL_RENDERBUFFER, color.value)
+        raw.glFramebufferTexture2D(c.GL_FRAMEBUFFER, c.GL_DEPTH_STENCIL_ATTACHMENT, c.GL_TEXTURE_2D, depth, 0)
         status = raw.glCheckFramebufferStatus(c.GL_FRAMEBUFFER)
         if status != c.GL_FRAMEBUFFER_COMPLETE:
             raise ContextError(f"the offscreen framebuffer is incomplete (status 0x{status:04X})")
-        self._fbo, self._rbos = fbo.value, names
+        self._fbo, self._color_rbo, self.depth_texture_glo = fbo.value, color.value, depth
+        self._snapshot = None          # (framebuffer, depth texture) of depth_snapshot, made on demand
+        self._mgl_framebuffer = None
         # Cleared as a new window's buffers are: colour 0, depth 1, stencil 0.
         raw.glColorMask(1, 1, 1, 1); raw.glDepthMask(1); raw.glStencilMask(0xFF)
         raw.glDisable(c.GL_SCISSOR_TEST)
         raw.glClearColor(0, 0, 0, 0); raw.glClearDepth(1.0); raw.glClearStencil(0)
         raw.glClear(c.GL_COLOR_BUFFER_BIT | c.GL_DEPTH_BUFFER_BIT | c.GL_STENCIL_BUFFER_BIT)
 
+    def _depth_stencil_texture(self):
+        raw = self.raw
+        name = ctypes.c_uint()
+        raw.glGenTextures(1, ctypes.byref(name))
+        raw.glBindTexture(c.GL_TEXTURE_2D, name.value)
+        raw.glTexImage2D(c.GL_TEXTURE_2D, 0, c.GL_DEPTH24_STENCIL8, self.width, self.height, 0,
+                         c.GL_DEPTH_STENCIL, c.GL_UNSIGNED_INT_24_8, None)
+        for pname, value in ((c.GL_TEXTURE_MIN_FILTER, c.GL_NEAREST), (c.GL_TEXTURE_MAG_FILTER, c.GL_NEAREST),
+                             (c.GL_TEXTURE_WRAP_S, c.GL_CLAMP_TO_EDGE), (c.GL_TEXTURE_WRAP_T, c.GL_CLAMP_TO_EDGE),
+                             (c.GL_TEXTURE_MAX_LEVEL, 0)):
+            raw.glTexParameteri(c.GL_TEXTURE_2D, pname, value)
+        raw.glBindTexture(c.GL_TEXTURE_2D, 0)
+        return name.value
+
+    def depth_snapshot(self):
+        """A copy of the depth-stencil buffer as it is now, in a texture of its own (its GL name)."""
+        raw = self.raw
+        if self._snapshot is None:
+            tex = self._depth_stencil_texture()
+            fbo = ctypes.c_uint()
+            raw.glGenFramebuffers(1, ctypes.byref(fbo))
+            raw.glBindFramebuffer(c.GL_FRAMEBUFFER, fbo.value)
+            raw.glFramebufferTexture2D(c.GL_FRAMEBUFFER, c.GL_DEPTH_STENCIL_ATTACHMENT, c.GL_TEXTURE_2D, tex, 0)
+            self._snapshot = (fbo.value, tex)
+        fbo, tex = self._snapshot
+        raw.glBindFramebuffer(c.GL_READ_FRAMEBUFFER, self._fbo)
+        raw.glBindFramebuffer(c.GL_DRAW_FRAMEBUFFER, fbo)
+        raw.glDisable(c.GL_SCISSOR_TEST)   # the blit obeys the scissor; the renderer re-applies it
+        raw.glBlitFramebuffer(0, 0, self.width, self.height, 0, 0, self.width, self.height,
+                              c.GL_DEPTH_BUFFER_BIT | c.GL_STENCIL_BUFFER_BIT, c.GL_NEAREST)
+        self.bind_framebuffer()
+        self.renderer.forget_applied(c.GL_SCISSOR_TEST)
+        return tex
+
+    @property
+    def framebuffer_glo(self):
+        """The GL name of the framebuffer object glcompat draws into."""
+        return self._fbo
+
+    def moderngl_framebuffer(self):
+        """Our framebuffer as a moderngl Framebuffer (not to be released: glcompat owns it)."""
+        if self._mgl_framebuffer is None:
+            self._mgl_framebuffer = self.mgl.detect_framebuffer(self._fbo)
+            self.bind_framebuffer()
+        return self._mgl_framebuffer
+
     def _free_framebuffer(self):
         if self._fbo:
-            self.raw.glBindFramebuffer(c.GL_FRAMEBUFFER, 0)
-            self.raw.glDeleteFramebuffers(1, ctypes.byref(ctypes.c_uint(self._fbo)))
-            self.raw.glDeleteRenderbuffers(2, self._rbos)
+            raw = self.raw
+            raw.glBindFramebuffer(c.GL_FRAMEBUFFER, 0)
+            fbos = [self._fbo] + ([self._snapshot[0]] if self._snapshot else [])
+            textures = [self.depth_texture_glo] + ([self._snapshot[1]] if self._snapshot else [])
+            raw.glDeleteFramebuffers(len(fbos), (ctypes.c_uint * len(fbos))(*fbos))
+            raw.glDeleteTextures(len(textures), (ctypes.c_uint * len(textures))(*textures))
+            raw.glDeleteRenderbuffers(1, ctypes.byref(ctypes.c_uint(self._color_rbo)))
             self._fbo = None
 
     def bind_framebuffer(self):
         self.raw.glBindFramebuffer(c.GL_FRAMEBUFFER, self._fbo)
+
+    def flush(self):
+        """Draw everything glcompat has buffered (immediate-mode batches), as a state change does."""
+        self._check_open("flush")
+        self.renderer.flush()
+
+    def custom_pass(self):
+        """``with ctx.custom_pass() as p:`` run moderngl programs of one's own on this context's
+        framebuffer, depth and stencil, between fixed-function draws (see glcompat.renderpass)."""
+        from contextlib import contextmanager
+        from .renderpass import open_pass
+
+        self._check_open("custom_pass")
+
+        @contextmanager
+        def scope():
+            p = open_pass(self)
+            try:
+                yield p
+            finally:
+                p.close()
+        return scope()
 
     # --- public API ---------------------------------------------------------------------------
 

@@ -18,7 +18,7 @@ SIGNATURES = {
     "glDeleteFramebuffers": (None, _i, _p), "glGenRenderbuffers": (None, _i, _p),
     "glBindRenderbuffer": (None, _u, _u), "glDeleteRenderbuffers": (None, _i, _p),
     "glRenderbufferStorage": (None, _u, _u, _i, _i),
-    "glFramebufferRenderbuffer": (None, _u, _u, _u, _u), "glCheckFramebufferStatus": (_u, _u),
+    "glFramebufferRenderbuffer": (None, _u, _u, _u, _u), "glFramebufferTexture2D": (None, _u, _u, _u, _u, _i), "glCheckFramebufferStatus": (_u, _u),
     "glStencilFunc": (None, _u, _i, _u), "glStencilOp": (None, _u, _u, _u), "glStencilMask": (None, _u),
     "glBlendFuncSeparate": (None, _u, _u, _u, _u), "glBlendEquationSeparate": (None, _u, _u),
     "glBlendColor": (None, _f, _f, _f, _f), "glLogicOp": (None, _u),

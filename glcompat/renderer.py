@@ -12,6 +12,7 @@ import numpy as np
 from . import constants as c
 from .assembly import LINE_CLASS, POINT_CLASS, TRIANGLE_CLASS, line_restarts, range_indices, run_indices, runs
 from .glapi.vertex import BASE_FLOATS
+from .renderpass import enabled_lights, fog_values, material_values, normal_matrix
 from .shadergen import ProgramCache, key_for, needs_eye, needs_normal
 from .state import CLIP_CAPS, TEXTURE_TARGET_CAPS
 from .texunits import unit_texture
@@ -132,6 +133,11 @@ class Renderer:
         self.ctx.raw.glEnable(_PROGRAM_POINT_SIZE)
         # moderngl turns seamless cube-map filtering on; GL 1.x filters each face on its own
         self.ctx.raw.glDisable(c.GL_TEXTURE_CUBE_MAP_SEAMLESS)
+
+    def forget_applied(self, *names):
+        """Raw state set behind the renderer's back (a blit's scissor): applied again at the next draw."""
+        for name in names:
+            self._applied.pop(name, None)
 
     # --- drawing -------------------------------------------------------------------------------
 
@@ -340,23 +346,18 @@ class Renderer:
             if unit is not None:
                 self._set_unit(program, i)
         if key.fog_mode:
-            fog = state.fog
-            scale = 1.0 / (fog.end - fog.start) if fog.end != fog.start else -1.0  # as Mesa: f = z - end
-            _write(program, "u_fog_color", fog.color)
-            _write(program, "u_fog_params", (fog.density, fog.end, scale))
+            fog = fog_values(state)
+            _write(program, "u_fog_color", fog["color"])
+            _write(program, "u_fog_params", (fog["density"], fog["end"], fog["scale"]))
         if key.alpha_func:
             _write(program, "u_alpha_ref", np.floor(state.blend.alpha_ref * 255.0 + 0.5))
         if key.clip_planes:
             _write(program, "u_clip_plane", state.transform.clip_planes)
 
     def _set_normal_matrix(self, program):
-        mv3 = self.ctx.stacks[c.GL_MODELVIEW].top[:3, :3]
-        try:
-            inv = np.linalg.inv(mv3)
-        except np.linalg.LinAlgError:
-            inv = np.linalg.pinv(mv3)  # GL leaves a singular modelview's normals undefined
-        _write(program, "u_normal_matrix", inv)  # column-major bytes of inv.T
-        norm = float(np.linalg.norm(inv[2]))
+        inv_t = normal_matrix(self.ctx.stacks[c.GL_MODELVIEW].top)
+        _write(program, "u_normal_matrix", inv_t.T)  # column-major bytes of the inverse transpose
+        norm = float(np.linalg.norm(inv_t[:, 2]))
         _write(program, "u_rescale", 1.0 / norm if norm else 1.0)
 
     def _set_unit(self, program, i):
@@ -380,27 +381,22 @@ class Renderer:
         raw.glActiveTexture(c.GL_TEXTURE0)
 
     def _set_lighting(self, program, key):
-        lm, caps = self.ctx.state.lighting, self.ctx.state.enable.caps
+        state = self.ctx.state
+        lm = state.lighting
         _write(program, "u_model_ambient", lm.model_ambient)
-        lights = [lm.lights[i] for i in range(len(lm.lights)) if caps[c.GL_LIGHT0 + i]]
+        lights = enabled_lights(state)
         if lights:
-            positions, spots, params = [], [], []
-            for lt in lights:
-                p = np.array(lt.position)
-                positions.append(tuple(p[:3] / p[3]) + (1.0,) if p[3] != 0.0 else tuple(p[:3]) + (0.0,))
-                d = np.array(lt.spot_direction)
-                n = np.linalg.norm(d)
-                spots.append(tuple(d / n if n else d) + (np.cos(np.radians(lt.spot_cutoff)),))
-                params.append(tuple(lt.attenuation) + (lt.spot_exponent,))
-            for name, values in (("u_light_ambient", [lt.ambient for lt in lights]),
-                                 ("u_light_diffuse", [lt.diffuse for lt in lights]),
-                                 ("u_light_specular", [lt.specular for lt in lights]),
-                                 ("u_light_position", positions), ("u_light_spot", spots),
-                                 ("u_light_params", params)):
+            columns = {"u_light_ambient": [lt["ambient"] for lt in lights],
+                       "u_light_diffuse": [lt["diffuse"] for lt in lights],
+                       "u_light_specular": [lt["specular"] for lt in lights],
+                       "u_light_position": [lt["position"] for lt in lights],
+                       "u_light_spot": [lt["spot_direction"] + (lt["spot_cos_cutoff"],) for lt in lights],
+                       "u_light_params": [lt["attenuation"] + (lt["spot_exponent"],) for lt in lights]}
+            for name, values in columns.items():
                 _write(program, name, values)
         for prefix, mat in (("u_front", lm.front), ("u_back", lm.back)):
-            for f in ("ambient", "diffuse", "specular", "emission", "shininess"):
-                _write(program, f"{prefix}.{f}", getattr(mat, f))
+            for f, value in material_values(mat).items():
+                _write(program, f"{prefix}.{f}", value)
 
     def _quads_clipped(self, vertices, rng):
         """Does Mesa draw the quads of a GL_QUADS or GL_QUAD_STRIP range through its clipping
