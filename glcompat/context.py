@@ -324,7 +324,8 @@ class Context:
 
     @property
     def stats(self):
-        """Counters: programs_compiled, cache_hits, draw_calls, flushes, vertices."""
+        """Counters: programs_compiled, cache_hits, draw_calls, flushes, vertices, keys_computed (shader
+        keys built from the state: state changes that no key depends on build none)."""
         return self.renderer.stats
 
     def close(self):

@@ -75,7 +75,8 @@ class Renderer:
     def __init__(self, ctx):
         self.ctx = ctx
         self.batch = Batch()
-        self.stats = {"programs_compiled": 0, "cache_hits": 0, "draw_calls": 0, "flushes": 0, "vertices": 0}
+        self.stats = {"programs_compiled": 0, "cache_hits": 0, "draw_calls": 0, "flushes": 0, "vertices": 0,
+                      "keys_computed": 0}
         self.programs = ProgramCache(ctx.mgl, self.stats)
         self._vbo = self._ibo = self._sbo = self._svbo = self._sibo = None
         self._vaos = {}
@@ -105,6 +106,7 @@ class Renderer:
         key = self.keys.get(k)
         if key is None:
             key = self.keys[k] = key_for(self.ctx, cls, facing)
+            self.stats["keys_computed"] += 1
         return key
 
     def unit_texture(self, i):
@@ -133,6 +135,16 @@ class Renderer:
         self.ctx.raw.glEnable(_PROGRAM_POINT_SIZE)
         # moderngl turns seamless cube-map filtering on; GL 1.x filters each face on its own
         self.ctx.raw.glDisable(c.GL_TEXTURE_CUBE_MAP_SEAMLESS)
+
+    def dirty(self, group):
+        """Drop what was cached for ``group`` (see glapi.common: SHADER, UNIFORMS, RASTER, NOTHING)."""
+        if group is None:
+            return
+        if group == "shader":
+            self.keys.clear()
+            return
+        for k in [k for k in self.keys if isinstance(k, tuple) and k[0] == group]:
+            del self.keys[k]
 
     def forget_applied(self, *names):
         """Raw state set behind the renderer's back (a blit's scissor): applied again at the next draw."""

@@ -1,4 +1,6 @@
 """The state key, its pruning, the generated GLSL and the program cache."""
+import pytest
+
 import glcompat
 import glcompat.debug
 from glcompat import constants as c
@@ -57,3 +59,91 @@ def test_cache_compiles_each_key_once(ctx):
     gl.glBegin(c.GL_POINTS); gl.glVertex2f(0, 0); gl.glEnd()
     ctx.read_pixels()
     assert ctx.stats["programs_compiled"] == 3
+
+
+# --- dirty groups: what a state change makes the next draw redo ------------------------------------
+
+def _tri(x=0.0):
+    gl.glBegin(c.GL_TRIANGLES)
+    gl.glVertex2f(x - 0.5, -0.5); gl.glVertex2f(x + 0.5, -0.5); gl.glVertex2f(x, 0.5)
+    gl.glEnd()
+
+
+REDUNDANT_CALLS = {
+    "glEnable": lambda tex: gl.glEnable(c.GL_DEPTH_TEST),
+    "glDisable": lambda tex: gl.glDisable(c.GL_FOG),
+    "glBindTexture": lambda tex: gl.glBindTexture(c.GL_TEXTURE_2D, tex),
+    "glColorMaterial": lambda tex: gl.glColorMaterial(c.GL_FRONT_AND_BACK, c.GL_AMBIENT_AND_DIFFUSE),
+    "glBlendFunc": lambda tex: gl.glBlendFunc(c.GL_ONE, c.GL_ZERO),
+    "glShadeModel": lambda tex: gl.glShadeModel(c.GL_SMOOTH),
+    "glDepthFunc": lambda tex: gl.glDepthFunc(c.GL_LESS),
+    "glTexEnvi": lambda tex: gl.glTexEnvi(c.GL_TEXTURE_ENV, c.GL_TEXTURE_ENV_MODE, c.GL_MODULATE),
+    "glMaterialfv": lambda tex: gl.glMaterialfv(c.GL_FRONT, c.GL_DIFFUSE, (0.8, 0.8, 0.8, 1.0)),
+    "glFogf": lambda tex: gl.glFogf(c.GL_FOG_DENSITY, 1.0),
+    "glMatrixMode": lambda tex: gl.glMatrixMode(c.GL_MODELVIEW),
+    "glActiveTexture": lambda tex: gl.glActiveTexture(c.GL_TEXTURE0),
+    "glHint": lambda tex: gl.glHint(c.GL_FOG_HINT, c.GL_DONT_CARE),
+    "glLineWidth": lambda tex: gl.glLineWidth(1.0),
+}
+
+
+@pytest.mark.parametrize("name", sorted(REDUNDANT_CALLS))
+def test_a_call_that_changes_nothing_keeps_the_batch(ctx, name):
+    """As in Mesa, a call that sets what is already set draws nothing and drops nothing: the two
+    triangles around it are one draw call, with one shader key."""
+    gl.glEnable(c.GL_DEPTH_TEST)
+    tex = gl.glGenTextures(1)
+    gl.glBindTexture(c.GL_TEXTURE_2D, tex)
+    ctx.read_pixels()
+    before = dict(ctx.stats)
+    _tri(-0.4)
+    REDUNDANT_CALLS[name](tex)
+    _tri(0.4)
+    ctx.read_pixels()
+    assert ctx.stats["draw_calls"] - before["draw_calls"] == 1
+    assert ctx.stats["keys_computed"] - before["keys_computed"] <= 1
+
+
+@pytest.mark.parametrize("change, keys", [
+    (lambda: gl.glDepthFunc(c.GL_LEQUAL), 0),                      # raster state: applied with GL calls
+    (lambda: gl.glBlendFunc(c.GL_SRC_ALPHA, c.GL_ONE), 0),
+    (lambda: gl.glViewport(0, 0, 32, 32), 0),
+    (lambda: gl.glFogf(c.GL_FOG_DENSITY, 0.5), 0),                 # a uniform: the key stands
+    (lambda: gl.glMaterialf(c.GL_FRONT, c.GL_SHININESS, 5), 0),
+    (lambda: gl.glEnable(c.GL_FOG), 1),                            # the key changes
+    (lambda: gl.glShadeModel(c.GL_FLAT), 1),
+])
+def test_a_change_redoes_only_its_group(ctx, change, keys):
+    """A change draws what is pending (two draw calls) but rebuilds the shader key only when the
+    key depends on it."""
+    _tri(-0.4)
+    ctx.read_pixels()
+    before = dict(ctx.stats)
+    _tri(-0.4)
+    change()
+    _tri(0.4)
+    ctx.read_pixels()
+    assert ctx.stats["draw_calls"] - before["draw_calls"] == 2
+    assert ctx.stats["keys_computed"] - before["keys_computed"] == keys
+
+
+def test_changes_between_draws_still_take_effect(differential):
+    """Uniform and raster changes that keep the key are applied: a fogged, blended, lit scene whose
+    values change between draws matches Mesa."""
+    def scene(gl_, glu):
+        gl_.glEnable(gl_.GL_LIGHTING)
+        gl_.glEnable(gl_.GL_LIGHT0)
+        gl_.glEnable(gl_.GL_FOG)
+        gl_.glFogi(gl_.GL_FOG_MODE, gl_.GL_EXP)
+        for i, density in enumerate((0.2, 0.9, 2.0)):
+            gl_.glFogf(gl_.GL_FOG_DENSITY, density)
+            gl_.glMaterialfv(gl_.GL_FRONT, gl_.GL_DIFFUSE, (0.3 * i, 0.5, 1 - 0.3 * i, 1))
+            gl_.glDepthFunc((gl_.GL_LESS, gl_.GL_ALWAYS, gl_.GL_LEQUAL)[i])
+            gl_.glEnable(gl_.GL_DEPTH_TEST)
+            gl_.glBegin(gl_.GL_QUADS)
+            gl_.glNormal3f(0, 0, 1)
+            x = -1 + i * 0.6
+            for px, py in ((x, -1), (x + 0.9, -1), (x + 0.9, 1), (x, 1)):
+                gl_.glVertex3f(px, py, -0.5 + 0.3 * i)
+            gl_.glEnd()
+    differential(scene)

@@ -12,7 +12,7 @@ from .. import constants as c
 from .. import context as _context
 from ..errors import record
 from . import vertex
-from .common import changing, enum_name
+from .common import NOTHING, changing, enum_name
 
 _TYPES = {c.GL_BYTE: np.int8, c.GL_UNSIGNED_BYTE: np.uint8, c.GL_SHORT: np.int16, c.GL_UNSIGNED_SHORT: np.uint16,
           c.GL_INT: np.int32, c.GL_UNSIGNED_INT: np.uint32, c.GL_FLOAT: np.float32, c.GL_DOUBLE: np.float64}
@@ -64,7 +64,7 @@ def _client(ctx):
 
 def _client_state(name, on):
     def call(array):
-        ctx = changing(name)
+        ctx = changing(name, NOTHING)
         if not ctx:
             return
         if array in _NOT_EMULATED_ARRAYS:
@@ -103,31 +103,31 @@ def _set_pointer(ctx, name, kind, size, gl_type, stride, pointer):
 
 
 def glVertexPointer(size, type, stride, pointer):
-    ctx = changing("glVertexPointer")
+    ctx = changing("glVertexPointer", NOTHING)
     if ctx:
         _set_pointer(ctx, "glVertexPointer", "vertex", int(size), type, int(stride), pointer)
 
 
 def glColorPointer(size, type, stride, pointer):
-    ctx = changing("glColorPointer")
+    ctx = changing("glColorPointer", NOTHING)
     if ctx:
         _set_pointer(ctx, "glColorPointer", "color", int(size), type, int(stride), pointer)
 
 
 def glNormalPointer(type, stride, pointer):
-    ctx = changing("glNormalPointer")
+    ctx = changing("glNormalPointer", NOTHING)
     if ctx:
         _set_pointer(ctx, "glNormalPointer", "normal", 3, type, int(stride), pointer)
 
 
 def glTexCoordPointer(size, type, stride, pointer):
-    ctx = changing("glTexCoordPointer")
+    ctx = changing("glTexCoordPointer", NOTHING)
     if ctx:
         _set_pointer(ctx, "glTexCoordPointer", "texcoord", int(size), type, int(stride), pointer)
 
 
 def glFogCoordPointer(type, stride, pointer):
-    ctx = changing("glFogCoordPointer")
+    ctx = changing("glFogCoordPointer", NOTHING)
     if ctx:
         _set_pointer(ctx, "glFogCoordPointer", "fog", 1, type, int(stride), pointer)
 
@@ -162,7 +162,7 @@ _INTERLEAVED = {
 
 
 def glInterleavedArrays(format, stride, pointer):
-    ctx = changing("glInterleavedArrays")
+    ctx = changing("glInterleavedArrays", NOTHING)
     if not ctx:
         return
     if format not in _INTERLEAVED:
@@ -394,7 +394,7 @@ _USAGES = (c.GL_STREAM_DRAW, c.GL_STREAM_READ, c.GL_STREAM_COPY, c.GL_STATIC_DRA
 
 
 def glGenBuffers(n):
-    ctx = changing("glGenBuffers")
+    ctx = changing("glGenBuffers", NOTHING)
     if not ctx:
         return None
     if int(n) < 0:
@@ -492,7 +492,7 @@ def glDeleteBuffers(n, buffers=None):
 
 
 def glIsBuffer(buffer):
-    ctx = changing("glIsBuffer")
+    ctx = changing("glIsBuffer", NOTHING)
     return int(bool(ctx) and int(buffer) in _client(ctx).buffers)
 
 

@@ -1,4 +1,8 @@
 """Helpers shared by the GL entry points: the current context, the glBegin/glEnd rule, enum checks."""
+import copy
+from contextlib import contextmanager
+from dataclasses import fields
+
 import numpy as np
 
 from .. import constants as c
@@ -6,19 +10,66 @@ from .. import context as _context
 from ..errors import record
 
 
-def changing(name, affects_key=True):
-    """The current context, ready for a state change by ``name``: a call between glBegin and glEnd
-    is GL_INVALID_OPERATION (returns None); otherwise pending geometry is drawn with the old state.
-    Unless the caller says the change cannot alter the shader key (matrix calls), the renderer's
-    cached keys are dropped."""
+# What a state change makes the renderer recompute (Renderer.dirty): like Mesa's _NEW_* bits, each
+# call names the cached work its state feeds, and the next draw redoes only that.
+SHADER = "shader"       # the shader key and all that is cached with it (the safe default)
+UNIFORMS = "uniforms"   # continuous values the programs take as uniforms
+RASTER = "raster"       # GL state applied with GL calls: blending, depth, stencil, culling, viewport ...
+NOTHING = None          # queries; matrices (written every draw); state read at the draw itself
+
+
+def checked(name):
+    """The current context, if ``name`` may be called now: between glBegin and glEnd GL forbids it
+    (GL_INVALID_OPERATION; None is returned).  Nothing is drawn yet: see commit."""
     ctx = _context.current()
     if ctx.in_begin:
         record(ctx, c.GL_INVALID_OPERATION, name, f"{name} is not allowed between glBegin and glEnd")
         return None
-    ctx.renderer.flush()
-    if affects_key:
-        ctx.renderer.keys.clear()
     return ctx
+
+
+def commit(ctx, dirty=SHADER):
+    """Before state changes: pending geometry is drawn with the old state, and the renderer drops
+    what it cached for the ``dirty`` group."""
+    ctx.renderer.flush()
+    ctx.renderer.dirty(dirty)
+
+
+def changing(name, dirty=SHADER):
+    """checked + commit, for calls that change state whatever their arguments."""
+    ctx = checked(name)
+    if ctx is not None:
+        commit(ctx, dirty)
+    return ctx
+
+
+def assign(ctx, obj, field, value, dirty=SHADER):
+    """``obj.field = value`` as a state change: nothing at all when it already holds (a redundant
+    glEnable or glBlendFunc keeps the batch going, as in Mesa); else commit first.  True if changed."""
+    return assign_fields(ctx, obj, dirty, **{field: value})
+
+
+def assign_fields(ctx, obj, dirty=SHADER, **values):
+    """assign for several fields of one state object at once."""
+    if all(getattr(obj, f) == v for f, v in values.items()):
+        return False
+    commit(ctx, dirty)
+    for f, v in values.items():
+        setattr(obj, f, v)
+    return True
+
+
+@contextmanager
+def staged(ctx, obj, dirty=SHADER):
+    """``with staged(ctx, obj) as new:`` change a copy of state object ``obj``; on leaving, if it
+    differs, commit and copy it over -- for setters with many branches (glTexEnv, glTexGen).  An
+    exception inside leaves ``obj`` as it was."""
+    new = copy.deepcopy(obj)
+    yield new
+    if new != obj:
+        commit(ctx, dirty)
+        for f in fields(obj):
+            setattr(obj, f.name, getattr(new, f.name))
 
 
 def enum_name(value):

@@ -4,7 +4,8 @@ import numpy as np
 from .. import constants as c
 from .. import state as st
 from ..errors import record
-from .common import changing, check_enum, enum_name, finite_numbers, number_array
+from .common import NOTHING, RASTER, UNIFORMS, assign, assign_fields, changing, check_enum, checked, enum_name, \
+    finite_numbers, number_array
 from .raster import COMPARE_FUNCS
 
 # --- fog -------------------------------------------------------------------------------------------
@@ -16,7 +17,7 @@ FOG_MODES = (c.GL_LINEAR, c.GL_EXP, c.GL_EXP2)
 
 def _fog(name, vector, integer):
     def call(pname, param):
-        ctx = changing(name)
+        ctx = checked(name)
         if not ctx:
             return
         if pname not in _FOG_SIZES or (not vector and _FOG_SIZES[pname] != 1):
@@ -27,22 +28,22 @@ def _fog(name, vector, integer):
         if pname == c.GL_FOG_MODE:
             # The chapter writes glFogf(GL_FOG_MODE, GL_EXP): an enum passed as a float is legal GL.
             if check_enum(ctx, name, int(values[0]), FOG_MODES, "GL_FOG_MODE"):
-                fog.mode = int(values[0])
+                assign(ctx, fog, "mode", int(values[0]))
         elif pname == c.GL_FOG_DENSITY:
             if not values[0] >= 0.0:
                 return record(ctx, c.GL_INVALID_VALUE, name, f"GL_FOG_DENSITY must be >= 0, got {values[0]}")
-            fog.density = values[0]
+            assign(ctx, fog, "density", values[0], UNIFORMS)
         elif pname == c.GL_FOG_START:
-            fog.start = values[0]
+            assign(ctx, fog, "start", values[0], UNIFORMS)
         elif pname == c.GL_FOG_END:
-            fog.end = values[0]
+            assign(ctx, fog, "end", values[0], UNIFORMS)
         elif pname == c.GL_FOG_COLOR:
             if integer:
                 values = [(2.0 * v + 1.0) / 4294967295.0 for v in values]
-            fog.color = tuple(min(max(v, 0.0), 1.0) for v in values)
+            assign(ctx, fog, "color", tuple(min(max(v, 0.0), 1.0) for v in values), UNIFORMS)
         elif pname == c.GL_FOG_COORD_SRC:
             if check_enum(ctx, name, int(values[0]), (c.GL_FOG_COORD, c.GL_FRAGMENT_DEPTH), "GL_FOG_COORD_SRC"):
-                fog.coord_src = int(values[0])
+                assign(ctx, fog, "coord_src", int(values[0]))
         else:
             raise NotImplementedError(f"{name}(GL_FOG_INDEX): colour-index mode is not emulated")
     call.__name__ = call.__qualname__ = name
@@ -62,41 +63,40 @@ BLEND_EQUATIONS = (c.GL_FUNC_ADD, c.GL_FUNC_SUBTRACT, c.GL_FUNC_REVERSE_SUBTRACT
 
 
 def glBlendFuncSeparate(srcRGB, dstRGB, srcAlpha, dstAlpha):
-    ctx = changing("glBlendFuncSeparate")
+    ctx = checked("glBlendFuncSeparate")
     if not ctx:
         return
     for what, f in (("sfactorRGB", srcRGB), ("dfactorRGB", dstRGB), ("sfactorAlpha", srcAlpha),
                     ("dfactorAlpha", dstAlpha)):
         if not check_enum(ctx, "glBlendFuncSeparate", f, BLEND_FACTORS, what):
             return
-    b = ctx.state.blend
-    b.src_rgb, b.dst_rgb, b.src_alpha, b.dst_alpha = (int(v) for v in (srcRGB, dstRGB, srcAlpha, dstAlpha))
+    assign_fields(ctx, ctx.state.blend, RASTER, src_rgb=int(srcRGB), dst_rgb=int(dstRGB), src_alpha=int(srcAlpha),
+                  dst_alpha=int(dstAlpha))
 
 
 def glBlendFunc(sfactor, dfactor):
-    ctx = changing("glBlendFunc")
+    ctx = checked("glBlendFunc")
     if ctx and check_enum(ctx, "glBlendFunc", sfactor, BLEND_FACTORS, "sfactor") and check_enum(
             ctx, "glBlendFunc", dfactor, BLEND_FACTORS, "dfactor"):
-        b = ctx.state.blend
-        b.src_rgb = b.src_alpha = int(sfactor)
-        b.dst_rgb = b.dst_alpha = int(dfactor)
+        s, d = int(sfactor), int(dfactor)
+        assign_fields(ctx, ctx.state.blend, RASTER, src_rgb=s, src_alpha=s, dst_rgb=d, dst_alpha=d)
 
 
 def glBlendEquationSeparate(modeRGB, modeAlpha):
-    ctx = changing("glBlendEquationSeparate")
+    ctx = checked("glBlendEquationSeparate")
     if ctx and check_enum(ctx, "glBlendEquationSeparate", modeRGB, BLEND_EQUATIONS, "modeRGB") and check_enum(
             ctx, "glBlendEquationSeparate", modeAlpha, BLEND_EQUATIONS, "modeAlpha"):
-        ctx.state.blend.eq_rgb, ctx.state.blend.eq_alpha = int(modeRGB), int(modeAlpha)
+        assign_fields(ctx, ctx.state.blend, RASTER, eq_rgb=int(modeRGB), eq_alpha=int(modeAlpha))
 
 
 def glBlendEquation(mode):
-    ctx = changing("glBlendEquation")
+    ctx = checked("glBlendEquation")
     if ctx and check_enum(ctx, "glBlendEquation", mode, BLEND_EQUATIONS, "mode"):
-        ctx.state.blend.eq_rgb = ctx.state.blend.eq_alpha = int(mode)
+        assign_fields(ctx, ctx.state.blend, RASTER, eq_rgb=int(mode), eq_alpha=int(mode))
 
 
 def glBlendColor(red, green, blue, alpha):
-    ctx = changing("glBlendColor")
+    ctx = changing("glBlendColor", RASTER)
     if ctx:
         ctx.state.blend.color = tuple(min(max(v, 0.0), 1.0)
                                       for v in finite_numbers(ctx, "glBlendColor", (red, green, blue, alpha)))
@@ -105,14 +105,14 @@ def glBlendColor(red, green, blue, alpha):
 # --- alpha test, stencil, logic op -------------------------------------------------------------------
 
 def glAlphaFunc(func, ref):
-    ctx = changing("glAlphaFunc")
+    ctx = checked("glAlphaFunc")
     if ctx and check_enum(ctx, "glAlphaFunc", func, COMPARE_FUNCS, "func"):
-        ctx.state.blend.alpha_func = int(func)
-        ctx.state.blend.alpha_ref = min(max(finite_numbers(ctx, "glAlphaFunc", (ref,))[0], 0.0), 1.0)
+        ref = min(max(finite_numbers(ctx, "glAlphaFunc", (ref,))[0], 0.0), 1.0)
+        assign_fields(ctx, ctx.state.blend, alpha_func=int(func), alpha_ref=ref)
 
 
 def glStencilFunc(func, ref, mask):
-    ctx = changing("glStencilFunc")
+    ctx = changing("glStencilFunc", RASTER)
     if ctx and check_enum(ctx, "glStencilFunc", func, COMPARE_FUNCS, "func"):
         s = ctx.state.stencil
         s.func, s.ref, s.value_mask = int(func), int(ref), int(mask) & 0xFF
@@ -123,7 +123,7 @@ STENCIL_OPS = (c.GL_KEEP, c.GL_ZERO, c.GL_REPLACE, c.GL_INCR, c.GL_DECR, c.GL_IN
 
 
 def glStencilOp(fail, zfail, zpass):
-    ctx = changing("glStencilOp")
+    ctx = changing("glStencilOp", RASTER)
     if ctx and all(check_enum(ctx, "glStencilOp", op, STENCIL_OPS, what)
                    for what, op in (("fail", fail), ("zfail", zfail), ("zpass", zpass))):
         s = ctx.state.stencil
@@ -134,7 +134,7 @@ LOGIC_OPS = tuple(range(c.GL_CLEAR, c.GL_SET + 1))
 
 
 def glLogicOp(opcode):
-    ctx = changing("glLogicOp")
+    ctx = changing("glLogicOp", RASTER)
     if ctx and check_enum(ctx, "glLogicOp", opcode, LOGIC_OPS, "opcode"):
         ctx.state.blend.logic_op = int(opcode)
 
@@ -150,7 +150,7 @@ def _plane_index(ctx, name, plane):
 
 def glClipPlane(plane, equation):
     """The plane is kept in eye coordinates: (a b c d) times the inverse of the modelview now."""
-    ctx = changing("glClipPlane")
+    ctx = changing("glClipPlane", UNIFORMS)
     if not ctx:
         return
     eq = number_array("glClipPlane", equation)
@@ -168,7 +168,7 @@ def glClipPlane(plane, equation):
 
 
 def glGetClipPlane(plane):
-    ctx = changing("glGetClipPlane")
+    ctx = changing("glGetClipPlane", NOTHING)
     if not ctx:
         return None
     i = _plane_index(ctx, "glGetClipPlane", plane)

@@ -9,7 +9,8 @@ from .. import constants as c
 from .. import state as st
 from ..errors import record
 from . import vertex
-from .common import changing, check_enum, enum_name, integer_query, number_array
+from .common import NOTHING, UNIFORMS, assign, assign_fields, changing, check_enum, checked, commit, enum_name, \
+    integer_query, number_array
 
 _COLOR_PARAMS = (c.GL_AMBIENT, c.GL_DIFFUSE, c.GL_SPECULAR)
 _LIGHT_SIZES = {c.GL_AMBIENT: 4, c.GL_DIFFUSE: 4, c.GL_SPECULAR: 4, c.GL_POSITION: 4, c.GL_SPOT_DIRECTION: 3,
@@ -27,7 +28,7 @@ def _int_color(v):
 
 def _params(name, pname, params, sizes, vector, integer, colors=()):
     """The ``params`` of a scalar or vector call as floats, or None after the GL error."""
-    ctx = changing(name)
+    ctx = checked(name)
     if not ctx:
         return None, None
     if pname not in sizes or (not vector and sizes[pname] != 1):
@@ -62,26 +63,27 @@ def _set_light(name, vector, integer):
             return
         mv = ctx.stacks[c.GL_MODELVIEW].top
         if pname in _COLOR_PARAMS:
-            setattr(lt, {c.GL_AMBIENT: "ambient", c.GL_DIFFUSE: "diffuse", c.GL_SPECULAR: "specular"}[pname], tuple(v))
-        elif pname == c.GL_POSITION:
-            lt.position = tuple(float(x) for x in mv @ np.array(v))
+            field = {c.GL_AMBIENT: "ambient", c.GL_DIFFUSE: "diffuse", c.GL_SPECULAR: "specular"}[pname]
+            assign(ctx, lt, field, tuple(v), UNIFORMS)
+        elif pname == c.GL_POSITION:   # w = 0 or not is part of the shader key
+            assign(ctx, lt, "position", tuple(float(x) for x in mv @ np.array(v)))
         elif pname == c.GL_SPOT_DIRECTION:
-            lt.spot_direction = tuple(float(x) for x in mv[:3, :3] @ np.array(v))
+            assign(ctx, lt, "spot_direction", tuple(float(x) for x in mv[:3, :3] @ np.array(v)), UNIFORMS)
         elif pname == c.GL_SPOT_EXPONENT:
             if not 0.0 <= v[0] <= 128.0:
                 return record(ctx, c.GL_INVALID_VALUE, name, f"GL_SPOT_EXPONENT must be in [0, 128], got {v[0]}")
-            lt.spot_exponent = v[0]
+            assign(ctx, lt, "spot_exponent", v[0], UNIFORMS)
         elif pname == c.GL_SPOT_CUTOFF:
             if not (0.0 <= v[0] <= 90.0 or v[0] == 180.0):
                 return record(ctx, c.GL_INVALID_VALUE, name, f"GL_SPOT_CUTOFF must be in [0, 90] or 180, got {v[0]}")
-            lt.spot_cutoff = v[0]
+            assign(ctx, lt, "spot_cutoff", v[0])   # 180 or not is part of the key
         else:
             if not v[0] >= 0.0:
                 return record(ctx, c.GL_INVALID_VALUE, name, f"{enum_name(pname)} must be >= 0, got {v[0]}")
             k = [c.GL_CONSTANT_ATTENUATION, c.GL_LINEAR_ATTENUATION, c.GL_QUADRATIC_ATTENUATION].index(pname)
             att = list(lt.attenuation)
             att[k] = v[0]
-            lt.attenuation = tuple(att)
+            assign(ctx, lt, "attenuation", tuple(att))   # attenuated or not is part of the key
     call.__name__ = call.__qualname__ = name
     return call
 
@@ -97,14 +99,14 @@ def _set_model(name, vector, integer):
             return
         lm = ctx.state.lighting
         if pname == c.GL_LIGHT_MODEL_AMBIENT:
-            lm.model_ambient = tuple(v)
+            assign(ctx, lm, "model_ambient", tuple(v), UNIFORMS)
         elif pname == c.GL_LIGHT_MODEL_LOCAL_VIEWER:
-            lm.local_viewer = v[0] != 0.0
+            assign(ctx, lm, "local_viewer", v[0] != 0.0)
         elif pname == c.GL_LIGHT_MODEL_TWO_SIDE:
-            lm.two_side = v[0] != 0.0
+            assign(ctx, lm, "two_side", v[0] != 0.0)
         elif check_enum(ctx, name, int(v[0]), (c.GL_SINGLE_COLOR, c.GL_SEPARATE_SPECULAR_COLOR),
                         "GL_LIGHT_MODEL_COLOR_CONTROL"):
-            lm.color_control = int(v[0])
+            assign(ctx, lm, "color_control", int(v[0]))
     call.__name__ = call.__qualname__ = name
     return call
 
@@ -135,10 +137,9 @@ def _set_material(name, vector, integer):
             return record(ctx, c.GL_INVALID_VALUE, name, f"GL_SHININESS must be in [0, 128], got {v[0]}")
         for mat in materials(ctx.state.lighting, face):
             if pname == c.GL_SHININESS:
-                mat.shininess = v[0]
+                assign(ctx, mat, "shininess", v[0], UNIFORMS)
             else:
-                for f in _MATERIAL_FIELDS[pname]:
-                    setattr(mat, f, tuple(v))
+                assign_fields(ctx, mat, UNIFORMS, **{f: tuple(v) for f in _MATERIAL_FIELDS[pname]})
     call.__name__ = call.__qualname__ = name
     return call
 
@@ -148,12 +149,15 @@ glMaterialfv, glMaterialiv = _set_material("glMaterialfv", True, False), _set_ma
 
 
 def glColorMaterial(face, mode):
-    ctx = changing("glColorMaterial")
+    ctx = checked("glColorMaterial")
     if ctx and check_enum(ctx, "glColorMaterial", face, FACES, "face") and check_enum(
             ctx, "glColorMaterial", mode, tuple(_MATERIAL_FIELDS), "mode"):
+        lm = ctx.state.lighting
+        if (lm.color_material_face, lm.color_material_mode) == (int(face), int(mode)):
+            return   # redundant: the batch goes on, as in Mesa
+        commit(ctx)
         sync_color_material(ctx)
-        ctx.state.lighting.color_material_face = int(face)
-        ctx.state.lighting.color_material_mode = int(mode)
+        lm.color_material_face, lm.color_material_mode = int(face), int(mode)
 
 
 def sync_color_material(ctx):
@@ -169,7 +173,7 @@ def sync_color_material(ctx):
 
 def _get(name, getter, sizes, integer):
     def call(which, pname):
-        ctx = changing(name)
+        ctx = changing(name, NOTHING)
         if not ctx:
             return None
         if pname not in sizes or pname == c.GL_AMBIENT_AND_DIFFUSE:

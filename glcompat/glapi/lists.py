@@ -17,7 +17,7 @@ from .. import context as _context
 from ..errors import record
 from ..renderer import Batch, Geometry, _as_vertices
 from . import vertex
-from .common import changing, enum_name
+from .common import NOTHING, changing, enum_name
 
 MAX_LIST_NESTING = 64
 _NAN = float("nan")
@@ -101,7 +101,7 @@ class ListGeometry:
 
 
 def glGenLists(range):
-    ctx = changing("glGenLists")
+    ctx = changing("glGenLists", NOTHING)
     if not ctx:
         return 0
     n = int(range)
@@ -241,7 +241,7 @@ def glCallLists(*args):
 
 
 def glListBase(base):
-    ctx = changing("glListBase")
+    ctx = changing("glListBase", NOTHING)
     if ctx:
         ctx.list_base = int(base)
 
@@ -259,7 +259,7 @@ def glDeleteLists(list, range):
 
 
 def glIsList(list):
-    ctx = changing("glIsList")
+    ctx = changing("glIsList", NOTHING)
     return int(bool(ctx) and ctx.lists.get(int(list)) is not None)
 
 

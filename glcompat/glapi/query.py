@@ -11,7 +11,7 @@ from .. import context as _context
 from .. import matrix as m
 from ..errors import record
 from ..state import CAPS, MAX_TEXTURE_UNITS, TEXGEN_CAPS, TEXTURE_TARGET_CAPS
-from .common import changing, enum_name, integer_query
+from .common import NOTHING, changing, enum_name, integer_query
 from .raster import MAX_ATTRIB_STACK_DEPTH, sync_current
 
 _NORMALIZED = "normalized"
@@ -102,7 +102,7 @@ _GETTERS = _table()
 
 
 def _get(name, pname, dtype):
-    ctx = changing(name)
+    ctx = changing(name, NOTHING)
     if not ctx:
         return None
     entry = _GETTERS.get(pname)
@@ -153,7 +153,7 @@ def glGetError():
 
 
 def glGetString(name):
-    ctx = changing("glGetString")
+    ctx = changing("glGetString", NOTHING)
     if not ctx:
         return None
     info = ctx.mgl.info

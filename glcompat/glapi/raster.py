@@ -7,7 +7,7 @@ from .. import constants as c
 from .. import state as st
 from ..errors import record
 from . import vertex
-from .common import changing, check_enum, enum_name, finite_numbers
+from .common import NOTHING, RASTER, SHADER, UNIFORMS, assign, changing, check_enum, checked, commit, enum_name, finite_numbers
 
 # Capabilities whose feature is not emulated yet: enabling one must not silently draw something else.
 NOT_EMULATED_CAPS = {
@@ -27,7 +27,7 @@ def _cap(ctx, name, cap):
 
 
 def glEnable(cap):
-    ctx = changing("glEnable")
+    ctx = checked("glEnable")
     if ctx and _cap(ctx, "glEnable", cap):
         if cap in NOT_EMULATED_CAPS:
             raise NotImplementedError(f"glEnable({enum_name(cap)}): {NOT_EMULATED_CAPS[cap]} is not emulated yet")
@@ -35,12 +35,21 @@ def glEnable(cap):
 
 
 def glDisable(cap):
-    ctx = changing("glDisable")
+    ctx = checked("glDisable")
     if ctx and _cap(ctx, "glDisable", cap):
         _set_cap(ctx, cap, False)
 
 
+# Caps applied with glEnable itself, which no shader key or uniform depends on.
+RASTER_CAPS = frozenset((c.GL_BLEND, c.GL_DEPTH_TEST, c.GL_STENCIL_TEST, c.GL_SCISSOR_TEST, c.GL_CULL_FACE,
+                         c.GL_POLYGON_OFFSET_FILL, c.GL_POLYGON_OFFSET_LINE, c.GL_POLYGON_OFFSET_POINT,
+                         c.GL_COLOR_LOGIC_OP, c.GL_DITHER))
+
+
 def _set_cap(ctx, cap, on):
+    if is_enabled(ctx, cap) == on:
+        return   # redundant: no flush, the batch goes on
+    commit(ctx, RASTER if cap in RASTER_CAPS else SHADER)
     if cap == c.GL_COLOR_MATERIAL:
         from .lighting import sync_color_material
 
@@ -52,7 +61,7 @@ def _set_cap(ctx, cap, on):
 
 
 def glIsEnabled(cap):
-    ctx = changing("glIsEnabled")
+    ctx = changing("glIsEnabled", NOTHING)
     if ctx and _cap(ctx, "glIsEnabled", cap):
         return int(is_enabled(ctx, cap))
     return 0
@@ -68,7 +77,7 @@ _CLEAR_BITS = c.GL_COLOR_BUFFER_BIT | c.GL_DEPTH_BUFFER_BIT | c.GL_STENCIL_BUFFE
 
 
 def glClear(mask):
-    ctx = changing("glClear")
+    ctx = changing("glClear", NOTHING)
     if not ctx:
         return
     mask = int(mask)
@@ -91,13 +100,13 @@ def _clamp01(v):
 
 
 def glClearColor(red, green, blue, alpha):
-    ctx = changing("glClearColor")
+    ctx = checked("glClearColor")   # applied by glClear itself
     if ctx:
         ctx.state.color.clear = tuple(_clamp01(v) for v in finite_numbers(ctx, "glClearColor", (red, green, blue, alpha)))
 
 
 def glClearDepth(depth):
-    ctx = changing("glClearDepth")
+    ctx = checked("glClearDepth")   # applied by glClear itself
     if ctx:
         ctx.state.depth.clear = _clamp01(finite_numbers(ctx, "glClearDepth", (depth,))[0])
 
@@ -106,15 +115,15 @@ glClearDepthf = glClearDepth
 
 
 def glClearStencil(s):
-    ctx = changing("glClearStencil")
+    ctx = checked("glClearStencil")   # applied by glClear itself
     if ctx:
         ctx.state.stencil.clear = int(s) & 0xFF
 
 
 def glStencilMask(mask):
-    ctx = changing("glStencilMask")
+    ctx = checked("glStencilMask")
     if ctx:
-        ctx.state.stencil.writemask = int(mask) & 0xFF
+        assign(ctx, ctx.state.stencil, "writemask", int(mask) & 0xFF, RASTER)
 
 
 COMPARE_FUNCS = (c.GL_NEVER, c.GL_LESS, c.GL_EQUAL, c.GL_LEQUAL, c.GL_GREATER, c.GL_NOTEQUAL,
@@ -122,66 +131,66 @@ COMPARE_FUNCS = (c.GL_NEVER, c.GL_LESS, c.GL_EQUAL, c.GL_LEQUAL, c.GL_GREATER, c
 
 
 def glDepthFunc(func):
-    ctx = changing("glDepthFunc")
+    ctx = checked("glDepthFunc")
     if ctx and check_enum(ctx, "glDepthFunc", func, COMPARE_FUNCS, "func"):
-        ctx.state.depth.func = int(func)
+        assign(ctx, ctx.state.depth, "func", int(func), RASTER)
 
 
 def glDepthMask(flag):
-    ctx = changing("glDepthMask")
+    ctx = checked("glDepthMask")
     if ctx:
-        ctx.state.depth.mask = bool(flag)
+        assign(ctx, ctx.state.depth, "mask", bool(flag), RASTER)
 
 
 def glColorMask(red, green, blue, alpha):
-    ctx = changing("glColorMask")
+    ctx = checked("glColorMask")
     if ctx:
-        ctx.state.color.mask = (bool(red), bool(green), bool(blue), bool(alpha))
+        assign(ctx, ctx.state.color, "mask", (bool(red), bool(green), bool(blue), bool(alpha)), RASTER)
 
 
 FACES = (c.GL_FRONT, c.GL_BACK, c.GL_FRONT_AND_BACK)
 
 
 def glCullFace(mode):
-    ctx = changing("glCullFace")
+    ctx = checked("glCullFace")
     if ctx and check_enum(ctx, "glCullFace", mode, FACES, "mode"):
-        ctx.state.polygon.cull_face = int(mode)
+        assign(ctx, ctx.state.polygon, "cull_face", int(mode), RASTER)
 
 
 def glFrontFace(mode):
-    ctx = changing("glFrontFace")
+    ctx = checked("glFrontFace")
     if ctx and check_enum(ctx, "glFrontFace", mode, (c.GL_CW, c.GL_CCW), "mode"):
-        ctx.state.polygon.front_face = int(mode)
+        assign(ctx, ctx.state.polygon, "front_face", int(mode), RASTER)
 
 
 def glShadeModel(mode):
-    ctx = changing("glShadeModel")
+    ctx = checked("glShadeModel")
     if ctx and check_enum(ctx, "glShadeModel", mode, (c.GL_FLAT, c.GL_SMOOTH), "mode"):
-        ctx.state.lighting.shade_model = int(mode)
+        assign(ctx, ctx.state.lighting, "shade_model", int(mode))
 
 
 def glPolygonMode(face, mode):
-    ctx = changing("glPolygonMode")
+    ctx = checked("glPolygonMode")
     if not ctx or not check_enum(ctx, "glPolygonMode", face, FACES, "face"):
         return
     if not check_enum(ctx, "glPolygonMode", mode, (c.GL_POINT, c.GL_LINE, c.GL_FILL), "mode"):
         return
     p = ctx.state.polygon
     if face in (c.GL_FRONT, c.GL_FRONT_AND_BACK):
-        p.mode_front = int(mode)
+        assign(ctx, p, "mode_front", int(mode))
     if face in (c.GL_BACK, c.GL_FRONT_AND_BACK):
-        p.mode_back = int(mode)
+        assign(ctx, p, "mode_back", int(mode))
 
 
 def glPolygonOffset(factor, units):
-    ctx = changing("glPolygonOffset")
+    ctx = changing("glPolygonOffset", RASTER)
     if ctx:
         ctx.state.polygon.offset_factor, ctx.state.polygon.offset_units = finite_numbers(
             ctx, "glPolygonOffset", (factor, units))
 
 
 def _positive(name, value):
-    ctx = changing(name)
+    ctx = checked(name)
     if not ctx:
         return None, None
     v = finite_numbers(ctx, name, (value,))[0]
@@ -194,48 +203,51 @@ def _positive(name, value):
 def glPointSize(size):
     ctx, v = _positive("glPointSize", size)
     if ctx:
-        ctx.state.point.size = min(v, 255.0)
+        assign(ctx, ctx.state.point, "size", min(v, 255.0), UNIFORMS)
 
 
 def glLineWidth(width):
     ctx, v = _positive("glLineWidth", width)
     if ctx:
-        ctx.state.line.width = min(v, 255.0)
+        assign(ctx, ctx.state.line, "width", min(v, 255.0), RASTER)
 
 
 def glLineStipple(factor, pattern):
-    ctx = changing("glLineStipple")
+    ctx = changing("glLineStipple", UNIFORMS)
     if ctx:
         ctx.state.line.stipple_factor = min(max(int(factor), 1), 256)
         ctx.state.line.stipple_pattern = int(pattern) & 0xFFFF
 
 
 def glScissor(x, y, width, height):
-    ctx = changing("glScissor")
+    ctx = checked("glScissor")
     if not ctx:
         return
     x, y, width, height = (int(v) for v in (x, y, width, height))
     if width < 0 or height < 0:
         return record(ctx, c.GL_INVALID_VALUE, "glScissor", f"width and height must be >= 0, got {width} x {height}")
-    ctx.state.scissor.box = (x, y, width, height)
+    assign(ctx, ctx.state.scissor, "box", (x, y, width, height), RASTER)
 
 
 def glHint(target, mode):
-    ctx = changing("glHint")
+    ctx = checked("glHint")
     if not ctx or not check_enum(ctx, "glHint", target, tuple(ctx.state.hint.hints), "target"):
         return
-    if check_enum(ctx, "glHint", mode, (c.GL_FASTEST, c.GL_NICEST, c.GL_DONT_CARE), "mode"):
-        ctx.state.hint.hints[int(target)] = int(mode)
+    hints = ctx.state.hint.hints
+    if check_enum(ctx, "glHint", mode, (c.GL_FASTEST, c.GL_NICEST, c.GL_DONT_CARE), "mode") \
+            and hints[int(target)] != int(mode):
+        commit(ctx)
+        hints[int(target)] = int(mode)
 
 
 def glFlush():
-    ctx = changing("glFlush")
+    ctx = changing("glFlush", NOTHING)
     if ctx:
         ctx.raw.glFlush()
 
 
 def glFinish():
-    ctx = changing("glFinish")
+    ctx = changing("glFinish", NOTHING)
     if ctx:
         ctx.raw.glFinish()
 
@@ -244,7 +256,7 @@ MAX_ATTRIB_STACK_DEPTH = 16
 
 
 def glPushAttrib(mask):
-    ctx = changing("glPushAttrib")
+    ctx = changing("glPushAttrib", NOTHING)
     if not ctx:
         return
     if len(ctx.attrib_stack) >= MAX_ATTRIB_STACK_DEPTH:

@@ -5,7 +5,8 @@ import numpy as np
 from .. import constants as c
 from .. import state as st
 from ..errors import record
-from .common import changing, check_enum, enum_name, finite_numbers, integer_query, number_array
+from .common import NOTHING, SHADER, UNIFORMS, changing, check_enum, checked, enum_name, finite_numbers, \
+    integer_query, number_array, staged
 
 ENV_MODES = (c.GL_MODULATE, c.GL_REPLACE, c.GL_DECAL, c.GL_BLEND, c.GL_ADD, c.GL_COMBINE)
 COMBINE_RGB = (c.GL_REPLACE, c.GL_MODULATE, c.GL_ADD, c.GL_ADD_SIGNED, c.GL_INTERPOLATE, c.GL_SUBTRACT,
@@ -27,49 +28,54 @@ def _env(ctx):
     return ctx.state.texture.units[ctx.state.texture.active].env
 
 
+def _set_env(ctx, name, vector, env, pname, values):
+    if pname == c.GL_TEXTURE_ENV_COLOR:
+        if not vector or len(values) < 4:
+            return record(ctx, c.GL_INVALID_ENUM, name, "GL_TEXTURE_ENV_COLOR takes 4 values (the v form)")
+        if name.endswith("iv"):
+            values = [(2.0 * v + 1.0) / 4294967295.0 for v in values]
+        env.color = tuple(min(max(v, 0.0), 1.0) for v in values[:4])
+        return
+    v = values[0]
+    if pname == c.GL_TEXTURE_ENV_MODE:
+        if check_enum(ctx, name, int(v), ENV_MODES, "GL_TEXTURE_ENV_MODE"):
+            env.mode = int(v)
+    elif pname == c.GL_COMBINE_RGB:
+        if check_enum(ctx, name, int(v), COMBINE_RGB, "GL_COMBINE_RGB"):
+            env.combine_rgb = int(v)
+    elif pname == c.GL_COMBINE_ALPHA:
+        if check_enum(ctx, name, int(v), COMBINE_ALPHA, "GL_COMBINE_ALPHA"):
+            env.combine_alpha = int(v)
+    elif pname in (c.GL_RGB_SCALE, c.GL_ALPHA_SCALE):
+        if v not in (1.0, 2.0, 4.0):
+            return record(ctx, c.GL_INVALID_VALUE, name, f"{enum_name(pname)} must be 1, 2 or 4, got {v}")
+        setattr(env, "rgb_scale" if pname == c.GL_RGB_SCALE else "alpha_scale", v)
+    elif pname in _SOURCE_PNAMES:
+        field, i = _SOURCE_PNAMES[pname]
+        allowed = SOURCES if field.startswith("source") else (
+            OPERANDS_RGB if field == "operand_rgb" else OPERANDS_ALPHA)
+        if check_enum(ctx, name, int(v), allowed, enum_name(pname).split(" ")[0]):
+            values3 = list(getattr(env, field))
+            values3[i] = int(v)
+            setattr(env, field, tuple(values3))
+    else:
+        record(ctx, c.GL_INVALID_ENUM, name, f"pname {enum_name(pname)} is not a texture environment parameter")
+
+
 def _tex_env(name, vector):
     def call(target, pname, param):
-        ctx = changing(name)
+        ctx = checked(name)
         if not ctx:
             return
         if target in (c.GL_TEXTURE_FILTER_CONTROL, c.GL_POINT_SPRITE):
             raise NotImplementedError(f"{name}({enum_name(target)}) is not emulated")
         if not check_enum(ctx, name, target, (c.GL_TEXTURE_ENV,), "target"):
             return
-        env = _env(ctx)
         values = finite_numbers(ctx, name, number_array(name, param)
                                 if vector else [param])
-        if pname == c.GL_TEXTURE_ENV_COLOR:
-            if not vector or len(values) < 4:
-                return record(ctx, c.GL_INVALID_ENUM, name, "GL_TEXTURE_ENV_COLOR takes 4 values (the v form)")
-            if name.endswith("iv"):
-                values = [(2.0 * v + 1.0) / 4294967295.0 for v in values]
-            env.color = tuple(min(max(v, 0.0), 1.0) for v in values[:4])
-            return
-        v = values[0]
-        if pname == c.GL_TEXTURE_ENV_MODE:
-            if check_enum(ctx, name, int(v), ENV_MODES, "GL_TEXTURE_ENV_MODE"):
-                env.mode = int(v)
-        elif pname == c.GL_COMBINE_RGB:
-            if check_enum(ctx, name, int(v), COMBINE_RGB, "GL_COMBINE_RGB"):
-                env.combine_rgb = int(v)
-        elif pname == c.GL_COMBINE_ALPHA:
-            if check_enum(ctx, name, int(v), COMBINE_ALPHA, "GL_COMBINE_ALPHA"):
-                env.combine_alpha = int(v)
-        elif pname in (c.GL_RGB_SCALE, c.GL_ALPHA_SCALE):
-            if v not in (1.0, 2.0, 4.0):
-                return record(ctx, c.GL_INVALID_VALUE, name, f"{enum_name(pname)} must be 1, 2 or 4, got {v}")
-            setattr(env, "rgb_scale" if pname == c.GL_RGB_SCALE else "alpha_scale", v)
-        elif pname in _SOURCE_PNAMES:
-            field, i = _SOURCE_PNAMES[pname]
-            allowed = SOURCES if field.startswith("source") else (
-                OPERANDS_RGB if field == "operand_rgb" else OPERANDS_ALPHA)
-            if check_enum(ctx, name, int(v), allowed, enum_name(pname).split(" ")[0]):
-                values3 = list(getattr(env, field))
-                values3[i] = int(v)
-                setattr(env, field, tuple(values3))
-        else:
-            record(ctx, c.GL_INVALID_ENUM, name, f"pname {enum_name(pname)} is not a texture environment parameter")
+        dirty = UNIFORMS if pname == c.GL_TEXTURE_ENV_COLOR else SHADER
+        with staged(ctx, _env(ctx), dirty) as env:
+            _set_env(ctx, name, vector, env, pname, values)
     call.__name__ = call.__qualname__ = name
     return call
 
@@ -79,7 +85,7 @@ glTexEnvfv, glTexEnviv = _tex_env("glTexEnvfv", True), _tex_env("glTexEnviv", Tr
 
 
 def glGetTexEnvfv(target, pname):
-    ctx = changing("glGetTexEnvfv")
+    ctx = changing("glGetTexEnvfv", NOTHING)
     if not ctx or not check_enum(ctx, "glGetTexEnvfv", target, (c.GL_TEXTURE_ENV,), "target"):
         return None
     env = _env(ctx)
@@ -109,7 +115,7 @@ TEXGEN_MODES = (c.GL_OBJECT_LINEAR, c.GL_EYE_LINEAR, c.GL_SPHERE_MAP, c.GL_REFLE
 
 def _tex_gen(name, vector):
     def call(coord, pname, param):
-        ctx = changing(name)
+        ctx = changing(name, UNIFORMS if pname in (c.GL_OBJECT_PLANE, c.GL_EYE_PLANE) else SHADER)
         if not ctx or not check_enum(ctx, name, coord, st.TEXGEN_COORDS, "coord"):
             return
         if pname in TEXGEN_MODES:   # the chapter's glTexGenfv(GL_S, GL_SPHERE_MAP, 0)
@@ -163,7 +169,7 @@ glTexGenfv, glTexGeniv, glTexGendv = (_tex_gen(n, True) for n in ("glTexGenfv", 
 
 
 def glGetTexGenfv(coord, pname):
-    ctx = changing("glGetTexGenfv")
+    ctx = changing("glGetTexGenfv", NOTHING)
     if not ctx or not check_enum(ctx, "glGetTexGenfv", coord, st.TEXGEN_COORDS, "coord"):
         return None
     i = st.TEXGEN_COORDS.index(coord)

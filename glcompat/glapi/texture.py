@@ -13,7 +13,7 @@ from .. import pixels as px
 from .. import state as st
 from ..errors import record
 from ..textures import CUBE_FACES, INTERNAL_FORMATS, MIPMAP_FILTERS, Level, TextureObject
-from .common import (changing, check_enum, enum_name, finite_numbers, integer_query, number_array,
+from .common import (NOTHING, changing, check_enum, checked, commit, enum_name, finite_numbers, integer_query, number_array,
                      texture_unit)
 
 MAX_SIZES = {c.GL_TEXTURE_1D: 16384, c.GL_TEXTURE_2D: 16384, c.GL_TEXTURE_3D: 2048,
@@ -41,7 +41,7 @@ def _object_target(image_target):
 
 def glGenTextures(n):
     """One name as an int, several as a uint32 array (PyOpenGL returns a numpy scalar for one)."""
-    ctx = changing("glGenTextures")
+    ctx = changing("glGenTextures", NOTHING)
     if not ctx:
         return None
     if int(n) < 0:
@@ -57,9 +57,12 @@ def _signature(tex):
 
 
 def glBindTexture(target, texture):
-    ctx = changing("glBindTexture", affects_key=False)
+    ctx = checked("glBindTexture")
     if not ctx or not check_enum(ctx, "glBindTexture", target, st.TEXTURE_TARGET_CAPS, "target"):
         return
+    if _unit(ctx).bindings[int(target)] == int(texture) and (int(texture) == 0 or int(texture) in ctx.textures.objects):
+        return   # redundant: the batch goes on, as in Mesa
+    commit(ctx, NOTHING)
     before = _signature(bound(ctx, target))
     _bind(ctx, target, texture)
     if _signature(bound(ctx, target)) != before:
@@ -100,7 +103,7 @@ def glDeleteTextures(textures):
 
 
 def glIsTexture(texture):
-    ctx = changing("glIsTexture")
+    ctx = changing("glIsTexture", NOTHING)
     if not ctx:
         return 0
     tex = ctx.textures.objects.get(int(texture))
@@ -108,13 +111,13 @@ def glIsTexture(texture):
 
 
 def glAreTexturesResident(textures):
-    ctx = changing("glAreTexturesResident")
+    ctx = changing("glAreTexturesResident", NOTHING)
     return ctx is not None  # every texture is resident
 
 
 def glPrioritizeTextures(textures, priorities):
     """Texture priorities are hints GL lets an implementation ignore; glcompat ignores them."""
-    changing("glPrioritizeTextures")
+    changing("glPrioritizeTextures", NOTHING)
 
 
 # --- pixel storage ---------------------------------------------------------------------------------
@@ -130,7 +133,7 @@ _STORE = {c.GL_UNPACK_ALIGNMENT: ("unpack", "alignment"), c.GL_UNPACK_ROW_LENGTH
 
 
 def glPixelStorei(pname, param):
-    ctx = changing("glPixelStorei")
+    ctx = checked("glPixelStorei")   # no draw depends on it: no flush
     if not ctx:
         return
     if pname not in _STORE:
@@ -326,7 +329,7 @@ def glCopyTexSubImage2D(target, level, xoffset, yoffset, x, y, width, height):
 
 def glGetTexImage(target, level, format, type, outputType=None):
     """The image as PyOpenGL returns it: bytes for GL_UNSIGNED_BYTE, else an array."""
-    ctx = changing("glGetTexImage")
+    ctx = changing("glGetTexImage", NOTHING)
     if not ctx:
         return None
     tex = bound(ctx, _object_target(target))
@@ -421,7 +424,7 @@ def glGenerateMipmap(target):
 # --- texture units ---------------------------------------------------------------------------------
 
 def glActiveTexture(texture):
-    ctx = changing("glActiveTexture")
+    ctx = checked("glActiveTexture")   # no draw depends on it: no flush
     if not ctx:
         return
     unit = texture_unit(ctx, "glActiveTexture", texture)
@@ -432,7 +435,7 @@ def glActiveTexture(texture):
 
 
 def glClientActiveTexture(texture):
-    ctx = changing("glClientActiveTexture")
+    ctx = checked("glClientActiveTexture")   # no draw depends on it: no flush
     if not ctx:
         return
     unit = texture_unit(ctx, "glClientActiveTexture", texture)
@@ -467,7 +470,7 @@ _SIZE_PNAMES = {"R": c.GL_TEXTURE_RED_SIZE, "G": c.GL_TEXTURE_GREEN_SIZE, "B": c
 
 
 def glGetTexLevelParameteriv(target, level, pname):
-    ctx = changing("glGetTexLevelParameteriv")
+    ctx = changing("glGetTexLevelParameteriv", NOTHING)
     if not ctx:
         return None
     if target not in _IMAGE_TARGETS[1] + _IMAGE_TARGETS[2] + _IMAGE_TARGETS[3]:
@@ -484,7 +487,7 @@ def glGetTexLevelParameterfv(target, level, pname):
 
 
 def glGetTexParameterfv(target, pname):
-    ctx = changing("glGetTexParameterfv")
+    ctx = changing("glGetTexParameterfv", NOTHING)
     if not ctx or not check_enum(ctx, "glGetTexParameterfv", target, st.TEXTURE_TARGET_CAPS, "target"):
         return None
     if pname not in _PARAMS:

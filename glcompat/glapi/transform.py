@@ -4,7 +4,7 @@ import numpy as np
 from .. import constants as c
 from .. import matrix as m
 from ..errors import record
-from .common import changing, check_enum, finite_numbers
+from .common import NOTHING, RASTER, changing, check_enum, checked, finite_numbers
 
 MATRIX_MODES = (c.GL_MODELVIEW, c.GL_PROJECTION, c.GL_TEXTURE)
 
@@ -14,13 +14,13 @@ def _stack(ctx):
 
 
 def glMatrixMode(mode):
-    ctx = changing("glMatrixMode", affects_key=False)
+    ctx = checked("glMatrixMode")   # no draw depends on it: no flush
     if ctx and check_enum(ctx, "glMatrixMode", mode, MATRIX_MODES, "mode"):
         ctx.state.transform.matrix_mode = int(mode)
 
 
 def glLoadIdentity():
-    ctx = changing("glLoadIdentity", affects_key=False)
+    ctx = changing("glLoadIdentity", NOTHING)
     if ctx:
         _stack(ctx).load(np.eye(4))
 
@@ -35,7 +35,7 @@ def _matrix_arg(name, values):
 def _matrix_call(name, op, transpose=False):
     """glLoadMatrix / glMultMatrix and their transpose forms: ``op`` is the stack's load or mult."""
     def call(matrix):
-        ctx = changing(name, affects_key=False)
+        ctx = changing(name, NOTHING)
         if ctx:
             mat = _matrix_arg(name, matrix)
             getattr(_stack(ctx), op)(mat.T.copy() if transpose else mat)
@@ -55,7 +55,7 @@ def _multiplier(name, build, nargs):
     def call(*args):
         if len(args) != nargs:
             raise TypeError(f"{name} takes {nargs} arguments, got {len(args)}")
-        ctx = changing(name, affects_key=False)
+        ctx = changing(name, NOTHING)
         if ctx:
             mat = build(*finite_numbers(ctx, name, args))
             if mat is not None:
@@ -74,7 +74,7 @@ glRotated = _multiplier("glRotated", m.rotate, 4)
 
 def _volume(name, build):
     def call(left, right, bottom, top, near, far):
-        ctx = changing(name, affects_key=False)
+        ctx = changing(name, NOTHING)
         if not ctx:
             return
         l, r, b, t, n, f = finite_numbers(ctx, name, (left, right, bottom, top, near, far))
@@ -92,20 +92,20 @@ glOrtho = _volume("glOrtho", m.ortho)
 
 
 def glPushMatrix():
-    ctx = changing("glPushMatrix", affects_key=False)
+    ctx = changing("glPushMatrix", NOTHING)
     if ctx and not _stack(ctx).push():
         record(ctx, c.GL_STACK_OVERFLOW, "glPushMatrix",
                f"the matrix stack is full ({_stack(ctx).max_depth} entries)")
 
 
 def glPopMatrix():
-    ctx = changing("glPopMatrix", affects_key=False)
+    ctx = changing("glPopMatrix", NOTHING)
     if ctx and not _stack(ctx).pop():
         record(ctx, c.GL_STACK_UNDERFLOW, "glPopMatrix", "the matrix stack holds only one matrix")
 
 
 def glViewport(x, y, width, height):
-    ctx = changing("glViewport")
+    ctx = changing("glViewport", RASTER)
     if not ctx:
         return
     x, y, width, height = (_int("glViewport", v) for v in (x, y, width, height))
@@ -117,7 +117,7 @@ def glViewport(x, y, width, height):
 
 
 def glDepthRange(near, far):
-    ctx = changing("glDepthRange")
+    ctx = changing("glDepthRange", RASTER)
     if ctx:
         n, f = finite_numbers(ctx, "glDepthRange", (near, far))
         ctx.state.viewport.depth_range = (min(max(n, 0.0), 1.0), min(max(f, 0.0), 1.0))
