@@ -128,6 +128,9 @@ class Context:
         self.begin_mode = None
         self.begin_start = 0
         self.immediate = Immediate(self)   # current vertex values, and where glVertex puts vertices
+        self.hooks = {}            # shader hook point -> Snippet (see set_shader_hook)
+        self.hook_uniforms = {}    # uniform name -> value, for the hook snippets
+        self.hook_textures = {}    # sampler uniform name -> glcompat texture name
         self.thread, self.thread_name = None, ""   # the thread this context is current in
         self._fbo = None
         self._make_framebuffer()
@@ -238,6 +241,41 @@ class Context:
         """Draw everything glcompat has buffered (immediate-mode batches), as a state change does."""
         self._check_open("flush")
         self.renderer.flush()
+
+    def set_shader_hook(self, point, snippet=None, uniforms=None, textures=None):
+        """Put ``snippet`` (a glcompat.shadergen.Snippet) at hook ``point`` of the fixed-function
+        shaders (see shadergen.HOOKS), or take it away (None).  ``uniforms``: values for the
+        snippet's uniforms (floats, tuples, matrices; ints for int uniforms); ``textures``: sampler
+        uniform name -> glcompat texture name, bound with its GL 1.x sampler state.  The snippet is
+        part of the shader key, so drawing with and without it are two programs, both cached."""
+        from .glapi.common import commit
+        from .shadergen import HOOKS, Snippet
+
+        self._check_open("set_shader_hook")
+        if point not in HOOKS:
+            raise ValueError(f"set_shader_hook: point must be one of {', '.join(HOOKS)}; got {point!r}")
+        if snippet is not None and not isinstance(snippet, Snippet):
+            raise TypeError(f"set_shader_hook: snippet must be a glcompat.shadergen.Snippet or None, "
+                            f"got {type(snippet).__name__}")
+        if self.in_begin:
+            raise ContextError("set_shader_hook: not allowed between glBegin and glEnd")
+        commit(self)
+        if snippet is None:
+            self.hooks.pop(point, None)
+        else:
+            self.hooks[point] = snippet
+        self.hook_uniforms.update(uniforms or {})
+        self.hook_textures.update({k: int(v) for k, v in (textures or {}).items()})
+
+    def set_hook_uniforms(self, **values):
+        """New values for hook snippets' uniforms (the next draw writes them; the key stands)."""
+        from .glapi.common import UNIFORMS, commit
+
+        self._check_open("set_hook_uniforms")
+        if self.in_begin:
+            raise ContextError("set_hook_uniforms: not allowed between glBegin and glEnd")
+        commit(self, UNIFORMS)
+        self.hook_uniforms.update(values)
 
     def custom_pass(self):
         """``with ctx.custom_pass() as p:`` run moderngl programs of one's own on this context's

@@ -14,13 +14,14 @@ from .assembly import LINE_CLASS, POINT_CLASS, TRIANGLE_CLASS, line_restarts, ra
 from .glapi.vertex import BASE_FLOATS
 from .renderpass import enabled_lights, fog_values, material_values, normal_matrix
 from .shadergen import ProgramCache, key_for, needs_eye, needs_normal
-from .state import CLIP_CAPS, TEXTURE_TARGET_CAPS
+from .state import CLIP_CAPS, MAX_TEXTURE_UNITS, TEXTURE_TARGET_CAPS
 from .texunits import unit_texture
 from .unfilled import unfilled
 
 _MODES = {TRIANGLE_CLASS: 0x0004, LINE_CLASS: 0x0001, POINT_CLASS: 0x0000}
 _ATTRS = ("a_position", "a_color", "a_normal", "a_fogcoord")
 _PROGRAM_POINT_SIZE = 0x8642
+HOOK_TEXTURE_UNIT = MAX_TEXTURE_UNITS   # hook snippets' textures go to the units after GL's own
 
 
 class Batch:
@@ -218,9 +219,9 @@ class Renderer:
             if ("raster", cls, cpu_culled) not in self.keys:   # raster state changes drop the keys
                 self._apply_raster(cls, cpu_culled)
                 self.keys["raster", cls, cpu_culled] = True
-            if self.keys.get("bound") != key.units:   # glBindTexture drops it
+            if self.keys.get("bound") != (key.units, key.hooks):   # glBindTexture drops it
                 self._bind_textures(key)
-                self.keys["bound"] = key.units
+                self.keys["bound"] = (key.units, key.hooks)
             self._vao(program, piece_vbo, piece_ibo, sbo, units).render(
                 _MODES[cls], vertices=len(idx), first=int(offset))
             self.stats["draw_calls"] += 1
@@ -365,6 +366,24 @@ class Renderer:
             _write(program, "u_alpha_ref", np.floor(state.blend.alpha_ref * 255.0 + 0.5))
         if key.clip_planes:
             _write(program, "u_clip_plane", state.transform.clip_planes)
+        if key.hooks:
+            self._set_hook_uniforms(program)
+
+    def _set_hook_uniforms(self, program):
+        """The values the hook snippets' uniforms were given, and their samplers' units (see
+        _bind_textures)."""
+        for name, value in self.ctx.hook_uniforms.items():
+            uniform = program.get(name, None)
+            if uniform is None:
+                continue
+            if isinstance(value, (int, np.integer)) and not isinstance(value, bool):
+                uniform.value = int(value)
+            else:
+                _write(program, name, value)
+        for k, name in enumerate(self.ctx.hook_textures):
+            sampler = program.get(name, None)
+            if sampler is not None:
+                sampler.value = HOOK_TEXTURE_UNIT + k
 
     def _set_normal_matrix(self, program):
         inv_t = normal_matrix(self.ctx.stacks[c.GL_MODELVIEW].top)
@@ -390,6 +409,14 @@ class Renderer:
             raw.glActiveTexture(c.GL_TEXTURE0 + i)
             raw.glBindTexture(tex.target, store.gl_texture(tex))
             store.apply_sampler(tex, self.core_wraps(tex))
+        if key.hooks:
+            for k, name in enumerate(self.ctx.hook_textures.values()):
+                tex = store.objects.get(name)
+                if tex is None or not tex.complete():
+                    continue   # deleted or incomplete since: sampling gives (0, 0, 0, 1), as GL does
+                raw.glActiveTexture(c.GL_TEXTURE0 + HOOK_TEXTURE_UNIT + k)
+                raw.glBindTexture(tex.target, store.gl_texture(tex))
+                store.apply_sampler(tex, self.core_wraps(tex))
         raw.glActiveTexture(c.GL_TEXTURE0)
 
     def _set_lighting(self, program, key):

@@ -7,6 +7,7 @@ with fog off ...), so scenes that differ only there share one program.  Each key
 ``#define`` pasted into the templates in ``shaders/``, so the GLSL compiler folds away every
 disabled feature: no runtime branching on enables.
 """
+import re
 from dataclasses import dataclass
 from importlib import resources
 
@@ -46,6 +47,27 @@ _CONSTANTS = """
 
 
 @dataclass(frozen=True)
+class Snippet:
+    """GLSL a technique puts at a named hook point of the fixed-function templates (see HOOKS), so
+    that it reuses glcompat's lighting, texturing and fog instead of copying them.  Hashable by its
+    content: a snippet is part of the shader key, and equal snippets share one program."""
+    code: str                # statements pasted at the hook point
+    declarations: str = ""   # file-scope GLSL of that stage: uniforms, functions
+    name: str = ""           # shown in the generated source
+
+
+# hook point -> (stage, what the code sees and may change there)
+HOOKS = {
+    "vertex_normal": ("vertex", "vec3 n: the eye-space normal GL lights and generates texture "
+                                "coordinates with (after GL_NORMALIZE / GL_RESCALE_NORMAL); vec4 eye"),
+    "fragment_normal": ("fragment", "vec3 n: the unit eye-space normal of per-fragment lighting; vec3 v_eye; "
+                                    "setting this hook with lighting on lights per fragment"),
+    "fragment_color": ("fragment", "vec4 color: the fragment's colour after texturing and the colour "
+                                   "sum, before fog and the alpha test"),
+}
+
+
+@dataclass(frozen=True)
 class ShaderKey:
     prim: int = TRIANGLE_CLASS    # which primitive class is drawn
     shade_flat: bool = False      # GL_FLAT: colour of the provoking vertex (not for points)
@@ -67,6 +89,7 @@ class ShaderKey:
     alpha_func: int = 0           # COMPARE_CODES, 0 when the test is off or GL_ALWAYS
     clip_planes: int = 0          # bit i: GL_CLIP_PLANEi enabled
     units: tuple = ()             # per texture unit up to the last one in use: a UnitKey, or None
+    hooks: tuple = ()             # (hook point, Snippet) pairs that can matter, sorted by point
 
 
 def _light_descriptor(light):
@@ -120,12 +143,29 @@ def key_for(ctx, prim, facing=None):
         fields["alpha_func"] = COMPARE_CODES.get(state.blend.alpha_func, 0)
     fields["clip_planes"] = sum(1 << i for i in range(MAX_CLIP_PLANES) if caps[c.GL_CLIP_PLANE0 + i])
     fields["units"] = units
+    fields["hooks"] = _hooks(ctx, lighting and lm.shade_model != c.GL_FLAT, lighting or tx.needs_normal(units))
+    if any(point == "fragment_normal" for point, _ in fields["hooks"]):
+        fields["per_fragment_lighting"] = True
     return ShaderKey(
         prim=prim,
         shade_flat=state.lighting.shade_model == c.GL_FLAT and prim != POINT_CLASS,
         line_stipple=prim == LINE_CLASS and caps[c.GL_LINE_STIPPLE],
         **fields,
     )
+
+
+def _hooks(ctx, can_light_per_fragment, needs_normal_):
+    """The context's hook snippets that can change what is drawn: a normal hook only where the
+    normal is used (fragment_normal only with lighting, and not with GL_FLAT, which lights per
+    vertex)."""
+    out = []
+    for point, snippet in sorted(ctx.hooks.items()):
+        if point == "vertex_normal" and not needs_normal_:
+            continue
+        if point == "fragment_normal" and not can_light_per_fragment:
+            continue
+        out.append((point, snippet))
+    return tuple(out)
 
 
 def needs_eye(key):
@@ -149,7 +189,7 @@ def defines(key):
                              for i, (p, s, a) in enumerate(value))
             lines.append(f"#define APPLY_LIGHTS {calls}")
             continue
-        elif name == "units":
+        elif name in ("units", "hooks"):
             continue
         elif name == "clip_planes":
             distances = " ".join(f"gl_ClipDistance[{i}] = dot(u_clip_plane[{i}], eye);"
@@ -166,6 +206,20 @@ def _template(name):
     return resources.files("glcompat").joinpath("shaders", name).read_text()
 
 
+def _fill_hooks(source, stage, hooks):
+    """Paste each hook's snippet at its ``//@HOOK point`` line and its declarations at //@HOOK_DECL;
+    points with no snippet vanish."""
+    decls = []
+    for point, snippet in hooks:
+        if HOOKS[point][0] != stage:
+            continue
+        label = f" ({snippet.name})" if snippet.name else ""
+        source = source.replace(f"//@HOOK {point}", f"    // hook {point}{label}\n    {{\n{snippet.code}\n    }}")
+        decls.append(f"// hook {point}{label}\n{snippet.declarations}")
+    source = re.sub(r"//@HOOK \w+", "", source)
+    return source.replace("//@HOOK_DECL", "\n".join(decls))
+
+
 def sources(key):
     """The (vertex, fragment) GLSL for ``key``."""
     d = defines(key)
@@ -176,7 +230,7 @@ def sources(key):
     fs = (_template("ffp.frag").replace("//@DEFINES", d).replace("//@LIGHTING", lighting)
           .replace("//@TEXTURE_DECL", tx.fragment_declarations(key.units))
           .replace("//@TEXTURE_MAIN", tx.fragment_main(key.units)))
-    return vs, fs
+    return _fill_hooks(vs, "vertex", key.hooks), _fill_hooks(fs, "fragment", key.hooks)
 
 
 class ProgramCache:

@@ -64,6 +64,8 @@ int stipple_index() {
 
 //@TEXTURE_DECL
 
+//@HOOK_DECL
+
 out vec4 f_color;
 
 void main() {
@@ -83,6 +85,7 @@ void main() {
 #if LIGHTING && PER_FRAGMENT_LIGHTING
     vec4 color, specular;
     vec3 n = normalize(v_normal);
+//@HOOK fragment_normal
 #if TWO_SIDE
     if (!front)
         lit(v_eye, -n, effective(u_back, CM_BACK != 0, v_material_color), color, specular);
@@ -106,6 +109,7 @@ void main() {
     // Colour sum (GL 1.5, 3.9): the secondary colour is added after texturing.
     color.rgb = min(color.rgb + specular.rgb, 1.0);
 #endif
+//@HOOK fragment_color
 #if FOG_MODE
     // GL 1.5, 3.10: the factor per fragment, clamped to [0, 1]; alpha is left alone.
 #if FOG_MODE == FOG_LINEAR

@@ -65,6 +65,8 @@ uniform float u_rescale;
 
 //@LIGHTING
 
+//@HOOK_DECL
+
 void main() {
     gl_Position = u_mvp * a_position;
 #if NEEDS_EYE
@@ -77,6 +79,7 @@ void main() {
 #elif RESCALE_NORMAL
     n *= u_rescale;
 #endif
+//@HOOK vertex_normal
     vec3 tn = n;
 #endif
 #if LIGHTING
