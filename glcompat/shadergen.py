@@ -163,7 +163,7 @@ def defines(key):
 
 
 def _template(name):
-    return resources.files("glcompat").joinpath("shaders", name).read_text()
+    return resources.files("glcompat.shaders").joinpath(name).read_text()
 
 
 def sources(key):
