@@ -3,12 +3,14 @@ the same machine and reported as ratios.
 
     python -m glcompat.bench [--quick] [--out DIR]
 
-Needs the test extra (PyOpenGL as the baseline); writes DIR/benchmarks.md and, with matplotlib,
+Needs the test extras (PyOpenGL as the baseline); writes DIR/benchmarks.md and, with matplotlib,
 DIR/benchmarks.png.
 """
 import argparse
+import ctypes
 import os
 import time
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -115,30 +117,85 @@ def mesh_frame_list(g, name):
     g.glFinish()
 
 
+# --- the baseline: PyOpenGL on Mesa's compatibility profile -------------------------------------------
+
+MISSING_PYOPENGL = ("python -m glcompat.bench measures PyOpenGL on Mesa's compatibility profile as its "
+                    "baseline and needs the test extras: pip install 'glcompat[test]' "
+                    "(in the repository: pip install -e '.[test]')")
+
+
+def import_pyopengl():
+    """PyOpenGL's EGL and GL modules on Mesa's surfaceless EGL; SystemExit saying what to install when
+    PyOpenGL is missing."""
+    os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
+    os.environ.setdefault("EGL_PLATFORM", "surfaceless")
+    try:
+        from OpenGL import EGL, GL
+    except ImportError as exc:
+        raise SystemExit(f"{MISSING_PYOPENGL}\n({exc})") from None
+    return EGL, GL
+
+
+class MesaBaseline:
+    """Mesa's fixed-function GL through PyOpenGL, set up as the tests' oracle (tests/oracle.py) sets it
+    up: a surfaceless EGL compatibility context per session, drawing into an RGBA8 + depth24/stencil8
+    framebuffer object, as glcompat's own contexts do."""
+
+    def __init__(self, EGL, GL):
+        self.EGL, self.GL = EGL, GL
+        self.display = EGL.eglGetDisplay(EGL.EGL_DEFAULT_DISPLAY)
+        if not EGL.eglInitialize(self.display, None, None):
+            raise RuntimeError("eglInitialize failed: Mesa's EGL is needed for the baseline")
+        attrs = [EGL.EGL_SURFACE_TYPE, EGL.EGL_PBUFFER_BIT, EGL.EGL_RENDERABLE_TYPE, EGL.EGL_OPENGL_BIT,
+                 EGL.EGL_NONE]
+        self.config = EGL.EGLConfig()
+        n = EGL.EGLint()
+        EGL.eglChooseConfig(self.display, (EGL.EGLint * len(attrs))(*attrs), ctypes.pointer(self.config), 1,
+                            ctypes.pointer(n))
+        EGL.eglBindAPI(EGL.EGL_OPENGL_API)
+
+    @contextmanager
+    def session(self, width, height):
+        """A fresh context with its framebuffer, current inside the block."""
+        EGL, GL = self.EGL, self.GL
+        ctx = EGL.eglCreateContext(self.display, self.config, EGL.EGL_NO_CONTEXT, None)
+        EGL.eglMakeCurrent(self.display, EGL.EGL_NO_SURFACE, EGL.EGL_NO_SURFACE, ctx)
+        try:
+            GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, GL.glGenFramebuffers(1))
+            for rb, fmt, att in zip(GL.glGenRenderbuffers(2), (GL.GL_RGBA8, GL.GL_DEPTH24_STENCIL8),
+                                    (GL.GL_COLOR_ATTACHMENT0, GL.GL_DEPTH_STENCIL_ATTACHMENT)):
+                GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, rb)
+                GL.glRenderbufferStorage(GL.GL_RENDERBUFFER, fmt, width, height)
+                GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, att, GL.GL_RENDERBUFFER, rb)
+            GL.glViewport(0, 0, width, height)
+            GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_STENCIL_BUFFER_BIT)
+            yield
+        finally:   # destroying the context frees its framebuffer
+            EGL.eglMakeCurrent(self.display, EGL.EGL_NO_SURFACE, EGL.EGL_NO_SURFACE, EGL.EGL_NO_CONTEXT)
+            EGL.eglDestroyContext(self.display, ctx)
+
+
 # --- running both sides --------------------------------------------------------------------------------
 
 def run(quick=False):
-    os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
-    os.environ.setdefault("EGL_PLATFORM", "surfaceless")
+    EGL, GL = import_pyopengl()
     import OpenGL
-    from OpenGL import GL, GLU  # noqa: F401
 
     import glcompat
     from glcompat import gl as cgl
-    from glcompat.oracle import MesaOracle
 
     accelerated = True
     try:
         import OpenGL_accelerate  # noqa: F401
     except ImportError:
         accelerated = False
-    oracle = MesaOracle()
+    baseline = MesaBaseline(EGL, GL)
     rows = []
     n_vertices = 30_000 if quick else 300_000
     repeat = 3 if quick else 5
 
     # 1. immediate mode
-    with oracle.session(256, 256):
+    with baseline.session(256, 256):
         immediate(GL, 1000)
         mesa = _best(lambda: immediate(GL, n_vertices), repeat)
     with glcompat.create_context(256, 256):
@@ -152,7 +209,7 @@ def run(quick=False):
     mesh = big_mesh(6 if quick else 8)
     tris = len(mesh[2]) // 3
     results = {}
-    for label, g, make in (("mesa", GL, lambda: oracle.session(512, 512)),
+    for label, g, make in (("mesa", GL, lambda: baseline.session(512, 512)),
                            ("glcompat", cgl, lambda: glcompat.create_context(512, 512))):
         with make():
             mesh_setup(g)
@@ -175,7 +232,7 @@ def run(quick=False):
                  f"compile: Mesa {results['mesa'][2] * 1e3:.0f} ms, glcompat {results['glcompat'][2] * 1e3:.0f} ms"))
 
     # 3. 1000 small objects, each with its own matrix, colour and texture
-    with oracle.session(256, 256):
+    with baseline.session(256, 256):
         tex = make_textures(GL)
         small_objects(GL, tex)
         mesa = _best(lambda: small_objects(GL, tex), repeat)

@@ -13,3 +13,14 @@ def test_bench_quick(tmp_path):
                 "first frame of"):
         assert row in text
     assert "glcompat / Mesa" in text
+
+
+def test_bench_without_pyopengl_says_what_to_install(tmp_path):
+    # PyOpenGL blocked as if it were not installed: one clear line, no traceback.
+    code = ("import sys; sys.modules['OpenGL'] = None; import glcompat.bench; "
+            f"glcompat.bench.main(['--quick', '--out', {str(tmp_path)!r}])")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert proc.returncode != 0
+    assert "pip install 'glcompat[test]'" in proc.stderr
+    assert "Traceback" not in proc.stderr, proc.stderr
+    assert not (tmp_path / "benchmarks.md").exists()
