@@ -1,6 +1,6 @@
 """9.8 blending and compositing: glass panes blended with alpha and 1 - alpha, drawn back to front
 and front to back -- the order changes the picture."""
-from demos.framework import Demo
+from glcompat.demos.framework import Demo
 from glcompat import gl
 
 PANES = [(-0.2, (0.9, 0.15, 0.1, 0.55)), (0.0, (0.1, 0.5, 0.9, 0.55)), (0.2, (0.2, 0.85, 0.3, 0.45))]

@@ -2,7 +2,7 @@
 with GL_REFLECTION_MAP texgen."""
 import numpy as np
 
-from demos.framework import Demo, upload
+from glcompat.demos.framework import Demo, upload
 from glcompat import gl, glu
 
 

@@ -1,6 +1,6 @@
 """9.9 fog: the three fog modes (GL_LINEAR, GL_EXP with the chapter's density 0.5, GL_EXP2) and depth
 cueing (linear fog to black) on a row of spheres going away."""
-from demos.framework import Demo
+from glcompat.demos.framework import Demo
 from glcompat import gl, glu
 
 MODES = [("GL_LINEAR", None), ("GL_EXP", 0.5), ("GL_EXP2", 0.35), ("depth cueing", None)]

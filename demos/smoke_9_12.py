@@ -2,8 +2,8 @@
 and fade, from an active list of particles."""
 import numpy as np
 
-from demos.framework import Demo, upload
-from demos.particles import Particle, draw_billboards, soft_blob, step
+from glcompat.demos.framework import Demo, upload
+from glcompat.demos.particles import Particle, draw_billboards, soft_blob, step
 from glcompat import gl
 
 

@@ -1,6 +1,6 @@
 """9.5 OpenGL texture mapping: one texture on a receding floor, with and without mipmaps and each
 filter side by side (nearest, linear, nearest-mipmap-nearest, linear-mipmap-linear)."""
-from demos.framework import Demo, checker, upload
+from glcompat.demos.framework import Demo, checker, upload
 from glcompat import gl
 
 FILTERS = [("GL_NEAREST", False), ("GL_LINEAR", False), ("GL_NEAREST_MIPMAP_NEAREST", True),

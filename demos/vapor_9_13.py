@@ -2,8 +2,8 @@
 puff enlarges and fades with its age, from an active list of position, orientation and age."""
 import numpy as np
 
-from demos.framework import Demo, upload
-from demos.particles import Particle, draw_billboards, soft_blob, step
+from glcompat.demos.framework import Demo, upload
+from glcompat.demos.particles import Particle, draw_billboards, soft_blob, step
 from glcompat import gl, glu
 
 

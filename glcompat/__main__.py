@@ -1,7 +1,7 @@
 """python -m glcompat: run a PyOpenGL + GLUT program on glcompat, or render the demo gallery.
 
     python -m glcompat run PROGRAM.py [--frames N] [--out DIR] [--window]
-    python -m glcompat gallery --out DIR
+    python -m glcompat gallery --out DIR [--size WxH] [--frames N] [--only NAME,...]
 """
 import argparse
 import runpy
@@ -29,7 +29,13 @@ def run_program(args):
 def gallery(args):
     from .gallery import render_gallery
 
-    render_gallery(Path(args.out), size=tuple(int(v) for v in args.size.split("x")), frames=args.frames)
+    only = args.only.split(",") if args.only else None
+    try:
+        render_gallery(Path(args.out), size=tuple(int(v) for v in args.size.split("x")), frames=args.frames,
+                       only=only)
+    except ValueError as exc:
+        print(f"glcompat gallery: {exc}", file=sys.stderr)
+        return 2
     return 0
 
 
@@ -47,6 +53,8 @@ def main(argv=None):
     gal.add_argument("--out", default="gallery")
     gal.add_argument("--size", default="480x320")
     gal.add_argument("--frames", type=int, default=60)
+    gal.add_argument("--only", help="comma-separated entries to render (default: all), "
+                                    "e.g. fog_9_9,chapter9_s9_9_fog")
     args, extra = parser.parse_known_args(argv)   # what glcompat does not know goes to the program
     if extra and args.command != "run":
         parser.error(f"unrecognized arguments: {' '.join(extra)}")

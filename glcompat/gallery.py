@@ -1,40 +1,45 @@
 """The demo gallery: every demo and every chapter snippet rendered headless, a contact sheet and an
-index.html.  Run from the repository root (the demos live in ``demos/`` beside the package)."""
+index.html.  The demos are the repository's ``demos/``, installed with the package as
+``glcompat.demos``, so the gallery runs from any directory."""
 import html
 import importlib
-import sys
-from pathlib import Path
 
 from PIL import Image, ImageDraw
 
-
-def _entries():
-    sys.path.insert(0, str(Path.cwd()))
-    import demos
-    from demos import chapter9  # noqa: F401
-
-    for name in demos.DEMOS:
-        module = importlib.import_module(f"demos.{name}")
-        yield name, module.DEMO.title, lambda size, frames, m=module: _demo_image(m, size, frames)
-    for name in ("s9_5_texture", "s9_5_mipmaps", "s9_6_sphere_map", "s9_8_blending", "s9_9_fog"):
-        module = importlib.import_module(f"demos.chapter9.{name}")
-        yield f"chapter9_{name}", f"chapter snippet {name[1:].replace('_', '.', 1)}", \
-            lambda size, frames, m=module: m.render(min(size))
+SNIPPETS = ("s9_5_texture", "s9_5_mipmaps", "s9_6_sphere_map", "s9_8_blending", "s9_9_fog")
 
 
-def _demo_image(module, size, frames):
-    return module.DEMO.render(size, frames)
+def entry_names():
+    """The gallery's entries in order: the demos, then the chapter's snippets as chapter9_<name>."""
+    from glcompat.demos import DEMOS
+
+    return list(DEMOS) + [f"chapter9_{name}" for name in SNIPPETS]
 
 
-def render_gallery(out, size=(480, 320), frames=60):
+def _entry(name):
+    """(title, render(size, frames) -> image) of one entry."""
+    if name.startswith("chapter9_"):
+        snippet = name[len("chapter9_"):]
+        module = importlib.import_module(f"glcompat.demos.chapter9.{snippet}")
+        return f"chapter snippet {snippet[1:].replace('_', '.', 1)}", lambda size, frames: module.render(min(size))
+    demo = importlib.import_module(f"glcompat.demos.{name}").DEMO
+    return demo.title, demo.render
+
+
+def render_gallery(out, size=(480, 320), frames=60, only=None):
+    """Render the entries named in ``only`` (default: all of them) into the folder ``out``."""
     import warnings
 
     from tqdm import tqdm
 
     import glcompat
 
+    names = entry_names()
+    unknown = sorted(set(only or ()) - set(names))
+    if unknown:
+        raise ValueError(f"no gallery entry {', '.join(unknown)}; the entries are {', '.join(names)}")
     out.mkdir(parents=True, exist_ok=True)
-    entries = list(_entries())
+    entries = [(name, *_entry(name)) for name in names if not only or name in only]
     images = []
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", glcompat.BookModeWarning)

@@ -21,7 +21,7 @@ def _book_mode_off():
 
 
 def _snippet(name):
-    return importlib.import_module(f"demos.chapter9.{name}")
+    return importlib.import_module(f"glcompat.demos.chapter9.{name}")
 
 
 def _camera(g, u, eye=(0.0, 0.6, 3.0)):

@@ -200,8 +200,7 @@ def test_real_window_under_xvfb_matches_headless(tmp_path):
 
 def _demo(name):
     import importlib
-    sys.path.insert(0, str(ROOT))
-    return importlib.import_module(f"demos.{name}").DEMO
+    return importlib.import_module(f"glcompat.demos.{name}").DEMO
 
 
 def _mean(img, region):
@@ -264,3 +263,41 @@ def test_gallery(tmp_path):
     pngs = sorted(p.name for p in tmp_path.glob("*.png"))
     assert "contact_sheet.png" in pngs and len(pngs) >= 12
     assert "contact_sheet.png" in (tmp_path / "index.html").read_text()
+
+
+def test_gallery_from_another_directory(tmp_path):
+    # The demos come with the package (glcompat.demos), not from the current directory.
+    proc = subprocess.run([sys.executable, "-m", "glcompat", "gallery", "--out", "out", "--frames", "2",
+                           "--size", "96x64", "--only", "fog_9_9,chapter9_s9_8_blending"],
+                          capture_output=True, text=True, timeout=120, cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert sorted(p.name for p in (tmp_path / "out").glob("*.png")) == [
+        "chapter9_s9_8_blending.png", "contact_sheet.png", "fog_9_9.png"]
+
+
+def test_gallery_names_its_entries_when_one_is_unknown(tmp_path):
+    proc = subprocess.run([sys.executable, "-m", "glcompat", "gallery", "--out", "out", "--only", "fog"],
+                          capture_output=True, text=True, timeout=60, cwd=tmp_path)
+    assert proc.returncode == 2
+    assert "no gallery entry fog; the entries are texture_9_5," in proc.stderr and "fog_9_9" in proc.stderr
+
+
+def _runnable_demos():
+    from glcompat.demos import DEMOS
+    from glcompat.gallery import SNIPPETS
+
+    return [f"demos/{name}.py" for name in DEMOS] + [f"demos/chapter9/{name}.py" for name in SNIPPETS]
+
+
+@pytest.mark.parametrize("path", _runnable_demos())
+@pytest.mark.parametrize("form", ["script", "module"])
+def test_demo_runs_as_typed(path, form, tmp_path):
+    """``python demos/fog_9_9.py ...`` and ``python -m demos.fog_9_9 ...`` from the repository's root."""
+    target = [path] if form == "script" else ["-m", path[:-3].replace("/", ".")]
+    size = ["--size", "64"] if "chapter9" in path else ["--size", "96x64", "--frames", "2"]
+    out = tmp_path / "x.png"
+    proc = subprocess.run([sys.executable, *target, "--out", str(out), *size], capture_output=True, text=True,
+                          timeout=120, cwd=ROOT)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert "Traceback" not in proc.stderr, proc.stderr[-3000:]
+    assert Image.open(out).size == ((64, 64) if "chapter9" in path else (96, 64))

@@ -1,6 +1,6 @@
 """9.5 OpenGL texture mapping: a texel array on a quadrilateral, GL_LINEAR both ways."""
 import glcompat
-from demos.chapter9.common import camera, context, finish, run_script, solid_space
+from glcompat.demos.chapter9.common import camera, context, finish, run_script, solid_space
 
 glcompat.book_mode(True)
 from glcompat.gl import *  # noqa: E402,F401,F403

@@ -1,5 +1,5 @@
 """9.8 blending: glass panes with source factor alpha and destination factor 1 - alpha."""
-from demos.chapter9.common import context, finish, run_script
+from glcompat.demos.chapter9.common import context, finish, run_script
 
 from glcompat.gl import *  # noqa: E402,F401,F403
 

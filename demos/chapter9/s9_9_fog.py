@@ -1,5 +1,5 @@
 """9.9 fog: the printed calls, GL_EXP with density 0.5, on a row of cubes going away."""
-from demos.chapter9.common import camera, context, finish, run_script
+from glcompat.demos.chapter9.common import camera, context, finish, run_script
 
 from glcompat.gl import *  # noqa: E402,F401,F403
 from glcompat.glu import *  # noqa: E402,F401,F403
