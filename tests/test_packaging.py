@@ -28,24 +28,40 @@ def test_pyproject_lists_every_package():
 
 
 @pytest.fixture(scope="module")
-def wheel(tmp_path_factory):
-    """The wheel pip builds from the repository's files (tracked and untracked, not ignored)."""
+def checkout(tmp_path_factory):
+    """A copy of the repository's files (tracked and untracked, not ignored), as a fresh clone has them."""
     try:
         files = subprocess.run(["git", "ls-files", "-co", "--exclude-standard"], cwd=ROOT, capture_output=True,
                                text=True, check=True).stdout.split()
     except (OSError, subprocess.CalledProcessError):
         pytest.skip("needs the repository's git checkout to know its files")
-    src = tmp_path_factory.mktemp("src")
+    src = tmp_path_factory.mktemp("checkout")
     for name in files:
         if (ROOT / name).is_file():
             (src / name).parent.mkdir(parents=True, exist_ok=True)
             shutil.copy2(ROOT / name, src / name)
+    return src
+
+
+@pytest.fixture(scope="module")
+def wheel(checkout, tmp_path_factory):
+    """The wheel `pip install .` builds."""
     dist = tmp_path_factory.mktemp("dist")
-    proc = subprocess.run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "-w", str(dist), str(src)],
+    proc = subprocess.run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "-w", str(dist), str(checkout)],
                           capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr[-3000:]
     (path,) = dist.glob("glcompat-*.whl")
     return path
+
+
+def _installed(wheel, folder):
+    """The environment of a process that finds the wheel's package as if pip had installed it."""
+    zipfile.ZipFile(wheel).extractall(folder)
+    return {**os.environ, "PYTHONPATH": str(folder)}
+
+
+WHERE = "import glcompat.demos, glcompat.shaders; print(glcompat.__file__, glcompat.demos.__file__, " \
+        "glcompat.shaders.__file__)"
 
 
 def test_wheel_ships_shaders_and_demos_but_not_the_oracle(wheel):
@@ -59,14 +75,14 @@ def test_wheel_ships_shaders_and_demos_but_not_the_oracle(wheel):
 
 def test_installed_wheel_works_from_another_directory(wheel, tmp_path):
     site = tmp_path / "site"
-    zipfile.ZipFile(wheel).extractall(site)
+    env = _installed(wheel, site)
     elsewhere = tmp_path / "elsewhere"
     elsewhere.mkdir()
-    env = {**os.environ, "PYTHONPATH": str(site)}
+    proc = subprocess.run([sys.executable, "-c", WHERE], capture_output=True, text=True, cwd=elsewhere, env=env)
+    assert all(Path(p).is_relative_to(site) for p in proc.stdout.split()), proc   # not the repository's copy
     code = """
-import glcompat, glcompat.demos
+import glcompat
 from glcompat.gl import *
-print(glcompat.__file__, glcompat.demos.__file__)
 with glcompat.create_context(32, 32) as ctx:
     glBegin(GL_TRIANGLES)
     glColor3f(1, 0, 0); glVertex2f(-1, -1); glVertex2f(1, -1); glVertex2f(0, 1)
@@ -76,9 +92,26 @@ with glcompat.create_context(32, 32) as ctx:
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, cwd=elsewhere,
                           env=env)
     assert proc.returncode == 0, proc.stderr[-3000:]
-    assert all(Path(p).is_relative_to(site) for p in proc.stdout.split())   # not the repository's copy
     proc = subprocess.run([sys.executable, "-m", "glcompat", "gallery", "--out", "gallery", "--size", "96x64",
                            "--frames", "2", "--only", "fog_9_9,chapter9_s9_9_fog"],
                           capture_output=True, text=True, timeout=120, cwd=elsewhere, env=env)
     assert proc.returncode == 0, proc.stderr[-3000:]
     assert (elsewhere / "gallery" / "fog_9_9.png").exists() and (elsewhere / "gallery" / "index.html").exists()
+
+
+def test_checkout_ahead_of_the_installed_wheel(checkout, wheel, tmp_path):
+    """`pip install .`, then the README's commands in the repository's root: there the checkout's
+    glcompat/ comes first on sys.path, and finds shaders/ and demos/ beside it."""
+    env = _installed(wheel, tmp_path / "site")
+    proc = subprocess.run([sys.executable, "-c", WHERE], capture_output=True, text=True, cwd=checkout, env=env)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert all(Path(p).is_relative_to(checkout) for p in proc.stdout.split()), proc.stdout
+    out = tmp_path / "out"
+    for command in (["-m", "glcompat", "gallery", "--out", str(out), "--size", "96x64", "--frames", "2",
+                     "--only", "fog_9_9"],
+                    ["-m", "demos.fog_9_9", "--out", str(out / "module.png"), "--size", "96x64"],
+                    ["demos/fog_9_9.py", "--out", str(out / "script.png"), "--size", "96x64"]):
+        proc = subprocess.run([sys.executable, *command], capture_output=True, text=True, timeout=120, cwd=checkout,
+                              env=env)
+        assert proc.returncode == 0, (command, proc.stderr[-3000:])
+    assert {"fog_9_9.png", "module.png", "script.png"} <= {p.name for p in out.iterdir()}
