@@ -1,64 +1,31 @@
 """``from glcompat.gl import *``: the GL 1.x entry points glcompat emulates and every GL constant.
 
-A call that glcompat does not emulate is still defined, and raises NotImplementedError naming
-itself, so a program fails at the call that needs the missing feature and never draws something
-else in silence.
+The namespace is made from the registry (glcompat.registry): every GL 1.0-2.1 function, with its
+ARB/EXT aliases.  A call that glcompat does not emulate is still defined, and raises
+NotImplementedError naming itself, so a program fails at the call that needs the missing feature and
+never draws something else in silence.
 """
 import ctypes
 import sys
 
 from .constants import *  # noqa: F401,F403  (every GL enumerant, as in PyOpenGL)
-from .errors import GLError, unsupported
-from .glapi.arrays import *  # noqa: F401,F403
-from .glapi.fragment import *  # noqa: F401,F403
-from .glapi.lists import *  # noqa: F401,F403
-from .glapi.lighting import *  # noqa: F401,F403
-from .glapi.query import *  # noqa: F401,F403
-from .glapi.raster import *  # noqa: F401,F403
-from .glapi.texenv import *  # noqa: F401,F403
-from .glapi.texture import *  # noqa: F401,F403
-from .glapi.transform import *  # noqa: F401,F403
-from .glapi.vertex import *  # noqa: F401,F403
-
-# Legacy features outside glcompat's scope: evaluators, selection and feedback, the accumulation
-# buffer, colour-index mode, raster-position images and edge flags.
-NOT_EMULATED = """
-glMap1f glMap1d glMap2f glMap2d glMapGrid1f glMapGrid1d glMapGrid2f glMapGrid2d glEvalCoord1f
-glEvalCoord1d glEvalCoord2f glEvalCoord2d glEvalCoord1fv glEvalCoord2fv glEvalMesh1 glEvalMesh2
-glEvalPoint1 glEvalPoint2 glGetMapfv glGetMapdv glGetMapiv
-glSelectBuffer glRenderMode glInitNames glLoadName glPushName glPopName glFeedbackBuffer glPassThrough
-glAccum glClearAccum
-glIndexi glIndexf glIndexd glIndexs glIndexub glClearIndex glIndexMask
-glRasterPos2f glRasterPos2i glRasterPos2d glRasterPos3f glRasterPos3i glRasterPos3d glRasterPos4f
-glWindowPos2f glWindowPos2i glWindowPos3f glWindowPos3i
-glBitmap glDrawPixels glCopyPixels glPixelZoom glPixelTransferf glPixelTransferi glPixelMapfv
-glPixelMapuiv glPixelMapusv glReadBuffer glDrawBuffer glEdgeFlag glEdgeFlagv
-glPolygonStipple glGetPolygonStipple
-""".split()
-
-# Parts of GL 1.x that later glcompat features cover; until then they fail loudly.
-NOT_EMULATED_YET = """
-glMapBuffer glUnmapBuffer glPushClientAttrib glPopClientAttrib glSecondaryColor3f glSecondaryColorPointer
-""".split()
-
-for _name in NOT_EMULATED:
-    globals()[_name] = unsupported(_name)
-for _name in NOT_EMULATED_YET:
-    globals().setdefault(_name, unsupported(_name, "is not emulated yet"))
+from .errors import GLError  # noqa: F401
+from . import registry as _registry
+from .glapi import arrays, fragment, lighting, lists, query, raster, texenv, texture, transform, vertex
 
 
-def _wrap_for_lists():
-    """Every call GL compiles into display lists records itself while one is being compiled."""
-    from .glapi.lists import compilable, compiled_in_lists
+def _implementations():
+    """name -> function of every GL entry point the glapi modules define."""
+    out = {}
+    for module in (arrays, fragment, lists, lighting, query, raster, texenv, texture, transform, vertex):
+        for name in module.__all__:
+            out[name] = getattr(module, name)
+    return out
 
-    for name, value in list(globals().items()):
-        if name.startswith("gl") and callable(value) and compiled_in_lists(name) \
-                and getattr(value, "__module__", "").startswith("glcompat.glapi"):
-            globals()[name] = compilable(value)
 
-
-_wrap_for_lists()
-del _name
+#: Every entry point's status, display-list behaviour, attribute group and glGet names.
+REGISTRY = _registry.install(globals(), _implementations())
+del arrays, fragment, lighting, lists, query, raster, texenv, texture, transform, vertex
 
 # The C type names, as PyOpenGL exports them.
 GLbyte, GLubyte, GLshort, GLushort = ctypes.c_byte, ctypes.c_ubyte, ctypes.c_short, ctypes.c_ushort

@@ -266,41 +266,36 @@ def glIsList(list):
 __all__ = [n for n in globals() if n.startswith("gl")]
 
 
-# Calls GL executes at once even while a list is compiled (GL 1.5, 5.4), and the immediate-mode and
-# array calls whose geometry the list keeps by itself.
-NOT_COMPILED = {
-    "glGenLists", "glNewList", "glEndList", "glCallList", "glCallLists", "glDeleteLists", "glIsList",
-    "glFeedbackBuffer", "glSelectBuffer", "glRenderMode", "glReadPixels", "glPixelStorei", "glPixelStoref",
-    "glFlush", "glFinish", "glIsEnabled", "glGetError", "glGenTextures", "glDeleteTextures", "glIsTexture",
-    "glAreTexturesResident", "glEnableClientState", "glDisableClientState", "glVertexPointer",
-    "glColorPointer", "glNormalPointer", "glTexCoordPointer", "glFogCoordPointer", "glInterleavedArrays",
-    "glClientActiveTexture", "glClientActiveTextureARB", "glGenBuffers", "glDeleteBuffers", "glBindBuffer",
-    "glBufferData", "glBufferSubData", "glIsBuffer", "glGetBufferSubData", "glPushClientAttrib",
-    "glPopClientAttrib",
-    "glBegin", "glEnd", "glArrayElement", "glDrawArrays", "glDrawElements", "glDrawRangeElements",
-    "glMultiDrawArrays",
-}
-IMMEDIATE_PREFIXES = ("glVertex", "glColor3", "glColor4", "glNormal3", "glTexCoord", "glMultiTexCoord",
-                      "glFogCoord", "glRect", "glGet")
-
-
-def compiled_in_lists(name):
-    return name not in NOT_COMPILED and not name.startswith(IMMEDIATE_PREFIXES)
-
-
-def compilable(fn):
+def compilable(fn, unpacks=False):
     """``fn`` as it behaves with display lists: recorded (its arguments copied) while a list is
-    compiled, executed otherwise."""
+    compiled, executed otherwise.  ``unpacks``: it takes client pixel data, which GL unpacks with the
+    pixel-store state of the compile (GL 1.5, 5.4), so the call runs with that state again."""
     def call(*args):
         ctx = _context.current_or_none()
         if ctx is not None and ctx.compiling is not None:
-            ctx.compiling.record(fn, tuple(_frozen(a) for a in args))
+            frozen = tuple(_frozen(a) for a in args)
+            if unpacks:
+                ctx.compiling.record(_with_unpack(fn, ctx.unpack.copy()), frozen)
+            else:
+                ctx.compiling.record(fn, frozen)
             return None
         return fn(*args)
     call.__name__ = call.__qualname__ = fn.__name__
     call.__doc__ = fn.__doc__
     call.__wrapped__ = fn
     return call
+
+
+def _with_unpack(fn, unpack):
+    def replay(*args):
+        ctx = _context.current()
+        saved, ctx.unpack = ctx.unpack, unpack
+        try:
+            return fn(*args)
+        finally:
+            ctx.unpack = saved
+    replay.__name__ = fn.__name__
+    return replay
 
 
 def _frozen(arg):

@@ -90,12 +90,57 @@ def _table():
     t[c.GL_TEXTURE_ENV_COLOR] = (s(lambda st: active(st).env.color), _NORMALIZED)
     t[c.GL_CURRENT_TEXTURE_COORDS] = (lambda ctx: ([ctx.state.current.texcoord] + list(
         ctx.state.current.multi_texcoords))[ctx.state.texture.active], None)
+    t.update(_fragment_and_lighting_table(s))
+    t[c.GL_LIST_BASE] = (lambda ctx: [ctx.list_base], None)
+    t[c.GL_CURRENT_FOG_COORD] = (s(lambda st: [st.current.fog_coord]), None)
+    t[c.GL_ARRAY_BUFFER_BINDING] = (lambda ctx: [_client(ctx).array_buffer], None)
+    t[c.GL_ELEMENT_ARRAY_BUFFER_BINDING] = (lambda ctx: [_client(ctx).element_buffer], None)
     for pname in ("ALIGNMENT", "ROW_LENGTH", "SKIP_PIXELS", "SKIP_ROWS", "IMAGE_HEIGHT", "SKIP_IMAGES"):
         for which in ("unpack", "pack"):
             field = pname.lower()
             t[getattr(c, f"GL_{which.upper()}_{pname}")] = (
                 (lambda w, f: lambda ctx: [getattr(getattr(ctx, w), f)])(which, field), None)
     return t
+
+
+def _fragment_and_lighting_table(s):
+    """Blending, the alpha and stencil tests, the logic op, fog, the light model and colour material."""
+    one = lambda f: s(lambda st: [f(st)])  # noqa: E731
+    return {
+        c.GL_BLEND_SRC: (one(lambda st: st.blend.src_rgb), None), c.GL_BLEND_DST: (one(lambda st: st.blend.dst_rgb), None),
+        c.GL_BLEND_SRC_RGB: (one(lambda st: st.blend.src_rgb), None),
+        c.GL_BLEND_DST_RGB: (one(lambda st: st.blend.dst_rgb), None),
+        c.GL_BLEND_SRC_ALPHA: (one(lambda st: st.blend.src_alpha), None),
+        c.GL_BLEND_DST_ALPHA: (one(lambda st: st.blend.dst_alpha), None),
+        c.GL_BLEND_EQUATION_RGB: (one(lambda st: st.blend.eq_rgb), None),
+        c.GL_BLEND_EQUATION_ALPHA: (one(lambda st: st.blend.eq_alpha), None),
+        c.GL_BLEND_COLOR: (s(lambda st: st.blend.color), _NORMALIZED),
+        c.GL_ALPHA_TEST_FUNC: (one(lambda st: st.blend.alpha_func), None),
+        c.GL_ALPHA_TEST_REF: (one(lambda st: st.blend.alpha_ref), _NORMALIZED),
+        c.GL_LOGIC_OP_MODE: (one(lambda st: st.blend.logic_op), None),
+        c.GL_STENCIL_FUNC: (one(lambda st: st.stencil.func), None),
+        c.GL_STENCIL_REF: (one(lambda st: st.stencil.ref), None),
+        c.GL_STENCIL_VALUE_MASK: (one(lambda st: st.stencil.value_mask), None),
+        c.GL_STENCIL_FAIL: (one(lambda st: st.stencil.fail), None),
+        c.GL_STENCIL_PASS_DEPTH_FAIL: (one(lambda st: st.stencil.zfail), None),
+        c.GL_STENCIL_PASS_DEPTH_PASS: (one(lambda st: st.stencil.zpass), None),
+        c.GL_FOG_MODE: (one(lambda st: st.fog.mode), None), c.GL_FOG_DENSITY: (one(lambda st: st.fog.density), None),
+        c.GL_FOG_START: (one(lambda st: st.fog.start), None), c.GL_FOG_END: (one(lambda st: st.fog.end), None),
+        c.GL_FOG_COLOR: (s(lambda st: st.fog.color), _NORMALIZED),
+        c.GL_FOG_COORD_SRC: (one(lambda st: st.fog.coord_src), None),
+        c.GL_LIGHT_MODEL_AMBIENT: (s(lambda st: st.lighting.model_ambient), _NORMALIZED),
+        c.GL_LIGHT_MODEL_LOCAL_VIEWER: (one(lambda st: int(st.lighting.local_viewer)), None),
+        c.GL_LIGHT_MODEL_TWO_SIDE: (one(lambda st: int(st.lighting.two_side)), None),
+        c.GL_LIGHT_MODEL_COLOR_CONTROL: (one(lambda st: st.lighting.color_control), None),
+        c.GL_COLOR_MATERIAL_FACE: (one(lambda st: st.lighting.color_material_face), None),
+        c.GL_COLOR_MATERIAL_PARAMETER: (one(lambda st: st.lighting.color_material_mode), None),
+    }
+
+
+def _client(ctx):
+    from .arrays import _client as client
+
+    return client(ctx)
 
 
 _GETTERS = _table()

@@ -444,7 +444,6 @@ def glClientActiveTexture(texture):
     ctx.state.texture.client_active = unit
 
 
-glActiveTextureARB, glClientActiveTextureARB = glActiveTexture, glClientActiveTexture
 
 __all__ = [n for n in globals() if n.startswith("gl")]
 
