@@ -106,8 +106,10 @@ void main() {
     vec4 primary = color;
 //@TEXTURE_MAIN
 #if LIGHTING && SEPARATE_SPECULAR
-    // Colour sum (GL 1.5, 3.9): the secondary colour is added after texturing.
-    color.rgb = min(color.rgb + specular.rgb, 1.0);
+    // Colour sum (GL 1.5, 3.9): the secondary colour is added after texturing.  Not clamped before
+    // fog, as in Mesa (its fixed-function fragment program clamps only the final colour): a
+    // highlight brighter than 1 stays brighter through the fog's mix.
+    color.rgb = color.rgb + specular.rgb;
 #endif
 //@HOOK fragment_color
 #if FOG_MODE

@@ -59,6 +59,13 @@ SETUPS = {
                                   g.glLightModeli(g.GL_LIGHT_MODEL_LOCAL_VIEWER, 1)),
     "separate_specular": lambda g, u: (_material(g), _light(g),
                                        g.glLightModeli(g.GL_LIGHT_MODEL_COLOR_CONTROL, g.GL_SEPARATE_SPECULAR_COLOR)),
+    # Mesa sums the colours unclamped and fogs the sum: a highlight over 1 stays bright through fog.
+    "separate_specular_fogged": lambda g, u: (_material(g, specular=(1, 1, 1, 1), shininess=12.0), _light(g),
+                                              g.glLightModeli(g.GL_LIGHT_MODEL_COLOR_CONTROL,
+                                                              g.GL_SEPARATE_SPECULAR_COLOR),
+                                              g.glEnable(g.GL_FOG), g.glFogi(g.GL_FOG_MODE, g.GL_LINEAR),
+                                              g.glFogf(g.GL_FOG_START, 2.0), g.glFogf(g.GL_FOG_END, 6.0),
+                                              g.glFogfv(g.GL_FOG_COLOR, (0.5, 0.1, 0.1, 1))),
     "model_ambient": lambda g, u: (_material(g), _light(g),
                                    g.glLightModelfv(g.GL_LIGHT_MODEL_AMBIENT, (0.4, 0.1, 0.3, 1.0))),
     "shininess_zero": lambda g, u: (_material(g, shininess=0.0), _light(g)),
