@@ -90,17 +90,29 @@ def test_compile_and_execute_nesting_and_call_lists(differential):
     differential(scene)
 
 
-def test_list_redefined_and_deleted(ctx):
-    n = gl.glGenLists(2)
-    assert gl.glIsList(n) == 0
-    gl.glNewList(n, c.GL_COMPILE)
-    gl.glColor3f(1, 0, 0)
-    gl.glEndList()
-    assert gl.glIsList(n) == 1 and gl.glIsList(n + 1) == 0
-    gl.glDeleteLists(n, 2)
-    assert gl.glIsList(n) == 0
-    gl.glCallList(n)          # an undefined list does nothing
-    gl.glCallList(12345)
+def _list_names(g, u):
+    """glIsList over a list's life: generated, compiled (asked inside and after), deleted."""
+    n = g.glGenLists(2)
+    seen = [g.glIsList(n), g.glIsList(n + 1), g.glIsList(n + 2)]
+    g.glNewList(n, g.GL_COMPILE)
+    g.glColor3f(1, 0, 0)
+    g.glEndList()
+    seen += [g.glIsList(n), g.glIsList(n + 1)]
+    g.glNewList(n + 40, g.GL_COMPILE)          # a name glGenLists did not hand out
+    seen.append(g.glIsList(n + 40))
+    g.glEndList()
+    seen.append(g.glIsList(n + 40))
+    g.glDeleteLists(n, 2)
+    seen += [g.glIsList(n), g.glIsList(n + 1)]
+    g.glCallList(n)          # an undefined list does nothing
+    g.glCallList(12345)
+    return seen
+
+
+def test_list_names_generated_redefined_and_deleted(mesa, ctx):
+    _, expected = mesa.render(_list_names, 8, 8)
+    glcompat.make_current(ctx)
+    assert _list_names(gl, None) == expected == [1, 1, 0, 1, 1, 0, 1, 0, 0]
 
 
 LIST_ERRORS = [

@@ -111,7 +111,7 @@ def glGenLists(range):
         return 0
     first = max(ctx.lists, default=0) + 1
     for name in builtins.range(first, first + n):
-        ctx.lists[name] = None  # reserved, no list yet
+        ctx.lists[name] = DisplayList()  # an empty list: glIsList is 1 at once, as in Mesa
     return first
 
 
