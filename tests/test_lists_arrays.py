@@ -132,6 +132,36 @@ def test_list_errors(ctx, call, err):
     assert info.value.err == err
 
 
+def test_bad_vertex_in_a_list_leaves_a_usable_context(differential):
+    """glcompat reports a non-number vertex at glEndList (PyOpenGL's glVertex3f raises at once);
+    the list is ended all the same, without the bad primitives, and later calls compile and draw."""
+    def scene(g, u):
+        ortho(g)
+        n = g.glGenLists(2)
+        g.glNewList(n, g.GL_COMPILE)
+        g.glColor3f(0.9, 0.2, 0.1)
+        g.glBegin(g.GL_TRIANGLES)
+        g.glVertex2f(2.2, 2.3); g.glVertex2f(40.1, 2.4); g.glVertex2f(20.3, 30.2)
+        g.glEnd()
+        g.glTranslatef(10, 20, 0)
+        if g is gl:
+            g.glBegin(g.GL_TRIANGLES)
+            g.glVertex2f("x", 0); g.glVertex2f(30, 0); g.glVertex2f(0, 30)
+            g.glEnd()
+            with pytest.raises(TypeError, match="need numbers"):
+                g.glEndList()
+        else:
+            g.glEndList()
+        g.glNewList(n + 1, g.GL_COMPILE)
+        g.glRectf(50, 50, 60, 60)
+        g.glEndList()
+        g.glColor3f(0.1, 0.3, 0.8)
+        g.glRectf(30, 40, 45, 62)
+        g.glCallList(n)
+        g.glCallList(n + 1)
+    differential(scene)
+
+
 def test_quadric_in_a_lit_display_list(differential):
     def scene(g, u):
         perspective(g, u)

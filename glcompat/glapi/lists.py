@@ -37,10 +37,14 @@ class DisplayList:
         return self.batch
 
     def close_batch(self):
+        """Keep the pending primitives as geometry.  A non-number among them raises TypeError and
+        drops them, as a flush does in immediate mode."""
         b = self.batch
-        if b.ranges:
-            self.add_geometry(_as_vertices(b.data, vertex.BASE_FLOATS + 4 * b.units), [list(r) for r in b.ranges])
-        b.clear()
+        try:
+            if b.ranges:
+                self.add_geometry(_as_vertices(b.data, vertex.BASE_FLOATS + 4 * b.units), [list(r) for r in b.ranges])
+        finally:
+            b.clear()
 
     def add_geometry(self, vertices, ranges):
         self.ops.append(("geometry", ListGeometry(vertices, ranges)))
@@ -136,27 +140,33 @@ def glEndList():
     if ctx.compiling is None or ctx.in_begin:
         return record(ctx, c.GL_INVALID_OPERATION, "glEndList", "glEndList without glNewList (or inside glBegin/glEnd)")
     dl = ctx.compiling
-    dl.close_batch()
-    final = vertex.save_current()
-    if any(not _unset(v) for v in final):
-        dl.ops.append(("current", final))
+    try:   # a bad vertex raises here; the list is ended and defined all the same
+        dl.close_batch()
+    finally:
+        final = vertex.save_current()
+        if any(not _unset(v) for v in final):
+            dl.ops.append(("current", final))
+        _define(ctx, dl)
+    if ctx.compile_mode == c.GL_COMPILE_AND_EXECUTE:
+        _execute(ctx, dl)
+
+
+def _define(ctx, dl):
+    """End the compile: the current values as before glNewList, ``dl`` under its name."""
     ctx.compiling = None
     vertex.restore_current(ctx.compile_saved)
     old = ctx.lists.get(ctx.compile_name)
     if old is not None:
         old.release(ctx.renderer)
     ctx.lists[ctx.compile_name] = dl
-    if ctx.compile_mode == c.GL_COMPILE_AND_EXECUTE:
-        _execute(ctx, dl)
 
 
 def _unset(value):
-    """Is a current value still the compile-time NaN marker (the list did not set it)?"""
-    if isinstance(value, float):
-        return math.isnan(value)
-    if value and isinstance(value[0], tuple):
+    """Is a current value still the compile-time NaN marker (the list did not set it)?  A value
+    that is no float (a bad argument, kept for the flush to report) was set."""
+    if isinstance(value, tuple):
         return all(_unset(v) for v in value)
-    return all(math.isnan(x) for x in value)
+    return isinstance(value, float) and math.isnan(value)
 
 
 def _execute(ctx, dl):
