@@ -67,6 +67,8 @@ def unfilled(ranges, window_xy, state, split_faces):
     keep, front = split_by_face(tris, window_xy, state)
     mode = np.where(front, state.polygon.mode_front, state.polygon.mode_back)
     tris, flags, primitive, mode, front = tris[keep], flags[keep], primitive[keep], mode[keep], front[keep]
+    if not len(tris):   # all culled
+        return []
     label = mode * 2 + (front if split_faces else 0)
     bounds = np.flatnonzero(np.diff(label)) + 1
     runs = []

@@ -169,6 +169,22 @@ def test_polygon_mode_per_face(differential, front, back, cull):
     differential(scene)
 
 
+@pytest.mark.parametrize("mode", ["GL_LINE", "GL_POINT"])
+def test_unfilled_polygons_all_culled_draw_nothing(differential, mode):
+    def scene(gl, glu):
+        _projection(gl)
+        gl.glPolygonMode(gl.GL_FRONT, getattr(gl, mode))
+        gl.glEnable(gl.GL_CULL_FACE)
+        gl.glCullFace(gl.GL_FRONT)
+        gl.glBegin(gl.GL_TRIANGLES)       # counter-clockwise: front, culled; the batch is empty
+        gl.glColor3f(1, 0, 0)
+        gl.glVertex2f(4.2, 4.3); gl.glVertex2f(50.1, 6.2); gl.glVertex2f(30.3, 50.4)
+        gl.glEnd()
+        gl.glDisable(gl.GL_CULL_FACE)     # flushes the culled triangle
+        _quad(gl, 40.2, 40.3, 60.1, 60.2, color=(0, 1, 0))    # drawn, outlined
+    differential(scene)
+
+
 def test_stippled_polygon_outline(differential):
     def scene(gl, glu):
         _projection(gl)
