@@ -76,7 +76,7 @@ class Renderer:
         self.batch = Batch()
         self.stats = {"programs_compiled": 0, "cache_hits": 0, "draw_calls": 0, "flushes": 0, "vertices": 0}
         self.programs = ProgramCache(ctx.mgl, self.stats)
-        self._vbo = self._ibo = self._sbo = self._svbo = self._sibo = None
+        self._vbo = self._ibo = self._sbo = self._svbo = self._sibo = self._dbo = self._sdbo = None
         self._vaos = {}
         self._applied = {}
         self._mvp_serials = None
@@ -169,8 +169,9 @@ class Renderer:
             clipped = [[self._quads_clipped(vertices, r) for r in rs] for _, rs in groups]
         layout = (flat, b"".join(np.asarray(flags).tobytes() for group in clipped for flags in group))
         cached = geometry.pieces.get(layout) if geometry is not None and filled else None
+        depth_shift = None
         if cached is None:
-            drawn, pieces = self._pieces(vertices, groups, clipped)
+            drawn, pieces, depth_shift = self._pieces(vertices, groups, clipped)
             if not pieces:
                 return
             all_idx = np.concatenate([p[1] for p in pieces]) if len(pieces) > 1 else pieces[0][1]
@@ -186,14 +187,17 @@ class Renderer:
         units = drawn.shape[1] // 4 - 3
         offsets = np.cumsum([0] + [len(p[1]) for p in pieces])
         self._stipple_carry = 0.0  # the stipple counter runs on across the pieces of one flush
-        for (cls, idx, restart, cpu_culled, facing), offset in zip(pieces, offsets):
+        dbo = self._dbo = self._upload(self._dbo, depth_shift) if depth_shift is not None else None
+        for (cls, idx, restart, cpu_culled, facing, shifted), offset in zip(pieces, offsets):
             key = self.key(cls, facing)
-            piece_vbo, piece_ibo, sbo = vbo, ibo, None
+            piece_vbo, piece_ibo, sbo, piece_dbo = vbo, ibo, None, dbo if shifted else None
             if key.line_stipple:  # its own vertices and indices
                 segment_vertices, counters = self._stipple_counters(drawn, idx.reshape(-1, 2), restart)
                 piece_vbo = self._svbo = self._upload(self._svbo, segment_vertices)
                 sbo = self._sbo = self._upload(self._sbo, counters)
                 piece_ibo = self._sibo = self._upload(self._sibo, np.arange(len(idx), dtype=np.uint32))
+                if shifted:
+                    piece_dbo = self._sdbo = self._upload(self._sdbo, depth_shift[idx])
                 offset = 0
             program = self.programs.get(key)
             self._set_uniforms(program, cls, key)
@@ -203,42 +207,58 @@ class Renderer:
             if self.keys.get("bound") != key.units:   # glBindTexture drops it
                 self._bind_textures(key)
                 self.keys["bound"] = key.units
-            self._vao(program, piece_vbo, piece_ibo, sbo, units).render(
+            self._vao(program, piece_vbo, piece_ibo, sbo, piece_dbo, units).render(
                 _MODES[cls], vertices=len(idx), first=int(offset))
             self.stats["draw_calls"] += 1
 
     def _pieces(self, vertices, groups, clipped):
         """(vertices, [(class, indices, stipple restart flags of line segments, culled on the CPU,
-        facing)]) in draw order; ``clipped`` holds _quads_clipped of each range, group by group.
-        Unfilled polygons are culled on the CPU, split by face where two-sided lighting needs it
-        (``facing``), and when flat-shaded add vertices recoloured by their provoking one."""
+        facing, depth-shifted)], NDC depth shift of each vertex or None) in draw order; ``clipped``
+        holds _quads_clipped of each range, group by group.  Unfilled polygons are culled on the CPU,
+        split by face where two-sided lighting needs it (``facing``), and when flat-shaded or offset
+        (GL_POLYGON_OFFSET_LINE / _POINT) add vertices of their own: recoloured by their provoking
+        one, shifted in depth by their triangle's offset."""
         state = self.ctx.state
         flat = state.lighting.shade_model == c.GL_FLAT
         unfilled_mode = (state.polygon.mode_front, state.polygon.mode_back) != (c.GL_FILL, c.GL_FILL)
-        pieces, extra = [], []
+        pieces, extra, shifts = [], [], []
         base = len(vertices)
         for (cls, ranges), group_clipped in zip(groups, clipped):
             if cls == TRIANGLE_CLASS and unfilled_mode:
                 split = state.enable.caps[c.GL_LIGHTING] and state.lighting.two_side
-                parts = unfilled(ranges, self._window_xy(vertices[:, :4].astype(np.float64)), state, split)
-                for mode, facing, idx, provoking, restart in parts:
+                parts = unfilled(ranges, self._window(vertices[:, :4].astype(np.float64)), state, split)
+                for mode, facing, idx, provoking, restart, shift in parts:
                     sub = {c.GL_FILL: TRIANGLE_CLASS, c.GL_LINE: LINE_CLASS, c.GL_POINT: POINT_CLASS}[mode]
-                    if flat and sub != TRIANGLE_CLASS:
+                    if (flat or shift is not None) and sub != TRIANGLE_CLASS:
                         copies = vertices[idx].copy()
-                        copies[:, 4:8] = vertices[provoking, 4:8]
+                        if flat:
+                            copies[:, 4:8] = vertices[provoking, 4:8]
                         extra.append(copies)
+                        shifts.append((base, shift))
                         idx = np.arange(base, base + len(idx), dtype=np.uint32)
                         base += len(idx)
-                    pieces.append((sub, idx, restart, True, facing))
+                    pieces.append((sub, idx, restart, True, facing, shift is not None))
             else:
                 # Mesa decides how to split quads per draw, that is per glBegin/glEnd range
                 idx = np.concatenate([range_indices(r, flat, f) for r, f in zip(ranges, group_clipped)]) \
                     if cls == TRIANGLE_CLASS else run_indices(ranges, flat)
                 restart = line_restarts(ranges) if cls == LINE_CLASS else None
-                pieces.append((cls, idx, restart, False, None))
+                pieces.append((cls, idx, restart, False, None, False))
         if extra:
             vertices = np.concatenate([vertices, *extra])
-        return vertices, pieces
+        return vertices, pieces, self._depth_shift(len(vertices), shifts)
+
+    def _depth_shift(self, count, shifts):
+        """The a_depth_offset of ``count`` vertices: the window-space ``shifts`` ((first vertex,
+        shifts) pairs) in NDC, zero elsewhere; None when nothing is shifted."""
+        shifts = [(first, shift) for first, shift in shifts if shift is not None]
+        near, far = self.ctx.state.viewport.depth_range
+        if not shifts or near == far:
+            return None
+        out = np.zeros(count, np.float32)
+        for first, shift in shifts:
+            out[first:first + len(shift)] = shift * (2.0 / (far - near))
+        return out
 
     # Beyond this magnitude float32 keeps less than 1/4096 of a repeat period.
     _REDUCE_ABOVE = 4096.0
@@ -285,13 +305,15 @@ class Renderer:
         buf.write(data)  # no orphaning: on llvmpipe a new store costs more than waiting for the old
         return buf
 
-    def _vao(self, program, vbo, ibo, sbo, units):
-        key = (id(program), id(vbo), id(ibo), id(sbo), units)
+    def _vao(self, program, vbo, ibo, sbo, dbo, units):
+        key = (id(program), id(vbo), id(ibo), id(sbo), id(dbo), units)
         vao = self._vaos.get(key)
         if vao is None:
             content = [(vbo, "4f 4f 3f 1f" + " 4f" * units, *_ATTRS, *(f"a_texcoord{i}" for i in range(units)))]
             if sbo is not None:
                 content.append((sbo, "4f 4f", "a_stipple", "a_stipple_end"))
+            if dbo is not None:   # unbound, a_depth_offset reads GL's default 0
+                content.append((dbo, "1f", "a_depth_offset"))
             vao = self.ctx.mgl.vertex_array(program, content, index_buffer=ibo, index_element_size=4,
                                             skip_errors=True)
             self._vaos[key] = vao
@@ -300,7 +322,7 @@ class Renderer:
     def forget(self, *buffers):
         """Drop the vertex arrays that use ``buffers`` (before those are released)."""
         ids = {id(b) for b in buffers}
-        for key in [k for k in self._vaos if ids & set(k[1:4])]:
+        for key in [k for k in self._vaos if ids & set(k[1:5])]:
             self._vaos.pop(key).release()
 
     def _mvp_matrix(self):
@@ -446,11 +468,17 @@ class Renderer:
         return vertices[segments.ravel()], np.repeat(per_segment, 2, axis=0).astype(np.float32)
 
     def _window_xy(self, pos):
+        return self._window(pos)[:, :2]
+
+    def _window(self, pos):
+        """Window x, y and depth of object-space positions."""
         clip = pos @ (self.ctx.stacks[c.GL_PROJECTION].top @ self.ctx.stacks[c.GL_MODELVIEW].top).T
         with np.errstate(divide="ignore", invalid="ignore"):
-            ndc = clip[:, :2] / clip[:, 3:4]
+            ndc = clip[:, :3] / clip[:, 3:4]
         x, y, w, h = self.ctx.state.viewport.viewport
-        return np.stack([(ndc[:, 0] + 1) * 0.5 * w + x, (ndc[:, 1] + 1) * 0.5 * h + y], axis=1)
+        near, far = self.ctx.state.viewport.depth_range
+        return np.stack([(ndc[:, 0] + 1) * 0.5 * w + x, (ndc[:, 1] + 1) * 0.5 * h + y,
+                         near + (ndc[:, 2] + 1) * 0.5 * (far - near)], axis=1)
 
     # --- raw fixed-function state --------------------------------------------------------------
 
@@ -501,7 +529,7 @@ class Renderer:
         self._set("cull_face", p.cull_face, raw.glCullFace)
         self._set("front_face", p.front_face, raw.glFrontFace)
         # Unfilled polygons arrive here as lines and points (see unfilled.py), so the core profile
-        # always fills.  Polygon offset applies to filled polygons only, for now.
+        # always fills; their GL_POLYGON_OFFSET_LINE / _POINT shift travels with their vertices.
         self._enable(c.GL_POLYGON_OFFSET_FILL, fill and caps[c.GL_POLYGON_OFFSET_FILL])
         self._set("polygon_offset", (p.offset_factor, p.offset_units), lambda v: raw.glPolygonOffset(*v))
         if cls == LINE_CLASS:
@@ -511,7 +539,7 @@ class Renderer:
         for vao in self._vaos.values():
             vao.release()
         self._vaos.clear()
-        for buf in (self._vbo, self._ibo, self._sbo, self._svbo, self._sibo):
+        for buf in (self._vbo, self._ibo, self._sbo, self._svbo, self._sibo, self._dbo, self._sdbo):
             if buf is not None:
                 buf.release()
         self.programs.release()

@@ -5,6 +5,10 @@ both faces.  GL 1.x outlines *polygons*: a quad's diagonal is no edge.  So, like
 cut into triangles with an edge flag per triangle edge (set where the edge is the polygon's own),
 each triangle is classified front or back by its window-space area, culled, and emitted as the flagged
 edges (GL_LINE), the vertices that start a flagged edge (GL_POINT), or itself (GL_FILL).
+
+Polygon offset (GL_POLYGON_OFFSET_LINE / _POINT) is Mesa's too: a depth shift per triangle from its
+window-space slope, added to each of its vertices and clamped to [0, 1]; the core profile only offsets
+filled triangles, so the outlines and vertices carry the shift themselves.
 """
 import numpy as np
 
@@ -35,9 +39,9 @@ def triangles_with_edge_flags(mode, first, count, elements=None):
     return tris, flags
 
 
-def split_by_face(tris, window_xy, state):
-    """Which triangles survive culling, and whether each is front-facing."""
-    p = window_xy[tris]
+def split_by_face(tris, window, state):
+    """Which triangles survive culling, and whether each is front-facing (from window x and y)."""
+    p = window[tris]
     area = ((p[:, 1, 0] - p[:, 0, 0]) * (p[:, 2, 1] - p[:, 0, 1])
             - (p[:, 2, 0] - p[:, 0, 0]) * (p[:, 1, 1] - p[:, 0, 1]))
     # A zero-area triangle counts as clockwise, as in Mesa's draw module.
@@ -52,19 +56,26 @@ def split_by_face(tris, window_xy, state):
     return keep, front
 
 
-def unfilled(ranges, window_xy, state, split_faces):
+# Mesa's unit of glPolygonOffset's ``units`` on a 24-bit depth buffer, measured: 2^-23, twice the
+# 2^-24 that GL's "minimum resolvable difference" would suggest.
+OFFSET_UNIT = 2.0 ** -23
+_OFFSET_CAPS = {c.GL_LINE: c.GL_POLYGON_OFFSET_LINE, c.GL_POINT: c.GL_POLYGON_OFFSET_POINT}
+
+
+def unfilled(ranges, window, state, split_faces):
     """The fill-class ranges in the polygon mode of each triangle's face, as a list of runs in Mesa's
     order: (mode, front-facing or None, vertex indices, provoking vertex of each index's polygon,
-    where the stipple counter restarts).  A run is a stretch of consecutive triangles drawn alike:
-    triangles for GL_FILL, segment ends for GL_LINE, points for GL_POINT.  With ``split_faces``
-    (two-sided lighting colours an outline by its face) a run also keeps to one face.
+    where the stipple counter restarts, window-space depth shift of each index or None).  A run is a
+    stretch of consecutive triangles drawn alike: triangles for GL_FILL, segment ends for GL_LINE,
+    points for GL_POINT.  With ``split_faces`` (two-sided lighting colours an outline by its face) a
+    run also keeps to one face.  ``window`` holds each vertex's window x, y and depth.
 
     Flat shading colours a polygon's outline with its provoking vertex; the stipple counter restarts
     with each glBegin and otherwise runs on in Mesa's emission order, across runs."""
     parts = [triangles_with_edge_flags(*r) for r in ranges]
     tris, flags = np.concatenate([t for t, _ in parts]), np.concatenate([f for _, f in parts])
     primitive = np.repeat(np.arange(len(parts)), [len(t) for t, _ in parts])  # glBegin of each triangle
-    keep, front = split_by_face(tris, window_xy, state)
+    keep, front = split_by_face(tris, window, state)
     mode = np.where(front, state.polygon.mode_front, state.polygon.mode_back)
     tris, flags, primitive, mode, front = tris[keep], flags[keep], primitive[keep], mode[keep], front[keep]
     if not len(tris):   # all culled
@@ -75,30 +86,50 @@ def unfilled(ranges, window_xy, state, split_faces):
     first_edge_seen = set()
     for lo, hi in zip(np.r_[0, bounds], np.r_[bounds, len(tris)]):
         m = int(mode[lo])
-        idx, prov, restart = _emit(m, tris[lo:hi], flags[lo:hi], primitive[lo:hi], first_edge_seen)
+        idx, prov, restart, owner = _emit(m, tris[lo:hi], flags[lo:hi], primitive[lo:hi], first_edge_seen)
         if len(idx):
-            runs.append((m, bool(front[lo]) if split_faces else None, idx, prov, restart))
+            shift = None
+            if m in _OFFSET_CAPS and state.enable.caps[_OFFSET_CAPS[m]]:
+                offset = triangle_depth_offsets(tris[lo:hi], window, state.polygon)[owner]
+                z = window[idx, 2]
+                shift = np.clip(z + offset, 0.0, 1.0) - z
+            runs.append((m, bool(front[lo]) if split_faces else None, idx, prov, restart, shift))
     return runs
 
 
+def triangle_depth_offsets(tris, window, polygon):
+    """glPolygonOffset's shift of each triangle, as Mesa's draw module computes it: factor times the
+    larger of |dz/dx| and |dz/dy| of the triangle's plane, plus units times OFFSET_UNIT."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        p = window[tris]
+        e, f = p[:, 0] - p[:, 2], p[:, 1] - p[:, 2]
+        det = e[:, 0] * f[:, 1] - e[:, 1] * f[:, 0]
+        dzdx = np.abs((e[:, 1] * f[:, 2] - e[:, 2] * f[:, 1]) / det)
+        dzdy = np.abs((e[:, 2] * f[:, 0] - e[:, 0] * f[:, 2]) / det)
+        slope = np.nan_to_num(np.maximum(dzdx, dzdy), nan=0.0, posinf=0.0)   # zero area: no slope
+    return polygon.offset_factor * slope + polygon.offset_units * OFFSET_UNIT
+
+
 def _emit(mode, tris, flags, primitive, started):
-    """(indices, provoking vertex per index, stipple restarts) of the triangles drawn in ``mode``;
-    ``started`` holds the primitives whose outline has begun (the counter restarts at their first edge)."""
+    """(indices, provoking vertex per index, stipple restarts, triangle of each index) of the
+    triangles drawn in ``mode``; ``started`` holds the primitives whose outline has begun (the counter
+    restarts at their first edge)."""
     provoking = np.repeat(tris[:, 2:3], 3, axis=1)  # last in every triangle of the decomposition
+    owner = np.repeat(np.arange(len(tris)), 3).reshape(-1, 3)
     restart = None
     if mode == c.GL_FILL:
-        idx, prov = tris.ravel(), provoking.ravel()
+        idx, prov, owner = tris.ravel(), provoking.ravel(), owner.ravel()
     elif mode == c.GL_LINE:
         # Mesa emits a triangle's edges as 2, 0, 1 (v2->v0, v0->v1, v1->v2); the order shows in line
         # stipple, whose counter runs on through all of a primitive's outline.
         edges = np.stack([tris, np.roll(tris, -1, axis=1)], axis=2)[:, _EDGE_ORDER]   # (n, 3, 2)
         flags = flags[:, _EDGE_ORDER]
-        idx, prov = edges[flags].ravel(), np.repeat(provoking[flags], 2)
+        idx, prov, owner = edges[flags].ravel(), np.repeat(provoking[flags], 2), np.repeat(owner[flags], 2)
         edge_primitive = np.repeat(primitive, 3).reshape(-1, 3)[flags]
         restart = np.r_[True, edge_primitive[1:] != edge_primitive[:-1]] if len(edge_primitive) else edge_primitive
         for k in np.flatnonzero(restart):
             restart[k] = edge_primitive[k] not in started
             started.add(int(edge_primitive[k]))
     else:
-        idx, prov = tris[flags].ravel(), provoking[flags].ravel()
-    return idx.astype(np.uint32), prov, restart
+        idx, prov, owner = tris[flags].ravel(), provoking[flags].ravel(), owner[flags]
+    return idx.astype(np.uint32), prov, restart, owner

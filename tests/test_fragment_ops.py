@@ -355,6 +355,50 @@ def test_polygon_offset_fill(differential):
     differential(scene)
 
 
+def _outline_pixels(image):
+    return int(((image[..., 0] > 200) & (image[..., 1] > 200) & (image[..., 2] < 50)).sum())
+
+
+@pytest.mark.parametrize("mode,cap", [("GL_LINE", "GL_POLYGON_OFFSET_LINE"), ("GL_POINT", "GL_POLYGON_OFFSET_POINT"),
+                                      ("GL_LINE", "GL_POLYGON_OFFSET_POINT"), ("GL_POINT", "GL_POLYGON_OFFSET_FILL"),
+                                      ("GL_LINE", None)])
+@pytest.mark.parametrize("prim", ["GL_TRIANGLES", "GL_QUADS"])
+def test_polygon_offset_of_unfilled_polygons(differential, mode, cap, prim):
+    """An outline (or the vertices) of a tilted polygon over its own fill: the offset of the unfilled
+    polygon's mode pulls it in front (GL_POLYGON_OFFSET_LINE / _POINT), the other caps leave it to
+    z-fighting; real lines along the fill get no polygon offset."""
+    corners = [(-0.8, -0.7, 0.1), (0.75, -0.8, -0.2), (0.7, 0.65, 0.3), (-0.7, 0.7, -0.1)]
+
+    def polygon(g, color):
+        g.glColor3f(*color)
+        g.glBegin(getattr(g, prim))
+        for p in corners[:3] if prim == "GL_TRIANGLES" else corners:
+            g.glVertex3f(*p)
+        g.glEnd()
+
+    def scene(g, u):
+        perspective(g, u, eye=(1.5, 1.0, 3.0))
+        g.glEnable(g.GL_DEPTH_TEST)
+        polygon(g, (0.3, 0.3, 0.3))
+        g.glPolygonMode(g.GL_FRONT_AND_BACK, getattr(g, mode))
+        g.glPointSize(3.0)
+        g.glPolygonOffset(-1.0, -1.0)
+        if cap:
+            g.glEnable(getattr(g, cap))
+        polygon(g, (1, 1, 0))
+        g.glEnable(g.GL_POLYGON_OFFSET_LINE)    # real lines and points: no polygon offset
+        g.glEnable(g.GL_POLYGON_OFFSET_POINT)
+        g.glColor3f(0, 1, 1)
+        g.glBegin(g.GL_LINES)
+        g.glVertex3f(*corners[0]); g.glVertex3f(*corners[2])
+        g.glEnd()
+        g.glBegin(g.GL_POINTS)
+        g.glVertex3f(*corners[1])
+        g.glEnd()
+    got, expected, *_ = differential(scene)
+    assert _outline_pixels(got) == _outline_pixels(expected)
+
+
 @pytest.mark.parametrize("op", ["GL_XOR", "GL_AND", "GL_OR", "GL_INVERT", "GL_COPY_INVERTED", "GL_NAND", "GL_CLEAR",
                                 "GL_SET", "GL_EQUIV", "GL_AND_REVERSE", "GL_OR_INVERTED", "GL_NOOP"])
 def test_logic_op(differential, op):

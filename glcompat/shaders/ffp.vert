@@ -45,6 +45,10 @@ out float v_fogcoord;
 uniform float u_point_size;
 #endif
 
+#if PRIM != PRIM_TRIANGLES
+in float a_depth_offset;   // GL_POLYGON_OFFSET_LINE / _POINT of unfilled polygons, in NDC; else 0
+#endif
+
 #if LINE_STIPPLE
 in vec4 a_stipple;       // per segment: counter at its start, window x0, y0
 in vec4 a_stipple_end;   // per segment: window x1, y1
@@ -67,6 +71,9 @@ uniform float u_rescale;
 
 void main() {
     gl_Position = u_mvp * a_position;
+#if PRIM != PRIM_TRIANGLES
+    gl_Position.z += a_depth_offset * gl_Position.w;
+#endif
 #if NEEDS_EYE
     vec4 eye = u_modelview * a_position;
 #endif
