@@ -201,9 +201,11 @@ class Renderer:
                 offset = 0
             program = self.programs.get(key)
             self._set_uniforms(program, cls, key)
-            if ("raster", cls, cpu_culled) not in self.keys:   # raster state changes drop the keys
+            # Raster state changes drop the keys; within a flush, culling and polygon offset differ
+            # between filled triangles and lines or points, so a change of class applies again.
+            if self.keys.get("raster") != (cls, cpu_culled):
                 self._apply_raster(cls, cpu_culled)
-                self.keys["raster", cls, cpu_culled] = True
+                self.keys["raster"] = (cls, cpu_culled)
             if self.keys.get("bound") != key.units:   # glBindTexture drops it
                 self._bind_textures(key)
                 self.keys["bound"] = key.units

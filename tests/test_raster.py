@@ -185,6 +185,41 @@ def test_unfilled_polygons_all_culled_draw_nothing(differential, mode):
     differential(scene)
 
 
+def test_cull_and_offset_hold_for_polygons_after_lines_in_one_batch(differential):
+    """A line between two polygons of one batch turns culling and polygon offset off for itself
+    only: the back-facing quad after it is culled, the offset quad after it is pulled forward."""
+    def scene(gl, glu):
+        _projection(gl)
+        gl.glEnable(gl.GL_CULL_FACE)
+        _quad(gl, 4.2, 4.3, 10.1, 10.2, color=(1, 0, 0))         # front: drawn
+        gl.glColor3f(0, 1, 0)
+        gl.glBegin(gl.GL_LINES)
+        gl.glVertex2f(2.2, 20.3); gl.glVertex2f(60.1, 22.4)
+        gl.glEnd()
+        gl.glBegin(gl.GL_QUADS)                                   # back: culled
+        gl.glColor3f(0, 0, 1)
+        gl.glVertex2f(4.2, 30.1); gl.glVertex2f(4.3, 62.2); gl.glVertex2f(60.1, 62.3); gl.glVertex2f(60.1, 30.3)
+        gl.glEnd()
+    lit = [int(image.any(axis=2).sum()) for image in differential(scene)[:2]]
+    assert lit[0] == lit[1]
+
+    def offset_scene(gl, glu):
+        _projection(gl)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        _quad(gl, 4.2, 4.3, 60.1, 60.2, z=0.25, color=(1, 0, 0))
+        gl.glEnable(gl.GL_POLYGON_OFFSET_FILL)
+        gl.glPolygonOffset(0.0, -4.0)
+        _quad(gl, 8.2, 8.3, 30.1, 30.2, z=0.25, color=(0, 0, 1))  # pulled forward: in front
+        gl.glColor3f(0, 1, 0)
+        gl.glBegin(gl.GL_LINES)
+        gl.glVertex2f(2.2, 40.3); gl.glVertex2f(60.1, 42.4)
+        gl.glEnd()
+        _quad(gl, 34.2, 8.3, 56.1, 30.2, z=0.25, color=(0, 0, 1))  # pulled forward too
+    got, expected, *_ = differential(offset_scene)
+    blue = [int((image[..., 2] > 200).sum()) for image in (got, expected)]
+    assert blue[0] == blue[1] > 2 * 21 * 21
+
+
 def test_stippled_polygon_outline(differential):
     def scene(gl, glu):
         _projection(gl)
