@@ -86,8 +86,8 @@ def _combine(env):
     f_rgb, f_alpha = _FUNC[env.combine_rgb], _FUNC[env.combine_alpha]
     rgb_args = tuple((_source(s), _OPERAND[o]) for s, o in zip(env.source_rgb, env.operand_rgb))[:_NARGS[f_rgb]]
     alpha_args = tuple((_source(s), _OPERAND[o]) for s, o in zip(env.source_alpha, env.operand_alpha))
-    if f_rgb == "DOT3_RGBA":  # the dot product goes to alpha too; the alpha combiner is ignored
-        return (f_rgb, rgb_args, env.rgb_scale), ("DOT3_RGBA", (), env.rgb_scale)
+    if f_rgb == "DOT3_RGBA":  # the dot product goes to alpha too, the alpha combiner is ignored but
+        return (f_rgb, rgb_args, env.rgb_scale), ("DOT3_RGBA", (), env.alpha_scale)   # not its scale (Mesa)
     return (f_rgb, rgb_args, env.rgb_scale), (f_alpha, alpha_args[:_NARGS[f_alpha]], env.alpha_scale)
 
 

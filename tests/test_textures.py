@@ -346,6 +346,8 @@ COMBINES = {
     "subtract": _combine("GL_SUBTRACT", "GL_SUBTRACT"),
     "dot3_rgb": _combine("GL_DOT3_RGB"),
     "dot3_rgba": _combine("GL_DOT3_RGBA"),
+    "dot3_rgba_scaled": _combine("GL_DOT3_RGBA", scale=2.0, ascale=1.0),   # alpha takes ALPHA_SCALE
+    "dot3_rgba_alpha_scaled": _combine("GL_DOT3_RGBA", scale=1.0, ascale=4.0),
     "operands": _combine("GL_INTERPOLATE", operands=("GL_ONE_MINUS_SRC_COLOR", "GL_SRC_ALPHA", "GL_ONE_MINUS_SRC_ALPHA")),
     "primary_and_constant": _combine("GL_MODULATE", sources=("GL_PRIMARY_COLOR", "GL_CONSTANT", "GL_TEXTURE")),
     "crossbar": _combine("GL_MODULATE", sources=("GL_TEXTURE0", "GL_TEXTURE1", "GL_PREVIOUS")),
