@@ -33,6 +33,14 @@ BASE_FORMATS = {
 }
 
 
+def stored_border_color(rgba, keep):
+    """The border colour for the core texture: GL 1.x takes from it the components the base format
+    keeps (an ALPHA texture's border is its alpha), which are stored in R (and G), and the swizzle
+    then applies to the border as to any texel."""
+    stored = [rgba[k] for k in keep]
+    return tuple(stored + [0.0] * (4 - len(stored)))
+
+
 def _sized(base, *bits):
     return base, bits
 
@@ -273,10 +281,11 @@ class TextureStore:
             if tex.applied.get(pname) != value:
                 raw.glTexParameterf(target, pname, value)
                 tex.applied[pname] = value
-        if tex.applied.get("border") != s.border_color:
-            raw.glTexParameterfv(target, c.GL_TEXTURE_BORDER_COLOR, (ctypes.c_float * 4)(*s.border_color))
-            tex.applied["border"] = s.border_color
-        swizzle = BASE_FORMATS[tex.base_format()][1]
+        _comps, swizzle, keep = BASE_FORMATS[tex.base_format()]
+        border = stored_border_color(s.border_color, keep)
+        if tex.applied.get("border") != border:
+            raw.glTexParameterfv(target, c.GL_TEXTURE_BORDER_COLOR, (ctypes.c_float * 4)(*border))
+            tex.applied["border"] = border
         if tex.applied.get("swizzle") != swizzle:
             raw.glTexParameteriv(target, c.GL_TEXTURE_SWIZZLE_RGBA, (ctypes.c_int * 4)(*swizzle))
             tex.applied["swizzle"] = swizzle

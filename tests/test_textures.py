@@ -222,6 +222,28 @@ def test_wrap_modes(differential, wrap, filt):
     differential(scene)
 
 
+@pytest.mark.parametrize("internal", BASES)
+def test_border_colour_per_base_format(differential, internal):
+    """The border colour seen through each base format: an ALPHA texture's border is (0, 0, 0, A),
+    a LUMINANCE_ALPHA one's (R, R, R, A), ..., alpha written to the framebuffer (GL_REPLACE)."""
+    def scene(g, u):
+        ortho(g)
+        image = texels(4, 4, 4, seed=9)
+        tex = g.glGenTextures(1)
+        g.glBindTexture(g.GL_TEXTURE_2D, tex)
+        g.glTexParameteri(g.GL_TEXTURE_2D, g.GL_TEXTURE_MIN_FILTER, g.GL_NEAREST)
+        g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 1)
+        g.glTexImage2D(g.GL_TEXTURE_2D, 0, getattr(g, internal), 4, 4, 0, g.GL_RGBA, g.GL_UNSIGNED_BYTE, image)
+        for wrap in (g.GL_TEXTURE_WRAP_S, g.GL_TEXTURE_WRAP_T):
+            g.glTexParameteri(g.GL_TEXTURE_2D, wrap, g.GL_CLAMP_TO_BORDER)
+        g.glTexParameterfv(g.GL_TEXTURE_2D, g.GL_TEXTURE_BORDER_COLOR, (0.2, 0.9, 0.5, 0.3))
+        g.glTexEnvi(g.GL_TEXTURE_ENV, g.GL_TEXTURE_ENV_MODE, g.GL_REPLACE)
+        g.glEnable(g.GL_TEXTURE_2D)
+        textured_quad(g, s=(-1.3, 2.2), t=(-0.7, 1.9), color=(0.6, 0.4, 0.8, 0.7))
+    got, expected, *_ = differential(scene)
+    assert (got[53, 10] == expected[53, 10]).all()     # s and t below 0: the border
+
+
 @pytest.mark.parametrize("mag", ["GL_NEAREST", "GL_LINEAR"])
 def test_magnification(differential, mag):
     def scene(g, u):
