@@ -12,6 +12,50 @@ from . import constants as c
 TYPE_DTYPES = {c.GL_UNSIGNED_BYTE: np.uint8, c.GL_BYTE: np.int8, c.GL_UNSIGNED_SHORT: np.uint16,
                c.GL_SHORT: np.int16, c.GL_UNSIGNED_INT: np.uint32, c.GL_INT: np.int32, c.GL_FLOAT: np.float32}
 
+# GL 1.2's packed types (GL 1.5, 3.6.4 and table 3.8): one element of the type per pixel holds all
+# its components, in the client format's order, with these sizes in bits; the first component is
+# in the most significant bits, for the _REV types in the least significant ones.
+PACKED_TYPES = {
+    c.GL_UNSIGNED_BYTE_3_3_2: (np.uint8, (3, 3, 2), False),
+    c.GL_UNSIGNED_BYTE_2_3_3_REV: (np.uint8, (3, 3, 2), True),
+    c.GL_UNSIGNED_SHORT_5_6_5: (np.uint16, (5, 6, 5), False),
+    c.GL_UNSIGNED_SHORT_5_6_5_REV: (np.uint16, (5, 6, 5), True),
+    c.GL_UNSIGNED_SHORT_4_4_4_4: (np.uint16, (4, 4, 4, 4), False),
+    c.GL_UNSIGNED_SHORT_4_4_4_4_REV: (np.uint16, (4, 4, 4, 4), True),
+    c.GL_UNSIGNED_SHORT_5_5_5_1: (np.uint16, (5, 5, 5, 1), False),
+    c.GL_UNSIGNED_SHORT_1_5_5_5_REV: (np.uint16, (5, 5, 5, 1), True),
+    c.GL_UNSIGNED_INT_8_8_8_8: (np.uint32, (8, 8, 8, 8), False),
+    c.GL_UNSIGNED_INT_8_8_8_8_REV: (np.uint32, (8, 8, 8, 8), True),
+    c.GL_UNSIGNED_INT_10_10_10_2: (np.uint32, (10, 10, 10, 2), False),
+    c.GL_UNSIGNED_INT_2_10_10_10_REV: (np.uint32, (10, 10, 10, 2), True),
+}
+# the client formats a packed type of 3 or 4 components goes with (Mesa: no GL_BGR for 3)
+PACKED_FORMATS = {3: (c.GL_RGB,), 4: (c.GL_RGBA, c.GL_BGRA)}
+PIXEL_TYPES = tuple(TYPE_DTYPES) + tuple(PACKED_TYPES)
+
+
+def element_dtype(gl_type):
+    """The array type of one element of ``gl_type`` (a component, or a packed pixel)."""
+    return np.dtype(PACKED_TYPES[gl_type][0] if gl_type in PACKED_TYPES else TYPE_DTYPES[gl_type])
+
+
+def packed_format_mismatch(fmt, gl_type):
+    """Why ``fmt`` cannot go with the packed ``gl_type`` (GL_INVALID_OPERATION), or None."""
+    if gl_type not in PACKED_TYPES:
+        return None
+    allowed = PACKED_FORMATS[len(PACKED_TYPES[gl_type][1])]
+    if fmt in allowed:
+        return None
+    from .gl_names import name_of
+
+    names = " or ".join(name_of(f).split(" ")[0] for f in allowed)
+    return f"{name_of(gl_type).split(' ')[0]} packs a {names} pixel, not {name_of(fmt).split(' ')[0]}"
+
+
+def _shifts(bits, reverse):
+    total = sum(bits)
+    return [sum(bits[:k]) if reverse else total - sum(bits[:k + 1]) for k in range(len(bits))]
+
 # client format -> number of components, and how each lands in RGBA (index into the components or
 # a constant)
 FORMAT_LAYOUT = {
@@ -43,9 +87,8 @@ class UnpackState:
 
 def layout(unpack, width, height, depth, fmt, gl_type):
     """(bytes per row, bytes per image, offset of the first pixel, bytes needed) of an image."""
-    comps = FORMAT_LAYOUT[fmt][0]
-    size = np.dtype(TYPE_DTYPES[gl_type]).itemsize
-    group = comps * size
+    size = element_dtype(gl_type).itemsize
+    group = size if gl_type in PACKED_TYPES else FORMAT_LAYOUT[fmt][0] * size
     row_pixels = unpack.row_length or width
     a = unpack.alignment
     row = row_pixels * group if size >= a else a * -(-(row_pixels * group) // a)
@@ -66,14 +109,15 @@ def as_bytes(data, gl_type):
     array = np.asarray(data)
     if array.dtype == object:
         raise TypeError(f"pixel data must be numbers, bytes or an array, got {type(data).__name__}")
-    return np.ascontiguousarray(array.astype(TYPE_DTYPES[gl_type], copy=False)).tobytes()
+    return np.ascontiguousarray(array.astype(element_dtype(gl_type), copy=False)).tobytes()
 
 
 def unpack_image(raw, unpack, width, height, depth, fmt, gl_type):
     """The client components as an array of shape (depth, height, width, components)."""
     row, image, offset, _ = layout(unpack, width, height, depth, fmt, gl_type)
-    comps = FORMAT_LAYOUT[fmt][0]
-    dtype = np.dtype(TYPE_DTYPES[gl_type])
+    packed = gl_type in PACKED_TYPES
+    comps = 1 if packed else FORMAT_LAYOUT[fmt][0]
+    dtype = element_dtype(gl_type)
     if unpack.swap_bytes:
         dtype = dtype.newbyteorder()
     buf = np.frombuffer(raw, dtype=np.uint8)
@@ -82,13 +126,27 @@ def unpack_image(raw, unpack, width, height, depth, fmt, gl_type):
         for y in range(height):
             start = offset + z * image + y * row
             out[z, y] = buf[start:start + width * comps * dtype.itemsize]
-    return out.view(dtype).reshape(depth, height, width, comps)
+    elements = out.view(dtype).reshape(depth, height, width, comps)
+    return _unpacked(elements[..., 0], gl_type) if packed else elements
+
+
+def _unpacked(elements, gl_type):
+    """Packed pixels split into their components, (..., components)."""
+    _dtype, bits, reverse = PACKED_TYPES[gl_type]
+    values = elements.astype(np.uint32)
+    return np.stack([(values >> shift) & ((1 << b) - 1) for b, shift in zip(bits, _shifts(bits, reverse))], axis=-1)
 
 
 def to_float(components, gl_type):
     """GL's conversion of client components to floats (Mesa: signed types as SNORM)."""
     if gl_type == c.GL_FLOAT:
         return components.astype(np.float32)
+    if gl_type in PACKED_TYPES:   # Mesa widens components of up to 8 bits to 8 by repeating their bits
+        bits = PACKED_TYPES[gl_type][1]
+        full = [8 if b <= 8 else b for b in bits]
+        widened = np.stack([replicate_bits(components[..., k], b, f) for k, (b, f) in enumerate(zip(bits, full))],
+                           axis=-1)
+        return (widened / np.array([(1 << f) - 1 for f in full], np.float64)).astype(np.float32)
     info = np.iinfo(TYPE_DTYPES[gl_type])
     values = components.astype(np.float64)
     if info.min < 0:
@@ -105,6 +163,18 @@ def to_rgba(components, fmt):
     return out
 
 
+def replicate_bits(q, bits, full):
+    """A ``bits``-bit value widened to ``full`` bits by repeating its bits, as Mesa's format
+    conversions do (5 bits 11100 -> 8 bits 11100111)."""
+    q = np.asarray(q, np.uint32)
+    out = np.zeros_like(q)
+    shift = full - bits
+    while shift > -bits:
+        out |= (q << shift) if shift >= 0 else (q >> -shift)
+        shift -= bits
+    return out
+
+
 def float_to_unorm(values, bits):
     """Mesa's float -> unorm conversion: clamp, scale in float32, round half to even."""
     scale = np.float32((1 << bits) - 1)
@@ -113,14 +183,25 @@ def float_to_unorm(values, bits):
 
 # RGBA channel behind each component of a client format, for reading images back (GL 1.5, 4.3.2:
 # LUMINANCE reads R, LUMINANCE_ALPHA reads R and A)
-_READ_CHANNELS = {c.GL_RED: (0,), c.GL_GREEN: (1,), c.GL_BLUE: (2,), c.GL_ALPHA: (3,), c.GL_LUMINANCE: (0,),
+READ_CHANNELS = {c.GL_RED: (0,), c.GL_GREEN: (1,), c.GL_BLUE: (2,), c.GL_ALPHA: (3,), c.GL_LUMINANCE: (0,),
                   c.GL_LUMINANCE_ALPHA: (0, 3), c.GL_RGB: (0, 1, 2), c.GL_BGR: (2, 1, 0), c.GL_RGBA: (0, 1, 2, 3),
                   c.GL_BGRA: (2, 1, 0, 3)}
 
 
-def from_rgba(rgba, fmt, gl_type):
-    """RGBA floats (..., 4) as client components of ``fmt`` and ``gl_type`` (flat, tightly packed)."""
-    values = rgba[..., list(_READ_CHANNELS[fmt])]
+def from_rgba(rgba, fmt, gl_type, stored_bits=8):
+    """RGBA floats (..., 4) of ``stored_bits``-bit storage as client components of ``fmt`` and
+    ``gl_type`` (flat, tightly packed; one element per pixel for a packed type)."""
+    values = rgba[..., list(READ_CHANNELS[fmt])]
+    if gl_type in PACKED_TYPES:
+        dtype, bits, reverse = PACKED_TYPES[gl_type]
+        stored = float_to_unorm(values, stored_bits).astype(np.uint32)
+        element = np.zeros(values.shape[:-1], np.uint32)
+        for k, (b, shift) in enumerate(zip(bits, _shifts(bits, reverse))):
+            # wider than stored: Mesa repeats the bits; narrower: it rounds
+            part = replicate_bits(stored[..., k], stored_bits, b) if b > stored_bits \
+                else float_to_unorm(values[..., k], b).astype(np.uint32)
+            element |= part << np.uint32(shift)
+        return element.astype(dtype).ravel()
     if gl_type == c.GL_FLOAT:
         return values.astype(np.float32).ravel()
     info = np.iinfo(TYPE_DTYPES[gl_type])

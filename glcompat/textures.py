@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import constants as c
-from .pixels import float_to_unorm
+from .pixels import float_to_unorm, replicate_bits
 
 _ZERO, _ONE = c.GL_ZERO, c.GL_ONE
 _R, _G, _B, _A = c.GL_RED, c.GL_GREEN, c.GL_BLUE, c.GL_ALPHA
@@ -98,19 +98,8 @@ def store(rgba, internal):
     full = 16 if wide else 8
     out = np.empty(values.shape, np.uint32)
     for i, b in enumerate(bits[: values.shape[-1]]):
-        out[..., i] = _replicate(float_to_unorm(values[..., i], b).astype(np.uint32), b, full)
+        out[..., i] = replicate_bits(float_to_unorm(values[..., i], b).astype(np.uint32), b, full)
     return out.astype(np.uint16 if wide else np.uint8), _CORE_FORMATS[comps, wide]
-
-
-def _replicate(q, bits, full):
-    """A ``bits``-bit value widened to ``full`` bits by repeating its bits, as Mesa's format
-    conversions do (5 bits 11100 -> 8 bits 11100111)."""
-    out = np.zeros_like(q)
-    shift = full - bits
-    while shift > -bits:
-        out |= (q << shift) if shift >= 0 else (q >> -shift)
-        shift -= bits
-    return out
 
 
 @dataclass
@@ -241,6 +230,10 @@ class TextureStore:
             else:
                 raw.glTexSubImage2D(face, level, x, y, w, h, fmt, gl_type, ptr)
         tex.applied.pop("swizzle", None)
+
+    def stored_bits(self, info):
+        """Bits per stored component of an image: 16 for formats wider than 8 bits, else 8."""
+        return 16 if max(INTERNAL_FORMATS[info.internal][1]) > 8 else 8
 
     def read(self, tex, face, level):
         """The stored texels of one image as RGBA floats (depth, height, width, 4), as glGetTexImage

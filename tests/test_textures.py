@@ -322,6 +322,94 @@ def test_get_tex_image_matches_mesa(mesa, ctx):
         assert got[key] == value, (key, got[key], value)
 
 
+# --- GL 1.2 packed pixel types ------------------------------------------------------------------------
+
+PACKED = {  # type -> (element dtype, the formats it goes with)
+    "GL_UNSIGNED_BYTE_3_3_2": (np.uint8, ("GL_RGB",)), "GL_UNSIGNED_BYTE_2_3_3_REV": (np.uint8, ("GL_RGB",)),
+    "GL_UNSIGNED_SHORT_5_6_5": (np.uint16, ("GL_RGB",)), "GL_UNSIGNED_SHORT_5_6_5_REV": (np.uint16, ("GL_RGB",)),
+    "GL_UNSIGNED_SHORT_4_4_4_4": (np.uint16, ("GL_RGBA", "GL_BGRA")),
+    "GL_UNSIGNED_SHORT_4_4_4_4_REV": (np.uint16, ("GL_RGBA", "GL_BGRA")),
+    "GL_UNSIGNED_SHORT_5_5_5_1": (np.uint16, ("GL_RGBA", "GL_BGRA")),
+    "GL_UNSIGNED_SHORT_1_5_5_5_REV": (np.uint16, ("GL_RGBA", "GL_BGRA")),
+    "GL_UNSIGNED_INT_8_8_8_8": (np.uint32, ("GL_RGBA", "GL_BGRA")),
+    "GL_UNSIGNED_INT_8_8_8_8_REV": (np.uint32, ("GL_RGBA", "GL_BGRA")),
+    "GL_UNSIGNED_INT_10_10_10_2": (np.uint32, ("GL_RGBA", "GL_BGRA")),
+    "GL_UNSIGNED_INT_2_10_10_10_REV": (np.uint32, ("GL_RGBA", "GL_BGRA")),
+}
+
+
+def _packed_pixels(dtype, w, h, seed):
+    rng = np.random.default_rng(seed)
+    return rng.integers(0, np.iinfo(dtype).max, size=(h, w), dtype=dtype, endpoint=True)
+
+
+@pytest.mark.parametrize("gl_type", sorted(PACKED))
+def test_packed_type_texture_upload(differential, gl_type):
+    """Each packed type in each format it goes with, as a whole image and as a sub-image."""
+    dtype, formats = PACKED[gl_type]
+
+    def scene(g, u):
+        ortho(g)
+        g.glEnable(g.GL_TEXTURE_2D)
+        g.glTexEnvi(g.GL_TEXTURE_ENV, g.GL_TEXTURE_ENV_MODE, g.GL_REPLACE)
+        for i, fmt in enumerate(formats):
+            make_texture(g, _packed_pixels(dtype, 4, 4, seed=i), internal=g.GL_RGBA, fmt=getattr(g, fmt),
+                         gl_type=getattr(g, gl_type))
+            g.glTexSubImage2D(g.GL_TEXTURE_2D, 0, 1, 2, 3, 2, getattr(g, fmt), getattr(g, gl_type),
+                              _packed_pixels(dtype, 3, 2, seed=10 + i))
+            textured_quad(g, x0=2.3 + 31 * i, x1=29.7 + 31 * i)
+    differential(scene, tol=0)   # exact: both widen 5 bits to 8 by repeating them (11100 -> 11100111)
+
+
+def _read_back_packed(g, u):
+    """An 8-bit texture and framebuffer read back in every packed type and format."""
+    tex = make_texture(g, texels(3, 2, 4, seed=31))
+    g.glClearColor(0.2, 0.5, 0.75, 0.3)
+    g.glClear(g.GL_COLOR_BUFFER_BIT)
+    g.glColor4f(0.9, 0.1, 0.35, 0.6)
+    g.glRectf(-1, -1, 0, 0)
+    out = {}
+    for gl_type, (_, formats) in PACKED.items():
+        for fmt in formats:
+            g.glBindTexture(g.GL_TEXTURE_2D, tex)
+            out["tex", gl_type, fmt] = g.glGetTexImage(g.GL_TEXTURE_2D, 0, getattr(g, fmt), getattr(g, gl_type))
+            if fmt != "GL_BGRA":   # glcompat reads GL_RGB and GL_RGBA back from the framebuffer
+                out["read", gl_type, fmt] = g.glReadPixels(30, 30, 3, 2, getattr(g, fmt), getattr(g, gl_type))
+    return out
+
+
+def test_packed_types_read_back_as_mesa(mesa, ctx):
+    _, expected = mesa.render(_read_back_packed, 64, 64)
+    glcompat.make_current(ctx)
+    got = _read_back_packed(gl, None)
+    for key, value in expected.items():
+        assert got[key].dtype == value.dtype and got[key].shape == value.shape, key
+        np.testing.assert_array_equal(got[key], value, err_msg=str(key))
+
+
+def _packed_errors(g, u):
+    """The error of each packed type with each format (0: accepted)."""
+    tex = g.glGenTextures(1)
+    g.glBindTexture(g.GL_TEXTURE_2D, tex)
+    g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 1)
+    out = {}
+    for gl_type in PACKED:
+        for fmt in ("GL_RGB", "GL_BGR", "GL_RGBA", "GL_BGRA", "GL_LUMINANCE", "GL_ALPHA", "GL_LUMINANCE_ALPHA"):
+            try:
+                g.glTexImage2D(g.GL_TEXTURE_2D, 0, g.GL_RGBA, 2, 2, 0, getattr(g, fmt), getattr(g, gl_type), bytes(16))
+                out[gl_type, fmt] = 0
+            except Exception as error:   # PyOpenGL's GLError or glcompat's
+                out[gl_type, fmt] = error.err
+    return out
+
+
+def test_packed_type_format_errors_match_mesa(mesa, ctx):
+    _, expected = mesa.render(_packed_errors, 8, 8)
+    glcompat.make_current(ctx)
+    assert _packed_errors(gl, None) == expected
+    assert set(expected.values()) == {0, c.GL_INVALID_OPERATION}
+
+
 # --- multitexture and COMBINE -------------------------------------------------------------------------
 
 def _two_units(g, env1):

@@ -9,6 +9,7 @@ import numpy as np
 from .. import constants as c
 from .. import context as _context
 from .. import matrix as m
+from .. import pixels as px
 from ..errors import record
 from ..state import CAPS, MAX_TEXTURE_UNITS, TEXGEN_CAPS, TEXTURE_TARGET_CAPS
 from .common import changing, enum_name, integer_query
@@ -183,12 +184,18 @@ def glReadPixels(x, y, width, height, format, type, array=None):
         if format in (c.GL_DEPTH_COMPONENT, c.GL_STENCIL_INDEX, c.GL_LUMINANCE, c.GL_ALPHA, c.GL_RED):
             raise NotImplementedError(f"glReadPixels with format {enum_name(format)} is not emulated; use GL_RGB or GL_RGBA")
         return record(ctx, c.GL_INVALID_ENUM, "glReadPixels", f"format must be GL_RGB or GL_RGBA, got {enum_name(format)}")
-    if type not in _READ_TYPES:
+    if type not in _READ_TYPES and type not in px.PACKED_TYPES:
         return record(ctx, c.GL_INVALID_ENUM, "glReadPixels",
-                      f"type must be GL_UNSIGNED_BYTE or GL_FLOAT, got {enum_name(type)}")
+                      f"type must be GL_UNSIGNED_BYTE, GL_FLOAT or a GL 1.2 packed type, got {enum_name(type)}")
+    mismatch = px.packed_format_mismatch(format, type)
+    if mismatch:
+        return record(ctx, c.GL_INVALID_OPERATION, "glReadPixels", mismatch)
     x, y, width, height = (int(v) for v in (x, y, width, height))
     if width < 0 or height < 0:
         return record(ctx, c.GL_INVALID_VALUE, "glReadPixels", f"width and height must be >= 0, got {width} x {height}")
+    if type in px.PACKED_TYPES:   # one element per pixel, in PyOpenGL's (width, height) shape
+        rgba = ctx.read_raw(x, y, width, height, c.GL_RGBA, np.float32)
+        return px.from_rgba(rgba, format, type).reshape(width, height)
     data = ctx.read_raw(x, y, width, height, format, _READ_TYPES[type])
     if type == c.GL_UNSIGNED_BYTE:
         return data.tobytes()

@@ -162,9 +162,7 @@ def _check_image(ctx, name, dims, target, level, internal, width, height, depth,
     if fmt not in px.FORMAT_LAYOUT:
         record(ctx, c.GL_INVALID_ENUM, name, f"format {enum_name(fmt)} is not a pixel format glcompat reads")
         return False
-    if gl_type not in px.TYPE_DTYPES:
-        record(ctx, c.GL_INVALID_ENUM, name, f"type {enum_name(gl_type)} is not one of GL_UNSIGNED_BYTE, GL_BYTE, "
-               "GL_UNSIGNED_SHORT, GL_SHORT, GL_UNSIGNED_INT, GL_INT, GL_FLOAT")
+    if not _pixel_type_fits(ctx, name, fmt, gl_type):
         return False
     limit = MAX_SIZES[_object_target(target)]
     if border not in (0, 1):
@@ -179,6 +177,20 @@ def _check_image(ctx, name, dims, target, level, internal, width, height, depth,
         return False
     if target in CUBE_FACES and width != height:
         record(ctx, c.GL_INVALID_VALUE, name, f"a cube map face must be square, got {width} x {height}")
+        return False
+    return True
+
+
+def _pixel_type_fits(ctx, name, fmt, gl_type):
+    """Is ``gl_type`` a pixel type (else GL_INVALID_ENUM) that goes with ``fmt`` (else, for a packed
+    type, GL_INVALID_OPERATION)?"""
+    if gl_type not in px.PIXEL_TYPES:
+        record(ctx, c.GL_INVALID_ENUM, name, f"type {enum_name(gl_type)} is not one of GL_UNSIGNED_BYTE, GL_BYTE, "
+               "GL_UNSIGNED_SHORT, GL_SHORT, GL_UNSIGNED_INT, GL_INT, GL_FLOAT or a GL 1.2 packed type")
+        return False
+    mismatch = px.packed_format_mismatch(fmt, gl_type)
+    if mismatch:
+        record(ctx, c.GL_INVALID_OPERATION, name, mismatch)
         return False
     return True
 
@@ -245,8 +257,10 @@ def tex_sub_image(name, dims, target, level, offset, size, fmt, gl_type, data):
         return
     if target not in _IMAGE_TARGETS[dims]:
         return record(ctx, c.GL_INVALID_ENUM, name, f"target {enum_name(target)} is not a {dims}D image target")
-    if fmt not in px.FORMAT_LAYOUT or gl_type not in px.TYPE_DTYPES:
-        return record(ctx, c.GL_INVALID_ENUM, name, f"format {enum_name(fmt)} / type {enum_name(gl_type)} not accepted")
+    if fmt not in px.FORMAT_LAYOUT:
+        return record(ctx, c.GL_INVALID_ENUM, name, f"format {enum_name(fmt)} is not a pixel format glcompat reads")
+    if not _pixel_type_fits(ctx, name, fmt, gl_type):
+        return
     tex = bound(ctx, _object_target(target))
     info = tex.levels.get((target, int(level)))
     if info is None:
@@ -331,13 +345,22 @@ def glGetTexImage(target, level, format, type, outputType=None):
         return None
     tex = bound(ctx, _object_target(target))
     info = tex.levels.get((target, int(level)))
-    if format not in px.FORMAT_LAYOUT or type not in px.TYPE_DTYPES:
-        return record(ctx, c.GL_INVALID_ENUM, "glGetTexImage", f"format {enum_name(format)} / type {enum_name(type)}")
+    if format not in px.FORMAT_LAYOUT:
+        return record(ctx, c.GL_INVALID_ENUM, "glGetTexImage", f"format {enum_name(format)} is not a pixel format")
+    if not _pixel_type_fits(ctx, "glGetTexImage", format, type):
+        return None
     if info is None:
-        return b"" if type == c.GL_UNSIGNED_BYTE else np.zeros(0, px.TYPE_DTYPES[type])
+        return b"" if type == c.GL_UNSIGNED_BYTE else np.zeros(0, px.element_dtype(type))
     rgba = ctx.textures.read(tex, target, int(level))
-    out = px.from_rgba(rgba, format, type)
-    return out.tobytes() if type == c.GL_UNSIGNED_BYTE else out
+    out = px.from_rgba(rgba, format, type, ctx.textures.stored_bits(info))
+    if type == c.GL_UNSIGNED_BYTE:
+        return out.tobytes()
+    # PyOpenGL's shape: width, height, depth as far as the target has them, then the components
+    # where there are several (none for a packed type)
+    dims = next(d for d, targets in _IMAGE_TARGETS.items() if target in targets)
+    sizes = (info.width, info.height, info.depth)[:dims]
+    comps = 1 if type in px.PACKED_TYPES else len(px.READ_CHANNELS[format])
+    return out.reshape(sizes + ((comps,) if comps > 1 else ()))
 
 
 # --- parameters and mipmaps ---------------------------------------------------------------------------
