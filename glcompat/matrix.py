@@ -35,13 +35,20 @@ def scale(x, y, z):
 
 
 def rotate(angle_deg, x, y, z):
-    """glRotate; a zero axis leaves the matrix alone, as Mesa does (returns None)."""
-    norm = math.sqrt(x * x + y * y + z * z)
-    if norm == 0.0 or not math.isfinite(norm):
-        return None
-    x, y, z = x / norm, y / norm, z / norm
+    """glRotate as Mesa computes it: an axis with two coordinates exactly 0 is that coordinate axis,
+    whatever the third (infinite or NaN too: Mesa tests only its sign); any other axis is normalized,
+    and one shorter than 1e-4 leaves the matrix alone (returns None).  A NaN there, or a NaN or
+    infinite angle, makes a NaN matrix: nothing is drawn."""
+    nonzero = [v for v in (x, y, z) if v != 0.0]
+    if len(nonzero) == 1:
+        x, y, z = (0.0 if v == 0.0 else (-1.0 if v < 0.0 else 1.0) for v in (x, y, z))
+    else:
+        norm = math.sqrt(x * x + y * y + z * z)
+        if norm <= 1.0e-4:
+            return None
+        x, y, z = x / norm, y / norm, z / norm
     a = math.radians(angle_deg)
-    c, s = math.cos(a), math.sin(a)
+    c, s = (math.cos(a), math.sin(a)) if math.isfinite(a) else (math.nan, math.nan)
     t = 1.0 - c
     m = np.eye(4)
     m[:3, :3] = (

@@ -5,6 +5,7 @@ flushes first, so one batch is one state, and consecutive ranges of one primitiv
 indexed draw call.  The raw fixed-function state (viewport, depth, culling, masks, ...) is applied
 with the GL calls themselves, diffed against what was last applied.
 """
+import array
 import math
 
 import numpy as np
@@ -423,8 +424,10 @@ class Renderer:
                                  ("u_light_params", params)):
                 _write(program, name, values)
         for prefix, mat in (("u_front", lm.front), ("u_back", lm.back)):
-            for f in ("ambient", "diffuse", "specular", "emission", "shininess"):
+            for f in ("ambient", "diffuse", "specular", "emission"):
                 _write(program, f"{prefix}.{f}", getattr(mat, f))
+            # Mesa's LIT clamps the exponent to [-128, 128] by min and max, which drop a NaN: 128
+            _write(program, f"{prefix}.shininess", mat.shininess if mat.shininess == mat.shininess else 128.0)
 
     def _quads_clipped(self, vertices, rng):
         """Does Mesa draw the quads of a GL_QUADS or GL_QUAD_STRIP range through its clipping
@@ -556,18 +559,20 @@ def _write(program, name, value):
 
 
 def rasterized_point_size(size):
-    """Aliased points: GL rounds the size to an integer; Mesa rounds halves down (2.5 draws 2)."""
-    return float(max(1, math.ceil(size - 0.5)))
+    """Aliased points: GL rounds the size to an integer; Mesa rounds halves down (2.5 draws 2), and
+    draws a NaN size as 1."""
+    return float(max(1, math.ceil(size - 0.5))) if size == size else 1.0
 
 
 def rasterized_width(size):
-    """Aliased points and lines: the size rounded to the nearest integer, at least 1 (GL 1.5, 3.3/3.4)."""
-    return float(max(1, int(size + 0.5)))
+    """Aliased points and lines: the size rounded to the nearest integer, at least 1 (GL 1.5, 3.3/3.4);
+    a NaN width is 1, as in Mesa."""
+    return float(max(1, int(size + 0.5))) if size == size else 1.0
 
 
 def _as_vertices(data, width):
-    try:  # fromiter: a third faster than np.array on a list of Python floats
-        return np.fromiter(data, np.float32, len(data)).reshape(-1, width)
+    try:  # array.array: as fast as np.fromiter, and no strings or None slip through as numbers
+        return np.frombuffer(array.array("f", data), np.float32).reshape(-1, width)
     except (TypeError, ValueError):
         bad = next((v for v in data if not isinstance(v, (int, float, np.number))), None)
         raise TypeError(f"glVertex/glColor/glNormal/glTexCoord need numbers, got {bad!r} "

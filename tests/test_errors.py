@@ -54,6 +54,18 @@ CASES = [
                             ("glEnd", []), ("glEnd", [])], [None, None, None, O, O]),
     ("get_error_inside_begin", [("glBegin", [c.GL_LINES]), ("glGetError", []), ("glEnd", [])], [None, None, O]),
     ("rect_inside_begin", [("glBegin", [c.GL_LINES]), ("glRectf", [0, 0, 1, 1]), ("glEnd", [])], [None, None, O]),
+    # Mesa's range checks are comparisons that NaN passes: it takes every one of these
+    ("nan_parameters", [("glPointSize", [float("nan")]), ("glLineWidth", [float("nan")]),
+                        ("glFogf", [c.GL_FOG_DENSITY, float("nan")]),
+                        ("glLightf", [c.GL_LIGHT0, c.GL_SPOT_CUTOFF, float("nan")]),
+                        ("glLightf", [c.GL_LIGHT0, c.GL_SPOT_EXPONENT, float("nan")]),
+                        ("glLightf", [c.GL_LIGHT0, c.GL_LINEAR_ATTENUATION, float("nan")]),
+                        ("glMaterialf", [c.GL_FRONT, c.GL_SHININESS, float("nan")])], [OK] * 7),
+    ("copy_tex_sub_image_negative", [
+        ("glTexImage2D", [c.GL_TEXTURE_2D, 0, c.GL_RGBA, 4, 4, 0, c.GL_RGBA, c.GL_UNSIGNED_BYTE, None]),
+        ("glCopyTexSubImage2D", [c.GL_TEXTURE_2D, 0, 0, 0, 0, 0, -1, 2]),
+        ("glCopyTexSubImage2D", [c.GL_TEXTURE_2D, 0, 0, 0, 0, 0, 2, -1]),
+        ("glCopyTexSubImage2D", [c.GL_TEXTURE_2D, 0, 1, 1, 0, 0, 2, 2])], [OK, V, V, OK]),
 ]
 
 
@@ -229,3 +241,104 @@ def test_python_kinds_of_bad_input(ctx, call):
         gl.glEnd()
         ctx.read_pixels()
     _clean_frame_is_clean(ctx)
+
+
+def _spot(g, exponent=1.0, cutoff=30.0):
+    g.glEnable(g.GL_LIGHTING)
+    g.glEnable(g.GL_LIGHT0)
+    g.glLightfv(g.GL_LIGHT0, g.GL_POSITION, (0, 0, 1, 1))
+    g.glLightf(g.GL_LIGHT0, g.GL_SPOT_CUTOFF, cutoff)
+    g.glLightf(g.GL_LIGHT0, g.GL_SPOT_EXPONENT, exponent)
+    g.glMaterialfv(g.GL_FRONT, g.GL_SPECULAR, (1, 1, 1, 1))
+
+
+def _lit_quad(g):
+    g.glNormal3f(0, 0, 1)
+    g.glBegin(g.GL_QUADS)
+    g.glVertex2f(-0.8, -0.7); g.glVertex2f(0.75, -0.8); g.glVertex2f(0.8, 0.7); g.glVertex2f(-0.7, 0.8)
+    g.glEnd()
+
+
+# What Mesa draws with NaN (or infinite) parameters it takes; glcompat draws the same.
+NAN_SCENES = {
+    "spot_cutoff": lambda g: (_spot(g, cutoff=NAN), _lit_quad(g)),        # the spot lights nothing
+    "spot_exponent": lambda g: (_spot(g, exponent=NAN), _lit_quad(g)),    # NaN colours: saturated to white
+    "shininess": lambda g: (_spot(g, cutoff=180.0), g.glMaterialf(g.GL_FRONT, g.GL_SHININESS, NAN),
+                            _lit_quad(g)),                                # Mesa's LIT clamp makes it 128
+    "fog_density": lambda g: (g.glEnable(g.GL_FOG), g.glFogi(g.GL_FOG_MODE, g.GL_EXP), g.glFogf(g.GL_FOG_DENSITY, NAN),
+                              g.glColor3f(1, 0, 0), _lit_quad(g)),        # all fog colour
+    "point_size": lambda g: (g.glPointSize(NAN), g.glBegin(g.GL_POINTS), g.glVertex2f(0.01, 0.01), g.glEnd(),
+                             g.glRectf(-0.9, -0.9, -0.5, -0.5)),         # one pixel
+    "line_width": lambda g: (g.glLineWidth(NAN), g.glBegin(g.GL_LINES), g.glVertex2f(-0.5, 0.01),
+                             g.glVertex2f(0.5, 0.21), g.glEnd(), g.glRectf(-0.9, -0.9, -0.5, -0.5)),   # one pixel
+    "rotate_nan_x_axis": lambda g: (g.glRotatef(30, NAN, 0, 0), g.glRectf(-0.5, -0.5, 0.5, 0.5)),  # about +x
+    "rotate_inf_axis": lambda g: (g.glRotatef(30, 0, -INF, 0), g.glRectf(-0.5, -0.5, 0.5, 0.5)),   # about -y
+    "rotate_nan_axis": lambda g: (g.glRotatef(30, NAN, 1, 0), g.glRectf(-0.5, -0.5, 0.5, 0.5),
+                                  g.glLoadIdentity(), g.glRectf(0.6, 0.6, 0.9, 0.9)),             # NaN matrix
+    "rotate_nan_angle": lambda g: (g.glRotatef(NAN, 0, 0, 1), g.glRectf(-0.5, -0.5, 0.5, 0.5),
+                                   g.glLoadIdentity(), g.glRectf(0.6, 0.6, 0.9, 0.9)),            # NaN matrix
+    "rotate_tiny_axis": lambda g: (g.glRotatef(30, 1e-5, 1e-5, 0), g.glRectf(-0.5, -0.5, 0.5, 0.5)),  # ignored
+}
+
+
+@pytest.mark.parametrize("name", sorted(NAN_SCENES))
+def test_nan_parameters_draw_as_in_mesa(differential, name):
+    differential(lambda g, u: NAN_SCENES[name](g), 32, 32)
+
+
+def _point(g, vertex):
+    g.glBegin(g.GL_POINTS)
+    try:
+        vertex()
+    finally:
+        g.glEnd()
+    g.glFlush()
+
+
+# Numeric strings: PyOpenGL's ctypes arguments refuse them (ctypes.ArgumentError, or TypeError for
+# arrays), and float() would take them.  glcompat raises TypeError: at the call, or for immediate-mode
+# values at the next flush (glColor and glVertex only store what they are given).
+STRING_CALLS = {
+    "glTranslatef": lambda g: g.glTranslatef("0.5", 0, 0),
+    "glRotatef": lambda g: g.glRotatef("30", 0, 0, 1),
+    "glOrtho": lambda g: g.glOrtho("0", 1, 0, 1, -1, 1),
+    "glLoadMatrixf": lambda g: g.glLoadMatrixf(["1"] * 16),
+    "glLightf": lambda g: g.glLightf(g.GL_LIGHT0, g.GL_SPOT_EXPONENT, "0.5"),
+    "glLightfv": lambda g: g.glLightfv(g.GL_LIGHT0, g.GL_DIFFUSE, ("0.5", 0, 0, 1)),
+    "glMaterialf": lambda g: g.glMaterialf(g.GL_FRONT, g.GL_SHININESS, "5"),
+    "glFogf": lambda g: g.glFogf(g.GL_FOG_DENSITY, "0.5"),
+    "glClearColor": lambda g: g.glClearColor("0.5", 0, 0, 1),
+    "glTexParameterf": lambda g: g.glTexParameterf(g.GL_TEXTURE_2D, g.GL_TEXTURE_MIN_LOD, "0.5"),
+    "glPointSize": lambda g: g.glPointSize("2"),
+    "glViewport": lambda g: g.glViewport("0", 0, 8, 8),
+    "glEnable": lambda g: g.glEnable("3042"),
+    "glColor3f": lambda g: (g.glColor3f("0.5", 0, 0), g.glRectf(0, 0, 1, 1), g.glFlush()),
+    "glColor3d": lambda g: g.glColor3d("0.5", 0, 0),
+    "glVertex2f": lambda g: _point(g, lambda: g.glVertex2f("0.5", 0)),
+    "glVertex3fv": lambda g: _point(g, lambda: g.glVertex3fv(("0.5", 0, 0))),
+    "glVertex3d": lambda g: _point(g, lambda: g.glVertex3d("0.5", 0, 0)),
+    "glTexCoord2f": lambda g: (g.glTexCoord2f("0.5", 0), g.glRectf(0, 0, 1, 1), g.glFlush()),
+    "glNormal3f": lambda g: (g.glNormal3f("0.5", 0, 1), g.glRectf(0, 0, 1, 1), g.glFlush()),
+    "glRectf": lambda g: g.glRectf("0", 0, 1, 1),
+}
+
+
+def _raised(g, call):
+    try:
+        call(g)
+    except Exception as error:   # PyOpenGL: ctypes.ArgumentError or TypeError
+        if g is gl and g.glGetError() != c.GL_NO_ERROR:
+            return "GL error"
+        return "TypeError" if isinstance(error, TypeError) else type(error).__name__
+    return "accepted"
+
+
+def test_numeric_strings_are_refused_as_in_pyopengl(mesa, ctx):
+    _, expected = mesa.render(lambda g, u: {k: _raised(g, f) for k, f in STRING_CALLS.items()}, 8, 8)
+    glcompat.make_current(ctx)
+    got = {}
+    for name, call in STRING_CALLS.items():
+        got[name] = _raised(gl, call)
+        gl.glColor3f(1, 1, 1)    # a clean current state for the next call
+    assert set(expected.values()) <= {"ArgumentError", "TypeError"}, expected
+    assert got == dict.fromkeys(STRING_CALLS, "TypeError")

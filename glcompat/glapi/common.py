@@ -28,9 +28,16 @@ def enum_name(value):
     return name_of(value)
 
 
+def no_string(name, value, what):
+    """``value``, or TypeError for a string: PyOpenGL takes no "3042" for a GL enum."""
+    if isinstance(value, (str, bytes)):
+        raise TypeError(f"{name}: {what} must be a GL enum, got {value!r}")
+    return value
+
+
 def check_enum(ctx, name, value, allowed, what):
     """True when ``value`` is one of ``allowed``; else GL_INVALID_ENUM naming the choices."""
-    if value in allowed:
+    if no_string(name, value, what) in allowed:
         return True
     choices = ", ".join(enum_name(a).split(" ")[0] for a in allowed)
     record(ctx, c.GL_INVALID_ENUM, name, f"{what} must be one of {choices}; got {enum_name(value)}")
@@ -49,22 +56,33 @@ def texture_unit(ctx, name, value, what="texture"):
     return None
 
 
+def real(value):
+    """``value`` as a float; TypeError for what is no number, numeric strings included ("0.5"):
+    PyOpenGL's ctypes arguments take no strings, and float() would."""
+    if isinstance(value, (str, bytes, bytearray)):
+        raise TypeError(f"must be a real number, not {type(value).__name__}")
+    return float(value)
+
+
 def finite_numbers(ctx, name, values, what="arguments"):
     """Floats of ``values``, or TypeError for non-numbers.  NaN and infinity pass: GL takes them,
     each caller decides what they mean."""
     try:
-        return [float(v) for v in values]
+        return [real(v) for v in values]
     except (TypeError, ValueError):
         raise TypeError(f"{name}: {what} must be numbers, got {values!r}") from None
 
 
 def number_array(name, values):
-    """A float64 array of a vector argument; TypeError for None, strings and other non-numbers
-    (numpy would turn None into NaN without a word)."""
+    """A float64 array of a vector argument; TypeError for None, strings (numeric ones too) and
+    other non-numbers (numpy would turn None into NaN and "0.5" into 0.5 without a word)."""
     if values is None or isinstance(values, (str, bytes)):
         raise TypeError(f"{name}: expected a sequence or array of numbers, got {values!r}")
     try:
-        return np.atleast_1d(np.asarray(values, dtype=np.float64)).ravel()
+        array = np.asarray(values)
+        if array.dtype.kind in "USO":   # strings, or objects that may be anything
+            array = np.array([real(v) for v in array.ravel()])
+        return np.atleast_1d(array.astype(np.float64)).ravel()
     except (TypeError, ValueError):
         raise TypeError(f"{name}: expected a sequence or array of numbers, got {values!r}") from None
 

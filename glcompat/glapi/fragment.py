@@ -29,7 +29,7 @@ def _fog(name, vector, integer):
             if check_enum(ctx, name, int(values[0]), FOG_MODES, "GL_FOG_MODE"):
                 fog.mode = int(values[0])
         elif pname == c.GL_FOG_DENSITY:
-            if not values[0] >= 0.0:
+            if values[0] < 0.0:   # NaN passes, as in Mesa
                 return record(ctx, c.GL_INVALID_VALUE, name, f"GL_FOG_DENSITY must be >= 0, got {values[0]}")
             fog.density = values[0]
         elif pname == c.GL_FOG_START:

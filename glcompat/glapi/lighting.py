@@ -9,7 +9,7 @@ from .. import constants as c
 from .. import state as st
 from ..errors import record
 from . import vertex
-from .common import changing, check_enum, enum_name, integer_query, number_array
+from .common import changing, check_enum, enum_name, integer_query, number_array, real
 
 _COLOR_PARAMS = (c.GL_AMBIENT, c.GL_DIFFUSE, c.GL_SPECULAR)
 _LIGHT_SIZES = {c.GL_AMBIENT: 4, c.GL_DIFFUSE: 4, c.GL_SPECULAR: 4, c.GL_POSITION: 4, c.GL_SPOT_DIRECTION: 3,
@@ -37,7 +37,7 @@ def _params(name, pname, params, sizes, vector, integer, colors=()):
     if len(values) < sizes[pname]:
         raise ValueError(f"{name}({enum_name(pname)}) needs {sizes[pname]} values, got {len(values)}")
     try:
-        values = [float(v) for v in values[:sizes[pname]]]
+        values = [real(v) for v in values[:sizes[pname]]]
     except (TypeError, ValueError):
         raise TypeError(f"{name}: params must be numbers, got {params!r}") from None
     if integer and pname in colors:
@@ -67,16 +67,17 @@ def _set_light(name, vector, integer):
             lt.position = tuple(float(x) for x in mv @ np.array(v))
         elif pname == c.GL_SPOT_DIRECTION:
             lt.spot_direction = tuple(float(x) for x in mv[:3, :3] @ np.array(v))
+        # The range checks are Mesa's comparisons, which NaN passes: Mesa takes NaN parameters.
         elif pname == c.GL_SPOT_EXPONENT:
-            if not 0.0 <= v[0] <= 128.0:
+            if v[0] < 0.0 or v[0] > 128.0:
                 return record(ctx, c.GL_INVALID_VALUE, name, f"GL_SPOT_EXPONENT must be in [0, 128], got {v[0]}")
             lt.spot_exponent = v[0]
         elif pname == c.GL_SPOT_CUTOFF:
-            if not (0.0 <= v[0] <= 90.0 or v[0] == 180.0):
+            if v[0] < 0.0 or (v[0] > 90.0 and v[0] != 180.0):
                 return record(ctx, c.GL_INVALID_VALUE, name, f"GL_SPOT_CUTOFF must be in [0, 90] or 180, got {v[0]}")
             lt.spot_cutoff = v[0]
         else:
-            if not v[0] >= 0.0:
+            if v[0] < 0.0:
                 return record(ctx, c.GL_INVALID_VALUE, name, f"{enum_name(pname)} must be >= 0, got {v[0]}")
             k = [c.GL_CONSTANT_ATTENUATION, c.GL_LINEAR_ATTENUATION, c.GL_QUADRATIC_ATTENUATION].index(pname)
             att = list(lt.attenuation)
@@ -131,7 +132,7 @@ def _set_material(name, vector, integer):
         ctx, v = _params(name, pname, params, _MATERIAL_SIZES, vector, integer, tuple(_MATERIAL_FIELDS))
         if ctx is None or not check_enum(ctx, name, face, FACES, "face"):
             return
-        if pname == c.GL_SHININESS and not 0.0 <= v[0] <= 128.0:
+        if pname == c.GL_SHININESS and (v[0] < 0.0 or v[0] > 128.0):   # NaN passes, as in Mesa
             return record(ctx, c.GL_INVALID_VALUE, name, f"GL_SHININESS must be in [0, 128], got {v[0]}")
         for mat in materials(ctx.state.lighting, face):
             if pname == c.GL_SHININESS:

@@ -7,7 +7,7 @@ from .. import constants as c
 from .. import state as st
 from ..errors import record
 from . import vertex
-from .common import changing, check_enum, enum_name, finite_numbers
+from .common import changing, check_enum, enum_name, finite_numbers, no_string, real
 
 # Capabilities whose feature is not emulated yet: enabling one must not silently draw something else.
 NOT_EMULATED_CAPS = {
@@ -20,7 +20,7 @@ UNIT_CAPS = st.TEXTURE_TARGET_CAPS + st.TEXGEN_CAPS  # per texture unit: the act
 
 
 def _cap(ctx, name, cap):
-    if cap in st.CAPS or cap in UNIT_CAPS:
+    if no_string(name, cap, "cap") in st.CAPS or cap in UNIT_CAPS:
         return True
     record(ctx, c.GL_INVALID_ENUM, name, f"cap {enum_name(cap)} is not a capability glcompat knows")
     return False
@@ -185,7 +185,7 @@ def _positive(name, value):
     if not ctx:
         return None, None
     v = finite_numbers(ctx, name, (value,))[0]
-    if not v > 0 or math.isnan(v):
+    if v <= 0:   # NaN passes, as in Mesa (it then draws one pixel wide)
         record(ctx, c.GL_INVALID_VALUE, name, f"size must be > 0, got {value!r}")
         return None, None
     return ctx, v
@@ -270,9 +270,9 @@ def sync_current(ctx):
     """Copy the immediate-mode current values into the state (for glGet and glPushAttrib)."""
     cur = ctx.state.current
     color, normal, tex, fog, others = vertex.save_current()
-    cur.color, cur.normal, cur.texcoord = (tuple(float(x) for x in v) for v in (color, normal, tex))
-    cur.fog_coord = float(fog)
-    cur.multi_texcoords = tuple(tuple(float(x) for x in v) for v in others)
+    cur.color, cur.normal, cur.texcoord = (tuple(real(x) for x in v) for v in (color, normal, tex))
+    cur.fog_coord = real(fog)
+    cur.multi_texcoords = tuple(tuple(real(x) for x in v) for v in others)
 
 
 __all__ = [n for n in globals() if n.startswith("gl")]

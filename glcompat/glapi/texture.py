@@ -331,6 +331,9 @@ def glCopyTexSubImage2D(target, level, xoffset, yoffset, x, y, width, height):
     info = tex.levels.get((target, int(level)))
     if info is None:
         return record(ctx, c.GL_INVALID_OPERATION, "glCopyTexSubImage2D", f"level {level} has no image")
+    xoffset, yoffset, width, height = (int(v) for v in (xoffset, yoffset, width, height))
+    if width < 0 or height < 0:
+        return record(ctx, c.GL_INVALID_VALUE, "glCopyTexSubImage2D", f"width and height must be >= 0, got {width} x {height}")
     if xoffset < 0 or yoffset < 0 or xoffset + width > info.width or yoffset + height > info.height:
         return record(ctx, c.GL_INVALID_VALUE, "glCopyTexSubImage2D", "the region leaves the texture image")
     if width and height:

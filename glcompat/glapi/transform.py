@@ -4,7 +4,7 @@ import numpy as np
 from .. import constants as c
 from .. import matrix as m
 from ..errors import record
-from .common import changing, check_enum, finite_numbers
+from .common import changing, check_enum, finite_numbers, number_array, real
 
 MATRIX_MODES = (c.GL_MODELVIEW, c.GL_PROJECTION, c.GL_TEXTURE)
 
@@ -27,7 +27,7 @@ def glLoadIdentity():
 
 def _matrix_arg(name, values):
     try:
-        return m.from_gl(values)
+        return m.from_gl(number_array(name, values))
     except (TypeError, ValueError) as exc:
         raise TypeError(f"{name}: {exc}") from None
 
@@ -129,7 +129,7 @@ glDepthRangef = glDepthRange
 def _int(name, v):
     """GLint arguments: Python ints and numpy integers (floats truncate, as a C cast does)."""
     try:
-        return int(v)
+        return int(real(v))
     except (TypeError, ValueError, OverflowError):
         raise TypeError(f"{name}: expected an integer, got {v!r}") from None
 

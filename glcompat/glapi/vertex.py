@@ -15,7 +15,7 @@ from .. import context as _context
 from ..assembly import INDEPENDENT_SIZE, MIN_VERTICES
 from ..errors import raise_pending, record
 from ..state import MAX_TEXTURE_UNITS
-from .common import texture_unit
+from .common import real, texture_unit
 
 BASE_FLOATS = 12          # position, colour, normal and fog coordinate
 _DEFAULT_TEX = (0.0, 0.0, 0.0, 1.0)
@@ -307,9 +307,9 @@ def _signed(bits):
 
 
 COLOR_CONVERSIONS = {"b": _signed(8), "s": _signed(16), "i": _signed(32), "ub": _unsigned(8),
-                     "us": _unsigned(16), "ui": _unsigned(32), "f": float, "d": float}
-COORD_CONVERSIONS = {"s": float, "i": float, "f": float, "d": float}
-NORMAL_CONVERSIONS = {"b": _signed(8), "s": _signed(16), "i": _signed(32), "f": float, "d": float}
+                     "us": _unsigned(16), "ui": _unsigned(32), "f": real, "d": real}
+COORD_CONVERSIONS = {"s": real, "i": real, "f": real, "d": real}   # real: no numeric strings
+NORMAL_CONVERSIONS = {"b": _signed(8), "s": _signed(16), "i": _signed(32), "f": real, "d": real}
 
 
 def _set_color(rgba):
@@ -427,7 +427,7 @@ def _rect(name, conv):
 
 
 for _suffix in COORD_CONVERSIONS:
-    globals()[f"glRect{_suffix}"] = _rect(f"glRect{_suffix}", float)
-    globals()[f"glRect{_suffix}v"] = _rect(f"glRect{_suffix}v", float)
+    globals()[f"glRect{_suffix}"] = _rect(f"glRect{_suffix}", real)
+    globals()[f"glRect{_suffix}v"] = _rect(f"glRect{_suffix}v", real)
 
 __all__ = [name for name in globals() if name.startswith("gl")]

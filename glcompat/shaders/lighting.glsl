@@ -52,7 +52,8 @@ void light(int i, bool positional, bool spot, bool attenuated, vec3 eye, vec3 n,
     }
     if (spot) {
         float s = dot(-vp, u_light_spot[i].xyz);
-        att *= s >= u_light_spot[i].w ? pow(max(s, 0.0), u_light_params[i].w) : 0.0;
+        // Mesa's instructions (SLT, ABS, POW, MUL), so that a NaN exponent spreads as in Mesa
+        att *= float(s > u_light_spot[i].w) * pow(abs(s), u_light_params[i].w);
     }
     color += att * m.ambient.rgb * u_light_ambient[i].rgb;
     float ndotl = dot(n, vp);
@@ -69,15 +70,20 @@ void light(int i, bool positional, bool spot, bool attenuated, vec3 eye, vec3 n,
     }
 }
 
+// Clamped to [0, 1] as Mesa clamps lit colours, which takes NaN (from a NaN spot exponent) to 1.
+vec3 saturated(vec3 v) {
+    return mix(clamp(v, 0.0, 1.0), vec3(1.0), isnan(v));
+}
+
 void lit(vec3 eye, vec3 n, Material m, out vec4 primary, out vec4 secondary) {
     vec3 color = m.emission.rgb + m.ambient.rgb * u_model_ambient.rgb;
     vec3 specular = vec3(0.0);
     APPLY_LIGHTS
 #if SEPARATE_SPECULAR
-    primary = vec4(clamp(color, 0.0, 1.0), clamp(m.diffuse.a, 0.0, 1.0));
-    secondary = vec4(clamp(specular, 0.0, 1.0), 0.0);
+    primary = vec4(saturated(color), clamp(m.diffuse.a, 0.0, 1.0));
+    secondary = vec4(saturated(specular), 0.0);
 #else
-    primary = vec4(clamp(color + specular, 0.0, 1.0), clamp(m.diffuse.a, 0.0, 1.0));
+    primary = vec4(saturated(color + specular), clamp(m.diffuse.a, 0.0, 1.0));
     secondary = vec4(0.0);
 #endif
 }
