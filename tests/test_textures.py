@@ -665,6 +665,26 @@ def test_large_repeat_coordinates_keep_their_fraction(mesa, ctx):
     assert (mesa_err > 1).mean() > 0.1   # so the case is hard: float32 alone loses it
 
 
+def test_unpadded_rows_get_the_unpack_alignment_advice(differential):
+    """A (2, 2, 3) uint8 array has 6-byte rows; at the default GL_UNPACK_ALIGNMENT of 4 GL reads
+    8-byte rows, 14 bytes in all (Mesa reads past the array's end without a word).  glcompat says
+    so, and what to set; with it set, the image draws as on Mesa."""
+    image = texels(2, 2, 3, seed=41)
+    with glcompat.create_context(8, 8):
+        gl.glBindTexture(c.GL_TEXTURE_2D, gl.glGenTextures(1))
+        with pytest.raises(glcompat.GLError, match=r"rows are padded to GL_UNPACK_ALIGNMENT 4 .*"
+                                                   r"glPixelStorei\(GL_UNPACK_ALIGNMENT, 1\)") as info:
+            gl.glTexImage2D(c.GL_TEXTURE_2D, 0, c.GL_RGB, 2, 2, 0, c.GL_RGB, c.GL_UNSIGNED_BYTE, image)
+        assert info.value.err == c.GL_INVALID_VALUE and "(2, 2, 3)" not in info.value.message
+
+    def scene(g, u):
+        ortho(g)
+        make_texture(g, image)   # sets GL_UNPACK_ALIGNMENT 1
+        g.glEnable(g.GL_TEXTURE_2D)
+        textured_quad(g, color=(1, 1, 1, 1))
+    differential(scene)
+
+
 def test_image_data_size_is_checked(ctx):
     """PyOpenGL hands 12 bytes for an 8x8 RGB image to GL without a word; glcompat says what is wrong."""
     tex = gl.glGenTextures(1)

@@ -195,6 +195,25 @@ def _pixel_type_fits(ctx, name, fmt, gl_type):
     return True
 
 
+def _size_hint(unpack, size, width, height, depth, fmt, gl_type):
+    """What to change when ``size`` bytes are too few: the unpack alignment, where the data would
+    fit tightly packed rows (a numpy array of the image's shape does), else the data's shape."""
+    tight = unpack.copy()
+    tight.alignment = 1
+    row, *_ = px.layout(unpack, width, height, depth, fmt, gl_type)
+    tight_row, *_, tight_needed = px.layout(tight, width, height, depth, fmt, gl_type)
+    if row != tight_row and size >= tight_needed:
+        return (f"rows are padded to GL_UNPACK_ALIGNMENT {unpack.alignment} ({tight_row} bytes of pixels, "
+                f"{row} a row), and the data holds tightly packed rows: call "
+                f"glPixelStorei(GL_UNPACK_ALIGNMENT, 1) before the upload")
+    comps = () if gl_type in px.PACKED_TYPES else (px.FORMAT_LAYOUT[fmt][0],)
+    shape = ((height, width) if depth == 1 else (depth, height, width)) + comps
+    if row != tight_row:
+        return (f"an array of shape {shape} holds it once glPixelStorei(GL_UNPACK_ALIGNMENT, 1) stops "
+                f"the padding of rows to {unpack.alignment} bytes")
+    return f"an array of shape {shape} holds it"
+
+
 def _client_rgba(ctx, name, data, width, height, depth, fmt, gl_type):
     """The client's image as RGBA floats (depth, height, width, 4), or None after an error."""
     if data is None:
@@ -202,13 +221,11 @@ def _client_rgba(ctx, name, data, width, height, depth, fmt, gl_type):
     raw = px.as_bytes(data, gl_type)
     *_, needed = px.layout(ctx.unpack, width, height, depth, fmt, gl_type)
     if len(raw) < needed:
-        comps = px.FORMAT_LAYOUT[fmt][0]
-        shape = (height, width, comps) if depth == 1 else (depth, height, width, comps)
         record(ctx, c.GL_INVALID_VALUE, name,
                f"the data holds {len(raw)} bytes, but a {width} x {height}"
                f"{f' x {depth}' if depth > 1 else ''} {enum_name(fmt).split(' ')[0]} image of "
-               f"{enum_name(gl_type).split(' ')[0]} needs {needed} bytes (with GL_UNPACK_ALIGNMENT "
-               f"{ctx.unpack.alignment}); an array of shape {shape} would be right")
+               f"{enum_name(gl_type).split(' ')[0]} needs {needed} bytes; "
+               + _size_hint(ctx.unpack, len(raw), width, height, depth, fmt, gl_type))
         return None
     components = px.unpack_image(raw, ctx.unpack, width, height, depth, fmt, gl_type)
     return px.to_rgba(px.to_float(components, gl_type), fmt)
