@@ -433,23 +433,26 @@ class Renderer:
         """Does Mesa draw the quads of a GL_QUADS or GL_QUAD_STRIP range through its clipping
         pipeline?  It does for a whole draw -- one glBegin/glEnd, or consecutive ones of GL_QUADS,
         which it merges as glcompat does, cut where its vertex format grows (glapi.vertex._grow
-        ends glcompat's ranges there too) -- when one of its vertices lies outside the view volume, or
-        when user clip planes are on.  It then splits quads (0,1,3)(1,2,3), otherwise (0,1,2)(0,2,3)
-        (quad strips likewise change their triangles' order), which shows in smooth shading and
-        where quads are not convex; see assembly.  False for other ranges."""
+        ends glcompat's ranges there too) -- when one of its vertices lies outside the view volume or
+        outside an enabled user clip plane.  It then splits quads (0,1,3)(1,2,3), otherwise
+        (0,1,2)(0,2,3) (quad strips likewise change their triangles' order), which shows in smooth
+        shading and where quads are not convex; see assembly.  False for other ranges."""
         mode, first, count = rng[0], rng[1], rng[2]
         if mode not in (c.GL_QUADS, c.GL_QUAD_STRIP):
             return False
         quads = count // 4 if mode == c.GL_QUADS else max((count - 2) // 2, 0)
-        if any(self.ctx.state.enable.caps[cap] for cap in CLIP_CAPS):
-            return np.ones(quads, bool)
-        rows = np.arange(first, first + count) if len(rng) < 4 else rng[3]
-        stacks = self.ctx.stacks
-        mvp = stacks[c.GL_PROJECTION].top @ stacks[c.GL_MODELVIEW].top
-        clip = vertices[rows, :4].astype(np.float64) @ mvp.T   # the caller silences non-finite warnings
-        outside = (np.abs(clip[:, :3]) > clip[:, 3:4]).any(axis=1)
         used = quads * 4 if mode == c.GL_QUADS else quads * 2 + 2
-        return np.full(quads, bool(outside[:used].any()))
+        rows = (np.arange(first, first + count) if len(rng) < 4 else rng[3])[:used]
+        stacks = self.ctx.stacks
+        position = vertices[rows, :4].astype(np.float64)   # the caller silences non-finite warnings
+        clip = position @ (stacks[c.GL_PROJECTION].top @ stacks[c.GL_MODELVIEW].top).T
+        outside = (np.abs(clip[:, :3]) > clip[:, 3:4]).any(axis=1)
+        planes = [self.ctx.state.transform.clip_planes[i] for i, cap in enumerate(CLIP_CAPS)
+                  if self.ctx.state.enable.caps[cap]]
+        if planes:   # eye-space planes: a vertex with a negative distance is outside
+            eye = position @ stacks[c.GL_MODELVIEW].top.T
+            outside |= (eye @ np.array(planes, np.float64).T < 0.0).any(axis=1)
+        return np.full(quads, bool(outside.any()))
 
     def _stipple_counters(self, vertices, segments, restart):
         """Stippled lines as independent segments, each with its own two vertices carrying the

@@ -332,6 +332,25 @@ def test_clip_planes(differential, planes):
     differential(scene)
 
 
+@pytest.mark.parametrize("prim", ["GL_QUADS", "GL_QUAD_STRIP"])
+@pytest.mark.parametrize("plane", [(1, 0, 0, 40), (1, 0, 0, -30)], ids=["cuts_nothing", "cuts"])
+def test_clip_plane_decides_the_quad_split_by_what_it_cuts(differential, prim, plane):
+    """Mesa splits quads (0,1,2)(0,2,3) unless a vertex lies outside the view or an enabled clip
+    plane; a plane that cuts nothing leaves that split (smooth colours show which it is)."""
+    def scene(g, u):
+        ortho(g)
+        g.glClipPlane(g.GL_CLIP_PLANE0, plane)
+        g.glEnable(g.GL_CLIP_PLANE0)
+        g.glBegin(getattr(g, prim))
+        corners = [(4.2, 6.3), (58.1, 4.4), (52.3, 58.2), (8.4, 40.1)] if prim == "GL_QUADS" else \
+            [(4.2, 6.3), (8.4, 40.1), (58.1, 4.4), (52.3, 58.2)]
+        for (x, y), col in zip(corners, [(1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 1)]):
+            g.glColor3f(*col)
+            g.glVertex2f(x, y)
+        g.glEnd()
+    differential(scene)
+
+
 def test_clip_plane_query(ctx):
     gl.glTranslatef(0, 0, -2)
     gl.glClipPlane(c.GL_CLIP_PLANE2, (0, 0, 1, 1))
