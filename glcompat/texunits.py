@@ -202,20 +202,23 @@ def fragment_declarations(units):
     return "\n".join(out)
 
 
-def _coords(i, u):
+def _sample(i, u):
+    """Unit i's texel lookup.  A GL_CLAMP axis samples at its coordinate clamped to [0, 1], with the
+    level of detail of the unclamped coordinate (GL 1.5, 3.8.8: it is computed before wrapping),
+    so the derivatives are the unclamped ones."""
     tc = f"tcf{i}" if u.per_fragment else f"v_tex{i}"
     if u.target == 4:
-        return f"{tc}.stp"
+        return f"texture(u_sampler{i}, {tc}.stp)"
     swz = {1: "s", 2: "st", 3: "stp"}[u.target]
     coord = f"({tc}.{swz} / {tc}.q)"
-    if u.clamp:
-        n = len(swz)
-        lo = ", ".join("0.0" if u.clamp >> k & 1 else "-1e30" for k in range(n))
-        # just below 1, so that GL_NEAREST never reaches the border texel a GL_CLAMP axis lacks
-        hi = ", ".join("0.99999994" if u.clamp >> k & 1 else "1e30" for k in range(n))
-        ty = "float" if n == 1 else f"vec{n}"
-        coord = f"clamp({coord}, {ty}({lo}), {ty}({hi}))"
-    return coord
+    if not u.clamp:
+        return f"texture(u_sampler{i}, {coord})"
+    n = len(swz)
+    lo = ", ".join("0.0" if u.clamp >> k & 1 else "-1e30" for k in range(n))
+    # just below 1, so that GL_NEAREST never reaches the border texel a GL_CLAMP axis lacks
+    hi = ", ".join("0.99999994" if u.clamp >> k & 1 else "1e30" for k in range(n))
+    ty = "float" if n == 1 else f"vec{n}"
+    return f"textureGrad(u_sampler{i}, clamp({coord}, {ty}({lo}), {ty}({hi})), dFdx({coord}), dFdy({coord}))"
 
 
 def _arg(i, arg, alpha):
@@ -248,7 +251,7 @@ def fragment_main(units):
             out.append(f"    tcf{i} = u_texmat{i} * tcf{i};")
     for i, u in enumerate(units):
         if u is not None:
-            out.append(f"    vec4 tex{i} = texture(u_sampler{i}, {_coords(i, u)});")
+            out.append(f"    vec4 tex{i} = {_sample(i, u)};")
     for i, u in enumerate(units):
         if u is None:
             continue

@@ -165,6 +165,23 @@ def _minified(g, u):
     g.glEnd()
 
 
+@pytest.mark.parametrize("filt", ["GL_NEAREST_MIPMAP_NEAREST", "GL_LINEAR_MIPMAP_LINEAR", "GL_LINEAR"])
+def test_clamp_takes_the_level_of_detail_before_clamping(differential, filt):
+    """GL_CLAMP with coordinates -8..9 on a 16x16 mip chain: the clamped corners are minified as
+    much as the rest (Mesa samples level 2 there, a level from the clamped, constant coordinate
+    would be 0), and GL_LINEAR (no mipmaps) picks the minification filter the same way."""
+    def scene(g, u):
+        ortho(g)
+        _mip_texture(g)
+        g.glTexParameteri(g.GL_TEXTURE_2D, g.GL_TEXTURE_MIN_FILTER, getattr(g, filt))
+        g.glTexParameteri(g.GL_TEXTURE_2D, g.GL_TEXTURE_MAG_FILTER, g.GL_NEAREST)
+        for wrap in (g.GL_TEXTURE_WRAP_S, g.GL_TEXTURE_WRAP_T):
+            g.glTexParameteri(g.GL_TEXTURE_2D, wrap, g.GL_CLAMP)
+        g.glEnable(g.GL_TEXTURE_2D)
+        textured_quad(g, x0=0.3, y0=0.2, x1=63.7, y1=63.6, s=(-8.0, 9.0), t=(-8.0, 9.0), color=(1, 1, 1, 1))
+    differential(scene)
+
+
 MIN_FILTERS = ["GL_NEAREST", "GL_LINEAR", "GL_NEAREST_MIPMAP_NEAREST", "GL_LINEAR_MIPMAP_NEAREST",
                "GL_NEAREST_MIPMAP_LINEAR", "GL_LINEAR_MIPMAP_LINEAR"]
 
