@@ -459,12 +459,14 @@ class Renderer:
         counter at the segment's start and its window-space start and end for the fragment stage.
 
         As Mesa's draw module does it, the counter restarts where ``restart`` says (every segment of
-        GL_LINES, the first of a strip or loop) and otherwise runs on by one per pixel visited."""
-        win = self._window_xy(vertices[segments.ravel(), :4].astype(np.float64)).reshape(-1, 2, 2)
+        GL_LINES, the first of a strip or loop) and otherwise runs on by one per pixel visited.  Mesa
+        stipples after clipping: a segment counts from where it enters the view, by the pixels of
+        its visible part, and one wholly outside counts for nothing (its restart is lost too)."""
+        win, visible = self._clipped_window_segments(vertices[segments.ravel(), :4].astype(np.float64))
         steps = np.ceil(np.abs(win[:, 1] - win[:, 0]).max(axis=1))
         counter = np.zeros(len(segments))
         run = self._stipple_carry
-        for k in range(len(segments)):  # a running sum that restarts: short, and only for stippled lines
+        for k in np.flatnonzero(visible):  # a running sum that restarts: short, and only for stippled lines
             if restart[k]:
                 run = 0.0
             counter[k] = run
@@ -475,12 +477,39 @@ class Renderer:
                                axis=1)
         return vertices[segments.ravel()], np.repeat(per_segment, 2, axis=0).astype(np.float32)
 
+    def _clipped_window_segments(self, ends):
+        """(window x, y of each segment's ends clipped to the view volume and the enabled clip
+        planes (n, 2, 2), whether anything of it is left) for object-space segment ends (2n, 4)."""
+        stacks, state = self.ctx.stacks, self.ctx.state
+        eye = ends @ stacks[c.GL_MODELVIEW].top.T
+        clip = eye @ stacks[c.GL_PROJECTION].top.T
+        w = clip[:, 3:4]
+        distances = [w + clip[:, :3], w - clip[:, :3]]   # inside where >= 0
+        planes = [state.transform.clip_planes[i] for i, cap in enumerate(CLIP_CAPS) if state.enable.caps[cap]]
+        if planes:
+            distances.append(eye @ np.array(planes, np.float64).T)
+        d = np.concatenate(distances, axis=1)
+        d = d.reshape(-1, 2, d.shape[1])
+        d0, d1 = d[:, 0], d[:, 1]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = d0 / (d0 - d1)
+        enter = np.where((d0 < 0) & (d1 >= 0), t, 0.0).max(axis=1, initial=0.0)
+        leave = np.where((d0 >= 0) & (d1 < 0), t, 1.0).min(axis=1, initial=1.0)
+        visible = (enter <= leave) & ~((d0 < 0) & (d1 < 0)).any(axis=1)
+        clip = clip.reshape(-1, 2, 4)
+        delta = clip[:, 1] - clip[:, 0]
+        clipped = np.stack([clip[:, 0] + enter[:, None] * delta, clip[:, 0] + leave[:, None] * delta], axis=1)
+        return self._clip_to_window(clipped.reshape(-1, 4))[:, :2].reshape(-1, 2, 2), visible
+
     def _window_xy(self, pos):
         return self._window(pos)[:, :2]
 
     def _window(self, pos):
         """Window x, y and depth of object-space positions."""
-        clip = pos @ (self.ctx.stacks[c.GL_PROJECTION].top @ self.ctx.stacks[c.GL_MODELVIEW].top).T
+        return self._clip_to_window(pos @ (self.ctx.stacks[c.GL_PROJECTION].top @ self.ctx.stacks[c.GL_MODELVIEW].top).T)
+
+    def _clip_to_window(self, clip):
+        """Window x, y and depth of clip-space positions."""
         with np.errstate(divide="ignore", invalid="ignore"):
             ndc = clip[:, :3] / clip[:, 3:4]
         x, y, w, h = self.ctx.state.viewport.viewport

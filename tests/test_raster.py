@@ -129,6 +129,36 @@ def test_line_stipple(differential, mode, factor, pattern):
     differential(scene)
 
 
+OFF_VIEW_LINES = {   # lines that start, end or pass outside the view
+    "enters": ("GL_LINES", [(-20.3, 10.2), (50.1, 30.4)]),
+    "crosses": ("GL_LINES", [(-20.3, 10.2), (90.1, 50.4), (30.2, -10.1), (34.3, 80.2)]),
+    "strip": ("GL_LINE_STRIP", [(-20.3, 10.2), (30.1, 20.4), (40.2, 80.3), (10.1, 50.2), (-5.3, 90.1), (20.2, 4.3)]),
+    "loop": ("GL_LINE_LOOP", [(-20.3, 10.2), (50.1, 6.4), (70.2, 50.3), (10.1, 50.2)]),
+}
+
+
+@pytest.mark.parametrize("plane", [False, True], ids=["view", "clip_plane"])
+@pytest.mark.parametrize("name", sorted(OFF_VIEW_LINES))
+def test_line_stipple_starts_where_the_line_enters_the_view(differential, name, plane):
+    """Mesa stipples after clipping: the pattern starts at the view's (or a clip plane's) edge, and
+    counts only the visible pixels of the segments before."""
+    mode, points = OFF_VIEW_LINES[name]
+
+    def scene(gl, glu):
+        _projection(gl)
+        if plane:
+            gl.glClipPlane(gl.GL_CLIP_PLANE0, (1, 0.3, 0, -8.5))
+            gl.glEnable(gl.GL_CLIP_PLANE0)
+        gl.glEnable(gl.GL_LINE_STIPPLE)
+        gl.glLineStipple(2, 0x3F07)
+        gl.glBegin(getattr(gl, mode))
+        for (x, y), col in zip(points, COLORS):
+            gl.glColor3f(*col)
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+    differential(scene)
+
+
 @pytest.mark.parametrize("shade", ["GL_SMOOTH", "GL_FLAT"])
 @pytest.mark.parametrize("mode", ["GL_POINT", "GL_LINE"])
 @pytest.mark.parametrize("prim", ["GL_TRIANGLES", "GL_TRIANGLE_STRIP", "GL_TRIANGLE_FAN", "GL_QUADS",
