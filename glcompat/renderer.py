@@ -359,6 +359,7 @@ class Renderer:
         if key.line_stipple:
             program["u_stipple_factor"].value = state.line.stipple_factor
             program["u_stipple_pattern"].value = state.line.stipple_pattern
+            _write(program, "u_line_width", rasterized_width(state.line.width))
         if key.lighting:
             self._set_lighting(program, key)
         for i, unit in enumerate(key.units):

@@ -159,6 +159,28 @@ def test_line_stipple_starts_where_the_line_enters_the_view(differential, name, 
     differential(scene)
 
 
+@pytest.mark.parametrize("width", [2.0, 3.0, 5.0])
+@pytest.mark.parametrize("factor,pattern", [(1, 0x3333), (2, 0x0F0F), (3, 0x1C47)])
+def test_wide_stippled_lines(differential, width, factor, pattern):
+    """Wide stippled lines: the pattern advances along the major axis and is constant across the
+    width, so each dash is a rectangle as wide as the line (x- and y-major, every direction)."""
+    def scene(gl, glu):
+        _projection(gl)
+        gl.glEnable(gl.GL_LINE_STIPPLE)
+        gl.glLineStipple(factor, pattern)
+        gl.glLineWidth(width)
+        gl.glBegin(gl.GL_LINE_LOOP)
+        for (x, y), col in zip(RING, COLORS):
+            gl.glColor3f(*col)
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+        gl.glBegin(gl.GL_LINES)
+        gl.glVertex2f(14.3, 20.2); gl.glVertex2f(50.1, 44.4)
+        gl.glVertex2f(40.2, 12.3); gl.glVertex2f(24.1, 52.2)
+        gl.glEnd()
+    differential(scene)
+
+
 @pytest.mark.parametrize("shade", ["GL_SMOOTH", "GL_FLAT"])
 @pytest.mark.parametrize("mode", ["GL_POINT", "GL_LINE"])
 @pytest.mark.parametrize("prim", ["GL_TRIANGLES", "GL_TRIANGLE_STRIP", "GL_TRIANGLE_FAN", "GL_QUADS",

@@ -42,10 +42,13 @@ flat in vec4 v_stipple;
 flat in vec2 v_stipple_end;
 uniform int u_stipple_factor;
 uniform int u_stipple_pattern;
+uniform float u_line_width;   // as rasterized (whole pixels)
 
 // Which pixel of the segment this fragment is, counted along the major axis from the start.  Mesa
 // stipples by cutting the line into one-pixel pieces and rasterizing each with the diamond-exit
-// rule, so a fragment belongs to the piece in which the line leaves its pixel's diamond.
+// rule, so a fragment belongs to the piece in which the line leaves its pixel's diamond.  Wide
+// pieces are widened across the minor axis only, so a fragment of a wide line counts as the
+// one-pixel line's fragment in its column: dashes are as wide as the line, across it.
 int stipple_index() {
     vec2 start = v_stipple.yz;
     vec2 d = v_stipple_end - start;
@@ -55,6 +58,8 @@ int stipple_index() {
     float u = p.x * dir;                        // along the travel direction
     float m = d.y / max(abs(d.x), 1e-20);       // minor-axis slope per major-axis pixel
     float e = m * u - p.y;                      // the line's offset from the centre at u
+    if (u_line_width > 1.0)
+        e -= round(e);                          // as the one-pixel line's pixel in this column
     float exit_u = (0.5 - e) / (1.0 + m);       // leaves through the diamond's upper half
     if (e + m * exit_u < 0.0)
         exit_u = (0.5 + e) / (1.0 - m);         // ... or through its lower half
