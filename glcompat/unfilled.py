@@ -22,21 +22,27 @@ _EDGE_ORDER = [2, 0, 1]
 
 
 def triangles_with_edge_flags(mode, first, count, elements=None):
-    """(triangles (n, 3) of vertex indices, edge flags (n, 3)) for one fill-class range."""
+    """(triangles (n, 3) of vertex indices, edge flags (n, 3), stipple resets (n,)) for one
+    fill-class range.  Mesa's decomposition resets the line stipple counter at every triangle of
+    GL_TRIANGLES, strips and fans, at the first triangle of every quad, and at a polygon's first."""
     tris = indices(mode, first, count, True, elements, clipped=True).reshape(-1, 3)  # the pipeline's split
     n = len(tris)
+    resets = np.ones(n, bool)
     if mode == c.GL_QUADS:
         flags = np.tile(_QUAD_FLAGS, (n // 2, 1))
+        resets[1::2] = False
     elif mode == c.GL_QUAD_STRIP:
         flags = np.tile(_QUAD_STRIP_FLAGS, (n // 2, 1))
+        resets[1::2] = False
     elif mode == c.GL_POLYGON:  # fan (i+1, i+2, 0): the outer edge, plus the closing edges at the ends
         flags = np.zeros((n, 3), bool)
         flags[:, 0] = True
         flags[-1, 1] = True
         flags[0, 2] = True
+        resets[1:] = False
     else:
         flags = np.ones((n, 3), bool)
-    return tris, flags
+    return tris, flags, resets
 
 
 def split_by_face(tris, window, state):
@@ -70,23 +76,24 @@ def unfilled(ranges, window, state, split_faces):
     points for GL_POINT.  With ``split_faces`` (two-sided lighting colours an outline by its face) a
     run also keeps to one face.  ``window`` holds each vertex's window x, y and depth.
 
-    Flat shading colours a polygon's outline with its provoking vertex; the stipple counter restarts
-    with each glBegin and otherwise runs on in Mesa's emission order, across runs."""
+    Flat shading colours a polygon's outline with its provoking vertex; the stipple counter runs on
+    in Mesa's emission order, across runs, and restarts as ``stipple_resets`` says."""
     parts = [triangles_with_edge_flags(*r) for r in ranges]
-    tris, flags = np.concatenate([t for t, _ in parts]), np.concatenate([f for _, f in parts])
-    primitive = np.repeat(np.arange(len(parts)), [len(t) for t, _ in parts])  # glBegin of each triangle
+    tris, flags, resets = (np.concatenate([p[k] for p in parts]) for k in range(3))
     keep, front = split_by_face(tris, window, state)
     mode = np.where(front, state.polygon.mode_front, state.polygon.mode_back)
-    tris, flags, primitive, mode, front = tris[keep], flags[keep], primitive[keep], mode[keep], front[keep]
+    tris, flags, resets, mode, front = tris[keep], flags[keep], resets[keep], mode[keep], front[keep]
     if not len(tris):   # all culled
         return []
+    resets_so_far = np.cumsum(stipple_resets(resets, mode, flags))
     label = mode * 2 + (front if split_faces else 0)
     bounds = np.flatnonzero(np.diff(label)) + 1
     runs = []
-    first_edge_seen = set()
+    seen = [0]   # the resets before the last outline edge emitted
     for lo, hi in zip(np.r_[0, bounds], np.r_[bounds, len(tris)]):
         m = int(mode[lo])
-        idx, prov, restart, owner = _emit(m, tris[lo:hi], flags[lo:hi], primitive[lo:hi], first_edge_seen)
+        idx, prov, owner = _emit(m, tris[lo:hi], flags[lo:hi])
+        restart = _restarts(resets_so_far[lo + owner[::2]], seen) if m == c.GL_LINE else None
         if len(idx):
             shift = None
             if m in _OFFSET_CAPS and state.enable.caps[_OFFSET_CAPS[m]]:
@@ -95,6 +102,22 @@ def unfilled(ranges, window, state, split_faces):
                 shift = np.clip(z + offset, 0.0, 1.0) - z
             runs.append((m, bool(front[lo]) if split_faces else None, idx, prov, restart, shift))
     return runs
+
+
+def stipple_resets(resets, mode, flags):
+    """Where the stipple counter restarts, per triangle (before its edges): at the resets of Mesa's
+    decomposition that survived culling, and at every filled triangle or emitted point, which reset
+    it in Mesa's stipple stage on their way past."""
+    return resets | (mode == c.GL_FILL) | ((mode == c.GL_POINT) & flags.any(axis=1))
+
+
+def _restarts(resets_before, seen):
+    """Per outline edge: has the counter restarted since the previous edge?  ``resets_before`` holds
+    the running count of restarts at each edge's triangle; ``seen`` the count at the last edge."""
+    previous = np.r_[seen[0], resets_before[:-1]]
+    if len(resets_before):
+        seen[0] = int(resets_before[-1])
+    return resets_before > previous
 
 
 def triangle_depth_offsets(tris, window, polygon):
@@ -110,13 +133,11 @@ def triangle_depth_offsets(tris, window, polygon):
     return polygon.offset_factor * slope + polygon.offset_units * OFFSET_UNIT
 
 
-def _emit(mode, tris, flags, primitive, started):
-    """(indices, provoking vertex per index, stipple restarts, triangle of each index) of the
-    triangles drawn in ``mode``; ``started`` holds the primitives whose outline has begun (the counter
-    restarts at their first edge)."""
+def _emit(mode, tris, flags):
+    """(indices, provoking vertex per index, triangle of each index) of the triangles drawn in
+    ``mode``."""
     provoking = np.repeat(tris[:, 2:3], 3, axis=1)  # last in every triangle of the decomposition
     owner = np.repeat(np.arange(len(tris)), 3).reshape(-1, 3)
-    restart = None
     if mode == c.GL_FILL:
         idx, prov, owner = tris.ravel(), provoking.ravel(), owner.ravel()
     elif mode == c.GL_LINE:
@@ -125,11 +146,6 @@ def _emit(mode, tris, flags, primitive, started):
         edges = np.stack([tris, np.roll(tris, -1, axis=1)], axis=2)[:, _EDGE_ORDER]   # (n, 3, 2)
         flags = flags[:, _EDGE_ORDER]
         idx, prov, owner = edges[flags].ravel(), np.repeat(provoking[flags], 2), np.repeat(owner[flags], 2)
-        edge_primitive = np.repeat(primitive, 3).reshape(-1, 3)[flags]
-        restart = np.r_[True, edge_primitive[1:] != edge_primitive[:-1]] if len(edge_primitive) else edge_primitive
-        for k in np.flatnonzero(restart):
-            restart[k] = edge_primitive[k] not in started
-            started.add(int(edge_primitive[k]))
     else:
         idx, prov, owner = tris[flags].ravel(), provoking[flags].ravel(), owner[flags]
-    return idx.astype(np.uint32), prov, restart, owner
+    return idx.astype(np.uint32), prov, owner

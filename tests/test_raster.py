@@ -291,6 +291,50 @@ def test_stippled_polygon_outline(differential):
     assert stats["draw_calls"] == 1
 
 
+SEVERAL_POLYGONS = {   # one glBegin each, several polygons in it
+    "GL_QUADS": [(4.3, 4.2), (27.1, 4.4), (29.3, 28.2), (4.4, 25.1), (34.3, 34.2), (60.1, 36.4), (58.3, 60.2),
+                 (36.4, 58.1)],
+    "GL_QUAD_STRIP": [(4.3, 4.2), (4.4, 30.1), (20.1, 4.4), (21.3, 30.2), (40.3, 4.1), (38.2, 30.3), (60.1, 4.2),
+                      (59.2, 30.4)],
+    "GL_TRIANGLES": [(4.3, 4.2), (30.1, 4.4), (4.4, 30.1), (34.3, 34.2), (60.1, 34.4), (34.4, 60.1)],
+    "GL_TRIANGLE_STRIP": [(4.3, 4.2), (4.4, 30.1), (20.1, 4.4), (20.3, 30.2), (40.3, 4.1), (40.2, 30.3)],
+    "GL_TRIANGLE_FAN": [(32.3, 32.2), (60.1, 34.4), (50.4, 60.1), (10.3, 50.2), (6.1, 10.4), (40.2, 3.3)],
+}
+
+
+def _stippled_outlines(gl, prim, points, back=None, cull=False):
+    _projection(gl)
+    gl.glPolygonMode(gl.GL_FRONT, gl.GL_LINE)
+    gl.glPolygonMode(gl.GL_BACK, getattr(gl, back or "GL_LINE"))
+    if cull:
+        gl.glEnable(gl.GL_CULL_FACE)
+    gl.glEnable(gl.GL_LINE_STIPPLE)
+    gl.glLineStipple(1, 0x0F0F)
+    gl.glBegin(getattr(gl, prim))
+    for i, (x, y) in enumerate(points):
+        gl.glColor3f(*COLORS[i % len(COLORS)])
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+
+
+@pytest.mark.parametrize("back", ["GL_LINE", "GL_FILL"])
+@pytest.mark.parametrize("prim", sorted(SEVERAL_POLYGONS))
+def test_stippled_outlines_of_several_polygons_in_one_begin(differential, prim, back):
+    """Mesa's decomposition restarts the stipple at every triangle of triangles, strips and fans and
+    at every quad (of a polygon only at its first triangle); a filled triangle restarts it too."""
+    differential(lambda gl, glu: _stippled_outlines(gl, prim, SEVERAL_POLYGONS[prim], back))
+
+
+@pytest.mark.parametrize("prim", ["GL_TRIANGLES", "GL_QUADS"])
+def test_stipple_restart_of_a_culled_polygon_is_lost(differential, prim):
+    """The first polygon faces back and is culled: its restart never reaches Mesa's stipple stage,
+    so the next polygon's own restart is the first."""
+    points = SEVERAL_POLYGONS[prim]
+    n = 3 if prim == "GL_TRIANGLES" else 4
+    points = points[:n][::-1] + points[n:] + [(x + 3.1, y - 30.2) for x, y in points[n:]]   # 3 polygons
+    differential(lambda gl, glu: _stippled_outlines(gl, prim, points, cull=True))
+
+
 def test_viewport_and_perspective(differential):
     def scene(gl, glu):
         gl.glViewport(8, 4, 48, 40)
