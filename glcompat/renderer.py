@@ -356,6 +356,7 @@ class Renderer:
         self.keys[done] = True
         if cls == POINT_CLASS:
             program["u_point_size"].value = rasterized_point_size(state.point.size)
+            _write(program, "u_viewport", state.viewport.viewport)
         if key.line_stipple:
             program["u_stipple_factor"].value = state.line.stipple_factor
             program["u_stipple_pattern"].value = state.line.stipple_pattern
@@ -557,7 +558,10 @@ class Renderer:
             self._set("stencil_op", (st.fail, st.zfail, st.zpass), lambda v: raw.glStencilOp(*v))
         for cap in CLIP_CAPS:  # GL_CLIP_DISTANCEi has GL_CLIP_PLANEi's value
             self._enable(cap, caps[cap])
-        self._set("viewport", s.viewport.viewport, lambda v: raw.glViewport(*v))
+        x, y, w, h = s.viewport.viewport
+        if cls == POINT_CLASS:   # Mesa draws points in a zero-sized viewport (see ffp.vert)
+            w, h = max(w, 1), max(h, 1)
+        self._set("viewport", (x, y, w, h), lambda v: raw.glViewport(*v))
         self._set("depth_range", s.viewport.depth_range, lambda v: raw.glDepthRange(*v))
         self._enable(c.GL_DEPTH_TEST, caps[c.GL_DEPTH_TEST])
         self._set("depth_func", s.depth.func, raw.glDepthFunc)

@@ -101,6 +101,39 @@ def test_point_size(differential, size):
     differential(scene)
 
 
+@pytest.mark.parametrize("offset", [0.0, 0.5, 0.25])
+@pytest.mark.parametrize("size", [1.0, 2.0, 3.0, 4.0])
+def test_points_on_pixel_corners_and_centres(differential, size, offset):
+    """GL 1.x's aliased point is the size x size square about the nearest pixel centre (odd sizes)
+    or pixel corner (even sizes): points at whole (or half) window coordinates light the pixels Mesa
+    lights, where a core-profile sprite's pixels would tie."""
+    def scene(gl, glu):
+        _projection(gl)
+        gl.glPointSize(size)
+        gl.glBegin(gl.GL_POINTS)
+        for i, (x, y) in enumerate(((4, 4), (10, 6), (16, 12), (20, 20), (0, 30), (63, 63))):
+            gl.glColor3f(*COLORS[i])
+            gl.glVertex2f(x + offset, y + offset)
+        gl.glEnd()
+    differential(scene)
+
+
+def test_points_in_a_zero_sized_viewport(differential):
+    """Mesa draws a (one-pixel) point at the corner of an empty viewport, nothing of polygons.
+    (Wider points there glcompat draws one pixel wide: the 1-pixel viewport GL gets clips them.)"""
+    def scene(gl, glu):
+        gl.glViewport(5, 7, 0, 0)
+        gl.glBegin(gl.GL_POINTS)
+        gl.glVertex2f(0.3, 0.2)
+        gl.glEnd()
+        gl.glViewport(20, 30, 0, 10)
+        gl.glBegin(gl.GL_POINTS)
+        gl.glVertex2f(-0.3, 0.5)
+        gl.glEnd()
+        gl.glRectf(-1, -1, 1, 1)
+    differential(scene)
+
+
 @pytest.mark.parametrize("width", [1.0, 1.5, 2.0, 2.5, 3.0, 4.4])
 def test_line_width(differential, width):
     def scene(gl, glu):

@@ -42,7 +42,8 @@ out float v_fogcoord;
 #endif
 
 #if PRIM == PRIM_POINTS
-uniform float u_point_size;
+uniform float u_point_size;   // as rasterized (whole pixels)
+uniform vec4 u_viewport;
 #endif
 
 #if PRIM != PRIM_TRIANGLES
@@ -123,6 +124,15 @@ void main() {
 //@TEXTURE_MAIN
 #if PRIM == PRIM_POINTS
     gl_PointSize = u_point_size;
+    // GL 1.x's aliased points, as Mesa draws them: the square about the pixel centre (odd sizes) or
+    // pixel corner (even sizes) nearest the point.  The core profile centres it on the point, where
+    // its pixels tie when the point lies on a pixel's corner (odd) or centre (even).  A zero-sized
+    // viewport puts every point at its corner; the renderer then gives GL a 1-pixel one to draw in.
+    if (gl_Position.w > 0.0) {
+        vec2 win = (gl_Position.xy / gl_Position.w * 0.5 + 0.5) * u_viewport.zw;
+        win = mod(u_point_size, 2.0) == 1.0 ? floor(win) + 0.5 : floor(win + 0.5);
+        gl_Position.xy = (win / max(u_viewport.zw, 1.0) * 2.0 - 1.0) * gl_Position.w;
+    }
 #endif
 #if LINE_STIPPLE
     v_stipple = a_stipple;
