@@ -229,11 +229,13 @@ class Renderer:
         for (cls, ranges), group_clipped in zip(groups, clipped):
             if cls == TRIANGLE_CLASS and unfilled_mode:
                 split = state.enable.caps[c.GL_LIGHTING] and state.lighting.two_side
-                parts = unfilled(ranges, self._window(vertices[:, :4].astype(np.float64)), state, split)
-                for mode, facing, idx, provoking, restart, shift in parts:
+                position = vertices[:, :4].astype(np.float64)
+                parts = unfilled(ranges, self._window(position), state, split, self._clip_distances(position))
+                for mode, facing, idx, provoking, restart, shift, blend in parts:
                     sub = {c.GL_FILL: TRIANGLE_CLASS, c.GL_LINE: LINE_CLASS, c.GL_POINT: POINT_CLASS}[mode]
-                    if (flat or shift is not None) and sub != TRIANGLE_CLASS:
-                        copies = vertices[idx].copy()
+                    if (flat or shift is not None or blend is not None) and sub != TRIANGLE_CLASS:
+                        copies = vertices[idx].copy() if blend is None else \
+                            (vertices[blend[0]] * blend[1][:, :, None]).sum(axis=1).astype(np.float32)
                         if flat:
                             copies[:, 4:8] = vertices[provoking, 4:8]
                         extra.append(copies)
@@ -356,7 +358,8 @@ class Renderer:
         self.keys[done] = True
         if cls == POINT_CLASS:
             program["u_point_size"].value = rasterized_point_size(state.point.size)
-            _write(program, "u_viewport", state.viewport.viewport)
+            _write(program, "u_viewport_size", state.viewport.viewport[2:])
+            _write(program, "u_viewport_margin", point_viewport_margin(state.viewport.viewport))
         if key.line_stipple:
             program["u_stipple_factor"].value = state.line.stipple_factor
             program["u_stipple_pattern"].value = state.line.stipple_pattern
@@ -479,6 +482,20 @@ class Renderer:
                                axis=1)
         return vertices[segments.ravel()], np.repeat(per_segment, 2, axis=0).astype(np.float32)
 
+    def _clip_distances(self, position):
+        """(distance of each object-space vertex to each clip plane, which planes are user clip
+        planes): the view volume's six in Mesa's order (right, left, top, bottom, near, far), then
+        the enabled user planes; inside where >= 0."""
+        stacks, state = self.ctx.stacks, self.ctx.state
+        eye = position @ stacks[c.GL_MODELVIEW].top.T
+        clip = eye @ stacks[c.GL_PROJECTION].top.T
+        w = clip[:, 3:4]
+        frustum = np.concatenate([w - clip[:, 0:1], w + clip[:, 0:1], w - clip[:, 1:2], w + clip[:, 1:2],
+                                  w + clip[:, 2:3], w - clip[:, 2:3]], axis=1)
+        planes = [state.transform.clip_planes[i] for i, cap in enumerate(CLIP_CAPS) if state.enable.caps[cap]]
+        distances = np.concatenate([frustum, eye @ np.array(planes, np.float64).reshape(-1, 4).T], axis=1)
+        return distances, np.arange(distances.shape[1]) >= 6
+
     def _clipped_window_segments(self, ends):
         """(window x, y of each segment's ends clipped to the view volume and the enabled clip
         planes (n, 2, 2), whether anything of it is left) for object-space segment ends (2n, 4)."""
@@ -559,8 +576,9 @@ class Renderer:
         for cap in CLIP_CAPS:  # GL_CLIP_DISTANCEi has GL_CLIP_PLANEi's value
             self._enable(cap, caps[cap])
         x, y, w, h = s.viewport.viewport
-        if cls == POINT_CLASS:   # Mesa draws points in a zero-sized viewport (see ffp.vert)
-            w, h = max(w, 1), max(h, 1)
+        if cls == POINT_CLASS:   # points are clipped in the vertex stage (see ffp.vert)
+            m = point_viewport_margin(s.viewport.viewport)
+            x, y, w, h = x - m, y - m, w + 2 * m, h + 2 * m
         self._set("viewport", (x, y, w, h), lambda v: raw.glViewport(*v))
         self._set("depth_range", s.viewport.depth_range, lambda v: raw.glDepthRange(*v))
         self._enable(c.GL_DEPTH_TEST, caps[c.GL_DEPTH_TEST])
@@ -599,6 +617,12 @@ def rasterized_point_size(size):
     """Aliased points: GL rounds the size to an integer; Mesa rounds halves down (2.5 draws 2), and
     draws a NaN size as 1."""
     return float(max(1, math.ceil(size - 0.5))) if size == size else 1.0
+
+
+def point_viewport_margin(viewport):
+    """How much wider GL's viewport is on each side for points: half the largest point, as far as
+    GL's 16384-pixel viewport limit allows."""
+    return max(0, min(128, (16384 - max(viewport[2], viewport[3])) // 2))
 
 
 def rasterized_width(size):

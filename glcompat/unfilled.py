@@ -68,13 +68,17 @@ OFFSET_UNIT = 2.0 ** -23
 _OFFSET_CAPS = {c.GL_LINE: c.GL_POLYGON_OFFSET_LINE, c.GL_POINT: c.GL_POLYGON_OFFSET_POINT}
 
 
-def unfilled(ranges, window, state, split_faces):
+def unfilled(ranges, window, state, split_faces, clip=None):
     """The fill-class ranges in the polygon mode of each triangle's face, as a list of runs in Mesa's
     order: (mode, front-facing or None, vertex indices, provoking vertex of each index's polygon,
     where the stipple counter restarts, window-space depth shift of each index or None).  A run is a
     stretch of consecutive triangles drawn alike: triangles for GL_FILL, segment ends for GL_LINE,
     points for GL_POINT.  With ``split_faces`` (two-sided lighting colours an outline by its face) a
     run also keeps to one face.  ``window`` holds each vertex's window x, y and depth.
+
+    ``clip`` ((distances of each vertex to the clip planes (n, planes), which planes are the user's))
+    makes GL_POINT runs Mesa's points of the *clipped* polygons: their runs then carry, instead of
+    indices, (source vertices (m, 3), weights (m, 3)) of each point (see ``clipped_points``).
 
     Flat shading colours a polygon's outline with its provoking vertex; the stipple counter runs on
     in Mesa's emission order, across runs, and restarts as ``stipple_resets`` says."""
@@ -93,15 +97,60 @@ def unfilled(ranges, window, state, split_faces):
     for lo, hi in zip(np.r_[0, bounds], np.r_[bounds, len(tris)]):
         m = int(mode[lo])
         idx, prov, owner = _emit(m, tris[lo:hi], flags[lo:hi])
+        blend = None
+        if m == c.GL_POINT and clip is not None and (clip[0][tris[lo:hi]] < 0).any():
+            blend, owner = clipped_points(tris[lo:hi], flags[lo:hi], *clip)
+            idx, prov = blend[0][:, 0].astype(np.uint32), tris[lo:hi][owner, 2]
         restart = _restarts(resets_so_far[lo + owner[::2]], seen) if m == c.GL_LINE else None
         if len(idx):
             shift = None
             if m in _OFFSET_CAPS and state.enable.caps[_OFFSET_CAPS[m]]:
                 offset = triangle_depth_offsets(tris[lo:hi], window, state.polygon)[owner]
-                z = window[idx, 2]
+                z = window[idx, 2] if blend is None else (window[blend[0], 2] * blend[1]).sum(axis=1)
                 shift = np.clip(z + offset, 0.0, 1.0) - z
-            runs.append((m, bool(front[lo]) if split_faces else None, idx, prov, restart, shift))
+            runs.append((m, bool(front[lo]) if split_faces else None, idx, prov, restart, shift, blend))
     return runs
+
+
+def clipped_points(tris, flags, distances, user):
+    """((source vertices (m, 3), weights (m, 3)), triangle of each point) of GL_POINT triangles as
+    Mesa draws them: clipped first (Sutherland-Hodgman, plane by plane), then a point at each
+    vertex of the clipped polygon that starts a flagged edge.  Where an edge comes back into the
+    view the new vertex keeps the edge's flag (a point there); where it leaves, the new vertex draws
+    none -- unless the plane is a user clip plane, whose new edges are drawn."""
+    sources, weights, owners = [], [], []
+    for t, tri in enumerate(tris):
+        for w in _clip_polygon(distances[tri], flags[t], user):
+            sources.append(tri)
+            weights.append(w)
+            owners.append(t)
+    shape = (len(sources), 3)
+    return ((np.array(sources, np.int64).reshape(shape), np.array(weights, np.float64).reshape(shape)),
+            np.array(owners, np.int64))
+
+
+def _clip_polygon(d, flags, user):
+    """The weights (over the triangle's vertices) of the clipped polygon's pointed vertices; ``d``
+    holds the three vertices' plane distances, inside where >= 0.  A polygon vertex is (weights,
+    flag of the edge it starts, its own edge flag), as in Mesa's clipper."""
+    polygon = [(np.eye(3)[k], bool(flags[k]), True) for k in range(3)]
+    for p in range(d.shape[1]):
+        out = []
+        for i, prev in enumerate(polygon):
+            cur = polygon[(i + 1) % len(polygon)]
+            dp, dc = prev[0] @ d[:, p], cur[0] @ d[:, p]
+            if dp >= 0:
+                out.append(prev)
+            if (dc < 0) != (dp < 0):
+                if dc < 0:   # going out
+                    w = cur[0] + dc / (dc - dp) * (prev[0] - cur[0])
+                    out.append((w, True, True) if user[p] else (w, prev[1], False))
+                else:        # coming back in
+                    out.append((prev[0] + dp / (dp - dc) * (cur[0] - prev[0]), prev[1], prev[2]))
+        polygon = out
+        if len(polygon) < 3:
+            return []
+    return [w for w, edge, vertex_flag in polygon if edge and vertex_flag]
 
 
 def stipple_resets(resets, mode, flags):

@@ -119,13 +119,14 @@ def test_points_on_pixel_corners_and_centres(differential, size, offset):
 
 
 def test_points_in_a_zero_sized_viewport(differential):
-    """Mesa draws a (one-pixel) point at the corner of an empty viewport, nothing of polygons.
-    (Wider points there glcompat draws one pixel wide: the 1-pixel viewport GL gets clips them.)"""
+    """Mesa draws a point at the corner of an empty viewport (whole, when it is wide), nothing of
+    polygons."""
     def scene(gl, glu):
         gl.glViewport(5, 7, 0, 0)
         gl.glBegin(gl.GL_POINTS)
         gl.glVertex2f(0.3, 0.2)
         gl.glEnd()
+        gl.glPointSize(3.0)
         gl.glViewport(20, 30, 0, 10)
         gl.glBegin(gl.GL_POINTS)
         gl.glVertex2f(-0.3, 0.5)
@@ -303,6 +304,30 @@ def test_cull_and_offset_hold_for_polygons_after_lines_in_one_batch(differential
     got, expected, *_ = differential(offset_scene)
     blue = [int((image[..., 2] > 200).sum()) for image in (got, expected)]
     assert blue[0] == blue[1] > 2 * 21 * 21
+
+
+@pytest.mark.parametrize("plane", [False, True], ids=["view", "clip_plane"])
+@pytest.mark.parametrize("prim", ["GL_TRIANGLES", "GL_QUADS", "GL_POLYGON"])
+def test_point_mode_polygons_are_clipped_first(differential, prim, plane):
+    """GL_POINT draws the vertices of the clipped polygon: Mesa adds a point where an edge comes
+    back into the view (and, for a user clip plane, where one leaves it too)."""
+    points = {"GL_TRIANGLES": [(-10.3, 5.2), (40.1, 4.3), (30.2, 70.4), (50.3, 50.1), (70.2, 60.3), (40.1, 80.2)],
+              "GL_QUADS": [(-10.3, -5.2), (50.1, 4.3), (70.2, 40.4), (10.2, 75.3)],
+              "GL_POLYGON": [(-10.3, 20.2), (20.1, -8.3), (50.2, 6.4), (75.1, 30.2), (40.3, 58.1), (8.2, 70.3)]}[prim]
+
+    def scene(gl, glu):
+        _projection(gl)
+        if plane:
+            gl.glClipPlane(gl.GL_CLIP_PLANE0, (-1, 0.2, 0, 45.5))
+            gl.glEnable(gl.GL_CLIP_PLANE0)
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_POINT)
+        gl.glPointSize(3.0)
+        gl.glBegin(getattr(gl, prim))
+        for (x, y), col in zip(points, COLORS):
+            gl.glColor3f(*col)
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+    differential(scene)
 
 
 def test_stippled_polygon_outline(differential):

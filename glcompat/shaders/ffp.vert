@@ -43,7 +43,8 @@ out float v_fogcoord;
 
 #if PRIM == PRIM_POINTS
 uniform float u_point_size;   // as rasterized (whole pixels)
-uniform vec4 u_viewport;
+uniform vec2 u_viewport_size;
+uniform float u_viewport_margin;   // GL's viewport is this much wider on every side
 #endif
 
 #if PRIM != PRIM_TRIANGLES
@@ -124,14 +125,18 @@ void main() {
 //@TEXTURE_MAIN
 #if PRIM == PRIM_POINTS
     gl_PointSize = u_point_size;
-    // GL 1.x's aliased points, as Mesa draws them: the square about the pixel centre (odd sizes) or
-    // pixel corner (even sizes) nearest the point.  The core profile centres it on the point, where
-    // its pixels tie when the point lies on a pixel's corner (odd) or centre (even).  A zero-sized
-    // viewport puts every point at its corner; the renderer then gives GL a 1-pixel one to draw in.
-    if (gl_Position.w > 0.0) {
-        vec2 win = (gl_Position.xy / gl_Position.w * 0.5 + 0.5) * u_viewport.zw;
+    // GL 1.x's aliased points, as Mesa draws them: clipped by the point itself, then the square
+    // about the pixel centre (odd sizes) or pixel corner (even sizes) nearest it.  The core profile
+    // centres the square on the point, where its pixels tie when the point lies on a pixel's corner
+    // (odd) or centre (even).  GL's viewport is wider by a margin, so that a square moved past the
+    // view's edge (or drawn for a zero-sized viewport) is not clipped away: the view test is here.
+    if (any(greaterThan(abs(gl_Position.xyz), vec3(gl_Position.w)))) {
+        gl_Position = vec4(0.0, 0.0, 2.0, 1.0);   // outside the view volume: clipped
+    } else {
+        vec2 win = (gl_Position.xy / gl_Position.w * 0.5 + 0.5) * u_viewport_size;
         win = mod(u_point_size, 2.0) == 1.0 ? floor(win) + 0.5 : floor(win + 0.5);
-        gl_Position.xy = (win / max(u_viewport.zw, 1.0) * 2.0 - 1.0) * gl_Position.w;
+        vec2 wide = u_viewport_size + 2.0 * u_viewport_margin;
+        gl_Position.xy = ((win + u_viewport_margin) / wide * 2.0 - 1.0) * gl_Position.w;
     }
 #endif
 #if LINE_STIPPLE
