@@ -5,6 +5,7 @@ flushes first, so one batch is one state, and consecutive ranges of one primitiv
 indexed draw call.  The raw fixed-function state (viewport, depth, culling, masks, ...) is applied
 with the GL calls themselves, diffed against what was last applied.
 """
+import array
 import math
 
 import numpy as np
@@ -79,7 +80,7 @@ class Renderer:
         self.stats = {"programs_compiled": 0, "cache_hits": 0, "draw_calls": 0, "flushes": 0, "vertices": 0,
                       "keys_computed": 0}
         self.programs = ProgramCache(ctx.mgl, self.stats)
-        self._vbo = self._ibo = self._sbo = self._svbo = self._sibo = None
+        self._vbo = self._ibo = self._sbo = self._svbo = self._sibo = self._dbo = self._sdbo = None
         self._vaos = {}
         self._applied = {}
         self._mvp_serials = None
@@ -144,7 +145,7 @@ class Renderer:
         if group == "shader":
             self.keys.clear()
             return
-        for k in [k for k in self.keys if isinstance(k, tuple) and k[0] == group]:
+        for k in [k for k in self.keys if k == group or isinstance(k, tuple) and k[0] == group]:
             del self.keys[k]
 
     def forget_applied(self, *names):
@@ -188,8 +189,9 @@ class Renderer:
             clipped = [[self._quads_clipped(vertices, r) for r in rs] for _, rs in groups]
         layout = (flat, b"".join(np.asarray(flags).tobytes() for group in clipped for flags in group))
         cached = geometry.pieces.get(layout) if geometry is not None and filled else None
+        depth_shift = None
         if cached is None:
-            drawn, pieces = self._pieces(vertices, groups, clipped)
+            drawn, pieces, depth_shift = self._pieces(vertices, groups, clipped)
             if not pieces:
                 return
             all_idx = np.concatenate([p[1] for p in pieces]) if len(pieces) > 1 else pieces[0][1]
@@ -205,59 +207,82 @@ class Renderer:
         units = drawn.shape[1] // 4 - 3
         offsets = np.cumsum([0] + [len(p[1]) for p in pieces])
         self._stipple_carry = 0.0  # the stipple counter runs on across the pieces of one flush
-        for (cls, idx, restart, cpu_culled, facing), offset in zip(pieces, offsets):
+        dbo = self._dbo = self._upload(self._dbo, depth_shift) if depth_shift is not None else None
+        for (cls, idx, restart, cpu_culled, facing, shifted), offset in zip(pieces, offsets):
             key = self.key(cls, facing)
-            piece_vbo, piece_ibo, sbo = vbo, ibo, None
+            piece_vbo, piece_ibo, sbo, piece_dbo = vbo, ibo, None, dbo if shifted else None
             if key.line_stipple:  # its own vertices and indices
                 segment_vertices, counters = self._stipple_counters(drawn, idx.reshape(-1, 2), restart)
                 piece_vbo = self._svbo = self._upload(self._svbo, segment_vertices)
                 sbo = self._sbo = self._upload(self._sbo, counters)
                 piece_ibo = self._sibo = self._upload(self._sibo, np.arange(len(idx), dtype=np.uint32))
+                if shifted:
+                    piece_dbo = self._sdbo = self._upload(self._sdbo, depth_shift[idx])
                 offset = 0
             program = self.programs.get(key)
             self._set_uniforms(program, cls, key)
-            if ("raster", cls, cpu_culled) not in self.keys:   # raster state changes drop the keys
+            # Raster state changes drop the keys; within a flush, culling and polygon offset differ
+            # between filled triangles and lines or points, so a change of class applies again.
+            if self.keys.get("raster") != (cls, cpu_culled):
                 self._apply_raster(cls, cpu_culled)
-                self.keys["raster", cls, cpu_culled] = True
+                self.keys["raster"] = (cls, cpu_culled)
             if self.keys.get("bound") != (key.units, key.hooks):   # glBindTexture drops it
                 self._bind_textures(key)
                 self.keys["bound"] = (key.units, key.hooks)
-            self._vao(program, piece_vbo, piece_ibo, sbo, units).render(
+            self._vao(program, piece_vbo, piece_ibo, sbo, piece_dbo, units).render(
                 _MODES[cls], vertices=len(idx), first=int(offset))
             self.stats["draw_calls"] += 1
 
     def _pieces(self, vertices, groups, clipped):
         """(vertices, [(class, indices, stipple restart flags of line segments, culled on the CPU,
-        facing)]) in draw order; ``clipped`` holds _quads_clipped of each range, group by group.
-        Unfilled polygons are culled on the CPU, split by face where two-sided lighting needs it
-        (``facing``), and when flat-shaded add vertices recoloured by their provoking one."""
+        facing, depth-shifted)], NDC depth shift of each vertex or None) in draw order; ``clipped``
+        holds _quads_clipped of each range, group by group.  Unfilled polygons are culled on the CPU,
+        split by face where two-sided lighting needs it (``facing``), and when flat-shaded or offset
+        (GL_POLYGON_OFFSET_LINE / _POINT) add vertices of their own: recoloured by their provoking
+        one, shifted in depth by their triangle's offset."""
         state = self.ctx.state
         flat = state.lighting.shade_model == c.GL_FLAT
         unfilled_mode = (state.polygon.mode_front, state.polygon.mode_back) != (c.GL_FILL, c.GL_FILL)
-        pieces, extra = [], []
+        pieces, extra, shifts = [], [], []
         base = len(vertices)
         for (cls, ranges), group_clipped in zip(groups, clipped):
             if cls == TRIANGLE_CLASS and unfilled_mode:
                 split = state.enable.caps[c.GL_LIGHTING] and state.lighting.two_side
-                parts = unfilled(ranges, self._window_xy(vertices[:, :4].astype(np.float64)), state, split)
-                for mode, facing, idx, provoking, restart in parts:
+                position = vertices[:, :4].astype(np.float64)
+                parts = unfilled(ranges, self._window(position), state, split, self._clip_distances(position))
+                for mode, facing, idx, provoking, restart, shift, blend in parts:
                     sub = {c.GL_FILL: TRIANGLE_CLASS, c.GL_LINE: LINE_CLASS, c.GL_POINT: POINT_CLASS}[mode]
-                    if flat and sub != TRIANGLE_CLASS:
-                        copies = vertices[idx].copy()
-                        copies[:, 4:8] = vertices[provoking, 4:8]
+                    if (flat or shift is not None or blend is not None) and sub != TRIANGLE_CLASS:
+                        copies = vertices[idx].copy() if blend is None else \
+                            (vertices[blend[0]] * blend[1][:, :, None]).sum(axis=1).astype(np.float32)
+                        if flat:
+                            copies[:, 4:8] = vertices[provoking, 4:8]
                         extra.append(copies)
+                        shifts.append((base, shift))
                         idx = np.arange(base, base + len(idx), dtype=np.uint32)
                         base += len(idx)
-                    pieces.append((sub, idx, restart, True, facing))
+                    pieces.append((sub, idx, restart, True, facing, shift is not None))
             else:
                 # Mesa decides how to split quads per draw, that is per glBegin/glEnd range
                 idx = np.concatenate([range_indices(r, flat, f) for r, f in zip(ranges, group_clipped)]) \
                     if cls == TRIANGLE_CLASS else run_indices(ranges, flat)
                 restart = line_restarts(ranges) if cls == LINE_CLASS else None
-                pieces.append((cls, idx, restart, False, None))
+                pieces.append((cls, idx, restart, False, None, False))
         if extra:
             vertices = np.concatenate([vertices, *extra])
-        return vertices, pieces
+        return vertices, pieces, self._depth_shift(len(vertices), shifts)
+
+    def _depth_shift(self, count, shifts):
+        """The a_depth_offset of ``count`` vertices: the window-space ``shifts`` ((first vertex,
+        shifts) pairs) in NDC, zero elsewhere; None when nothing is shifted."""
+        shifts = [(first, shift) for first, shift in shifts if shift is not None]
+        near, far = self.ctx.state.viewport.depth_range
+        if not shifts or near == far:
+            return None
+        out = np.zeros(count, np.float32)
+        for first, shift in shifts:
+            out[first:first + len(shift)] = shift * (2.0 / (far - near))
+        return out
 
     # Beyond this magnitude float32 keeps less than 1/4096 of a repeat period.
     _REDUCE_ABOVE = 4096.0
@@ -304,13 +329,15 @@ class Renderer:
         buf.write(data)  # no orphaning: on llvmpipe a new store costs more than waiting for the old
         return buf
 
-    def _vao(self, program, vbo, ibo, sbo, units):
-        key = (id(program), id(vbo), id(ibo), id(sbo), units)
+    def _vao(self, program, vbo, ibo, sbo, dbo, units):
+        key = (id(program), id(vbo), id(ibo), id(sbo), id(dbo), units)
         vao = self._vaos.get(key)
         if vao is None:
             content = [(vbo, "4f 4f 3f 1f" + " 4f" * units, *_ATTRS, *(f"a_texcoord{i}" for i in range(units)))]
             if sbo is not None:
                 content.append((sbo, "4f 4f", "a_stipple", "a_stipple_end"))
+            if dbo is not None:   # unbound, a_depth_offset reads GL's default 0
+                content.append((dbo, "1f", "a_depth_offset"))
             vao = self.ctx.mgl.vertex_array(program, content, index_buffer=ibo, index_element_size=4,
                                             skip_errors=True)
             self._vaos[key] = vao
@@ -319,7 +346,7 @@ class Renderer:
     def forget(self, *buffers):
         """Drop the vertex arrays that use ``buffers`` (before those are released)."""
         ids = {id(b) for b in buffers}
-        for key in [k for k in self._vaos if ids & set(k[1:4])]:
+        for key in [k for k in self._vaos if ids & set(k[1:5])]:
             self._vaos.pop(key).release()
 
     def _mvp_matrix(self):
@@ -350,9 +377,12 @@ class Renderer:
         self.keys[done] = True
         if cls == POINT_CLASS:
             program["u_point_size"].value = rasterized_point_size(state.point.size)
+            _write(program, "u_viewport_size", state.viewport.viewport[2:])
+            _write(program, "u_viewport_margin", point_viewport_margin(state.viewport.viewport))
         if key.line_stipple:
             program["u_stipple_factor"].value = state.line.stipple_factor
             program["u_stipple_pattern"].value = state.line.stipple_pattern
+            _write(program, "u_line_width", rasterized_width(state.line.width))
         if key.lighting:
             self._set_lighting(program, key)
         for i, unit in enumerate(key.units):
@@ -435,41 +465,48 @@ class Renderer:
                 _write(program, name, values)
         for prefix, mat in (("u_front", lm.front), ("u_back", lm.back)):
             for f, value in material_values(mat).items():
+                if f == "shininess" and value != value:
+                    value = 128.0   # Mesa's LIT clamps the exponent by min and max, which drop a NaN: 128
                 _write(program, f"{prefix}.{f}", value)
 
     def _quads_clipped(self, vertices, rng):
         """Does Mesa draw the quads of a GL_QUADS or GL_QUAD_STRIP range through its clipping
         pipeline?  It does for a whole draw -- one glBegin/glEnd, or consecutive ones of GL_QUADS,
         which it merges as glcompat does, cut where its vertex format grows (glapi.vertex._grow
-        ends glcompat's ranges there too) -- when one of its vertices lies outside the view volume, or
-        when user clip planes are on.  It then splits quads (0,1,3)(1,2,3), otherwise (0,1,2)(0,2,3)
-        (quad strips likewise change their triangles' order), which shows in smooth shading and
-        where quads are not convex; see assembly.  False for other ranges."""
+        ends glcompat's ranges there too) -- when one of its vertices lies outside the view volume or
+        outside an enabled user clip plane.  It then splits quads (0,1,3)(1,2,3), otherwise
+        (0,1,2)(0,2,3) (quad strips likewise change their triangles' order), which shows in smooth
+        shading and where quads are not convex; see assembly.  False for other ranges."""
         mode, first, count = rng[0], rng[1], rng[2]
         if mode not in (c.GL_QUADS, c.GL_QUAD_STRIP):
             return False
         quads = count // 4 if mode == c.GL_QUADS else max((count - 2) // 2, 0)
-        if any(self.ctx.state.enable.caps[cap] for cap in CLIP_CAPS):
-            return np.ones(quads, bool)
-        rows = np.arange(first, first + count) if len(rng) < 4 else rng[3]
-        stacks = self.ctx.stacks
-        mvp = stacks[c.GL_PROJECTION].top @ stacks[c.GL_MODELVIEW].top
-        clip = vertices[rows, :4].astype(np.float64) @ mvp.T   # the caller silences non-finite warnings
-        outside = (np.abs(clip[:, :3]) > clip[:, 3:4]).any(axis=1)
         used = quads * 4 if mode == c.GL_QUADS else quads * 2 + 2
-        return np.full(quads, bool(outside[:used].any()))
+        rows = (np.arange(first, first + count) if len(rng) < 4 else rng[3])[:used]
+        stacks = self.ctx.stacks
+        position = vertices[rows, :4].astype(np.float64)   # the caller silences non-finite warnings
+        clip = position @ (stacks[c.GL_PROJECTION].top @ stacks[c.GL_MODELVIEW].top).T
+        outside = (np.abs(clip[:, :3]) > clip[:, 3:4]).any(axis=1)
+        planes = [self.ctx.state.transform.clip_planes[i] for i, cap in enumerate(CLIP_CAPS)
+                  if self.ctx.state.enable.caps[cap]]
+        if planes:   # eye-space planes: a vertex with a negative distance is outside
+            eye = position @ stacks[c.GL_MODELVIEW].top.T
+            outside |= (eye @ np.array(planes, np.float64).T < 0.0).any(axis=1)
+        return np.full(quads, bool(outside.any()))
 
     def _stipple_counters(self, vertices, segments, restart):
         """Stippled lines as independent segments, each with its own two vertices carrying the
         counter at the segment's start and its window-space start and end for the fragment stage.
 
         As Mesa's draw module does it, the counter restarts where ``restart`` says (every segment of
-        GL_LINES, the first of a strip or loop) and otherwise runs on by one per pixel visited."""
-        win = self._window_xy(vertices[segments.ravel(), :4].astype(np.float64)).reshape(-1, 2, 2)
+        GL_LINES, the first of a strip or loop) and otherwise runs on by one per pixel visited.  Mesa
+        stipples after clipping: a segment counts from where it enters the view, by the pixels of
+        its visible part, and one wholly outside counts for nothing (its restart is lost too)."""
+        win, visible = self._clipped_window_segments(vertices[segments.ravel(), :4].astype(np.float64))
         steps = np.ceil(np.abs(win[:, 1] - win[:, 0]).max(axis=1))
         counter = np.zeros(len(segments))
         run = self._stipple_carry
-        for k in range(len(segments)):  # a running sum that restarts: short, and only for stippled lines
+        for k in np.flatnonzero(visible):  # a running sum that restarts: short, and only for stippled lines
             if restart[k]:
                 run = 0.0
             counter[k] = run
@@ -480,12 +517,59 @@ class Renderer:
                                axis=1)
         return vertices[segments.ravel()], np.repeat(per_segment, 2, axis=0).astype(np.float32)
 
-    def _window_xy(self, pos):
-        clip = pos @ (self.ctx.stacks[c.GL_PROJECTION].top @ self.ctx.stacks[c.GL_MODELVIEW].top).T
+    def _clip_distances(self, position):
+        """(distance of each object-space vertex to each clip plane, which planes are user clip
+        planes): the view volume's six in Mesa's order (right, left, top, bottom, near, far), then
+        the enabled user planes; inside where >= 0."""
+        stacks, state = self.ctx.stacks, self.ctx.state
+        eye = position @ stacks[c.GL_MODELVIEW].top.T
+        clip = eye @ stacks[c.GL_PROJECTION].top.T
+        w = clip[:, 3:4]
+        frustum = np.concatenate([w - clip[:, 0:1], w + clip[:, 0:1], w - clip[:, 1:2], w + clip[:, 1:2],
+                                  w + clip[:, 2:3], w - clip[:, 2:3]], axis=1)
+        planes = [state.transform.clip_planes[i] for i, cap in enumerate(CLIP_CAPS) if state.enable.caps[cap]]
+        distances = np.concatenate([frustum, eye @ np.array(planes, np.float64).reshape(-1, 4).T], axis=1)
+        return distances, np.arange(distances.shape[1]) >= 6
+
+    def _clipped_window_segments(self, ends):
+        """(window x, y of each segment's ends clipped to the view volume and the enabled clip
+        planes (n, 2, 2), whether anything of it is left) for object-space segment ends (2n, 4)."""
+        stacks, state = self.ctx.stacks, self.ctx.state
+        eye = ends @ stacks[c.GL_MODELVIEW].top.T
+        clip = eye @ stacks[c.GL_PROJECTION].top.T
+        w = clip[:, 3:4]
+        distances = [w + clip[:, :3], w - clip[:, :3]]   # inside where >= 0
+        planes = [state.transform.clip_planes[i] for i, cap in enumerate(CLIP_CAPS) if state.enable.caps[cap]]
+        if planes:
+            distances.append(eye @ np.array(planes, np.float64).T)
+        d = np.concatenate(distances, axis=1)
+        d = d.reshape(-1, 2, d.shape[1])
+        d0, d1 = d[:, 0], d[:, 1]
         with np.errstate(divide="ignore", invalid="ignore"):
-            ndc = clip[:, :2] / clip[:, 3:4]
+            t = d0 / (d0 - d1)
+        enter = np.where((d0 < 0) & (d1 >= 0), t, 0.0).max(axis=1, initial=0.0)
+        leave = np.where((d0 >= 0) & (d1 < 0), t, 1.0).min(axis=1, initial=1.0)
+        visible = (enter <= leave) & ~((d0 < 0) & (d1 < 0)).any(axis=1)
+        clip = clip.reshape(-1, 2, 4)
+        delta = clip[:, 1] - clip[:, 0]
+        clipped = np.stack([clip[:, 0] + enter[:, None] * delta, clip[:, 0] + leave[:, None] * delta], axis=1)
+        return self._clip_to_window(clipped.reshape(-1, 4))[:, :2].reshape(-1, 2, 2), visible
+
+    def _window_xy(self, pos):
+        return self._window(pos)[:, :2]
+
+    def _window(self, pos):
+        """Window x, y and depth of object-space positions."""
+        return self._clip_to_window(pos @ (self.ctx.stacks[c.GL_PROJECTION].top @ self.ctx.stacks[c.GL_MODELVIEW].top).T)
+
+    def _clip_to_window(self, clip):
+        """Window x, y and depth of clip-space positions."""
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ndc = clip[:, :3] / clip[:, 3:4]
         x, y, w, h = self.ctx.state.viewport.viewport
-        return np.stack([(ndc[:, 0] + 1) * 0.5 * w + x, (ndc[:, 1] + 1) * 0.5 * h + y], axis=1)
+        near, far = self.ctx.state.viewport.depth_range
+        return np.stack([(ndc[:, 0] + 1) * 0.5 * w + x, (ndc[:, 1] + 1) * 0.5 * h + y,
+                         near + (ndc[:, 2] + 1) * 0.5 * (far - near)], axis=1)
 
     # --- raw fixed-function state --------------------------------------------------------------
 
@@ -526,7 +610,11 @@ class Renderer:
             self._set("stencil_op", (st.fail, st.zfail, st.zpass), lambda v: raw.glStencilOp(*v))
         for cap in CLIP_CAPS:  # GL_CLIP_DISTANCEi has GL_CLIP_PLANEi's value
             self._enable(cap, caps[cap])
-        self._set("viewport", s.viewport.viewport, lambda v: raw.glViewport(*v))
+        x, y, w, h = s.viewport.viewport
+        if cls == POINT_CLASS:   # points are clipped in the vertex stage (see ffp.vert)
+            m = point_viewport_margin(s.viewport.viewport)
+            x, y, w, h = x - m, y - m, w + 2 * m, h + 2 * m
+        self._set("viewport", (x, y, w, h), lambda v: raw.glViewport(*v))
         self._set("depth_range", s.viewport.depth_range, lambda v: raw.glDepthRange(*v))
         self._enable(c.GL_DEPTH_TEST, caps[c.GL_DEPTH_TEST])
         self._set("depth_func", s.depth.func, raw.glDepthFunc)
@@ -536,7 +624,7 @@ class Renderer:
         self._set("cull_face", p.cull_face, raw.glCullFace)
         self._set("front_face", p.front_face, raw.glFrontFace)
         # Unfilled polygons arrive here as lines and points (see unfilled.py), so the core profile
-        # always fills.  Polygon offset applies to filled polygons only, for now.
+        # always fills; their GL_POLYGON_OFFSET_LINE / _POINT shift travels with their vertices.
         self._enable(c.GL_POLYGON_OFFSET_FILL, fill and caps[c.GL_POLYGON_OFFSET_FILL])
         self._set("polygon_offset", (p.offset_factor, p.offset_units), lambda v: raw.glPolygonOffset(*v))
         if cls == LINE_CLASS:
@@ -546,7 +634,7 @@ class Renderer:
         for vao in self._vaos.values():
             vao.release()
         self._vaos.clear()
-        for buf in (self._vbo, self._ibo, self._sbo, self._svbo, self._sibo):
+        for buf in (self._vbo, self._ibo, self._sbo, self._svbo, self._sibo, self._dbo, self._sdbo):
             if buf is not None:
                 buf.release()
         self.programs.release()
@@ -561,18 +649,26 @@ def _write(program, name, value):
 
 
 def rasterized_point_size(size):
-    """Aliased points: GL rounds the size to an integer; Mesa rounds halves down (2.5 draws 2)."""
-    return float(max(1, math.ceil(size - 0.5)))
+    """Aliased points: GL rounds the size to an integer; Mesa rounds halves down (2.5 draws 2), and
+    draws a NaN size as 1."""
+    return float(max(1, math.ceil(size - 0.5))) if size == size else 1.0
+
+
+def point_viewport_margin(viewport):
+    """How much wider GL's viewport is on each side for points: half the largest point, as far as
+    GL's 16384-pixel viewport limit allows."""
+    return max(0, min(128, (16384 - max(viewport[2], viewport[3])) // 2))
 
 
 def rasterized_width(size):
-    """Aliased points and lines: the size rounded to the nearest integer, at least 1 (GL 1.5, 3.3/3.4)."""
-    return float(max(1, int(size + 0.5)))
+    """Aliased points and lines: the size rounded to the nearest integer, at least 1 (GL 1.5, 3.3/3.4);
+    a NaN width is 1, as in Mesa."""
+    return float(max(1, int(size + 0.5))) if size == size else 1.0
 
 
 def _as_vertices(data, width):
-    try:  # fromiter: a third faster than np.array on a list of Python floats
-        return np.fromiter(data, np.float32, len(data)).reshape(-1, width)
+    try:  # array.array: as fast as np.fromiter, and no strings or None slip through as numbers
+        return np.frombuffer(array.array("f", data), np.float32).reshape(-1, width)
     except (TypeError, ValueError):
         bad = next((v for v in data if not isinstance(v, (int, float, np.number))), None)
         raise TypeError(f"glVertex/glColor/glNormal/glTexCoord need numbers, got {bad!r} "

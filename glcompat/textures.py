@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import constants as c
-from .pixels import float_to_unorm
+from .pixels import float_to_unorm, replicate_bits
 
 _ZERO, _ONE = c.GL_ZERO, c.GL_ONE
 _R, _G, _B, _A = c.GL_RED, c.GL_GREEN, c.GL_BLUE, c.GL_ALPHA
@@ -31,6 +31,14 @@ BASE_FORMATS = {
     c.GL_RGB: (4, (_R, _G, _B, _ONE), (0, 1, 2, 3)),
     c.GL_RGBA: (4, (_R, _G, _B, _A), (0, 1, 2, 3)),
 }
+
+
+def stored_border_color(rgba, keep):
+    """The border colour for the core texture: GL 1.x takes from it the components the base format
+    keeps (an ALPHA texture's border is its alpha), which are stored in R (and G), and the swizzle
+    then applies to the border as to any texel."""
+    stored = [rgba[k] for k in keep]
+    return tuple(stored + [0.0] * (4 - len(stored)))
 
 
 def _sized(base, *bits):
@@ -90,19 +98,8 @@ def store(rgba, internal):
     full = 16 if wide else 8
     out = np.empty(values.shape, np.uint32)
     for i, b in enumerate(bits[: values.shape[-1]]):
-        out[..., i] = _replicate(float_to_unorm(values[..., i], b).astype(np.uint32), b, full)
+        out[..., i] = replicate_bits(float_to_unorm(values[..., i], b).astype(np.uint32), b, full)
     return out.astype(np.uint16 if wide else np.uint8), _CORE_FORMATS[comps, wide]
-
-
-def _replicate(q, bits, full):
-    """A ``bits``-bit value widened to ``full`` bits by repeating its bits, as Mesa's format
-    conversions do (5 bits 11100 -> 8 bits 11100111)."""
-    out = np.zeros_like(q)
-    shift = full - bits
-    while shift > -bits:
-        out |= (q << shift) if shift >= 0 else (q >> -shift)
-        shift -= bits
-    return out
 
 
 @dataclass
@@ -234,6 +231,10 @@ class TextureStore:
                 raw.glTexSubImage2D(face, level, x, y, w, h, fmt, gl_type, ptr)
         tex.applied.pop("swizzle", None)
 
+    def stored_bits(self, info):
+        """Bits per stored component of an image: 16 for formats wider than 8 bits, else 8."""
+        return 16 if max(INTERNAL_FORMATS[info.internal][1]) > 8 else 8
+
     def read(self, tex, face, level):
         """The stored texels of one image as RGBA floats (depth, height, width, 4), as glGetTexImage
         sees them: luminance and intensity in R with G = B = 0, a missing alpha 1."""
@@ -273,10 +274,11 @@ class TextureStore:
             if tex.applied.get(pname) != value:
                 raw.glTexParameterf(target, pname, value)
                 tex.applied[pname] = value
-        if tex.applied.get("border") != s.border_color:
-            raw.glTexParameterfv(target, c.GL_TEXTURE_BORDER_COLOR, (ctypes.c_float * 4)(*s.border_color))
-            tex.applied["border"] = s.border_color
-        swizzle = BASE_FORMATS[tex.base_format()][1]
+        _comps, swizzle, keep = BASE_FORMATS[tex.base_format()]
+        border = stored_border_color(s.border_color, keep)
+        if tex.applied.get("border") != border:
+            raw.glTexParameterfv(target, c.GL_TEXTURE_BORDER_COLOR, (ctypes.c_float * 4)(*border))
+            tex.applied["border"] = border
         if tex.applied.get("swizzle") != swizzle:
             raw.glTexParameteriv(target, c.GL_TEXTURE_SWIZZLE_RGBA, (ctypes.c_int * 4)(*swizzle))
             tex.applied["swizzle"] = swizzle

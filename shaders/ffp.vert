@@ -42,7 +42,13 @@ out float v_fogcoord;
 #endif
 
 #if PRIM == PRIM_POINTS
-uniform float u_point_size;
+uniform float u_point_size;   // as rasterized (whole pixels)
+uniform vec2 u_viewport_size;
+uniform float u_viewport_margin;   // GL's viewport is this much wider on every side
+#endif
+
+#if PRIM != PRIM_TRIANGLES
+in float a_depth_offset;   // GL_POLYGON_OFFSET_LINE / _POINT of unfilled polygons, in NDC; else 0
 #endif
 
 #if LINE_STIPPLE
@@ -69,6 +75,9 @@ uniform float u_rescale;
 
 void main() {
     gl_Position = u_mvp * a_position;
+#if PRIM != PRIM_TRIANGLES
+    gl_Position.z += a_depth_offset * gl_Position.w;
+#endif
 #if NEEDS_EYE
     vec4 eye = u_modelview * a_position;
 #endif
@@ -119,6 +128,19 @@ void main() {
 //@TEXTURE_MAIN
 #if PRIM == PRIM_POINTS
     gl_PointSize = u_point_size;
+    // GL 1.x's aliased points, as Mesa draws them: clipped by the point itself, then the square
+    // about the pixel centre (odd sizes) or pixel corner (even sizes) nearest it.  The core profile
+    // centres the square on the point, where its pixels tie when the point lies on a pixel's corner
+    // (odd) or centre (even).  GL's viewport is wider by a margin, so that a square moved past the
+    // view's edge (or drawn for a zero-sized viewport) is not clipped away: the view test is here.
+    if (any(greaterThan(abs(gl_Position.xyz), vec3(gl_Position.w)))) {
+        gl_Position = vec4(0.0, 0.0, 2.0, 1.0);   // outside the view volume: clipped
+    } else {
+        vec2 win = (gl_Position.xy / gl_Position.w * 0.5 + 0.5) * u_viewport_size;
+        win = mod(u_point_size, 2.0) == 1.0 ? floor(win) + 0.5 : floor(win + 0.5);
+        vec2 wide = u_viewport_size + 2.0 * u_viewport_margin;
+        gl_Position.xy = ((win + u_viewport_margin) / wide * 2.0 - 1.0) * gl_Position.w;
+    }
 #endif
 #if LINE_STIPPLE
     v_stipple = a_stipple;

@@ -90,17 +90,29 @@ def test_compile_and_execute_nesting_and_call_lists(differential):
     differential(scene)
 
 
-def test_list_redefined_and_deleted(ctx):
-    n = gl.glGenLists(2)
-    assert gl.glIsList(n) == 0
-    gl.glNewList(n, c.GL_COMPILE)
-    gl.glColor3f(1, 0, 0)
-    gl.glEndList()
-    assert gl.glIsList(n) == 1 and gl.glIsList(n + 1) == 0
-    gl.glDeleteLists(n, 2)
-    assert gl.glIsList(n) == 0
-    gl.glCallList(n)          # an undefined list does nothing
-    gl.glCallList(12345)
+def _list_names(g, u):
+    """glIsList over a list's life: generated, compiled (asked inside and after), deleted."""
+    n = g.glGenLists(2)
+    seen = [g.glIsList(n), g.glIsList(n + 1), g.glIsList(n + 2)]
+    g.glNewList(n, g.GL_COMPILE)
+    g.glColor3f(1, 0, 0)
+    g.glEndList()
+    seen += [g.glIsList(n), g.glIsList(n + 1)]
+    g.glNewList(n + 40, g.GL_COMPILE)          # a name glGenLists did not hand out
+    seen.append(g.glIsList(n + 40))
+    g.glEndList()
+    seen.append(g.glIsList(n + 40))
+    g.glDeleteLists(n, 2)
+    seen += [g.glIsList(n), g.glIsList(n + 1)]
+    g.glCallList(n)          # an undefined list does nothing
+    g.glCallList(12345)
+    return seen
+
+
+def test_list_names_generated_redefined_and_deleted(mesa, ctx):
+    _, expected = mesa.render(_list_names, 8, 8)
+    glcompat.make_current(ctx)
+    assert _list_names(gl, None) == expected == [1, 1, 0, 1, 1, 0, 1, 0, 0]
 
 
 LIST_ERRORS = [
@@ -118,6 +130,45 @@ def test_list_errors(ctx, call, err):
     with pytest.raises(glcompat.GLError) as info:
         call()
     assert info.value.err == err
+
+
+def test_bad_vertex_in_a_list_leaves_a_usable_context(differential):
+    """A string vertex raises at the call on both sides (PyOpenGL's ctypes ArgumentError, glcompat's
+    TypeError); a vertex that is an array of two numbers passes glcompat's cheap check and is
+    reported at glEndList, where PyOpenGL would have raised at once.  Either way the list is ended,
+    without the bad primitives, and later calls compile and draw."""
+    import ctypes
+
+    def scene(g, u):
+        ortho(g)
+        n = g.glGenLists(2)
+        g.glNewList(n, g.GL_COMPILE)
+        g.glColor3f(0.9, 0.2, 0.1)
+        g.glBegin(g.GL_TRIANGLES)
+        g.glVertex2f(2.2, 2.3); g.glVertex2f(40.1, 2.4); g.glVertex2f(20.3, 30.2)
+        g.glEnd()
+        g.glTranslatef(10, 20, 0)
+        g.glBegin(g.GL_TRIANGLES)
+        with pytest.raises((TypeError, ctypes.ArgumentError)):
+            g.glVertex2f("x", 0)
+        g.glVertex2f(30, 0); g.glVertex2f(0, 30)
+        g.glEnd()
+        if g is gl:
+            g.glBegin(g.GL_TRIANGLES)
+            g.glVertex2f(np.zeros(2), 0); g.glVertex2f(30, 0); g.glVertex2f(0, 30)
+            g.glEnd()
+            with pytest.raises(TypeError, match="need numbers"):
+                g.glEndList()
+        else:
+            g.glEndList()
+        g.glNewList(n + 1, g.GL_COMPILE)
+        g.glRectf(50, 50, 60, 60)
+        g.glEndList()
+        g.glColor3f(0.1, 0.3, 0.8)
+        g.glRectf(30, 40, 45, 62)
+        g.glCallList(n)
+        g.glCallList(n + 1)
+    differential(scene)
 
 
 def test_quadric_in_a_lit_display_list(differential):

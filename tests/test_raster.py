@@ -101,6 +101,40 @@ def test_point_size(differential, size):
     differential(scene)
 
 
+@pytest.mark.parametrize("offset", [0.0, 0.5, 0.25])
+@pytest.mark.parametrize("size", [1.0, 2.0, 3.0, 4.0])
+def test_points_on_pixel_corners_and_centres(differential, size, offset):
+    """GL 1.x's aliased point is the size x size square about the nearest pixel centre (odd sizes)
+    or pixel corner (even sizes): points at whole (or half) window coordinates light the pixels Mesa
+    lights, where a core-profile sprite's pixels would tie."""
+    def scene(gl, glu):
+        _projection(gl)
+        gl.glPointSize(size)
+        gl.glBegin(gl.GL_POINTS)
+        for i, (x, y) in enumerate(((4, 4), (10, 6), (16, 12), (20, 20), (0, 30), (63, 63))):
+            gl.glColor3f(*COLORS[i])
+            gl.glVertex2f(x + offset, y + offset)
+        gl.glEnd()
+    differential(scene)
+
+
+def test_points_in_a_zero_sized_viewport(differential):
+    """Mesa draws a point at the corner of an empty viewport (whole, when it is wide), nothing of
+    polygons."""
+    def scene(gl, glu):
+        gl.glViewport(5, 7, 0, 0)
+        gl.glBegin(gl.GL_POINTS)
+        gl.glVertex2f(0.3, 0.2)
+        gl.glEnd()
+        gl.glPointSize(3.0)
+        gl.glViewport(20, 30, 0, 10)
+        gl.glBegin(gl.GL_POINTS)
+        gl.glVertex2f(-0.3, 0.5)
+        gl.glEnd()
+        gl.glRectf(-1, -1, 1, 1)
+    differential(scene)
+
+
 @pytest.mark.parametrize("width", [1.0, 1.5, 2.0, 2.5, 3.0, 4.4])
 def test_line_width(differential, width):
     def scene(gl, glu):
@@ -125,6 +159,58 @@ def test_line_stipple(differential, mode, factor, pattern):
         for (x, y), col in zip(RING, COLORS):
             gl.glColor3f(*col)
             gl.glVertex2f(x, y)
+        gl.glEnd()
+    differential(scene)
+
+
+OFF_VIEW_LINES = {   # lines that start, end or pass outside the view
+    "enters": ("GL_LINES", [(-20.3, 10.2), (50.1, 30.4)]),
+    "crosses": ("GL_LINES", [(-20.3, 10.2), (90.1, 50.4), (30.2, -10.1), (34.3, 80.2)]),
+    "strip": ("GL_LINE_STRIP", [(-20.3, 10.2), (30.1, 20.4), (40.2, 80.3), (10.1, 50.2), (-5.3, 90.1), (20.2, 4.3)]),
+    "loop": ("GL_LINE_LOOP", [(-20.3, 10.2), (50.1, 6.4), (70.2, 50.3), (10.1, 50.2)]),
+}
+
+
+@pytest.mark.parametrize("plane", [False, True], ids=["view", "clip_plane"])
+@pytest.mark.parametrize("name", sorted(OFF_VIEW_LINES))
+def test_line_stipple_starts_where_the_line_enters_the_view(differential, name, plane):
+    """Mesa stipples after clipping: the pattern starts at the view's (or a clip plane's) edge, and
+    counts only the visible pixels of the segments before."""
+    mode, points = OFF_VIEW_LINES[name]
+
+    def scene(gl, glu):
+        _projection(gl)
+        if plane:
+            gl.glClipPlane(gl.GL_CLIP_PLANE0, (1, 0.3, 0, -8.5))
+            gl.glEnable(gl.GL_CLIP_PLANE0)
+        gl.glEnable(gl.GL_LINE_STIPPLE)
+        gl.glLineStipple(2, 0x3F07)
+        gl.glBegin(getattr(gl, mode))
+        for (x, y), col in zip(points, COLORS):
+            gl.glColor3f(*col)
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+    differential(scene)
+
+
+@pytest.mark.parametrize("width", [2.0, 3.0, 5.0])
+@pytest.mark.parametrize("factor,pattern", [(1, 0x3333), (2, 0x0F0F), (3, 0x1C47)])
+def test_wide_stippled_lines(differential, width, factor, pattern):
+    """Wide stippled lines: the pattern advances along the major axis and is constant across the
+    width, so each dash is a rectangle as wide as the line (x- and y-major, every direction)."""
+    def scene(gl, glu):
+        _projection(gl)
+        gl.glEnable(gl.GL_LINE_STIPPLE)
+        gl.glLineStipple(factor, pattern)
+        gl.glLineWidth(width)
+        gl.glBegin(gl.GL_LINE_LOOP)
+        for (x, y), col in zip(RING, COLORS):
+            gl.glColor3f(*col)
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+        gl.glBegin(gl.GL_LINES)
+        gl.glVertex2f(14.3, 20.2); gl.glVertex2f(50.1, 44.4)
+        gl.glVertex2f(40.2, 12.3); gl.glVertex2f(24.1, 52.2)
         gl.glEnd()
     differential(scene)
 
@@ -169,6 +255,81 @@ def test_polygon_mode_per_face(differential, front, back, cull):
     differential(scene)
 
 
+@pytest.mark.parametrize("mode", ["GL_LINE", "GL_POINT"])
+def test_unfilled_polygons_all_culled_draw_nothing(differential, mode):
+    def scene(gl, glu):
+        _projection(gl)
+        gl.glPolygonMode(gl.GL_FRONT, getattr(gl, mode))
+        gl.glEnable(gl.GL_CULL_FACE)
+        gl.glCullFace(gl.GL_FRONT)
+        gl.glBegin(gl.GL_TRIANGLES)       # counter-clockwise: front, culled; the batch is empty
+        gl.glColor3f(1, 0, 0)
+        gl.glVertex2f(4.2, 4.3); gl.glVertex2f(50.1, 6.2); gl.glVertex2f(30.3, 50.4)
+        gl.glEnd()
+        gl.glDisable(gl.GL_CULL_FACE)     # flushes the culled triangle
+        _quad(gl, 40.2, 40.3, 60.1, 60.2, color=(0, 1, 0))    # drawn, outlined
+    differential(scene)
+
+
+def test_cull_and_offset_hold_for_polygons_after_lines_in_one_batch(differential):
+    """A line between two polygons of one batch turns culling and polygon offset off for itself
+    only: the back-facing quad after it is culled, the offset quad after it is pulled forward."""
+    def scene(gl, glu):
+        _projection(gl)
+        gl.glEnable(gl.GL_CULL_FACE)
+        _quad(gl, 4.2, 4.3, 10.1, 10.2, color=(1, 0, 0))         # front: drawn
+        gl.glColor3f(0, 1, 0)
+        gl.glBegin(gl.GL_LINES)
+        gl.glVertex2f(2.2, 20.3); gl.glVertex2f(60.1, 22.4)
+        gl.glEnd()
+        gl.glBegin(gl.GL_QUADS)                                   # back: culled
+        gl.glColor3f(0, 0, 1)
+        gl.glVertex2f(4.2, 30.1); gl.glVertex2f(4.3, 62.2); gl.glVertex2f(60.1, 62.3); gl.glVertex2f(60.1, 30.3)
+        gl.glEnd()
+    lit = [int(image.any(axis=2).sum()) for image in differential(scene)[:2]]
+    assert lit[0] == lit[1]
+
+    def offset_scene(gl, glu):
+        _projection(gl)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        _quad(gl, 4.2, 4.3, 60.1, 60.2, z=0.25, color=(1, 0, 0))
+        gl.glEnable(gl.GL_POLYGON_OFFSET_FILL)
+        gl.glPolygonOffset(0.0, -4.0)
+        _quad(gl, 8.2, 8.3, 30.1, 30.2, z=0.25, color=(0, 0, 1))  # pulled forward: in front
+        gl.glColor3f(0, 1, 0)
+        gl.glBegin(gl.GL_LINES)
+        gl.glVertex2f(2.2, 40.3); gl.glVertex2f(60.1, 42.4)
+        gl.glEnd()
+        _quad(gl, 34.2, 8.3, 56.1, 30.2, z=0.25, color=(0, 0, 1))  # pulled forward too
+    got, expected, *_ = differential(offset_scene)
+    blue = [int((image[..., 2] > 200).sum()) for image in (got, expected)]
+    assert blue[0] == blue[1] > 2 * 21 * 21
+
+
+@pytest.mark.parametrize("plane", [False, True], ids=["view", "clip_plane"])
+@pytest.mark.parametrize("prim", ["GL_TRIANGLES", "GL_QUADS", "GL_POLYGON"])
+def test_point_mode_polygons_are_clipped_first(differential, prim, plane):
+    """GL_POINT draws the vertices of the clipped polygon: Mesa adds a point where an edge comes
+    back into the view (and, for a user clip plane, where one leaves it too)."""
+    points = {"GL_TRIANGLES": [(-10.3, 5.2), (40.1, 4.3), (30.2, 70.4), (50.3, 50.1), (70.2, 60.3), (40.1, 80.2)],
+              "GL_QUADS": [(-10.3, -5.2), (50.1, 4.3), (70.2, 40.4), (10.2, 75.3)],
+              "GL_POLYGON": [(-10.3, 20.2), (20.1, -8.3), (50.2, 6.4), (75.1, 30.2), (40.3, 58.1), (8.2, 70.3)]}[prim]
+
+    def scene(gl, glu):
+        _projection(gl)
+        if plane:
+            gl.glClipPlane(gl.GL_CLIP_PLANE0, (-1, 0.2, 0, 45.5))
+            gl.glEnable(gl.GL_CLIP_PLANE0)
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_POINT)
+        gl.glPointSize(3.0)
+        gl.glBegin(getattr(gl, prim))
+        for (x, y), col in zip(points, COLORS):
+            gl.glColor3f(*col)
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+    differential(scene)
+
+
 def test_stippled_polygon_outline(differential):
     def scene(gl, glu):
         _projection(gl)
@@ -186,6 +347,50 @@ def test_stippled_polygon_outline(differential):
         gl.glEnd()
     *_, stats = differential(scene)
     assert stats["draw_calls"] == 1
+
+
+SEVERAL_POLYGONS = {   # one glBegin each, several polygons in it
+    "GL_QUADS": [(4.3, 4.2), (27.1, 4.4), (29.3, 28.2), (4.4, 25.1), (34.3, 34.2), (60.1, 36.4), (58.3, 60.2),
+                 (36.4, 58.1)],
+    "GL_QUAD_STRIP": [(4.3, 4.2), (4.4, 30.1), (20.1, 4.4), (21.3, 30.2), (40.3, 4.1), (38.2, 30.3), (60.1, 4.2),
+                      (59.2, 30.4)],
+    "GL_TRIANGLES": [(4.3, 4.2), (30.1, 4.4), (4.4, 30.1), (34.3, 34.2), (60.1, 34.4), (34.4, 60.1)],
+    "GL_TRIANGLE_STRIP": [(4.3, 4.2), (4.4, 30.1), (20.1, 4.4), (20.3, 30.2), (40.3, 4.1), (40.2, 30.3)],
+    "GL_TRIANGLE_FAN": [(32.3, 32.2), (60.1, 34.4), (50.4, 60.1), (10.3, 50.2), (6.1, 10.4), (40.2, 3.3)],
+}
+
+
+def _stippled_outlines(gl, prim, points, back=None, cull=False):
+    _projection(gl)
+    gl.glPolygonMode(gl.GL_FRONT, gl.GL_LINE)
+    gl.glPolygonMode(gl.GL_BACK, getattr(gl, back or "GL_LINE"))
+    if cull:
+        gl.glEnable(gl.GL_CULL_FACE)
+    gl.glEnable(gl.GL_LINE_STIPPLE)
+    gl.glLineStipple(1, 0x0F0F)
+    gl.glBegin(getattr(gl, prim))
+    for i, (x, y) in enumerate(points):
+        gl.glColor3f(*COLORS[i % len(COLORS)])
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+
+
+@pytest.mark.parametrize("back", ["GL_LINE", "GL_FILL"])
+@pytest.mark.parametrize("prim", sorted(SEVERAL_POLYGONS))
+def test_stippled_outlines_of_several_polygons_in_one_begin(differential, prim, back):
+    """Mesa's decomposition restarts the stipple at every triangle of triangles, strips and fans and
+    at every quad (of a polygon only at its first triangle); a filled triangle restarts it too."""
+    differential(lambda gl, glu: _stippled_outlines(gl, prim, SEVERAL_POLYGONS[prim], back))
+
+
+@pytest.mark.parametrize("prim", ["GL_TRIANGLES", "GL_QUADS"])
+def test_stipple_restart_of_a_culled_polygon_is_lost(differential, prim):
+    """The first polygon faces back and is culled: its restart never reaches Mesa's stipple stage,
+    so the next polygon's own restart is the first."""
+    points = SEVERAL_POLYGONS[prim]
+    n = 3 if prim == "GL_TRIANGLES" else 4
+    points = points[:n][::-1] + points[n:] + [(x + 3.1, y - 30.2) for x, y in points[n:]]   # 3 polygons
+    differential(lambda gl, glu: _stippled_outlines(gl, prim, points, cull=True))
 
 
 def test_viewport_and_perspective(differential):

@@ -165,6 +165,23 @@ def _minified(g, u):
     g.glEnd()
 
 
+@pytest.mark.parametrize("filt", ["GL_NEAREST_MIPMAP_NEAREST", "GL_LINEAR_MIPMAP_LINEAR", "GL_LINEAR"])
+def test_clamp_takes_the_level_of_detail_before_clamping(differential, filt):
+    """GL_CLAMP with coordinates -8..9 on a 16x16 mip chain: the clamped corners are minified as
+    much as the rest (Mesa samples level 2 there, a level from the clamped, constant coordinate
+    would be 0), and GL_LINEAR (no mipmaps) picks the minification filter the same way."""
+    def scene(g, u):
+        ortho(g)
+        _mip_texture(g)
+        g.glTexParameteri(g.GL_TEXTURE_2D, g.GL_TEXTURE_MIN_FILTER, getattr(g, filt))
+        g.glTexParameteri(g.GL_TEXTURE_2D, g.GL_TEXTURE_MAG_FILTER, g.GL_NEAREST)
+        for wrap in (g.GL_TEXTURE_WRAP_S, g.GL_TEXTURE_WRAP_T):
+            g.glTexParameteri(g.GL_TEXTURE_2D, wrap, g.GL_CLAMP)
+        g.glEnable(g.GL_TEXTURE_2D)
+        textured_quad(g, x0=0.3, y0=0.2, x1=63.7, y1=63.6, s=(-8.0, 9.0), t=(-8.0, 9.0), color=(1, 1, 1, 1))
+    differential(scene)
+
+
 MIN_FILTERS = ["GL_NEAREST", "GL_LINEAR", "GL_NEAREST_MIPMAP_NEAREST", "GL_LINEAR_MIPMAP_NEAREST",
                "GL_NEAREST_MIPMAP_LINEAR", "GL_LINEAR_MIPMAP_LINEAR"]
 
@@ -220,6 +237,28 @@ def test_wrap_modes(differential, wrap, filt):
         g.glEnable(g.GL_TEXTURE_2D)
         textured_quad(g, s=(-1.3, 2.2), t=(-0.7, 1.9), color=(1, 1, 1, 1))
     differential(scene)
+
+
+@pytest.mark.parametrize("internal", BASES)
+def test_border_colour_per_base_format(differential, internal):
+    """The border colour seen through each base format: an ALPHA texture's border is (0, 0, 0, A),
+    a LUMINANCE_ALPHA one's (R, R, R, A), ..., alpha written to the framebuffer (GL_REPLACE)."""
+    def scene(g, u):
+        ortho(g)
+        image = texels(4, 4, 4, seed=9)
+        tex = g.glGenTextures(1)
+        g.glBindTexture(g.GL_TEXTURE_2D, tex)
+        g.glTexParameteri(g.GL_TEXTURE_2D, g.GL_TEXTURE_MIN_FILTER, g.GL_NEAREST)
+        g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 1)
+        g.glTexImage2D(g.GL_TEXTURE_2D, 0, getattr(g, internal), 4, 4, 0, g.GL_RGBA, g.GL_UNSIGNED_BYTE, image)
+        for wrap in (g.GL_TEXTURE_WRAP_S, g.GL_TEXTURE_WRAP_T):
+            g.glTexParameteri(g.GL_TEXTURE_2D, wrap, g.GL_CLAMP_TO_BORDER)
+        g.glTexParameterfv(g.GL_TEXTURE_2D, g.GL_TEXTURE_BORDER_COLOR, (0.2, 0.9, 0.5, 0.3))
+        g.glTexEnvi(g.GL_TEXTURE_ENV, g.GL_TEXTURE_ENV_MODE, g.GL_REPLACE)
+        g.glEnable(g.GL_TEXTURE_2D)
+        textured_quad(g, s=(-1.3, 2.2), t=(-0.7, 1.9), color=(0.6, 0.4, 0.8, 0.7))
+    got, expected, *_ = differential(scene)
+    assert (got[53, 10] == expected[53, 10]).all()     # s and t below 0: the border
 
 
 @pytest.mark.parametrize("mag", ["GL_NEAREST", "GL_LINEAR"])
@@ -300,6 +339,94 @@ def test_get_tex_image_matches_mesa(mesa, ctx):
         assert got[key] == value, (key, got[key], value)
 
 
+# --- GL 1.2 packed pixel types ------------------------------------------------------------------------
+
+PACKED = {  # type -> (element dtype, the formats it goes with)
+    "GL_UNSIGNED_BYTE_3_3_2": (np.uint8, ("GL_RGB",)), "GL_UNSIGNED_BYTE_2_3_3_REV": (np.uint8, ("GL_RGB",)),
+    "GL_UNSIGNED_SHORT_5_6_5": (np.uint16, ("GL_RGB",)), "GL_UNSIGNED_SHORT_5_6_5_REV": (np.uint16, ("GL_RGB",)),
+    "GL_UNSIGNED_SHORT_4_4_4_4": (np.uint16, ("GL_RGBA", "GL_BGRA")),
+    "GL_UNSIGNED_SHORT_4_4_4_4_REV": (np.uint16, ("GL_RGBA", "GL_BGRA")),
+    "GL_UNSIGNED_SHORT_5_5_5_1": (np.uint16, ("GL_RGBA", "GL_BGRA")),
+    "GL_UNSIGNED_SHORT_1_5_5_5_REV": (np.uint16, ("GL_RGBA", "GL_BGRA")),
+    "GL_UNSIGNED_INT_8_8_8_8": (np.uint32, ("GL_RGBA", "GL_BGRA")),
+    "GL_UNSIGNED_INT_8_8_8_8_REV": (np.uint32, ("GL_RGBA", "GL_BGRA")),
+    "GL_UNSIGNED_INT_10_10_10_2": (np.uint32, ("GL_RGBA", "GL_BGRA")),
+    "GL_UNSIGNED_INT_2_10_10_10_REV": (np.uint32, ("GL_RGBA", "GL_BGRA")),
+}
+
+
+def _packed_pixels(dtype, w, h, seed):
+    rng = np.random.default_rng(seed)
+    return rng.integers(0, np.iinfo(dtype).max, size=(h, w), dtype=dtype, endpoint=True)
+
+
+@pytest.mark.parametrize("gl_type", sorted(PACKED))
+def test_packed_type_texture_upload(differential, gl_type):
+    """Each packed type in each format it goes with, as a whole image and as a sub-image."""
+    dtype, formats = PACKED[gl_type]
+
+    def scene(g, u):
+        ortho(g)
+        g.glEnable(g.GL_TEXTURE_2D)
+        g.glTexEnvi(g.GL_TEXTURE_ENV, g.GL_TEXTURE_ENV_MODE, g.GL_REPLACE)
+        for i, fmt in enumerate(formats):
+            make_texture(g, _packed_pixels(dtype, 4, 4, seed=i), internal=g.GL_RGBA, fmt=getattr(g, fmt),
+                         gl_type=getattr(g, gl_type))
+            g.glTexSubImage2D(g.GL_TEXTURE_2D, 0, 1, 2, 3, 2, getattr(g, fmt), getattr(g, gl_type),
+                              _packed_pixels(dtype, 3, 2, seed=10 + i))
+            textured_quad(g, x0=2.3 + 31 * i, x1=29.7 + 31 * i)
+    differential(scene, tol=0)   # exact: both widen 5 bits to 8 by repeating them (11100 -> 11100111)
+
+
+def _read_back_packed(g, u):
+    """An 8-bit texture and framebuffer read back in every packed type and format."""
+    tex = make_texture(g, texels(3, 2, 4, seed=31))
+    g.glClearColor(0.2, 0.5, 0.75, 0.3)
+    g.glClear(g.GL_COLOR_BUFFER_BIT)
+    g.glColor4f(0.9, 0.1, 0.35, 0.6)
+    g.glRectf(-1, -1, 0, 0)
+    out = {}
+    for gl_type, (_, formats) in PACKED.items():
+        for fmt in formats:
+            g.glBindTexture(g.GL_TEXTURE_2D, tex)
+            out["tex", gl_type, fmt] = g.glGetTexImage(g.GL_TEXTURE_2D, 0, getattr(g, fmt), getattr(g, gl_type))
+            if fmt != "GL_BGRA":   # glcompat reads GL_RGB and GL_RGBA back from the framebuffer
+                out["read", gl_type, fmt] = g.glReadPixels(30, 30, 3, 2, getattr(g, fmt), getattr(g, gl_type))
+    return out
+
+
+def test_packed_types_read_back_as_mesa(mesa, ctx):
+    _, expected = mesa.render(_read_back_packed, 64, 64)
+    glcompat.make_current(ctx)
+    got = _read_back_packed(gl, None)
+    for key, value in expected.items():
+        assert got[key].dtype == value.dtype and got[key].shape == value.shape, key
+        np.testing.assert_array_equal(got[key], value, err_msg=str(key))
+
+
+def _packed_errors(g, u):
+    """The error of each packed type with each format (0: accepted)."""
+    tex = g.glGenTextures(1)
+    g.glBindTexture(g.GL_TEXTURE_2D, tex)
+    g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 1)
+    out = {}
+    for gl_type in PACKED:
+        for fmt in ("GL_RGB", "GL_BGR", "GL_RGBA", "GL_BGRA", "GL_LUMINANCE", "GL_ALPHA", "GL_LUMINANCE_ALPHA"):
+            try:
+                g.glTexImage2D(g.GL_TEXTURE_2D, 0, g.GL_RGBA, 2, 2, 0, getattr(g, fmt), getattr(g, gl_type), bytes(16))
+                out[gl_type, fmt] = 0
+            except Exception as error:   # PyOpenGL's GLError or glcompat's
+                out[gl_type, fmt] = error.err
+    return out
+
+
+def test_packed_type_format_errors_match_mesa(mesa, ctx):
+    _, expected = mesa.render(_packed_errors, 8, 8)
+    glcompat.make_current(ctx)
+    assert _packed_errors(gl, None) == expected
+    assert set(expected.values()) == {0, c.GL_INVALID_OPERATION}
+
+
 # --- multitexture and COMBINE -------------------------------------------------------------------------
 
 def _two_units(g, env1):
@@ -346,6 +473,8 @@ COMBINES = {
     "subtract": _combine("GL_SUBTRACT", "GL_SUBTRACT"),
     "dot3_rgb": _combine("GL_DOT3_RGB"),
     "dot3_rgba": _combine("GL_DOT3_RGBA"),
+    "dot3_rgba_scaled": _combine("GL_DOT3_RGBA", scale=2.0, ascale=1.0),   # alpha takes ALPHA_SCALE
+    "dot3_rgba_alpha_scaled": _combine("GL_DOT3_RGBA", scale=1.0, ascale=4.0),
     "operands": _combine("GL_INTERPOLATE", operands=("GL_ONE_MINUS_SRC_COLOR", "GL_SRC_ALPHA", "GL_ONE_MINUS_SRC_ALPHA")),
     "primary_and_constant": _combine("GL_MODULATE", sources=("GL_PRIMARY_COLOR", "GL_CONSTANT", "GL_TEXTURE")),
     "crossbar": _combine("GL_MODULATE", sources=("GL_TEXTURE0", "GL_TEXTURE1", "GL_PREVIOUS")),
@@ -551,6 +680,26 @@ def test_large_repeat_coordinates_keep_their_fraction(mesa, ctx):
     print(f"pixels off the near-origin image: glcompat {(ours_err > 1).mean():.4f}, Mesa {(mesa_err > 1).mean():.4f}")
     assert (ours_err > 1).mean() < 0.001
     assert (mesa_err > 1).mean() > 0.1   # so the case is hard: float32 alone loses it
+
+
+def test_unpadded_rows_get_the_unpack_alignment_advice(differential):
+    """A (2, 2, 3) uint8 array has 6-byte rows; at the default GL_UNPACK_ALIGNMENT of 4 GL reads
+    8-byte rows, 14 bytes in all (Mesa reads past the array's end without a word).  glcompat says
+    so, and what to set; with it set, the image draws as on Mesa."""
+    image = texels(2, 2, 3, seed=41)
+    with glcompat.create_context(8, 8):
+        gl.glBindTexture(c.GL_TEXTURE_2D, gl.glGenTextures(1))
+        with pytest.raises(glcompat.GLError, match=r"rows are padded to GL_UNPACK_ALIGNMENT 4 .*"
+                                                   r"glPixelStorei\(GL_UNPACK_ALIGNMENT, 1\)") as info:
+            gl.glTexImage2D(c.GL_TEXTURE_2D, 0, c.GL_RGB, 2, 2, 0, c.GL_RGB, c.GL_UNSIGNED_BYTE, image)
+        assert info.value.err == c.GL_INVALID_VALUE and "(2, 2, 3)" not in info.value.message
+
+    def scene(g, u):
+        ortho(g)
+        make_texture(g, image)   # sets GL_UNPACK_ALIGNMENT 1
+        g.glEnable(g.GL_TEXTURE_2D)
+        textured_quad(g, color=(1, 1, 1, 1))
+    differential(scene)
 
 
 def test_image_data_size_is_checked(ctx):

@@ -165,9 +165,7 @@ def _check_image(ctx, name, dims, target, level, internal, width, height, depth,
     if fmt not in px.FORMAT_LAYOUT:
         record(ctx, c.GL_INVALID_ENUM, name, f"format {enum_name(fmt)} is not a pixel format glcompat reads")
         return False
-    if gl_type not in px.TYPE_DTYPES:
-        record(ctx, c.GL_INVALID_ENUM, name, f"type {enum_name(gl_type)} is not one of GL_UNSIGNED_BYTE, GL_BYTE, "
-               "GL_UNSIGNED_SHORT, GL_SHORT, GL_UNSIGNED_INT, GL_INT, GL_FLOAT")
+    if not _pixel_type_fits(ctx, name, fmt, gl_type):
         return False
     limit = MAX_SIZES[_object_target(target)]
     if border not in (0, 1):
@@ -186,6 +184,39 @@ def _check_image(ctx, name, dims, target, level, internal, width, height, depth,
     return True
 
 
+def _pixel_type_fits(ctx, name, fmt, gl_type):
+    """Is ``gl_type`` a pixel type (else GL_INVALID_ENUM) that goes with ``fmt`` (else, for a packed
+    type, GL_INVALID_OPERATION)?"""
+    if gl_type not in px.PIXEL_TYPES:
+        record(ctx, c.GL_INVALID_ENUM, name, f"type {enum_name(gl_type)} is not one of GL_UNSIGNED_BYTE, GL_BYTE, "
+               "GL_UNSIGNED_SHORT, GL_SHORT, GL_UNSIGNED_INT, GL_INT, GL_FLOAT or a GL 1.2 packed type")
+        return False
+    mismatch = px.packed_format_mismatch(fmt, gl_type)
+    if mismatch:
+        record(ctx, c.GL_INVALID_OPERATION, name, mismatch)
+        return False
+    return True
+
+
+def _size_hint(unpack, size, width, height, depth, fmt, gl_type):
+    """What to change when ``size`` bytes are too few: the unpack alignment, where the data would
+    fit tightly packed rows (a numpy array of the image's shape does), else the data's shape."""
+    tight = unpack.copy()
+    tight.alignment = 1
+    row, *_ = px.layout(unpack, width, height, depth, fmt, gl_type)
+    tight_row, *_, tight_needed = px.layout(tight, width, height, depth, fmt, gl_type)
+    if row != tight_row and size >= tight_needed:
+        return (f"rows are padded to GL_UNPACK_ALIGNMENT {unpack.alignment} ({tight_row} bytes of pixels, "
+                f"{row} a row), and the data holds tightly packed rows: call "
+                f"glPixelStorei(GL_UNPACK_ALIGNMENT, 1) before the upload")
+    comps = () if gl_type in px.PACKED_TYPES else (px.FORMAT_LAYOUT[fmt][0],)
+    shape = ((height, width) if depth == 1 else (depth, height, width)) + comps
+    if row != tight_row:
+        return (f"an array of shape {shape} holds it once glPixelStorei(GL_UNPACK_ALIGNMENT, 1) stops "
+                f"the padding of rows to {unpack.alignment} bytes")
+    return f"an array of shape {shape} holds it"
+
+
 def _client_rgba(ctx, name, data, width, height, depth, fmt, gl_type):
     """The client's image as RGBA floats (depth, height, width, 4), or None after an error."""
     if data is None:
@@ -193,13 +224,11 @@ def _client_rgba(ctx, name, data, width, height, depth, fmt, gl_type):
     raw = px.as_bytes(data, gl_type)
     *_, needed = px.layout(ctx.unpack, width, height, depth, fmt, gl_type)
     if len(raw) < needed:
-        comps = px.FORMAT_LAYOUT[fmt][0]
-        shape = (height, width, comps) if depth == 1 else (depth, height, width, comps)
         record(ctx, c.GL_INVALID_VALUE, name,
                f"the data holds {len(raw)} bytes, but a {width} x {height}"
                f"{f' x {depth}' if depth > 1 else ''} {enum_name(fmt).split(' ')[0]} image of "
-               f"{enum_name(gl_type).split(' ')[0]} needs {needed} bytes (with GL_UNPACK_ALIGNMENT "
-               f"{ctx.unpack.alignment}); an array of shape {shape} would be right")
+               f"{enum_name(gl_type).split(' ')[0]} needs {needed} bytes; "
+               + _size_hint(ctx.unpack, len(raw), width, height, depth, fmt, gl_type))
         return None
     components = px.unpack_image(raw, ctx.unpack, width, height, depth, fmt, gl_type)
     return px.to_rgba(px.to_float(components, gl_type), fmt)
@@ -248,8 +277,10 @@ def tex_sub_image(name, dims, target, level, offset, size, fmt, gl_type, data):
         return
     if target not in _IMAGE_TARGETS[dims]:
         return record(ctx, c.GL_INVALID_ENUM, name, f"target {enum_name(target)} is not a {dims}D image target")
-    if fmt not in px.FORMAT_LAYOUT or gl_type not in px.TYPE_DTYPES:
-        return record(ctx, c.GL_INVALID_ENUM, name, f"format {enum_name(fmt)} / type {enum_name(gl_type)} not accepted")
+    if fmt not in px.FORMAT_LAYOUT:
+        return record(ctx, c.GL_INVALID_ENUM, name, f"format {enum_name(fmt)} is not a pixel format glcompat reads")
+    if not _pixel_type_fits(ctx, name, fmt, gl_type):
+        return
     tex = bound(ctx, _object_target(target))
     info = tex.levels.get((target, int(level)))
     if info is None:
@@ -320,6 +351,9 @@ def glCopyTexSubImage2D(target, level, xoffset, yoffset, x, y, width, height):
     info = tex.levels.get((target, int(level)))
     if info is None:
         return record(ctx, c.GL_INVALID_OPERATION, "glCopyTexSubImage2D", f"level {level} has no image")
+    xoffset, yoffset, width, height = (int(v) for v in (xoffset, yoffset, width, height))
+    if width < 0 or height < 0:
+        return record(ctx, c.GL_INVALID_VALUE, "glCopyTexSubImage2D", f"width and height must be >= 0, got {width} x {height}")
     if xoffset < 0 or yoffset < 0 or xoffset + width > info.width or yoffset + height > info.height:
         return record(ctx, c.GL_INVALID_VALUE, "glCopyTexSubImage2D", "the region leaves the texture image")
     if width and height:
@@ -334,13 +368,22 @@ def glGetTexImage(target, level, format, type, outputType=None):
         return None
     tex = bound(ctx, _object_target(target))
     info = tex.levels.get((target, int(level)))
-    if format not in px.FORMAT_LAYOUT or type not in px.TYPE_DTYPES:
-        return record(ctx, c.GL_INVALID_ENUM, "glGetTexImage", f"format {enum_name(format)} / type {enum_name(type)}")
+    if format not in px.FORMAT_LAYOUT:
+        return record(ctx, c.GL_INVALID_ENUM, "glGetTexImage", f"format {enum_name(format)} is not a pixel format")
+    if not _pixel_type_fits(ctx, "glGetTexImage", format, type):
+        return None
     if info is None:
-        return b"" if type == c.GL_UNSIGNED_BYTE else np.zeros(0, px.TYPE_DTYPES[type])
+        return b"" if type == c.GL_UNSIGNED_BYTE else np.zeros(0, px.element_dtype(type))
     rgba = ctx.textures.read(tex, target, int(level))
-    out = px.from_rgba(rgba, format, type)
-    return out.tobytes() if type == c.GL_UNSIGNED_BYTE else out
+    out = px.from_rgba(rgba, format, type, ctx.textures.stored_bits(info))
+    if type == c.GL_UNSIGNED_BYTE:
+        return out.tobytes()
+    # PyOpenGL's shape: width, height, depth as far as the target has them, then the components
+    # where there are several (none for a packed type)
+    dims = next(d for d, targets in _IMAGE_TARGETS.items() if target in targets)
+    sizes = (info.width, info.height, info.depth)[:dims]
+    comps = 1 if type in px.PACKED_TYPES else len(px.READ_CHANNELS[format])
+    return out.reshape(sizes + ((comps,) if comps > 1 else ()))
 
 
 # --- parameters and mipmaps ---------------------------------------------------------------------------

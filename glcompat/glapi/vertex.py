@@ -23,7 +23,7 @@ from .. import context as _context
 from ..assembly import INDEPENDENT_SIZE, MIN_VERTICES
 from ..errors import ContextError, raise_pending, record
 from ..state import MAX_TEXTURE_UNITS
-from .common import texture_unit
+from .common import real, texture_unit
 
 BASE_FLOATS = 12          # position, colour, normal and fog coordinate
 _DEFAULT_TEX = (0.0, 0.0, 0.0, 1.0)
@@ -386,17 +386,10 @@ def _signed(bits):
     return lambda v: (2.0 * v + 1.0) * scale
 
 
-def _number(v):
-    """float(v) for numbers only: PyOpenGL takes no strings, so neither does glcompat."""
-    if isinstance(v, (str, bytes)) or v is None:
-        raise TypeError(f"expected a number, got {v!r} ({type(v).__name__})")
-    return float(v)
-
-
 COLOR_CONVERSIONS = {"b": _signed(8), "s": _signed(16), "i": _signed(32), "ub": _unsigned(8),
-                     "us": _unsigned(16), "ui": _unsigned(32), "f": _number, "d": _number}
-COORD_CONVERSIONS = {"s": _number, "i": _number, "f": _number, "d": _number}
-NORMAL_CONVERSIONS = {"b": _signed(8), "s": _signed(16), "i": _signed(32), "f": _number, "d": _number}
+                     "us": _unsigned(16), "ui": _unsigned(32), "f": real, "d": real}
+COORD_CONVERSIONS = {"s": real, "i": real, "f": real, "d": real}   # real: no numeric strings
+NORMAL_CONVERSIONS = {"b": _signed(8), "s": _signed(16), "i": _signed(32), "f": real, "d": real}
 
 
 def _set_color(im, rgba):
@@ -492,7 +485,7 @@ def _families():
     for suffix in ("f", "d"):
         for vector in (False, True):
             made[f"glFogCoord{suffix}{'v' if vector else ''}"] = _make(
-                f"glFogCoord{suffix}", 1, _number, (), _set_fog, vector, 4)
+                f"glFogCoord{suffix}", 1, real, (), _set_fog, vector, 4)
     for suffix, conv in NORMAL_CONVERSIONS.items():
         for vector in (False, True):
             made[f"glNormal3{suffix}{'v' if vector else ''}"] = _make(
@@ -522,7 +515,7 @@ def _rect(name, conv):
 
 
 for _suffix in COORD_CONVERSIONS:
-    globals()[f"glRect{_suffix}"] = _rect(f"glRect{_suffix}", float)
-    globals()[f"glRect{_suffix}v"] = _rect(f"glRect{_suffix}v", float)
+    globals()[f"glRect{_suffix}"] = _rect(f"glRect{_suffix}", real)
+    globals()[f"glRect{_suffix}v"] = _rect(f"glRect{_suffix}v", real)
 
 __all__ = [name for name in globals() if name.startswith("gl")]
