@@ -208,7 +208,7 @@ class Context:
         raw.glBlitFramebuffer(0, 0, self.width, self.height, 0, 0, self.width, self.height,
                               c.GL_DEPTH_BUFFER_BIT | c.GL_STENCIL_BUFFER_BIT, c.GL_NEAREST)
         self.bind_framebuffer()
-        self.renderer.forget_applied(c.GL_SCISSOR_TEST)
+        self.renderer.applier.forget(c.GL_SCISSOR_TEST)
         return tex
 
     @property

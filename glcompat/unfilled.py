@@ -10,10 +10,23 @@ Polygon offset (GL_POLYGON_OFFSET_LINE / _POINT) is Mesa's too: a depth shift pe
 window-space slope, added to each of its vertices and clamped to [0, 1]; the core profile only offsets
 filled triangles, so the outlines and vertices carry the shift themselves.
 """
+from typing import NamedTuple, Optional
+
 import numpy as np
 
 from . import constants as c
 from .assembly import indices
+
+
+class UnfilledRun(NamedTuple):
+    """Consecutive triangles of one polygon mode (and, split by face, one face), as GL draws them."""
+    mode: int                      # GL_FILL (triangles), GL_LINE (segment ends) or GL_POINT (points)
+    front: Optional[bool]          # the face, when runs are split by face; else None
+    indices: np.ndarray            # vertex indices (for clipped points: their first source vertex)
+    provoking: np.ndarray          # the provoking vertex of each index's polygon (flat shading)
+    restart: Optional[np.ndarray]  # GL_LINE: where the stipple counter restarts, per segment
+    shift: Optional[np.ndarray]    # GL_POLYGON_OFFSET_LINE / _POINT: window depth shift per index
+    blend: Optional[tuple]         # clipped GL_POINT: (source vertices (m, 3), weights (m, 3))
 
 # Edge flags (edge k runs from triangle vertex k to vertex k+1) of each triangle of a decomposition.
 _QUAD_FLAGS = np.array([[1, 0, 1], [1, 1, 0]], bool)        # (0,1,3) (1,2,3)
@@ -69,9 +82,8 @@ _OFFSET_CAPS = {c.GL_LINE: c.GL_POLYGON_OFFSET_LINE, c.GL_POINT: c.GL_POLYGON_OF
 
 
 def unfilled(ranges, window, state, split_faces, clip=None):
-    """The fill-class ranges in the polygon mode of each triangle's face, as a list of runs in Mesa's
-    order: (mode, front-facing or None, vertex indices, provoking vertex of each index's polygon,
-    where the stipple counter restarts, window-space depth shift of each index or None).  A run is a
+    """The fill-class ranges in the polygon mode of each triangle's face, as UnfilledRuns in Mesa's
+    order.  A run is a
     stretch of consecutive triangles drawn alike: triangles for GL_FILL, segment ends for GL_LINE,
     points for GL_POINT.  With ``split_faces`` (two-sided lighting colours an outline by its face) a
     run also keeps to one face.  ``window`` holds each vertex's window x, y and depth.
@@ -108,7 +120,7 @@ def unfilled(ranges, window, state, split_faces, clip=None):
                 offset = triangle_depth_offsets(tris[lo:hi], window, state.polygon)[owner]
                 z = window[idx, 2] if blend is None else (window[blend[0], 2] * blend[1]).sum(axis=1)
                 shift = np.clip(z + offset, 0.0, 1.0) - z
-            runs.append((m, bool(front[lo]) if split_faces else None, idx, prov, restart, shift, blend))
+            runs.append(UnfilledRun(m, bool(front[lo]) if split_faces else None, idx, prov, restart, shift, blend))
     return runs
 
 

@@ -15,7 +15,7 @@ import numpy as np
 from .. import constants as c
 from .. import context as _context
 from ..errors import record
-from ..renderer import Batch, Geometry, _as_vertices
+from ..batch import Batch, Geometry, as_vertices
 from . import vertex
 from .common import NOTHING, changing, enum_name
 
@@ -42,7 +42,7 @@ class DisplayList:
         b = self.batch
         try:
             if b.ranges:
-                self.add_geometry(_as_vertices(b.data, vertex.BASE_FLOATS + 4 * b.units), [list(r) for r in b.ranges])
+                self.add_geometry(as_vertices(b.data, vertex.BASE_FLOATS + 4 * b.units), [list(r) for r in b.ranges])
         finally:
             b.clear()
 

@@ -87,7 +87,7 @@ def glClear(mask):
                       f"mask may hold only COLOR, DEPTH, STENCIL and ACCUM buffer bits; got 0x{mask:X}")
     s, raw = ctx.state, ctx.raw
     ctx.activate()
-    ctx.renderer.apply_clear_state()
+    ctx.renderer.applier.apply_clear_state()
     raw.glClearColor(*s.color.clear)
     raw.glClearDepth(s.depth.clear)
     raw.glClearStencil(s.stencil.clear)

@@ -1,0 +1,235 @@
+"""The state applier: what the fixed-function state means for one draw, given to GL -- uniforms of
+the program the key chose, texture bindings, and the raw GL state (blending, depth, stencil,
+culling, viewport ...) set with GL calls, each diffed against what was last applied.
+"""
+import math
+
+import numpy as np
+
+from . import constants as c
+from .assembly import LINE_CLASS, POINT_CLASS, TRIANGLE_CLASS
+from .renderpass import enabled_lights, fog_values, material_values, normal_matrix
+from .shadergen import needs_eye, needs_normal
+from .state import CLIP_CAPS, MAX_TEXTURE_UNITS
+
+HOOK_TEXTURE_UNIT = MAX_TEXTURE_UNITS   # hook snippets' textures go to the units after GL's own
+
+
+class StateApplier:
+    def __init__(self, renderer):
+        self.renderer = renderer
+        self.ctx = renderer.ctx
+        self._applied = {}          # raw GL state name -> the value last given to GL
+        self._mvp_serials = None
+        self._mvp = None
+
+    def forget(self, *names):
+        """Raw state set behind the applier's back (a blit's scissor): applied again next time;
+        no names: all of it (after a context switch or a custom pass)."""
+        if not names:
+            self._applied.clear()
+        for name in names:
+            self._applied.pop(name, None)
+
+    def _mvp_matrix(self):
+        stacks = self.ctx.stacks
+        serials = (stacks[c.GL_PROJECTION].serial, stacks[c.GL_MODELVIEW].serial,
+                   id(stacks[c.GL_PROJECTION].top), id(stacks[c.GL_MODELVIEW].top))
+        if serials != self._mvp_serials:
+            mvp = stacks[c.GL_PROJECTION].top @ stacks[c.GL_MODELVIEW].top
+            self._mvp = mvp.T.astype(np.float32).tobytes()  # column-major for GLSL
+            self._mvp_serials = serials
+        return self._mvp
+
+    def set_uniforms(self, program, cls, key):
+        """The matrix uniforms every draw (matrix calls keep the keys); the rest once a program
+        until the next change that drops the cached keys."""
+        state = self.ctx.state
+        program["u_mvp"].write(self._mvp_matrix())
+        if needs_eye(key):
+            _write(program, "u_modelview", self.ctx.stacks[c.GL_MODELVIEW].top.T)
+        if needs_normal(key):
+            self._set_normal_matrix(program)
+        for i, unit in enumerate(key.units):
+            if unit is not None:
+                _write(program, f"u_texmat{i}", self.ctx.texture_stacks[i].top.T)
+        done = ("uniforms", id(program))
+        if done in self.renderer.keys:
+            return
+        self.renderer.keys[done] = True
+        if cls == POINT_CLASS:
+            program["u_point_size"].value = rasterized_point_size(state.point.size)
+            _write(program, "u_viewport_size", state.viewport.viewport[2:])
+            _write(program, "u_viewport_margin", point_viewport_margin(state.viewport.viewport))
+        if key.line_stipple:
+            program["u_stipple_factor"].value = state.line.stipple_factor
+            program["u_stipple_pattern"].value = state.line.stipple_pattern
+            _write(program, "u_line_width", rasterized_width(state.line.width))
+        if key.lighting:
+            self._set_lighting(program, key)
+        for i, unit in enumerate(key.units):
+            if unit is not None:
+                self._set_unit(program, i)
+        if key.fog_mode:
+            fog = fog_values(state)
+            _write(program, "u_fog_color", fog["color"])
+            _write(program, "u_fog_params", (fog["density"], fog["end"], fog["scale"]))
+        if key.alpha_func:
+            _write(program, "u_alpha_ref", np.floor(state.blend.alpha_ref * 255.0 + 0.5))
+        if key.clip_planes:
+            _write(program, "u_clip_plane", state.transform.clip_planes)
+        if key.hooks:
+            self._set_hook_uniforms(program)
+
+    def _set_hook_uniforms(self, program):
+        """The values the hook snippets' uniforms were given, and their samplers' units (see
+        bind_textures)."""
+        for name, value in self.ctx.hook_uniforms.items():
+            uniform = program.get(name, None)
+            if uniform is None:
+                continue
+            if isinstance(value, (int, np.integer)) and not isinstance(value, bool):
+                uniform.value = int(value)
+            else:
+                _write(program, name, value)
+        for k, name in enumerate(self.ctx.hook_textures):
+            sampler = program.get(name, None)
+            if sampler is not None:
+                sampler.value = HOOK_TEXTURE_UNIT + k
+
+    def _set_normal_matrix(self, program):
+        inv_t = normal_matrix(self.ctx.stacks[c.GL_MODELVIEW].top)
+        _write(program, "u_normal_matrix", inv_t.T)  # column-major bytes of the inverse transpose
+        norm = float(np.linalg.norm(inv_t[:, 2]))
+        _write(program, "u_rescale", 1.0 / norm if norm else 1.0)
+
+    def _set_unit(self, program, i):
+        unit = self.ctx.state.texture.units[i]
+        _write(program, f"u_object_plane{i}", unit.object_plane)
+        _write(program, f"u_eye_plane{i}", unit.eye_plane)
+        _write(program, f"u_env_color{i}", unit.env.color)
+        sampler = program.get(f"u_sampler{i}", None)
+        if sampler is not None:
+            sampler.value = i
+
+    def bind_textures(self, key):
+        raw, store = self.ctx.raw, self.ctx.textures
+        for i, unit in enumerate(key.units):
+            if unit is None:
+                continue
+            tex = self.renderer.unit_texture(i)
+            raw.glActiveTexture(c.GL_TEXTURE0 + i)
+            raw.glBindTexture(tex.target, store.gl_texture(tex))
+            store.apply_sampler(tex, self.renderer.core_wraps(tex))
+        if key.hooks:
+            for k, name in enumerate(self.ctx.hook_textures.values()):
+                tex = store.objects.get(name)
+                if tex is None or not tex.complete():
+                    continue   # deleted or incomplete since: sampling gives (0, 0, 0, 1), as GL does
+                raw.glActiveTexture(c.GL_TEXTURE0 + HOOK_TEXTURE_UNIT + k)
+                raw.glBindTexture(tex.target, store.gl_texture(tex))
+                store.apply_sampler(tex, self.renderer.core_wraps(tex))
+        raw.glActiveTexture(c.GL_TEXTURE0)
+
+    def _set_lighting(self, program, key):
+        state = self.ctx.state
+        lm = state.lighting
+        _write(program, "u_model_ambient", lm.model_ambient)
+        lights = enabled_lights(state)
+        if lights:
+            columns = {"u_light_ambient": [lt["ambient"] for lt in lights],
+                       "u_light_diffuse": [lt["diffuse"] for lt in lights],
+                       "u_light_specular": [lt["specular"] for lt in lights],
+                       "u_light_position": [lt["position"] for lt in lights],
+                       "u_light_spot": [lt["spot_direction"] + (lt["spot_cos_cutoff"],) for lt in lights],
+                       "u_light_params": [lt["attenuation"] + (lt["spot_exponent"],) for lt in lights]}
+            for name, values in columns.items():
+                _write(program, name, values)
+        for prefix, mat in (("u_front", lm.front), ("u_back", lm.back)):
+            for f, value in material_values(mat).items():
+                if f == "shininess" and value != value:
+                    value = 128.0   # Mesa's LIT clamps the exponent by min and max, which drop a NaN: 128
+                _write(program, f"{prefix}.{f}", value)
+
+    def _set(self, name, value, apply):
+        if self._applied.get(name) != value:
+            apply(value)
+            self._applied[name] = value
+
+    def _enable(self, cap, on):
+        raw = self.ctx.raw
+        self._set(cap, on, lambda v: (raw.glEnable if v else raw.glDisable)(cap))
+
+    def apply_clear_state(self):
+        """What glClear obeys: scissor box and masks."""
+        s, raw = self.ctx.state, self.ctx.raw
+        self._enable(c.GL_SCISSOR_TEST, s.enable.caps[c.GL_SCISSOR_TEST])
+        self._set("scissor", s.scissor.box, lambda v: raw.glScissor(*v))
+        self._set("color_mask", s.color.mask, lambda v: raw.glColorMask(*map(int, v)))
+        self._set("depth_mask", s.depth.mask, lambda v: raw.glDepthMask(int(v)))
+        self._set("stencil_mask", s.stencil.writemask, lambda v: raw.glStencilMask(v))
+
+    def apply_raster(self, cls, cpu_culled=False):
+        s, raw, caps = self.ctx.state, self.ctx.raw, self.ctx.state.enable.caps
+        self.apply_clear_state()
+        b, st = s.blend, s.stencil
+        self._enable(c.GL_BLEND, caps[c.GL_BLEND])
+        if caps[c.GL_BLEND]:
+            self._set("blend_func", (b.src_rgb, b.dst_rgb, b.src_alpha, b.dst_alpha),
+                      lambda v: raw.glBlendFuncSeparate(*v))
+            self._set("blend_eq", (b.eq_rgb, b.eq_alpha), lambda v: raw.glBlendEquationSeparate(*v))
+            self._set("blend_color", b.color, lambda v: raw.glBlendColor(*v))
+        self._enable(c.GL_COLOR_LOGIC_OP, caps[c.GL_COLOR_LOGIC_OP])
+        if caps[c.GL_COLOR_LOGIC_OP]:
+            self._set("logic_op", b.logic_op, raw.glLogicOp)
+        self._enable(c.GL_STENCIL_TEST, caps[c.GL_STENCIL_TEST])
+        if caps[c.GL_STENCIL_TEST]:
+            self._set("stencil_func", (st.func, st.ref, st.value_mask), lambda v: raw.glStencilFunc(*v))
+            self._set("stencil_op", (st.fail, st.zfail, st.zpass), lambda v: raw.glStencilOp(*v))
+        for cap in CLIP_CAPS:  # GL_CLIP_DISTANCEi has GL_CLIP_PLANEi's value
+            self._enable(cap, caps[cap])
+        x, y, w, h = s.viewport.viewport
+        if cls == POINT_CLASS:   # points are clipped in the vertex stage (see ffp.vert)
+            m = point_viewport_margin(s.viewport.viewport)
+            x, y, w, h = x - m, y - m, w + 2 * m, h + 2 * m
+        self._set("viewport", (x, y, w, h), lambda v: raw.glViewport(*v))
+        self._set("depth_range", s.viewport.depth_range, lambda v: raw.glDepthRange(*v))
+        self._enable(c.GL_DEPTH_TEST, caps[c.GL_DEPTH_TEST])
+        self._set("depth_func", s.depth.func, raw.glDepthFunc)
+        p = s.polygon
+        fill = cls == TRIANGLE_CLASS
+        self._enable(c.GL_CULL_FACE, caps[c.GL_CULL_FACE] and fill and not cpu_culled)
+        self._set("cull_face", p.cull_face, raw.glCullFace)
+        self._set("front_face", p.front_face, raw.glFrontFace)
+        # Unfilled polygons arrive here as lines and points (see unfilled.py), so the core profile
+        # always fills; their GL_POLYGON_OFFSET_LINE / _POINT shift travels with their vertices.
+        self._enable(c.GL_POLYGON_OFFSET_FILL, fill and caps[c.GL_POLYGON_OFFSET_FILL])
+        self._set("polygon_offset", (p.offset_factor, p.offset_units), lambda v: raw.glPolygonOffset(*v))
+        if cls == LINE_CLASS:
+            self._set("line_width", rasterized_width(s.line.width), raw.glLineWidth)
+
+
+def _write(program, name, value):
+    """Set a uniform the program uses (the compiler drops unused ones) from floats, in GLSL layout."""
+    uniform = program.get(name, None)
+    if uniform is not None:  # arrays may have lost unused trailing elements
+        data = np.asarray(value, dtype=np.float32).ravel()
+        uniform.write(data[: uniform.array_length * uniform.dimension].tobytes())
+
+
+def rasterized_point_size(size):
+    """Aliased points: GL rounds the size to an integer; Mesa rounds halves down (2.5 draws 2), and
+    draws a NaN size as 1."""
+    return float(max(1, math.ceil(size - 0.5))) if size == size else 1.0
+
+
+def point_viewport_margin(viewport):
+    """How much wider GL's viewport is on each side for points: half the largest point, as far as
+    GL's 16384-pixel viewport limit allows."""
+    return max(0, min(128, (16384 - max(viewport[2], viewport[3])) // 2))
+
+
+def rasterized_width(size):
+    """Aliased points and lines: the size rounded to the nearest integer, at least 1 (GL 1.5, 3.3/3.4);
+    a NaN width is 1, as in Mesa."""
+    return float(max(1, int(size + 0.5))) if size == size else 1.0

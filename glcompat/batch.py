@@ -1,0 +1,67 @@
+"""What the renderer draws from: batches of immediate-mode vertices, and geometry kept in GPU buffers.
+
+A vertex is a row of float32s: position (4), colour (4), normal (3), fog coordinate (1), then four
+texture coordinates per unit in use (see glapi.vertex).  A range is ``[mode, first vertex, count]``
+(and, for vertex arrays, the rows of its vertices), one per glBegin/glEnd or array draw.
+"""
+import array
+
+import numpy as np
+
+
+class Batch:
+    __slots__ = ("data", "ranges", "units", "fmt", "barrier")
+
+    def __init__(self):
+        self.data = []     # flat floats, BASE_FLOATS + 4 * units per vertex
+        self.ranges = []   # [mode, first vertex, vertex count] per glBegin/glEnd
+        self.units = 1     # texture coordinate sets per vertex
+        # Mesa's vertex format since its last flush: the size of each attribute (see
+        # glapi.vertex.FORMAT_ATTRIBUTES); where one grows, Mesa ends its draw, and ``barrier`` (an
+        # offset into data) keeps glcompat from merging ranges across that point.
+        self.fmt = [0] * 6
+        self.barrier = 0
+
+    def clear(self):
+        self.data.clear()
+        self.ranges.clear()
+        self.fmt[:] = [0] * 6
+        self.barrier = 0
+
+
+class Geometry:
+    """Vertices and ranges kept in GPU buffers, drawn again and again (a display list's geometry)."""
+
+    def __init__(self, vertices, ranges):
+        self.vertices = vertices
+        self.ranges = ranges
+        self._vbo = None
+        self._ibos = {}
+        self.pieces = {}   # quad layout (flat, clipped) -> what MesaPasses.pieces made of the ranges
+
+    def buffers(self, mgl, vertices, indices, layout):
+        """The vertex buffer, and the index buffer for filled polygons in ``layout`` (how quads are
+        split: it depends on flat shading and on clipping)."""
+        if self._vbo is None:
+            self._vbo = mgl.buffer(np.ascontiguousarray(vertices).tobytes())
+        ibo = self._ibos.get(layout)
+        if ibo is None:
+            ibo = self._ibos[layout] = mgl.buffer(np.ascontiguousarray(indices).tobytes())
+        return self._vbo, ibo
+
+    def release(self, renderer):
+        buffers = [b for b in [self._vbo, *self._ibos.values()] if b is not None]
+        renderer.forget(*buffers)
+        for b in buffers:
+            b.release()
+        self._vbo, self._ibos = None, {}
+
+
+def as_vertices(data, width):
+    """The flat floats of a batch as a (n, width) float32 array; TypeError naming a non-number."""
+    try:  # array.array: as fast as np.fromiter, and no strings or None slip through as numbers
+        return np.frombuffer(array.array("f", data), np.float32).reshape(-1, width)
+    except (TypeError, ValueError):
+        bad = next((v for v in data if not isinstance(v, (int, float, np.number))), None)
+        raise TypeError(f"glVertex/glColor/glNormal/glTexCoord need numbers, got {bad!r} "
+                        f"({type(bad).__name__}); the primitives since the last flush were dropped") from None

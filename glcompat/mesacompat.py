@@ -1,0 +1,218 @@
+"""The Mesa-compatibility passes: where GL leaves a choice to the implementation (how a quad is cut
+into triangles, how unfilled polygons become lines and points, how the stipple counter runs, what
+float32 keeps of a large texture coordinate), glcompat decides on the CPU as Mesa does, so that
+images match Mesa's pixel for pixel.  The renderer asks these before it draws.
+"""
+from typing import NamedTuple, Optional
+
+import numpy as np
+
+from . import constants as c
+from .assembly import LINE_CLASS, POINT_CLASS, TRIANGLE_CLASS, line_restarts, range_indices, run_indices
+from .glapi.vertex import BASE_FLOATS
+from .state import CLIP_CAPS
+from .unfilled import unfilled
+
+
+class Piece(NamedTuple):
+    """One draw call's worth of a flush: primitives of one class in one state."""
+    cls: int                    # TRIANGLE_CLASS, LINE_CLASS or POINT_CLASS
+    indices: np.ndarray         # uint32 vertex indices, in draw order
+    restart: Optional[np.ndarray]   # lines: where the stipple counter restarts, per segment
+    cpu_culled: bool            # unfilled polygons: culled on the CPU, so GL must not cull again
+    facing: Optional[bool]      # two-sided outlines: the face decided on the CPU (None: GL decides)
+    shifted: bool               # its vertices carry a polygon-offset depth shift (a_depth_offset)
+
+
+class MesaPasses:
+    def __init__(self, renderer):
+        self.renderer = renderer
+        self.ctx = renderer.ctx
+        self.stipple_carry = 0.0   # the stipple counter runs on across the pieces of one flush
+
+    def pieces(self, vertices, groups, clipped):
+        """(vertices, [Piece], NDC depth shift of each vertex or None), the pieces in draw order;
+        ``clipped`` holds quads_clipped of each range, group by group.  Unfilled polygons are culled on the CPU,
+        split by face where two-sided lighting needs it (``facing``), and when flat-shaded or offset
+        (GL_POLYGON_OFFSET_LINE / _POINT) add vertices of their own: recoloured by their provoking
+        one, shifted in depth by their triangle's offset."""
+        state = self.ctx.state
+        flat = state.lighting.shade_model == c.GL_FLAT
+        unfilled_mode = (state.polygon.mode_front, state.polygon.mode_back) != (c.GL_FILL, c.GL_FILL)
+        pieces, extra, shifts = [], [], []
+        base = len(vertices)
+        for (cls, ranges), group_clipped in zip(groups, clipped):
+            if cls == TRIANGLE_CLASS and unfilled_mode:
+                split = state.enable.caps[c.GL_LIGHTING] and state.lighting.two_side
+                position = vertices[:, :4].astype(np.float64)
+                parts = unfilled(ranges, self._window(position), state, split, self._clip_distances(position))
+                for mode, facing, idx, provoking, restart, shift, blend in parts:
+                    sub = {c.GL_FILL: TRIANGLE_CLASS, c.GL_LINE: LINE_CLASS, c.GL_POINT: POINT_CLASS}[mode]
+                    if (flat or shift is not None or blend is not None) and sub != TRIANGLE_CLASS:
+                        copies = vertices[idx].copy() if blend is None else \
+                            (vertices[blend[0]] * blend[1][:, :, None]).sum(axis=1).astype(np.float32)
+                        if flat:
+                            copies[:, 4:8] = vertices[provoking, 4:8]
+                        extra.append(copies)
+                        shifts.append((base, shift))
+                        idx = np.arange(base, base + len(idx), dtype=np.uint32)
+                        base += len(idx)
+                    pieces.append(Piece(sub, idx, restart, True, facing, shift is not None))
+            else:
+                # Mesa decides how to split quads per draw, that is per glBegin/glEnd range
+                idx = np.concatenate([range_indices(r, flat, f) for r, f in zip(ranges, group_clipped)]) \
+                    if cls == TRIANGLE_CLASS else run_indices(ranges, flat)
+                restart = line_restarts(ranges) if cls == LINE_CLASS else None
+                pieces.append(Piece(cls, idx, restart, False, None, False))
+        if extra:
+            vertices = np.concatenate([vertices, *extra])
+        return vertices, pieces, self._depth_shift(len(vertices), shifts)
+
+    def _depth_shift(self, count, shifts):
+        """The a_depth_offset of ``count`` vertices: the window-space ``shifts`` ((first vertex,
+        shifts) pairs) in NDC, zero elsewhere; None when nothing is shifted."""
+        shifts = [(first, shift) for first, shift in shifts if shift is not None]
+        near, far = self.ctx.state.viewport.depth_range
+        if not shifts or near == far:
+            return None
+        out = np.zeros(count, np.float32)
+        for first, shift in shifts:
+            out[first:first + len(shift)] = shift * (2.0 / (far - near))
+        return out
+
+    # Beyond this magnitude float32 keeps less than 1/4096 of a repeat period.
+    _REDUCE_ABOVE = 4096.0
+
+    def reduce_texcoords(self, batch, vertices):
+        """Large coordinates on repeating axes lose their fraction in float32.  Where a unit repeats
+        an axis, takes the coordinate as given (no texgen) and has an identity texture matrix, each
+        glBegin/glEnd range is shifted by a whole number of periods (an even one for mirrored
+        repeat) computed in float64 from the Python floats, so that only the fraction reaches GL."""
+        if np.abs(vertices[:, BASE_FLOATS:]).max(initial=0.0) <= self._REDUCE_ABOVE:
+            return vertices
+        axes = []
+        for i in range(batch.units):
+            tex = self.renderer.unit_texture(i)
+            if tex is None or not np.array_equal(self.ctx.texture_stacks[i].top, np.eye(4)):
+                continue
+            enables = self.ctx.state.texture_enables.units[i]
+            s = tex.sampler
+            for k, (wrap, gen) in enumerate(((s.wrap_s, c.GL_TEXTURE_GEN_S), (s.wrap_t, c.GL_TEXTURE_GEN_T),
+                                             (s.wrap_r, c.GL_TEXTURE_GEN_R))):
+                if wrap in (c.GL_REPEAT, c.GL_MIRRORED_REPEAT) and not enables[gen]:
+                    axes.append((BASE_FLOATS + 4 * i + k, 2.0 if wrap == c.GL_MIRRORED_REPEAT else 1.0))
+        columns = [col for col, _ in axes]
+        if not columns or np.abs(vertices[:, columns]).max(initial=0.0) <= self._REDUCE_ABOVE:
+            return vertices
+        exact = np.array(batch.data, dtype=np.float64).reshape(vertices.shape)
+        for _mode, first, count, *_ in batch.ranges:
+            rows = exact[first:first + count]
+            for col, period in axes:
+                q = rows[:, col - col % 4 + 3]   # the unit's q: GL divides by it, so shift by k * q
+                with np.errstate(divide="ignore", invalid="ignore"):
+                    k = np.floor(np.min(rows[:, col] / q) / period) * period
+                if np.isfinite(k):
+                    rows[:, col] -= k * q
+        return exact.astype(np.float32)
+
+    def quads_clipped(self, vertices, rng):
+        """Does Mesa draw the quads of a GL_QUADS or GL_QUAD_STRIP range through its clipping
+        pipeline?  It does for a whole draw -- one glBegin/glEnd, or consecutive ones of GL_QUADS,
+        which it merges as glcompat does, cut where its vertex format grows (glapi.vertex._grow
+        ends glcompat's ranges there too) -- when one of its vertices lies outside the view volume or
+        outside an enabled user clip plane.  It then splits quads (0,1,3)(1,2,3), otherwise
+        (0,1,2)(0,2,3) (quad strips likewise change their triangles' order), which shows in smooth
+        shading and where quads are not convex; see assembly.  False for other ranges."""
+        mode, first, count = rng[0], rng[1], rng[2]
+        if mode not in (c.GL_QUADS, c.GL_QUAD_STRIP):
+            return False
+        quads = count // 4 if mode == c.GL_QUADS else max((count - 2) // 2, 0)
+        used = quads * 4 if mode == c.GL_QUADS else quads * 2 + 2
+        rows = (np.arange(first, first + count) if len(rng) < 4 else rng[3])[:used]
+        stacks = self.ctx.stacks
+        position = vertices[rows, :4].astype(np.float64)   # the caller silences non-finite warnings
+        clip = position @ (stacks[c.GL_PROJECTION].top @ stacks[c.GL_MODELVIEW].top).T
+        outside = (np.abs(clip[:, :3]) > clip[:, 3:4]).any(axis=1)
+        planes = [self.ctx.state.transform.clip_planes[i] for i, cap in enumerate(CLIP_CAPS)
+                  if self.ctx.state.enable.caps[cap]]
+        if planes:   # eye-space planes: a vertex with a negative distance is outside
+            eye = position @ stacks[c.GL_MODELVIEW].top.T
+            outside |= (eye @ np.array(planes, np.float64).T < 0.0).any(axis=1)
+        return np.full(quads, bool(outside.any()))
+
+    def stipple_counters(self, vertices, segments, restart):
+        """Stippled lines as independent segments, each with its own two vertices carrying the
+        counter at the segment's start and its window-space start and end for the fragment stage.
+
+        As Mesa's draw module does it, the counter restarts where ``restart`` says (every segment of
+        GL_LINES, the first of a strip or loop) and otherwise runs on by one per pixel visited.  Mesa
+        stipples after clipping: a segment counts from where it enters the view, by the pixels of
+        its visible part, and one wholly outside counts for nothing (its restart is lost too)."""
+        win, visible = self._clipped_window_segments(vertices[segments.ravel(), :4].astype(np.float64))
+        steps = np.ceil(np.abs(win[:, 1] - win[:, 0]).max(axis=1))
+        counter = np.zeros(len(segments))
+        run = self.stipple_carry
+        for k in np.flatnonzero(visible):  # a running sum that restarts: short, and only for stippled lines
+            if restart[k]:
+                run = 0.0
+            counter[k] = run
+            run += steps[k]
+        self.stipple_carry = run
+        zeros = np.zeros(len(segments))
+        per_segment = np.stack([counter, win[:, 0, 0], win[:, 0, 1], zeros, win[:, 1, 0], win[:, 1, 1], zeros, zeros],
+                               axis=1)
+        return vertices[segments.ravel()], np.repeat(per_segment, 2, axis=0).astype(np.float32)
+
+    def _clip_distances(self, position):
+        """(distance of each object-space vertex to each clip plane, which planes are user clip
+        planes): the view volume's six in Mesa's order (right, left, top, bottom, near, far), then
+        the enabled user planes; inside where >= 0."""
+        stacks, state = self.ctx.stacks, self.ctx.state
+        eye = position @ stacks[c.GL_MODELVIEW].top.T
+        clip = eye @ stacks[c.GL_PROJECTION].top.T
+        w = clip[:, 3:4]
+        frustum = np.concatenate([w - clip[:, 0:1], w + clip[:, 0:1], w - clip[:, 1:2], w + clip[:, 1:2],
+                                  w + clip[:, 2:3], w - clip[:, 2:3]], axis=1)
+        planes = [state.transform.clip_planes[i] for i, cap in enumerate(CLIP_CAPS) if state.enable.caps[cap]]
+        distances = np.concatenate([frustum, eye @ np.array(planes, np.float64).reshape(-1, 4).T], axis=1)
+        return distances, np.arange(distances.shape[1]) >= 6
+
+    def _clipped_window_segments(self, ends):
+        """(window x, y of each segment's ends clipped to the view volume and the enabled clip
+        planes (n, 2, 2), whether anything of it is left) for object-space segment ends (2n, 4)."""
+        stacks, state = self.ctx.stacks, self.ctx.state
+        eye = ends @ stacks[c.GL_MODELVIEW].top.T
+        clip = eye @ stacks[c.GL_PROJECTION].top.T
+        w = clip[:, 3:4]
+        distances = [w + clip[:, :3], w - clip[:, :3]]   # inside where >= 0
+        planes = [state.transform.clip_planes[i] for i, cap in enumerate(CLIP_CAPS) if state.enable.caps[cap]]
+        if planes:
+            distances.append(eye @ np.array(planes, np.float64).T)
+        d = np.concatenate(distances, axis=1)
+        d = d.reshape(-1, 2, d.shape[1])
+        d0, d1 = d[:, 0], d[:, 1]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = d0 / (d0 - d1)
+        enter = np.where((d0 < 0) & (d1 >= 0), t, 0.0).max(axis=1, initial=0.0)
+        leave = np.where((d0 >= 0) & (d1 < 0), t, 1.0).min(axis=1, initial=1.0)
+        visible = (enter <= leave) & ~((d0 < 0) & (d1 < 0)).any(axis=1)
+        clip = clip.reshape(-1, 2, 4)
+        delta = clip[:, 1] - clip[:, 0]
+        clipped = np.stack([clip[:, 0] + enter[:, None] * delta, clip[:, 0] + leave[:, None] * delta], axis=1)
+        return self._clip_to_window(clipped.reshape(-1, 4))[:, :2].reshape(-1, 2, 2), visible
+
+    def window_xy(self, pos):
+        return self._window(pos)[:, :2]
+
+    def _window(self, pos):
+        """Window x, y and depth of object-space positions."""
+        return self._clip_to_window(pos @ (self.ctx.stacks[c.GL_PROJECTION].top @ self.ctx.stacks[c.GL_MODELVIEW].top).T)
+
+    def _clip_to_window(self, clip):
+        """Window x, y and depth of clip-space positions."""
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ndc = clip[:, :3] / clip[:, 3:4]
+        x, y, w, h = self.ctx.state.viewport.viewport
+        near, far = self.ctx.state.viewport.depth_range
+        return np.stack([(ndc[:, 0] + 1) * 0.5 * w + x, (ndc[:, 1] + 1) * 0.5 * h + y,
+                         near + (ndc[:, 2] + 1) * 0.5 * (far - near)], axis=1)
