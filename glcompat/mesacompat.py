@@ -51,8 +51,8 @@ class MesaPasses:
                     if (flat or shift is not None or blend is not None) and sub != TRIANGLE_CLASS:
                         copies = vertices[idx].copy() if blend is None else \
                             (vertices[blend[0]] * blend[1][:, :, None]).sum(axis=1).astype(np.float32)
-                        if flat:
-                            copies[:, 4:8] = vertices[provoking, 4:8]
+                        if flat:   # the provoking vertex's colour, and its normal for lighting
+                            copies[:, 4:11] = vertices[provoking, 4:11]
                         extra.append(copies)
                         shifts.append((base, shift))
                         idx = np.arange(base, base + len(idx), dtype=np.uint32)
