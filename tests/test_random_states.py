@@ -20,17 +20,22 @@ from random_states import random_state, run
 BAR = 0.999
 COUNT = int(os.environ.get("GLCOMPAT_RANDOM_STATES", "120"))
 
+# With shininess 0 and an attenuated or spot light, Mesa's specular term is smaller than GL's
+# formula (att * spot * specular; probed: 124/255 where it gives 128, less at grazing normals): its
+# fixed-function vertex program takes LIT's exponent from a register that path does not set.
+SHININESS_0 = "shininess 0: Mesa's specular is below GL's formula"
+
 # seed -> what its smallest reproduction showed (see the issue notes)
 KNOWN = {
-    1: "a positional attenuated light with GL_COLOR_MATERIAL(GL_SPECULAR) on a quadric: up to 5/255",
-    18: "a spot light's cone edge crossing a quad lit with specular and shininess 0: up to 6/255",
+    1: "GL_COLOR_MATERIAL(GL_SPECULAR), " + SHININESS_0,
+    18: "a spot light, " + SHININESS_0,
     34: "flat-shaded lit GL_POINT polygons with a positional spot light: a copy is lit at its own position",
     37: "GL_POINT polygons with 2-pixel points and a user clip plane: points at the plane",
     42: "flat-shaded lit GL_POINT quads with a positional light: a copy is lit at its own position",
-    44: "a positional attenuated light with specular, strip and points in a list: up to 8/255",
+    44: "an attenuated light, " + SHININESS_0,
     46: "a flat-shaded GL_LINE triangle strip followed by GL_POINTS: a few outline pixels",
     51: "a 1-D texture with GL_COMBINE over quads and lines: up to 7/255",
-    56: "a 3-D texture, blending, a positional attenuated light with specular on points",
+    56: "a 3-D texture, blending, an attenuated light on points, " + SHININESS_0,
     59: "GL_POINT polygons of quadrics in a display list: a few points Mesa draws and glcompat does not",
     71: "line stipple over a 3-D-textured GL_COMBINE scene: a few pixels",
     102: "a 3-D texture, fog and a quadric in a display list: 0.6% of pixels, up to 29/255",
