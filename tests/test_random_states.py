@@ -21,8 +21,9 @@ BAR = 0.999
 COUNT = int(os.environ.get("GLCOMPAT_RANDOM_STATES", "120"))
 
 # With shininess 0 and an attenuated or spot light, Mesa's specular term is smaller than GL's
-# formula (att * spot * specular; probed: 124/255 where it gives 128, less at grazing normals): its
-# fixed-function vertex program takes LIT's exponent from a register that path does not set.
+# formula (att * spot * specular; probed: 124/255 where it gives 128, less at grazing normals), as if
+# its fixed-function vertex program ran LIT with a non-zero exponent on that path (not yet confirmed
+# in Mesa's source: with shininess > 0 or no attenuation both agree exactly).
 SHININESS_0 = "shininess 0: Mesa's specular is below GL's formula"
 
 # seed -> what its smallest reproduction showed (see the issue notes)
