@@ -101,12 +101,13 @@ def test_point_size(differential, size):
     differential(scene)
 
 
-@pytest.mark.parametrize("offset", [0.0, 0.5, 0.25])
-@pytest.mark.parametrize("size", [1.0, 2.0, 3.0, 4.0])
+@pytest.mark.parametrize("offset", [0.0, 0.5, 0.25, -0.001, 0.499])
+@pytest.mark.parametrize("size", [1.0, 2.0, 3.0, 4.0, 5.0])
 def test_points_on_pixel_corners_and_centres(differential, size, offset):
     """GL 1.x's aliased point is the size x size square about the nearest pixel centre (odd sizes)
     or pixel corner (even sizes): points at whole (or half) window coordinates light the pixels Mesa
-    lights, where a core-profile sprite's pixels would tie."""
+    lights, where a core-profile sprite's pixels would tie.  llvmpipe first snaps the point to its
+    1/256-pixel grid: 0.001 short of a pixel corner is on it."""
     def scene(gl, glu):
         _projection(gl)
         gl.glPointSize(size)

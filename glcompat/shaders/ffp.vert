@@ -134,6 +134,7 @@ void main() {
         gl_Position = vec4(0.0, 0.0, 2.0, 1.0);   // outside the view volume: clipped
     } else {
         vec2 win = (gl_Position.xy / gl_Position.w * 0.5 + 0.5) * u_viewport_size;
+        win = floor(win * 256.0 + 0.5) / 256.0;   // llvmpipe's 1/256-pixel snap comes first
         win = mod(u_point_size, 2.0) == 1.0 ? floor(win) + 0.5 : floor(win + 0.5);
         vec2 wide = u_viewport_size + 2.0 * u_viewport_margin;
         gl_Position.xy = ((win + u_viewport_margin) / wide * 2.0 - 1.0) * gl_Position.w;
