@@ -1,4 +1,8 @@
 """Contexts and backends: creation, reading, saving, resizing, switching, closing."""
+import gc
+import os
+import weakref
+
 import numpy as np
 import pytest
 from PIL import Image
@@ -134,8 +138,27 @@ def test_use_after_close_is_a_clear_error():
     assert "closed" in repr(ctx)
 
 
+def _resident_mib():
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2 ** 20
+
+
+def _drawn_and_closed():
+    with glcompat.create_context(64, 64) as ctx:
+        _triangle()
+        ctx.read_pixels()
+    return weakref.ref(ctx)
+
+
+@pytest.mark.skipif(not os.path.exists("/proc/self/statm"), reason="resident size from Linux's /proc")
 def test_many_contexts_do_not_leak():
-    for _ in range(30):
-        with glcompat.create_context(64, 64) as ctx:
-            _triangle()
-            ctx.read_pixels()
+    """Closed contexts are freed: none stays reachable, and 30 of them grow the process by well under
+    what they hold while open (about 4 MiB each on llvmpipe, 114 MiB for 30 kept open)."""
+    for _ in range(5):   # libraries and caches settle first
+        _drawn_and_closed()
+    gc.collect()
+    before = _resident_mib()
+    contexts = [_drawn_and_closed() for _ in range(30)]
+    gc.collect()
+    assert all(ref() is None for ref in contexts)
+    assert _resident_mib() - before < 30

@@ -204,20 +204,26 @@ def _demo(name):
     return importlib.import_module(f"demos.{name}").DEMO
 
 
-def _mean(img, region):
-    (y0, y1), (x0, x1) = region
-    return img[y0:y1, x0:x1, :3].reshape(-1, 3).mean(axis=0)
+# (top row, left column) of each filter's 120 x 120 panel in a 360 x 240 render
+FILTER_PANELS = {"GL_NEAREST": (0, 0), "GL_LINEAR": (0, 120), "GL_NEAREST_MIPMAP_NEAREST": (0, 240),
+                 "GL_LINEAR_MIPMAP_LINEAR": (120, 0)}
 
 
-def test_demo_texture_filters(tmp_path):
+def test_demo_texture_filters():
+    """Near the eye every panel shows the checker's two colours; near the horizon the mipmapped
+    panels average it into one colour, the checker's mean, where the others alias it."""
     img = _demo("texture_9_5").render((360, 240), frames=2)
+    from demos.framework import checker   # importable once _demo has put the demos on the path
     assert len(np.unique(img.reshape(-1, 4), axis=0)) > 50
-    near, far = _mean(img, ((100, 118), (40, 80))), _mean(img, ((20, 30), (50, 70)))
-    assert near.std() > 0 or far.std() >= 0
-    # the checker's two colours are both there near the eye, in every panel
-    for x0 in (0, 120, 240):
-        panel = img[90:120, x0 + 20:x0 + 100, :3].reshape(-1, 3)
-        assert (panel[:, 2] > 150).mean() > 0.2 and (panel.sum(axis=1) > 600).mean() > 0.1
+    average = checker(64, 8).reshape(-1, 3).mean(axis=0)
+    for name, (y, x) in FILTER_PANELS.items():
+        near = img[y + 95:y + 118, x + 30:x + 90, :3].reshape(-1, 3)
+        assert (near[:, 2] > 150).mean() > 0.2 and (near.sum(axis=1) > 600).mean() > 0.1, name
+        far = img[y + 16:y + 32, x + 52:x + 68, :3].reshape(-1, 3).astype(float)
+        if "MIPMAP" in name:
+            assert far.std(axis=0).max() < 2 and np.abs(far.mean(axis=0) - average).max() < 3, (name, far.mean(axis=0))
+        else:
+            assert far.std(axis=0).min() > 10, (name, far.std(axis=0))
 
 
 def test_demo_environment_shows_the_box_walls():

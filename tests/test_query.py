@@ -104,7 +104,8 @@ def test_read_pixels_matches_pyopengl(mesa, ctx):
 def test_get_string(ctx):
     assert gl.glGetString(c.GL_VERSION).startswith(b"1.5")
     assert gl.glGetString(c.GL_VENDOR) == b"glcompat"
-    assert b"llvmpipe" in gl.glGetString(c.GL_RENDERER) or gl.glGetString(c.GL_RENDERER)
+    core = ctx.mgl.info["GL_RENDERER"].encode()   # the core context's renderer: llvmpipe here, a GPU elsewhere
+    assert core and gl.glGetString(c.GL_RENDERER) == b"glcompat on " + core
     with pytest.raises(glcompat.GLError):
         gl.glGetString(0x1234)
 
