@@ -520,9 +520,6 @@ class Renderer:
         clipped = np.stack([clip[:, 0] + enter[:, None] * delta, clip[:, 0] + leave[:, None] * delta], axis=1)
         return self._clip_to_window(clipped.reshape(-1, 4))[:, :2].reshape(-1, 2, 2), visible
 
-    def _window_xy(self, pos):
-        return self._window(pos)[:, :2]
-
     def _window(self, pos):
         """Window x, y and depth of object-space positions."""
         return self._clip_to_window(pos @ (self.ctx.stacks[c.GL_PROJECTION].top @ self.ctx.stacks[c.GL_MODELVIEW].top).T)
