@@ -1,7 +1,6 @@
 """Enables, clearing and the raster / per-fragment state of the core issue:
 glEnable ... glClear, depth, culling, shading, polygon mode, points, lines, scissor, masks, hints,
 glPushAttrib / glPopAttrib."""
-import math
 
 from .. import constants as c
 from .. import state as st
