@@ -1,6 +1,7 @@
 """Enables, clearing and the raster / per-fragment state of the core issue:
 glEnable ... glClear, depth, culling, shading, polygon mode, points, lines, scissor, masks, hints,
 glPushAttrib / glPopAttrib."""
+
 from .. import constants as c
 from .. import state as st
 from ..errors import record
