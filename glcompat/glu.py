@@ -115,7 +115,7 @@ def _mipmap_args(format, type):
 
 def _unpacked(ctx, data, width, height, format, type):
     unpack = ctx.unpack
-    raw = px.as_bytes(data, type)
+    raw = px.as_buffer(data, type)
     *_, needed = px.layout(unpack, width, height, 1, format, type)
     if len(raw) < needed:
         raise ValueError(f"the data holds {len(raw)} bytes, a {width} x {height} image needs {needed}")

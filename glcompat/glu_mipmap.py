@@ -177,7 +177,7 @@ def scale_image(fmt, w_in, h_in, type_in, data, w_out, h_out, type_out, unpack):
         return GLU_INVALID_VALUE, None
     if fmt not in px.FORMAT_LAYOUT or type_in not in px.TYPE_DTYPES or type_out not in px.TYPE_DTYPES:
         return GLU_INVALID_ENUM, None
-    comps = px.unpack_image(px.as_bytes(data, type_in), unpack, w_in, h_in, 1, fmt, type_in)[0]
+    comps = px.unpack_image(px.as_buffer(data, type_in), unpack, w_in, h_in, 1, fmt, type_in)[0]
     wide = scale_ushort(to_ushort(comps, type_in), w_out, h_out)
     return 0, from_ushort(wide, type_out).tobytes()
 

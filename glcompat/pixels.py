@@ -1,9 +1,10 @@
-"""Client pixel data as GL 1.x reads it: unpacking (alignment, row length, skips), the size check,
-and the conversion of every format and type to RGBA floats, with Mesa's rounding.
+"""Client pixel data as GL 1.x reads it: unpacking (alignment, row length, skips) as views into the
+client's bytes, the size check, and the conversion of every type to floats, with Mesa's rounding.
 
 GL's pixel transfer (GL 1.5, 3.6) turns client components into floats (unsigned types c / max,
 signed types max(c / max, -1) as Mesa does), expands the client format to RGBA (LUMINANCE to
-L, L, L, 1 ...), clamps to [0, 1], and keeps the components of the internal base format.
+L, L, L, 1 ...: FORMAT_LAYOUT), clamps to [0, 1], and keeps the components of the internal base
+format (``textures.stored_sources`` does the expansion and the keeping in one step).
 """
 import numpy as np
 
@@ -101,33 +102,45 @@ def layout(unpack, width, height, depth, fmt, gl_type):
     return row, image, offset, needed
 
 
-def as_bytes(data, gl_type):
-    """The client's data as bytes, as PyOpenGL hands it to GL: bytes-likes as they are, arrays and
-    sequences converted to the array type of ``gl_type``."""
+def as_buffer(data, gl_type):
+    """The client's data as a flat uint8 array, as PyOpenGL hands it to GL: bytes-likes as they are,
+    arrays and sequences in the array type of ``gl_type``; no copy where the data already is that."""
+    if isinstance(data, memoryview) and not data.c_contiguous:
+        data = bytes(data)
     if isinstance(data, (bytes, bytearray, memoryview)):
-        return bytes(data)
+        return np.frombuffer(memoryview(data).cast("B"), np.uint8)
     array = np.asarray(data)
     if array.dtype == object:
         raise TypeError(f"pixel data must be numbers, bytes or an array, got {type(data).__name__}")
-    return np.ascontiguousarray(array.astype(element_dtype(gl_type), copy=False)).tobytes()
+    return np.ascontiguousarray(array.astype(element_dtype(gl_type), copy=False)).reshape(-1).view(np.uint8)
+
+
+def client_elements(buf, unpack, width, height, depth, fmt, gl_type):
+    """The client's elements as a view into the uint8 array ``buf`` (no copy), of shape
+    (depth, height, width, n): n components a pixel, or for a packed type one element.  ``buf``
+    must hold the bytes ``layout`` says the image needs."""
+    row, image, offset, _ = layout(unpack, width, height, depth, fmt, gl_type)
+    comps = 1 if gl_type in PACKED_TYPES else FORMAT_LAYOUT[fmt][0]
+    dtype = element_dtype(gl_type)
+    if unpack.swap_bytes:
+        dtype = dtype.newbyteorder()
+    if not (width and height and depth):
+        return np.zeros((depth, height, width, comps), dtype)
+    size = dtype.itemsize
+    byte_view = np.lib.stride_tricks.as_strided(buf[offset:], shape=(depth, height, width, comps, size),
+                                                strides=(image, row, comps * size, size, 1), writeable=False)
+    return byte_view.view(dtype)[..., 0]
+
+
+def components(elements, gl_type):
+    """Client elements (..., n) as their components: packed pixels split, others as they are."""
+    return _unpacked(elements[..., 0], gl_type) if gl_type in PACKED_TYPES else elements
 
 
 def unpack_image(raw, unpack, width, height, depth, fmt, gl_type):
     """The client components as an array of shape (depth, height, width, components)."""
-    row, image, offset, _ = layout(unpack, width, height, depth, fmt, gl_type)
-    packed = gl_type in PACKED_TYPES
-    comps = 1 if packed else FORMAT_LAYOUT[fmt][0]
-    dtype = element_dtype(gl_type)
-    if unpack.swap_bytes:
-        dtype = dtype.newbyteorder()
-    buf = np.frombuffer(raw, dtype=np.uint8)
-    out = np.empty((depth, height, width * comps * dtype.itemsize), np.uint8)
-    for z in range(depth):
-        for y in range(height):
-            start = offset + z * image + y * row
-            out[z, y] = buf[start:start + width * comps * dtype.itemsize]
-    elements = out.view(dtype).reshape(depth, height, width, comps)
-    return _unpacked(elements[..., 0], gl_type) if packed else elements
+    elements = client_elements(np.frombuffer(raw, np.uint8), unpack, width, height, depth, fmt, gl_type)
+    return components(np.ascontiguousarray(elements), gl_type)
 
 
 def _unpacked(elements, gl_type):
@@ -140,7 +153,7 @@ def _unpacked(elements, gl_type):
 def to_float(components, gl_type):
     """GL's conversion of client components to floats (Mesa: signed types as SNORM)."""
     if gl_type == c.GL_FLOAT:
-        return components.astype(np.float32)
+        return components.astype(np.float32, copy=False)
     if gl_type in PACKED_TYPES:   # Mesa widens components of up to 8 bits to 8 by repeating their bits
         bits = PACKED_TYPES[gl_type][1]
         full = [8 if b <= 8 else b for b in bits]
@@ -152,15 +165,6 @@ def to_float(components, gl_type):
     if info.min < 0:
         return np.maximum(values / info.max, -1.0).astype(np.float32)
     return (values / info.max).astype(np.float32)
-
-
-def to_rgba(components, fmt):
-    """Client components (..., n) as RGBA floats (..., 4), as GL's format expansion says."""
-    mapping = FORMAT_LAYOUT[fmt][1]
-    out = np.empty(components.shape[:-1] + (4,), np.float32)
-    for i, src in enumerate(mapping):
-        out[..., i] = components[..., src] if isinstance(src, int) else float(src)
-    return out
 
 
 def replicate_bits(q, bits, full):

@@ -31,7 +31,7 @@ SIGNATURES = {
     "glTexSubImage1D": (None, _u, _i, _i, _i, _u, _u, _p),
     "glTexSubImage2D": (None, _u, _i, _i, _i, _i, _i, _u, _u, _p),
     "glTexSubImage3D": (None, _u, _i, _i, _i, _i, _i, _i, _i, _u, _u, _p),
-    "glGetTexImage": (None, _u, _i, _u, _u, _p), "glGenerateMipmap": (None, _u),
+    "glGetTexImage": (None, _u, _i, _u, _u, _p), "glGenerateMipmap": (None, _u), "glGetError": (_u,),
     "glTexParameteri": (None, _u, _u, _i), "glTexParameterf": (None, _u, _u, _f),
     "glTexParameterfv": (None, _u, _u, _p), "glTexParameteriv": (None, _u, _u, _p),
 }

@@ -12,12 +12,13 @@ Sized formats keep the precision Mesa gives them (GL_RGB5 is 5 bits a channel, G
 values are rounded to that many bits, then stored at 8 or 16 bits.
 """
 import ctypes
+import os
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from . import constants as c
-from .pixels import float_to_unorm, replicate_bits
+from .pixels import FORMAT_LAYOUT, components, replicate_bits, to_float
 
 _ZERO, _ONE = c.GL_ZERO, c.GL_ONE
 _R, _G, _B, _A = c.GL_RED, c.GL_GREEN, c.GL_BLUE, c.GL_ALPHA
@@ -81,25 +82,158 @@ _CORE_FORMATS = {  # (components, 16-bit?) -> (internal format, format, type)
     (4, True): (c.GL_RGBA16, c.GL_RGBA, c.GL_UNSIGNED_SHORT),
 }
 
+_MAX_PENDING_ERRORS = 16   # GL keeps one flag per error kind: a few reads clear them all
 CUBE_FACES = tuple(c.GL_TEXTURE_CUBE_MAP_POSITIVE_X + i for i in range(6))
 MIPMAP_FILTERS = (c.GL_NEAREST_MIPMAP_NEAREST, c.GL_LINEAR_MIPMAP_NEAREST, c.GL_NEAREST_MIPMAP_LINEAR,
                   c.GL_LINEAR_MIPMAP_LINEAR)
 
 
-def store(rgba, internal):
-    """RGBA floats (..., 4) as the stored texels of ``internal``: (array, core format triple)."""
+def core_format(internal):
+    """The core (internal format, format, type) that holds the texels of ``internal``."""
     base, bits = INTERNAL_FORMATS[internal]
-    comps, _swizzle, keep = BASE_FORMATS[base]
-    wide = max(bits) > 8
-    values = rgba[..., list(keep)]
+    return _CORE_FORMATS[BASE_FORMATS[base][0], max(bits) > 8]
+
+
+def stored_size(internal, width, height, depth):
+    """Bytes of the stored texels of a width x height x depth image of ``internal``."""
+    base, bits = INTERNAL_FORMATS[internal]
+    return width * height * depth * BASE_FORMATS[base][0] * (2 if max(bits) > 8 else 1)
+
+
+def available_memory():
+    """Bytes of memory the system can still give (Linux's MemAvailable, else the free pages)."""
+    try:
+        with open("/proc/meminfo") as f:
+            for line in f:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    try:
+        return os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+    except (ValueError, OSError, AttributeError):
+        return float("inf")
+
+
+def stored_sources(fmt, internal):
+    """Where each stored component of ``internal`` comes from in client data of format ``fmt``: the
+    index of a client component, or "0" / "1" for a constant of GL's format expansion (GL 1.5,
+    3.6.5; the alpha of an RGB base format is 1)."""
+    base = INTERNAL_FORMATS[internal][0]
+    mapping = FORMAT_LAYOUT[fmt][1]
+    sources = [mapping[k] for k in BASE_FORMATS[base][2]]
     if base == c.GL_RGB:
-        values = values.copy()
-        values[..., 3] = 1.0
-    full = 16 if wide else 8
-    out = np.empty(values.shape, np.uint32)
-    for i, b in enumerate(bits[: values.shape[-1]]):
-        out[..., i] = replicate_bits(float_to_unorm(values[..., i], b).astype(np.uint32), b, full)
-    return out.astype(np.uint16 if wide else np.uint8), _CORE_FORMATS[comps, wide]
+        sources[3] = "1"
+    return tuple(sources)
+
+
+class ChunkBuffers:
+    """Arrays that the chunks of one upload reuse: numpy's fresh arrays of a few MiB are mapped anew
+    and faulted in page by page for every chunk (measured: five times the arithmetic's own cost)."""
+
+    def __init__(self):
+        self.arrays = {}
+
+    def get(self, name, shape, dtype):
+        size = int(np.prod(shape))
+        array = self.arrays.get(name)
+        if array is None or array.size < size or array.dtype != dtype:
+            array = self.arrays[name] = np.empty(size, dtype)
+        return array[:size].reshape(shape)
+
+
+def pick(values, sources, one, buffers=None):
+    """The components ``sources`` names of ``values`` (..., n), constants "1" as ``one``: ``values``
+    itself (no copy) where the sources are its components in order, else one array of ``buffers``."""
+    if sources == tuple(range(values.shape[-1])):
+        return values
+    out = (buffers or ChunkBuffers()).get("picked", values.shape[:-1] + (len(sources),), values.dtype)
+    for i, source in enumerate(sources):
+        out[..., i] = values[..., source] if isinstance(source, int) else (one if source == "1" else 0)
+    return out
+
+
+def quantize(values, internal, buffers=None):
+    """Float32 components (..., stored components), clamped to [0, 1], as the stored texels of
+    ``internal`` (an array of ``buffers``): rounded to the bits Mesa keeps, as float_to_unorm rounds,
+    then widened to the 8 or 16 bits stored by repeating them."""
+    buffers = buffers or ChunkBuffers()
+    bits = INTERNAL_FORMATS[internal][1]
+    full = 16 if max(bits) > 8 else 8
+    bits = bits[: values.shape[-1]]
+    scales = {(1 << b) - 1 for b in bits}
+    scale = np.float32(scales.pop()) if len(scales) == 1 else np.array([(1 << b) - 1 for b in bits], np.float32)
+    floats = buffers.get("floats", values.shape, np.float32)
+    np.clip(values, 0.0, 1.0, out=floats)
+    np.multiply(floats, scale, out=floats)
+    np.rint(floats, out=floats)
+    unorm = buffers.get("unorm", values.shape, np.uint32)
+    np.copyto(unorm, floats, casting="unsafe")
+    for i, b in enumerate(bits):
+        if b != full:
+            unorm[..., i] = replicate_bits(unorm[..., i], b, full)
+    texels = buffers.get("texels", values.shape, np.uint16 if full == 16 else np.uint8)
+    np.copyto(texels, unorm, casting="unsafe")
+    return texels
+
+
+def store(rgba, internal):
+    """RGBA floats (..., 4) as the stored texels of ``internal``."""
+    buffers = ChunkBuffers()
+    return quantize(pick(rgba, stored_sources(c.GL_RGBA, internal), 1.0, buffers), internal, buffers)
+
+
+def direct_sources(fmt, gl_type, internal):
+    """``stored_sources`` where the client's bytes are the stored texels unchanged (GL_UNSIGNED_BYTE
+    data, 8 bits a component stored: c / 255 rounds back to c), else None (the data is converted)."""
+    if gl_type != c.GL_UNSIGNED_BYTE or any(b != 8 for b in INTERNAL_FORMATS[internal][1]):
+        return None
+    return stored_sources(fmt, internal)
+
+
+def converted_texels(elements, fmt, gl_type, internal, buffers=None):
+    """Client elements (..., n) through GL's pixel transfer (floats) as stored texels."""
+    buffers = buffers or ChunkBuffers()
+    floats = to_float(components(elements, gl_type), gl_type)
+    return quantize(pick(floats, stored_sources(fmt, internal), 1.0, buffers), internal, buffers)
+
+
+# texels converted at a time: their float32 and uint32 buffers stay 2 MiB each, whatever the image's size
+CONVERTED_CHUNK = 1 << 17
+# bytes copied at a time where the client layout differs from the stored one
+DIRECT_CHUNK = 1 << 22
+
+
+def texel_chunks(elements, fmt, gl_type, internal):
+    """The stored texels of client elements (depth, height, width, n), as ((z, y), texels) boxes of
+    whole rows, each bounded in size so that no conversion holds the whole image twice over.  A box's
+    texels are valid until the next box is made (they share buffers): give them to GL in between."""
+    sources = direct_sources(fmt, gl_type, internal)
+    if sources == tuple(range(elements.shape[-1])) and elements.flags.c_contiguous:
+        yield (0, 0), elements    # the client's array is the image as GL stores it: no copy at all
+        return
+    depth, height, width = elements.shape[:3]
+    budget = DIRECT_CHUNK // max(len(sources), 1) if sources is not None else CONVERTED_CHUNK
+    buffers = ChunkBuffers()
+    for z0, z1, y0, y1 in row_boxes(depth, height, width, budget):
+        part = elements[z0:z1, y0:y1]
+        yield (z0, y0), (pick(part, sources, 255, buffers) if sources is not None
+                         else converted_texels(part, fmt, gl_type, internal, buffers))
+
+
+def row_boxes(depth, height, width, budget):
+    """(z0, z1, y0, y1) boxes of whole rows covering the image, each of at most ``budget`` texels
+    (or one row, where a row is longer): whole slices together where a slice fits."""
+    slice_texels = max(height * width, 1)
+    if slice_texels <= budget:
+        step = budget // slice_texels
+        for z in range(0, depth, step):
+            yield z, min(z + step, depth), 0, height
+        return
+    rows = max(budget // max(width, 1), 1)
+    for z in range(depth):
+        for y in range(0, height, rows):
+            yield z, z + 1, y, min(y + rows, height)
 
 
 @dataclass
@@ -205,31 +339,41 @@ class TextureStore:
             self.raw.glDeleteTextures(1, ctypes.byref(ctypes.c_uint(tex.gl_name)))
             tex.gl_name = 0
 
-    def upload(self, tex, face, level, rgba, internal, sub=None):
-        """Give GL the texels of one image (``sub`` = (x, y, z) offset for a sub-image)."""
+    def define(self, tex, face, level, internal, width, height, depth):
+        """Give GL the storage of one image, its texels undefined until written (GL's NULL data);
+        False when GL is out of memory for it, which leaves GL's texture as it was."""
         raw = self.raw
-        texels, (core_internal, fmt, gl_type) = store(rgba, internal)
+        core_internal, fmt, gl_type = core_format(internal)
+        target = tex.target
+        raw.glBindTexture(target, self.gl_texture(tex))
+        for _ in range(_MAX_PENDING_ERRORS):   # errors left by earlier calls are not this one's
+            if raw.glGetError() == c.GL_NO_ERROR:
+                break
+        if target == c.GL_TEXTURE_1D:
+            raw.glTexImage1D(target, level, core_internal, width, 0, fmt, gl_type, None)
+        elif target == c.GL_TEXTURE_3D:
+            raw.glTexImage3D(target, level, core_internal, width, height, depth, 0, fmt, gl_type, None)
+        else:
+            raw.glTexImage2D(face, level, core_internal, width, height, 0, fmt, gl_type, None)
+        tex.applied.pop("swizzle", None)
+        return raw.glGetError() != c.GL_OUT_OF_MEMORY
+
+    def write(self, tex, face, level, internal, texels, offset=(0, 0, 0)):
+        """Give GL stored texels (depth, height, width, components) at ``offset`` (x, y, z)."""
+        raw = self.raw
+        _, fmt, gl_type = core_format(internal)
         target = tex.target
         raw.glBindTexture(target, self.gl_texture(tex))
         raw.glPixelStorei(c.GL_UNPACK_ALIGNMENT, 1)
         d, h, w = texels.shape[:3]
         ptr = np.ascontiguousarray(texels).ctypes.data
-        if sub is None:
-            if target == c.GL_TEXTURE_1D:
-                raw.glTexImage1D(target, level, core_internal, w, 0, fmt, gl_type, ptr)
-            elif target == c.GL_TEXTURE_3D:
-                raw.glTexImage3D(target, level, core_internal, w, h, d, 0, fmt, gl_type, ptr)
-            else:
-                raw.glTexImage2D(face, level, core_internal, w, h, 0, fmt, gl_type, ptr)
+        x, y, z = offset
+        if target == c.GL_TEXTURE_1D:
+            raw.glTexSubImage1D(target, level, x, w, fmt, gl_type, ptr)
+        elif target == c.GL_TEXTURE_3D:
+            raw.glTexSubImage3D(target, level, x, y, z, w, h, d, fmt, gl_type, ptr)
         else:
-            x, y, z = sub
-            if target == c.GL_TEXTURE_1D:
-                raw.glTexSubImage1D(target, level, x, w, fmt, gl_type, ptr)
-            elif target == c.GL_TEXTURE_3D:
-                raw.glTexSubImage3D(target, level, x, y, z, w, h, d, fmt, gl_type, ptr)
-            else:
-                raw.glTexSubImage2D(face, level, x, y, w, h, fmt, gl_type, ptr)
-        tex.applied.pop("swizzle", None)
+            raw.glTexSubImage2D(face, level, x, y, w, h, fmt, gl_type, ptr)
 
     def stored_bits(self, info):
         """Bits per stored component of an image: 16 for formats wider than 8 bits, else 8."""

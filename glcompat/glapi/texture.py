@@ -12,7 +12,8 @@ from .. import constants as c
 from .. import pixels as px
 from .. import state as st
 from ..errors import record
-from ..textures import CUBE_FACES, INTERNAL_FORMATS, MIPMAP_FILTERS, Level, TextureObject
+from ..textures import (CUBE_FACES, INTERNAL_FORMATS, MIPMAP_FILTERS, Level, TextureObject, available_memory,
+                        store, stored_size, texel_chunks)
 from .common import (NOTHING, changing, check_enum, checked, commit, enum_name, finite_numbers, integer_query, number_array,
                      texture_unit)
 
@@ -217,11 +218,10 @@ def _size_hint(unpack, size, width, height, depth, fmt, gl_type):
     return f"an array of shape {shape} holds it"
 
 
-def _client_rgba(ctx, name, data, width, height, depth, fmt, gl_type):
-    """The client's image as RGBA floats (depth, height, width, 4), or None after an error."""
-    if data is None:
-        return np.zeros((depth, height, width, 4), np.float32)
-    raw = px.as_bytes(data, gl_type)
+def _client_elements(ctx, name, data, width, height, depth, fmt, gl_type):
+    """The client's image as a view of its elements (depth, height, width, n), or None after an
+    error.  ``data`` is not None (NULL data has no elements)."""
+    raw = px.as_buffer(data, gl_type)
     *_, needed = px.layout(ctx.unpack, width, height, depth, fmt, gl_type)
     if len(raw) < needed:
         record(ctx, c.GL_INVALID_VALUE, name,
@@ -230,8 +230,38 @@ def _client_rgba(ctx, name, data, width, height, depth, fmt, gl_type):
                f"{enum_name(gl_type).split(' ')[0]} needs {needed} bytes; "
                + _size_hint(ctx.unpack, len(raw), width, height, depth, fmt, gl_type))
         return None
-    components = px.unpack_image(raw, ctx.unpack, width, height, depth, fmt, gl_type)
-    return px.to_rgba(px.to_float(components, gl_type), fmt)
+    return px.client_elements(raw, ctx.unpack, width, height, depth, fmt, gl_type)
+
+
+def _out_of_memory(ctx, name, internal, sizes, why):
+    size = stored_size(internal, *sizes)
+    record(ctx, c.GL_OUT_OF_MEMORY, name, f"a {' x '.join(map(str, sizes))} {enum_name(internal).split(' ')[0]} "
+           f"image needs {size} bytes, {why}; the texture is left as it was")
+
+
+def _define(ctx, name, tex, target, level, internal, sizes):
+    """Storage for an image in GL, or GL_OUT_OF_MEMORY (False) where it cannot be had.  The rule:
+    an image larger than the memory the system has available now is refused before anything is
+    allocated (the driver would need that much, and trying could swap the machine to a halt); for
+    the rest the driver decides (llvmpipe refuses images over its own limit)."""
+    size = stored_size(internal, *sizes)
+    if size > available_memory():
+        _out_of_memory(ctx, name, internal, sizes, f"more than the {available_memory()} bytes of memory available")
+        return False
+    if not ctx.textures.define(tex, target, level, internal, *sizes):
+        _out_of_memory(ctx, name, internal, sizes, "more than the GL driver could allocate")
+        return False
+    return True
+
+
+def _write(ctx, name, tex, target, level, internal, elements, fmt, gl_type, offset=(0, 0, 0)):
+    """Convert and give GL the client's elements, a bounded box of rows at a time."""
+    x, y, z = offset
+    try:
+        for (dz, dy), texels in texel_chunks(elements, fmt, gl_type, internal):
+            ctx.textures.write(tex, target, level, internal, texels, (x, y + dy, z + dz))
+    except MemoryError:
+        _out_of_memory(ctx, name, internal, elements.shape[2::-1], "more than could be allocated to convert it")
 
 
 def tex_image(name, dims, target, level, internal, width, height, depth, border, fmt, gl_type, data):
@@ -242,19 +272,24 @@ def tex_image(name, dims, target, level, internal, width, height, depth, border,
     width, height, depth = int(width), int(height), int(depth)
     if not _check_image(ctx, name, dims, target, level, internal, width, height, depth, border, fmt, gl_type):
         return
-    rgba = _client_rgba(ctx, name, data, width, height, depth, fmt, gl_type)
-    if rgba is None:
-        return
+    elements = None
+    if data is not None:
+        elements = _client_elements(ctx, name, data, width, height, depth, fmt, gl_type)
+        if elements is None:
+            return
     if border:  # like Mesa: the border texels are dropped, the border colour is the sampler's
-        rgba = rgba[(slice(1, -1) if dims == 3 else slice(None)),
-                    (slice(1, -1) if dims >= 2 else slice(None)), 1:-1]
+        inner = tuple(slice(1, -1) if dims > axis else slice(None) for axis in (2, 1, 0))
+        elements = None if elements is None else elements[inner]
         width, height, depth = (max(v - 2, 0) if i < dims else v for i, v in enumerate((width, height, depth)))
     tex = bound(ctx, _object_target(target))
     if tex.name == 0 and tex.target == 0:
         tex.target = _object_target(target)
-    tex.levels[target, level] = Level(internal, width, height, depth)
     if width and height and depth:
-        ctx.textures.upload(tex, target, level, rgba, internal)
+        if not _define(ctx, name, tex, target, level, internal, (width, height, depth)):
+            return
+    tex.levels[target, level] = Level(internal, width, height, depth)
+    if width and height and depth and elements is not None:
+        _write(ctx, name, tex, target, level, internal, elements, fmt, gl_type)
     if tex.sampler.generate_mipmap and level == tex.sampler.base_level:
         generate_mipmaps(ctx, tex)
 
@@ -292,10 +327,11 @@ def tex_sub_image(name, dims, target, level, offset, size, fmt, gl_type, data):
         return record(ctx, c.GL_INVALID_VALUE, name,
                       f"the region at {tuple(offset[:dims])} of size {tuple(size[:dims])} leaves the "
                       f"{'x'.join(map(str, extent[:dims]))} image")
-    rgba = _client_rgba(ctx, name, data, size[0], size[1], size[2], fmt, gl_type)
-    if rgba is None or not all(size):
-        return
-    ctx.textures.upload(tex, target, int(level), rgba, info.internal, sub=tuple(offset))
+    if data is not None:   # NULL data writes nothing, as in Mesa
+        elements = _client_elements(ctx, name, data, size[0], size[1], size[2], fmt, gl_type)
+        if elements is None or not all(size):
+            return
+        _write(ctx, name, tex, target, int(level), info.internal, elements, fmt, gl_type, tuple(offset))
     if tex.sampler.generate_mipmap and int(level) == tex.sampler.base_level:
         generate_mipmaps(ctx, tex)
 
@@ -313,6 +349,16 @@ def glTexSubImage3D(target, level, xoffset, yoffset, zoffset, width, height, dep
                   format, type, pixels)
 
 
+def _copy_image(ctx, name, target, level, internal, x, y, width, height):
+    """An image of ``internal`` defined from the framebuffer's pixels (glCopyTexImage1D/2D)."""
+    tex = bound(ctx, _object_target(target))
+    if width and height and not _define(ctx, name, tex, target, level, internal, (width, height, 1)):
+        return
+    tex.levels[target, level] = Level(internal, width, height, 1)
+    if width and height:
+        ctx.textures.write(tex, target, level, internal, store(_framebuffer_rgba(ctx, x, y, width, height), internal))
+
+
 def _framebuffer_rgba(ctx, x, y, width, height):
     data = ctx.read_raw(int(x), int(y), int(width), int(height), c.GL_RGBA, np.float32)
     return data[None]
@@ -325,10 +371,7 @@ def glCopyTexImage2D(target, level, internalformat, x, y, width, height, border)
     if not _check_image(ctx, "glCopyTexImage2D", 2, target, int(level), int(internalformat), int(width),
                         int(height), 1, int(border), c.GL_RGBA, c.GL_FLOAT):
         return
-    tex = bound(ctx, _object_target(target))
-    tex.levels[target, int(level)] = Level(int(internalformat), int(width), int(height), 1)
-    if width and height:
-        ctx.textures.upload(tex, target, int(level), _framebuffer_rgba(ctx, x, y, width, height), int(internalformat))
+    _copy_image(ctx, "glCopyTexImage2D", target, int(level), int(internalformat), x, y, int(width), int(height))
 
 
 def glCopyTexImage1D(target, level, internalformat, x, y, width, border):
@@ -337,10 +380,7 @@ def glCopyTexImage1D(target, level, internalformat, x, y, width, border):
         return record(ctx, c.GL_INVALID_ENUM, "glCopyTexImage1D", f"target must be GL_TEXTURE_1D, got {enum_name(target)}")
     if ctx and _check_image(ctx, "glCopyTexImage1D", 1, target, int(level), int(internalformat), int(width), 1, 1,
                             int(border), c.GL_RGBA, c.GL_FLOAT):
-        tex = bound(ctx, c.GL_TEXTURE_1D)
-        tex.levels[target, int(level)] = Level(int(internalformat), int(width), 1, 1)
-        if width:
-            ctx.textures.upload(tex, target, int(level), _framebuffer_rgba(ctx, x, y, width, 1), int(internalformat))
+        _copy_image(ctx, "glCopyTexImage1D", target, int(level), int(internalformat), x, y, int(width), 1)
 
 
 def glCopyTexSubImage2D(target, level, xoffset, yoffset, x, y, width, height):
@@ -357,8 +397,8 @@ def glCopyTexSubImage2D(target, level, xoffset, yoffset, x, y, width, height):
     if xoffset < 0 or yoffset < 0 or xoffset + width > info.width or yoffset + height > info.height:
         return record(ctx, c.GL_INVALID_VALUE, "glCopyTexSubImage2D", "the region leaves the texture image")
     if width and height:
-        ctx.textures.upload(tex, target, int(level), _framebuffer_rgba(ctx, x, y, width, height), info.internal,
-                            sub=(int(xoffset), int(yoffset), 0))
+        ctx.textures.write(tex, target, int(level), info.internal,
+                           store(_framebuffer_rgba(ctx, x, y, width, height), info.internal), (xoffset, yoffset, 0))
 
 
 def glGetTexImage(target, level, format, type, outputType=None):
