@@ -244,9 +244,9 @@ def _define(ctx, name, tex, target, level, internal, sizes):
     an image larger than the memory the system has available now is refused before anything is
     allocated (the driver would need that much, and trying could swap the machine to a halt); for
     the rest the driver decides (llvmpipe refuses images over its own limit)."""
-    size = stored_size(internal, *sizes)
-    if size > available_memory():
-        _out_of_memory(ctx, name, internal, sizes, f"more than the {available_memory()} bytes of memory available")
+    available = available_memory()
+    if stored_size(internal, *sizes) > available:
+        _out_of_memory(ctx, name, internal, sizes, f"more than the {available} bytes of memory available")
         return False
     if not ctx.textures.define(tex, target, level, internal, *sizes):
         _out_of_memory(ctx, name, internal, sizes, "more than the GL driver could allocate")
