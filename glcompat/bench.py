@@ -1,10 +1,10 @@
 """Benchmarks: glcompat against PyOpenGL on Mesa's compatibility profile, measured in the same run on
 the same machine and reported as ratios.
 
-    python -m glcompat.bench [--quick] [--out DIR]
+    python -m glcompat.bench [all | textures] [--quick] [--out DIR]
 
-Needs the test extras (PyOpenGL as the baseline); writes DIR/benchmarks.md and, with matplotlib,
-DIR/benchmarks.png.
+Needs the test extras (PyOpenGL as the baseline); writes DIR/benchmarks.md (DIR/textures.md for the
+texture uploads alone) and, with matplotlib, a plot beside it.
 """
 import argparse
 import ctypes
@@ -177,6 +177,14 @@ class MesaBaseline:
 
 # --- running both sides --------------------------------------------------------------------------------
 
+def _accelerated():
+    try:
+        import OpenGL_accelerate  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
 def run(quick=False):
     EGL, GL = import_pyopengl()
     import OpenGL
@@ -184,11 +192,7 @@ def run(quick=False):
     import glcompat
     from glcompat import gl as cgl
 
-    accelerated = True
-    try:
-        import OpenGL_accelerate  # noqa: F401
-    except ImportError:
-        accelerated = False
+    accelerated = _accelerated()
     baseline = MesaBaseline(EGL, GL)
     rows = []
     n_vertices = 30_000 if quick else 300_000
@@ -320,17 +324,27 @@ def plot(rows, path):
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("benchmark", nargs="?", choices=("all", "textures"), default="all",
+                        help="all benchmarks (the default), or the texture uploads alone")
     parser.add_argument("--quick", action="store_true", help="smaller workloads (a smoke run)")
     parser.add_argument("--out", default="out/bench")
     args = parser.parse_args(argv)
-    rows, info = run(args.quick)
+    from . import bench_textures
+
+    if args.benchmark == "textures":
+        import_pyopengl()
+        import OpenGL
+        rows, info, stem = [], {"accelerated": _accelerated(), "pyopengl": OpenGL.__version__}, "textures"
+    else:
+        (rows, info), stem = run(args.quick), "benchmarks"
+    rows += bench_textures.run(args.quick)
     text = table(rows, info)
     print(text)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    (out / "benchmarks.md").write_text(text + "\n")
-    if plot(rows, out / "benchmarks.png"):
-        print(f"wrote {out / 'benchmarks.md'} and {out / 'benchmarks.png'}")
+    (out / f"{stem}.md").write_text(text + "\n")
+    if plot(rows, out / f"{stem}.png"):
+        print(f"wrote {out / f'{stem}.md'} and {out / f'{stem}.png'}")
 
 
 if __name__ == "__main__":

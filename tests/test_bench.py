@@ -24,3 +24,15 @@ def test_bench_without_pyopengl_says_what_to_install(tmp_path):
     assert "pip install 'glcompat[test]'" in proc.stderr
     assert "Traceback" not in proc.stderr, proc.stderr
     assert not (tmp_path / "benchmarks.md").exists()
+
+
+def test_bench_textures_quick(tmp_path):
+    # small images: the rows and the memory columns are there; no timing or memory is asserted
+    proc = subprocess.run([sys.executable, "-m", "glcompat.bench", "textures", "--quick", "--out", str(tmp_path)],
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    text = (tmp_path / "textures.md").read_text()
+    for row in ("glTexImage2D 512 x 512 RGBA, GL_UNSIGNED_BYTE, ms", "256 x 256 RGB", "32 x 32 x 32 3-D LUMINANCE",
+                "RGBA from GL_FLOAT data", "peak MB added (resident)", "tracemalloc"):
+        assert row in text
+    assert "glcompat / Mesa" in text and "goal: within 2x" in text
