@@ -118,6 +118,7 @@ def run(quick=False):
         ours = _measure_in_subprocess(case, "glcompat", size)
         label = f"glTexImage{dims}D {' x '.join([str(size)] * dims)} {case}"
         rows.append((f"{label}, ms", mesa["seconds"] * 1e3, ours["seconds"] * 1e3, "goal: within 2x"))
+        traced = ours["traced_peak"] / 2**20
         rows.append((f"{label}, peak MB added (resident)", mesa["rss_added"] / 2**20, ours["rss_added"] / 2**20,
-                     f"goal: within 2x; glcompat's Python-side peak (tracemalloc) {ours['traced_peak'] / 2**20:.1f} MB"))
+                     f"goal: within 2x; glcompat's Python-side peak (tracemalloc) {traced:.1f} MB"))
     return rows

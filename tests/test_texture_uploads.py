@@ -83,7 +83,8 @@ def _volume_upload(g, data, fmt, gl_type, internal, size=(6, 5, 4)):
 
 CHUNKED_CASES = [  # client format, type, internal format, client array
     (c.GL_RGB, c.GL_UNSIGNED_BYTE, c.GL_RGBA8, lambda rng: rng.integers(0, 256, (6, 9, 8, 3), dtype=np.uint8)),
-    (c.GL_LUMINANCE, c.GL_UNSIGNED_BYTE, c.GL_LUMINANCE, lambda rng: rng.integers(0, 256, (6, 9, 8, 1), dtype=np.uint8)),
+    (c.GL_LUMINANCE, c.GL_UNSIGNED_BYTE, c.GL_LUMINANCE,
+     lambda rng: rng.integers(0, 256, (6, 9, 8, 1), dtype=np.uint8)),
     (c.GL_RGBA, c.GL_FLOAT, c.GL_RGB5_A1, lambda rng: (rng.random((6, 9, 8, 4)) * 1.2 - 0.1).astype(np.float32)),
     (c.GL_LUMINANCE_ALPHA, c.GL_UNSIGNED_SHORT, c.GL_LUMINANCE12_ALPHA12,
      lambda rng: rng.integers(0, 65536, (6, 9, 8, 2), dtype=np.uint16)),

@@ -236,7 +236,7 @@ def _client_elements(ctx, name, data, width, height, depth, fmt, gl_type):
 def _out_of_memory(ctx, name, internal, sizes, why):
     size = stored_size(internal, *sizes)
     record(ctx, c.GL_OUT_OF_MEMORY, name, f"a {' x '.join(map(str, sizes))} {enum_name(internal).split(' ')[0]} "
-           f"image needs {size} bytes, {why}; the texture is left as it was")
+           f"image needs {size} bytes, {why}")
 
 
 def _define(ctx, name, tex, target, level, internal, sizes):
@@ -246,10 +246,12 @@ def _define(ctx, name, tex, target, level, internal, sizes):
     the rest the driver decides (llvmpipe refuses images over its own limit)."""
     available = available_memory()
     if stored_size(internal, *sizes) > available:
-        _out_of_memory(ctx, name, internal, sizes, f"more than the {available} bytes of memory available")
+        _out_of_memory(ctx, name, internal, sizes,
+                       f"more than the {available} bytes of memory available; the texture is left as it was")
         return False
     if not ctx.textures.define(tex, target, level, internal, *sizes):
-        _out_of_memory(ctx, name, internal, sizes, "more than the GL driver could allocate")
+        _out_of_memory(ctx, name, internal, sizes,
+                       "more than the GL driver could allocate; the texture is left as it was")
         return False
     return True
 
@@ -261,7 +263,8 @@ def _write(ctx, name, tex, target, level, internal, elements, fmt, gl_type, offs
         for (dz, dy), texels in texel_chunks(elements, fmt, gl_type, internal):
             ctx.textures.write(tex, target, level, internal, texels, (x, y + dy, z + dz))
     except MemoryError:
-        _out_of_memory(ctx, name, internal, elements.shape[2::-1], "more than could be allocated to convert it")
+        _out_of_memory(ctx, name, internal, elements.shape[2::-1],
+                       "more than could be allocated to convert it; its texels are left undefined, as GL's are")
 
 
 def tex_image(name, dims, target, level, internal, width, height, depth, border, fmt, gl_type, data):
