@@ -88,8 +88,13 @@ class Renderer:
         self.ctx.raw.glDisable(c.GL_TEXTURE_CUBE_MAP_SEAMLESS)
 
     def dirty(self, group):
-        """Drop what was cached for ``group`` (see glapi.common: SHADER, UNIFORMS, RASTER, NOTHING)."""
+        """Drop what was cached for ``group`` (see glapi.common: SHADER, UNIFORMS, RASTER, NOTHING),
+        or for each group of a tuple of them."""
         if group is None:
+            return
+        if isinstance(group, tuple):
+            for g in group:
+                self.dirty(g)
             return
         if group == "shader":
             self.keys.clear()

@@ -147,3 +147,29 @@ def test_changes_between_draws_still_take_effect(differential):
                 gl_.glVertex3f(px, py, -0.5 + 0.3 * i)
             gl_.glEnd()
     differential(scene)
+
+
+@pytest.mark.parametrize("change", ["viewport", "line_width", "point_size"])
+def test_uniform_raster_values_change_between_draws(differential, change):
+    """The viewport (points take its size as uniforms) and the line width (stippled lines do) change
+    between draws of one program: the second draw uses the new value, as in Mesa."""
+    def scene(g, u):
+        g.glPointSize(3)
+        g.glLineWidth(1)
+        g.glEnable(g.GL_LINE_STIPPLE)
+        g.glLineStipple(2, 0x0F0F)
+        for k in range(2):
+            g.glBegin(g.GL_POINTS)
+            g.glVertex2f(-0.55 + 0.6 * k, 0.3); g.glVertex2f(0.15 + 0.5 * k, -0.45)
+            g.glEnd()
+            g.glBegin(g.GL_LINES)
+            g.glVertex2f(-0.9, -0.8 + 0.9 * k); g.glVertex2f(0.85, -0.35 + 0.9 * k)
+            g.glEnd()
+            g.glFlush()
+            if change == "viewport":
+                g.glViewport(3, 5, 40, 37)
+            elif change == "line_width":
+                g.glLineWidth(5)
+            else:
+                g.glPointSize(6)
+    differential(scene)

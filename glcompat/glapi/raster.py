@@ -209,7 +209,7 @@ def glPointSize(size):
 def glLineWidth(width):
     ctx, v = _positive("glLineWidth", width)
     if ctx:
-        assign(ctx, ctx.state.line, "width", min(v, 255.0), RASTER)
+        assign(ctx, ctx.state.line, "width", min(v, 255.0), (RASTER, UNIFORMS))   # stipple takes it too
 
 
 def glLineStipple(factor, pattern):

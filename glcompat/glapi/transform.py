@@ -4,7 +4,7 @@ import numpy as np
 from .. import constants as c
 from .. import matrix as m
 from ..errors import record
-from .common import NOTHING, RASTER, changing, check_enum, checked, finite_numbers, number_array, real
+from .common import NOTHING, RASTER, UNIFORMS, changing, check_enum, checked, finite_numbers, number_array, real
 
 MATRIX_MODES = (c.GL_MODELVIEW, c.GL_PROJECTION, c.GL_TEXTURE)
 
@@ -105,7 +105,7 @@ def glPopMatrix():
 
 
 def glViewport(x, y, width, height):
-    ctx = changing("glViewport", RASTER)
+    ctx = changing("glViewport", (RASTER, UNIFORMS))   # points take its size as uniforms
     if not ctx:
         return
     x, y, width, height = (_int("glViewport", v) for v in (x, y, width, height))
