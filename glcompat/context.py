@@ -3,7 +3,8 @@
 ``create_context`` makes one current; ``make_current`` switches; every GL call acts on the calling
 thread's current one.  As in GL, a context is current per thread and in one thread at a time: its
 current vertex values and open glBegin batch belong to it (``Context.immediate``), and a call from a
-thread where no context is current is a ContextError.  The framebuffer is RGBA8 colour with a 24-bit depth / 8-bit stencil renderbuffer.
+thread where no context is current is a ContextError.  The framebuffer is RGBA8 colour with a 24-bit depth / 8-bit stencil
+texture (custom passes sample it; see renderpass).
 """
 import ctypes
 import threading
@@ -25,7 +26,27 @@ MAX_SIZE = 16384
 
 
 class _ThreadCurrent(threading.local):
-    ctx = None   # the calling thread's current Context
+    ctx = None     # the calling thread's current Context
+    guard = None   # releases it when the thread ends (see _ReleaseAtExit)
+
+
+class _ReleaseAtExit:
+    """Kept in the thread-local: dropped when its thread ends, in that thread, it releases the
+    native context the thread left current -- EGL and OSMesa keep a context bound to a thread that
+    ended, and no other thread could make it current again."""
+
+    def __init__(self, ctx):
+        self.ctx = ctx
+
+    def __del__(self):
+        ctx = self.ctx
+        try:
+            # the ending thread runs this as a dummy thread: compare idents, not Thread objects
+            if ctx.thread is not None and ctx.thread.ident == threading.get_ident() and not ctx.closed:
+                ctx.release_native()
+                ctx.thread = None
+        except Exception:   # interpreter shutdown: nothing left to release
+            pass
 
 
 _thread = _ThreadCurrent()
@@ -58,11 +79,13 @@ def make_current(ctx):
     ContextError until that thread releases it with make_current(None)."""
     from .glapi import vertex
 
+    if ctx is not None and not isinstance(ctx, Context):
+        raise TypeError(f"make_current takes a glcompat Context or None, got {type(ctx).__name__}")
     if ctx is not None and ctx.closed:
         raise ContextError("make_current: this context was closed")
-    me = threading.get_ident()
-    if ctx is not None and ctx.thread not in (None, me):
-        raise ContextError(f"make_current: this context is current in another thread ({ctx.thread_name}); "
+    me = threading.current_thread()
+    if ctx is not None and ctx.held_elsewhere():
+        raise ContextError(f"make_current: this context is current in another thread ({ctx.thread.name}); "
                            "call glcompat.make_current(None) there first")
     old = _thread.ctx
     if old is ctx and ctx is not None:
@@ -76,8 +99,9 @@ def make_current(ctx):
         old.thread = None
     _thread.ctx = ctx
     vertex.bind(ctx.immediate if ctx is not None else None)
+    _thread.guard = _ReleaseAtExit(ctx) if ctx is not None else None
     if ctx is not None:
-        ctx.thread, ctx.thread_name = me, threading.current_thread().name
+        ctx.thread = me
         ctx.activate()
         ctx.renderer.rebind()
     return ctx
@@ -131,7 +155,8 @@ class Context:
         self.hooks = {}            # shader hook point -> Snippet (see set_shader_hook)
         self.hook_uniforms = {}    # uniform name -> value, for the hook snippets
         self.hook_textures = {}    # sampler uniform name -> glcompat texture name
-        self.thread, self.thread_name = None, ""   # the thread this context is current in
+        self.thread = None         # the threading.Thread this context is current in
+        self.in_pass = False       # inside custom_pass(): glcompat's own GL calls are refused
         self._fbo = None
         self._make_framebuffer()
         self.renderer = Renderer(self)
@@ -143,6 +168,12 @@ class Context:
         if native != self._native or native is None:
             self.loader.__enter__()
             self._native = self._native_current()
+
+    def held_elsewhere(self):
+        """Is this context current in another thread that still runs?  (A thread that ended without
+        make_current(None) released it by ending, as a GL context goes with its thread.)"""
+        t = self.thread
+        return t is not None and t is not threading.current_thread() and t.is_alive()
 
     def release_native(self):
         """No native context current in the calling thread (make_current(None))."""
@@ -204,11 +235,13 @@ class Context:
         fbo, tex = self._snapshot
         raw.glBindFramebuffer(c.GL_READ_FRAMEBUFFER, self._fbo)
         raw.glBindFramebuffer(c.GL_DRAW_FRAMEBUFFER, fbo)
-        raw.glDisable(c.GL_SCISSOR_TEST)   # the blit obeys the scissor; the renderer re-applies it
+        scissor = raw.glIsEnabled(c.GL_SCISSOR_TEST)   # the blit obeys the scissor: off for it
+        raw.glDisable(c.GL_SCISSOR_TEST)
         raw.glBlitFramebuffer(0, 0, self.width, self.height, 0, 0, self.width, self.height,
                               c.GL_DEPTH_BUFFER_BIT | c.GL_STENCIL_BUFFER_BIT, c.GL_NEAREST)
+        if scissor:
+            raw.glEnable(c.GL_SCISSOR_TEST)
         self.bind_framebuffer()
-        self.renderer.applier.forget(c.GL_SCISSOR_TEST)
         return tex
 
     @property
@@ -262,10 +295,30 @@ class Context:
         commit(self)
         if snippet is None:
             self.hooks.pop(point, None)
-        else:
-            self.hooks[point] = snippet
+            return
+        self._compile_check(point, snippet)
+        self.hooks[point] = snippet
         self.hook_uniforms.update(uniforms or {})
         self.hook_textures.update({k: int(v) for k, v in (textures or {}).items()})
+
+    def _compile_check(self, point, snippet):
+        """Compile the fixed-function shaders with ``snippet`` at ``point`` (lit, so that a normal
+        hook is in), so that GLSL errors show here, naming the hook, and not at some later flush."""
+        import dataclasses
+
+        from .assembly import TRIANGLE_CLASS
+        from .shadergen import key_for, sources
+
+        key = key_for(self, TRIANGLE_CLASS)
+        key = dataclasses.replace(key, lighting=True, lights=key.lights or ((False, False, False),),
+                                  per_fragment_lighting=key.per_fragment_lighting or point == "fragment_normal",
+                                  hooks=((point, snippet),))
+        vs, fs = sources(key)
+        try:
+            self.mgl.program(vertex_shader=vs, fragment_shader=fs).release()
+        except moderngl.Error as exc:
+            raise ValueError(f"set_shader_hook({point!r}): the snippet{' ' + repr(snippet.name) if snippet.name else ''} "
+                             f"does not compile: {exc}") from None
 
     def set_hook_uniforms(self, **values):
         """New values for hook snippets' uniforms (the next draw writes them; the key stands)."""
@@ -371,8 +424,8 @@ class Context:
         it is current in none."""
         if self.closed:
             return
-        if self.thread not in (None, threading.get_ident()):
-            raise ContextError(f"close: this context is current in another thread ({self.thread_name})")
+        if self.held_elsewhere():
+            raise ContextError(f"close: this context is current in another thread ({self.thread.name})")
         mine = _thread.ctx is self
         self.renderer.batch.clear()
         self.loader.__enter__()

@@ -115,9 +115,11 @@ class MesaPasses:
                     rows[:, col] -= k * q
         return exact.astype(np.float32)
 
-    def quads_clipped(self, vertices, rng):
-        """Does Mesa draw the quads of a GL_QUADS or GL_QUAD_STRIP range through its clipping
-        pipeline?  It does for a whole draw -- one glBegin/glEnd, or consecutive ones of GL_QUADS,
+    def quads_clipped(self, vertices, rng, in_list=False):
+        """Does Mesa split the quads of a GL_QUADS or GL_QUAD_STRIP range as its clipping pipeline
+        does?  Always for GL_QUADS compiled into a display list (``in_list``): Mesa's lists store
+        quads as the triangles (0,1,3)(1,2,3), which keep the last vertex provoking (measured against
+        Mesa with non-planar smooth-shaded quads).  Otherwise it does for a whole draw  It does for a whole draw -- one glBegin/glEnd, or consecutive ones of GL_QUADS,
         which it merges as glcompat does, cut where its vertex format grows (glapi.vertex._grow
         ends glcompat's ranges there too) -- when one of its vertices lies outside the view volume or
         outside an enabled user clip plane.  It then splits quads (0,1,3)(1,2,3), otherwise
@@ -127,6 +129,8 @@ class MesaPasses:
         if mode not in (c.GL_QUADS, c.GL_QUAD_STRIP):
             return False
         quads = count // 4 if mode == c.GL_QUADS else max((count - 2) // 2, 0)
+        if in_list and mode == c.GL_QUADS:
+            return np.ones(quads, bool)
         used = quads * 4 if mode == c.GL_QUADS else quads * 2 + 2
         rows = (np.arange(first, first + count) if len(rng) < 4 else rng[3])[:used]
         stacks = self.ctx.stacks

@@ -135,7 +135,8 @@ class Renderer:
         filled = (p.mode_front, p.mode_back) == (c.GL_FILL, c.GL_FILL)
         flat = state.lighting.shade_model == c.GL_FLAT
         with np.errstate(invalid="ignore", over="ignore"):   # non-finite vertices: Mesa drops them
-            clipped = [[self.passes.quads_clipped(vertices, r) for r in rs] for _, rs in groups]
+            in_list = geometry is not None   # kept geometry is a display list's
+            clipped = [[self.passes.quads_clipped(vertices, r, in_list) for r in rs] for _, rs in groups]
         layout = (flat, b"".join(np.asarray(flags).tobytes() for group in clipped for flags in group))
         cached = geometry.pieces.get(layout) if geometry is not None and filled else None
         depth_shift = None

@@ -88,8 +88,10 @@ class CustomPass:
     def __init__(self, ctx):
         self._ctx = ctx
         self._handed = []
+        self._open = True
         self.mgl = ctx.mgl
         self.framebuffer = ctx.moderngl_framebuffer()
+        self.framebuffer.use()   # moderngl's own idea of the bound framebuffer (mgl.clear, mgl.fbo)
         state, stacks = ctx.state, ctx.stacks
         self.modelview = stacks[c.GL_MODELVIEW].top.copy()
         self.projection = stacks[c.GL_PROJECTION].top.copy()
@@ -108,6 +110,7 @@ class CustomPass:
         self.material = {"front": material_values(lm.front), "back": material_values(lm.back)}
         self.fog = fog_values(state)
         self.current_color = tuple(ctx.immediate.color)
+        self.mgl.viewport = self.viewport
 
     @staticmethod
     def glsl(matrix):
@@ -120,7 +123,7 @@ class CustomPass:
     def texture(self, name, target=None):
         """The GL texture of glcompat texture object ``name`` (as glGenTextures gave it; 0 is the
         default texture of ``target``), with its sampler state, swizzle and wrap modes applied."""
-        ctx = self._ctx
+        ctx = self._check("texture")
         store = ctx.textures
         if name == 0:
             if target is None:
@@ -147,16 +150,57 @@ class CustomPass:
         depth test or writes on.  ``copy=False``: the buffer itself, no copy -- GL calls sampling an
         attached texture a feedback loop; Mesa and NVIDIA give the stored depth as long as the pass
         neither tests nor writes depth."""
-        ctx = self._ctx
+        ctx = self._check("depth_texture")
         glo = ctx.depth_snapshot() if copy else ctx.depth_texture_glo
         return PassTexture(ctx.raw, glo, c.GL_TEXTURE_2D, (ctx.width, ctx.height, 1))
 
+    def _check(self, what):
+        if not self._open:
+            raise ContextError(f"{what}: the custom pass has ended (use it inside its with block)")
+        from .context import current_or_none
+
+        if current_or_none() is not self._ctx:
+            raise ContextError(f"{what}: the pass's context is not current in this thread")
+        return self._ctx
+
     def close(self):
+        """End the pass: GL state a pass may set that glcompat does not track is put back to what
+        glcompat assumes, and what it tracks is applied again at its next draw."""
         ctx = self._ctx
+        self._open = False
+        ctx.in_pass = False
         for tex in self._handed:
             tex.applied.clear()   # the pass may have changed its sampler state through the GL name
         self._handed.clear()
+        if ctx.closed:
+            return
+        _reset_foreign_state(ctx)
         ctx.renderer.rebind()
+
+
+# GL state a pass can change through moderngl or raw GL that glcompat never sets itself.
+_FOREIGN_CAPS = (0x8C89, 0x864F, 0x8F9D, 0x8D69, 0x8DB9, 0x809E, 0x809F, 0x2A01, 0x2A02, 0x0B20, 0x0B10)
+# RASTERIZER_DISCARD, DEPTH_CLAMP, PRIMITIVE_RESTART, PRIMITIVE_RESTART_FIXED_INDEX, FRAMEBUFFER_SRGB,
+# SAMPLE_ALPHA_TO_COVERAGE, SAMPLE_ALPHA_TO_ONE, POLYGON_OFFSET_POINT, POLYGON_OFFSET_LINE,
+# LINE_SMOOTH, POINT_SMOOTH
+_PIXEL_STORE = ((c.GL_UNPACK_ROW_LENGTH, 0), (c.GL_UNPACK_SKIP_ROWS, 0), (c.GL_UNPACK_SKIP_PIXELS, 0),
+                (c.GL_UNPACK_IMAGE_HEIGHT, 0), (c.GL_UNPACK_SKIP_IMAGES, 0), (c.GL_UNPACK_SWAP_BYTES, 0),
+                (c.GL_UNPACK_LSB_FIRST, 0), (c.GL_PACK_ROW_LENGTH, 0), (c.GL_PACK_SKIP_ROWS, 0),
+                (c.GL_PACK_SKIP_PIXELS, 0), (c.GL_PACK_IMAGE_HEIGHT, 0), (c.GL_PACK_SKIP_IMAGES, 0),
+                (c.GL_PACK_SWAP_BYTES, 0), (c.GL_PACK_LSB_FIRST, 0))
+
+
+def _reset_foreign_state(ctx):
+    raw = ctx.raw
+    ctx.mgl.wireframe = False
+    for cap in _FOREIGN_CAPS:
+        raw.glDisable(cap)
+    for unit in range(MAX_TEXTURE_UNITS + len(ctx.hook_textures)):   # GL's units, then the hooks'
+        raw.glBindSampler(unit, 0)   # a sampler object would override the textures' own state
+    for pname, value in _PIXEL_STORE:
+        raw.glPixelStorei(pname, value)
+    raw.glBindBuffer(c.GL_PIXEL_PACK_BUFFER, 0)
+    raw.glBindBuffer(c.GL_PIXEL_UNPACK_BUFFER, 0)
 
 
 def open_pass(ctx):
@@ -167,6 +211,7 @@ def open_pass(ctx):
     ctx.flush()
     ctx.activate()
     ctx.bind_framebuffer()
-    x, y, w, h = ctx.state.viewport.viewport
-    ctx.raw.glViewport(x, y, w, h)
-    return CustomPass(ctx)
+    ctx.renderer.rebind()       # from here on glcompat assumes nothing about GL's state
+    p = CustomPass(ctx)
+    ctx.in_pass = True
+    return p

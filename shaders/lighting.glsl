@@ -65,7 +65,10 @@ void light(int i, bool positional, bool spot, bool attenuated, vec3 eye, vec3 n,
         vec3 h = normalize(vp + vec3(0.0, 0.0, 1.0));
 #endif
         float ndoth = max(dot(n, h), 0.0);
-        float f = m.shininess == 0.0 ? 1.0 : pow(ndoth, m.shininess);
+        // Shininess 0: GL's factor is 1.  Mesa's fixed-function vertex program gives that for a light
+        // without a spot cone or distance attenuation, but with either it runs LIT on (n.l, n.l, -, n.l):
+        // a factor of (n.l)^(n.l), measured against Mesa at several normals (n.l = 0.97 gives 0.97).
+        float f = m.shininess != 0.0 ? pow(ndoth, m.shininess) : ((spot || attenuated) ? pow(ndotl, ndotl) : 1.0);
         specular += att * f * m.specular.rgb * u_light_specular[i].rgb;
     }
 }

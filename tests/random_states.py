@@ -162,7 +162,10 @@ def _textures(b):
     b.gl("glActiveTexture", "GL_TEXTURE0")
 
 
-COMPARE = ("GL_LESS", "GL_LEQUAL", "GL_GREATER", "GL_ALWAYS", "GL_NOTEQUAL")
+# Depth tests that pass somewhere against the cleared depth of 1 (GL_GREATER would draw nothing).
+DEPTH_FUNCS = ("GL_LESS", "GL_LEQUAL", "GL_ALWAYS", "GL_NOTEQUAL")
+# Alpha tests against a reference of 0.5 that the alphas drawn (0.3 to 1) pass in part.
+ALPHA_FUNCS = ("GL_LESS", "GL_GREATER", "GL_NOTEQUAL", "GL_GEQUAL")
 FACTORS = ("GL_ZERO", "GL_ONE", "GL_SRC_ALPHA", "GL_ONE_MINUS_SRC_ALPHA", "GL_DST_COLOR", "GL_SRC_COLOR",
            "GL_ONE_MINUS_DST_ALPHA", "GL_CONSTANT_COLOR")
 
@@ -170,7 +173,7 @@ FACTORS = ("GL_ZERO", "GL_ONE", "GL_SRC_ALPHA", "GL_ONE_MINUS_SRC_ALPHA", "GL_DS
 def _fragment_ops(b):
     if b.chance(0.7):
         b.gl("glEnable", "GL_DEPTH_TEST")
-        b.gl("glDepthFunc", b.pick(*COMPARE))
+        b.gl("glDepthFunc", b.pick(*DEPTH_FUNCS))
     if b.chance(0.4):
         b.features.add("blend")
         b.gl("glEnable", "GL_BLEND")
@@ -178,11 +181,12 @@ def _fragment_ops(b):
         b.gl("glBlendColor", *b.color(0.4))
     if b.chance(0.25):
         b.gl("glEnable", "GL_ALPHA_TEST")
-        b.gl("glAlphaFunc", b.pick(*COMPARE), float(b.pick(0.2, 0.5, 0.8)))
+        b.gl("glAlphaFunc", b.pick(*ALPHA_FUNCS), 0.5)
     if b.chance(0.25):
         b.features.add("stencil")
         b.gl("glEnable", "GL_STENCIL_TEST")
-        b.gl("glStencilFunc", b.pick("GL_ALWAYS", "GL_EQUAL", "GL_NOTEQUAL"), 0, 0xFF)
+        func = b.pick("GL_ALWAYS", "GL_EQUAL", "GL_NOTEQUAL")
+        b.gl("glStencilFunc", func, 1 if func == "GL_NOTEQUAL" else 0, 0xFF)   # the cleared 0 passes
         b.gl("glStencilOp", "GL_KEEP", b.pick("GL_KEEP", "GL_INCR"), b.pick("GL_INCR", "GL_INVERT", "GL_REPLACE"))
     if b.chance(0.2):
         b.features.add("clip planes")

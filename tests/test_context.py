@@ -281,3 +281,31 @@ def test_two_threads_draw_at_once_each_on_its_own_context():
         assert (drawn == [255 * color[0], 0, 255 * color[2], 255]).all(), color
         assert not image[::-1].reshape(-1, 4)[300:].any()
     assert len(results) == 2
+
+
+@pytest.mark.parametrize("backend", ["egl", "osmesa"])
+def test_a_context_left_current_in_an_ended_thread_is_usable(backend):
+    """A thread that ends with its context current releases it (EGL and OSMesa would keep it bound
+    to the dead thread): the context is then read, drawn into and closed from another thread."""
+    import threading
+
+    box = {}
+
+    def work():
+        box["ctx"] = glcompat.create_context(8, 8, backend=backend)
+        gl.glClearColor(1, 0, 0, 1)
+        gl.glClear(c.GL_COLOR_BUFFER_BIT)
+    t = threading.Thread(target=work)
+    t.start()
+    t.join()
+    ctx = box["ctx"]
+    assert tuple(ctx.read_pixels()[0, 0]) == (255, 0, 0, 255)
+    gl.glClearColor(0, 1, 0, 1)
+    gl.glClear(c.GL_COLOR_BUFFER_BIT)
+    assert tuple(ctx.read_pixels()[0, 0]) == (0, 255, 0, 255)
+    ctx.close()
+
+
+def test_make_current_takes_a_context_or_none():
+    with pytest.raises(TypeError, match="Context or None, got str"):
+        glcompat.make_current("ctx")

@@ -133,6 +133,11 @@ def test_bad_hooks_are_clear_errors():
             ctx.set_shader_hook("normal", Snippet("n = -n;"))
         with pytest.raises(TypeError, match="Snippet"):
             ctx.set_shader_hook("fragment_color", "color = vec4(1);")
+        with pytest.raises(ValueError, match="'typo' does not compile"):
+            ctx.set_shader_hook("fragment_color", Snippet("color = vec4(undefined_thing);", name="typo"))
+        assert ctx.hooks == {}             # the bad snippet was not taken
+        _flat_rect((0.2, 0.4, 0.6))
+        assert ctx.read_pixels()[4, 4, 2] == 153   # and drawing goes on
         gl.glBegin(c.GL_POINTS)
         with pytest.raises(glcompat.ContextError, match="between glBegin and glEnd"):
             ctx.set_shader_hook("fragment_color", None)

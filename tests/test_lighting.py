@@ -66,6 +66,13 @@ SETUPS = {
                                               g.glEnable(g.GL_FOG), g.glFogi(g.GL_FOG_MODE, g.GL_LINEAR),
                                               g.glFogf(g.GL_FOG_START, 2.0), g.glFogf(g.GL_FOG_END, 6.0),
                                               g.glFogfv(g.GL_FOG_COLOR, (0.5, 0.1, 0.1, 1))),
+    # Shininess 0 with a spot cone or distance attenuation: Mesa's specular factor is (n.l)^(n.l).
+    "shininess_zero_spot": lambda g, u: (_material(g, shininess=0.0), _light(g, position=(0.3, 0.2, 3.0, 1.0)),
+                                         g.glLightf(g.GL_LIGHT0, g.GL_SPOT_CUTOFF, 40.0)),
+    "shininess_zero_attenuated": lambda g, u: (_material(g, shininess=0.0), _light(g, position=(1.5, 1.0, 2.0, 1.0)),
+                                               g.glLightf(g.GL_LIGHT0, g.GL_LINEAR_ATTENUATION, 0.3)),
+    "shininess_zero_directional_spot": lambda g, u: (_material(g, shininess=0.0), _light(g),
+                                                     g.glLightf(g.GL_LIGHT0, g.GL_SPOT_CUTOFF, 60.0)),
     "model_ambient": lambda g, u: (_material(g), _light(g),
                                    g.glLightModelfv(g.GL_LIGHT_MODEL_AMBIENT, (0.4, 0.1, 0.3, 1.0))),
     "shininess_zero": lambda g, u: (_material(g, shininess=0.0), _light(g)),

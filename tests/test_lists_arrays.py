@@ -376,3 +376,48 @@ def test_array_errors(ctx):
         gl.glDrawArrays(c.GL_TRIANGLES, 0, 6)
     with pytest.raises(NotImplementedError, match="edge flags"):
         gl.glEnableClientState(c.GL_EDGE_FLAG_ARRAY)
+
+
+def test_a_list_copies_ctypes_arrays_at_compile_time(differential):
+    """A (GLfloat * 4) fog colour changed after glEndList: the list keeps the compile-time colour."""
+    import ctypes
+
+    def scene(g, u):
+        color = (ctypes.c_float * 4)(0.0, 1.0, 0.0, 1.0)
+        n = g.glGenLists(1)
+        g.glNewList(n, g.GL_COMPILE)
+        g.glFogfv(g.GL_FOG_COLOR, color)
+        g.glEndList()
+        color[0], color[1] = 1.0, 0.0
+        g.glEnable(g.GL_FOG)
+        g.glFogi(g.GL_FOG_MODE, g.GL_LINEAR)
+        g.glFogf(g.GL_FOG_START, -10.0)
+        g.glFogf(g.GL_FOG_END, -5.0)      # every fragment is all fog
+        g.glCallList(n)
+        g.glRectf(-0.5, -0.5, 0.5, 0.5)
+    got, expected, *_ = differential(scene)
+    assert tuple(expected[32, 32]) == (0, 255, 0, 255)
+
+
+@pytest.mark.parametrize("mode", ["GL_QUADS", "GL_QUAD_STRIP"])
+@pytest.mark.parametrize("flat", [False, True])
+def test_non_planar_quads_in_a_list_split_as_mesa_stores_them(differential, mode, flat):
+    """Mesa stores a list's GL_QUADS as the triangles (0,1,3)(1,2,3), whatever the clipping: it shows
+    with smooth colours on non-planar quads inside the view (immediate mode splits (0,1,2)(0,2,3))."""
+    pts = [(-0.9, -0.8, 0.3), (-0.7, 0.9, -0.2), (0.1, -0.95, 0.5), (0.2, 0.8, -0.4), (0.9, -0.7, 0.1),
+           (0.8, 0.95, 0.6)]
+
+    def scene(g, u):
+        if flat:
+            g.glShadeModel(g.GL_FLAT)
+        n = g.glGenLists(1)
+        g.glNewList(n, g.GL_COMPILE)
+        g.glBegin(getattr(g, mode))
+        order = [0, 2, 3, 1, 2, 4, 5, 3] if mode == "GL_QUADS" else range(6)
+        for i in order:
+            g.glColor3f((i * 0.37) % 1, (i * 0.61) % 1, (i * 0.13) % 1)
+            g.glVertex3f(*pts[i])
+        g.glEnd()
+        g.glEndList()
+        g.glCallList(n)
+    differential(scene, 48, 48)

@@ -121,6 +121,19 @@ def _disturbing_pass(ctx, tex):
         mgl.enable(mgl.BLEND)
         mgl.blend_func = mgl.ZERO, mgl.ONE      # leaves the colour as it is
         vao.render()
+        mgl.wireframe = True                    # state glcompat never sets itself
+        mgl.sampler(filter=(mgl.LINEAR, mgl.LINEAR)).use(0)
+        for cap in (0x8C89, 0x864F):            # GL_RASTERIZER_DISCARD, GL_DEPTH_CLAMP
+            ctx.raw.glEnable(cap)
+        ctx.raw.glPixelStorei(c.GL_PACK_SKIP_ROWS, 4)
+        ctx.raw.glPixelStorei(c.GL_UNPACK_ROW_LENGTH, 7)
+
+
+def _upload_after(tex):
+    """An upload after the pass (it must not inherit the pass's pixel-store state)."""
+    gl.glBindTexture(c.GL_TEXTURE_2D, tex)
+    texels = (np.arange(4 * 4 * 4) * 7 % 256).astype(np.uint8).reshape(4, 4, 4)
+    gl.glTexImage2D(c.GL_TEXTURE_2D, 0, c.GL_RGBA, 4, 4, 0, c.GL_RGBA, c.GL_UNSIGNED_BYTE, texels)
 
 
 def test_after_a_pass_the_fixed_function_state_is_applied_again():
@@ -133,6 +146,7 @@ def test_after_a_pass_the_fixed_function_state_is_applied_again():
             ctx.flush()
             if with_pass:
                 _disturbing_pass(ctx, tex)
+            _upload_after(tex)
             _draw_after()
             images.append(ctx.read_pixels())
     assert images[0][..., :3].any()
@@ -211,7 +225,7 @@ def test_textures_by_gl_name_2d_3d_and_cube():
         gl.glTexParameteri(c.GL_TEXTURE_3D, c.GL_TEXTURE_MAG_FILTER, c.GL_NEAREST)
         gl.glBindTexture(c.GL_TEXTURE_CUBE_MAP, tc)
         for i in range(6):
-            face = np.full((1, 1, 3), 40 * i, np.uint8)
+            face = np.full((1, 1, 3), 40 * (i + 1), np.uint8)   # none is black: an unbound map samples black
             gl.glTexImage2D(c.GL_TEXTURE_CUBE_MAP_POSITIVE_X + i, 0, c.GL_RGB, 1, 1, 0, c.GL_RGB,
                             c.GL_UNSIGNED_BYTE, face)
         gl.glTexParameteri(c.GL_TEXTURE_CUBE_MAP, c.GL_TEXTURE_MIN_FILTER, c.GL_NEAREST)
@@ -234,7 +248,7 @@ def test_textures_by_gl_name_2d_3d_and_cube():
     lum_img = results[0][::-1]   # bottom row first, as the texture's rows
     assert (lum_img[..., 0] == lum).all() and (lum_img[..., 1] == lum).all() and (lum_img[..., 3] == 255).all()
     assert (results[1] == (200, 100, 50, 255)).all()
-    assert (results[2] == (0, 0, 0, 255)).all()   # +X is face 0: 40 * 0
+    assert (results[2] == (40, 40, 40, 255)).all()   # +X is face 0
 
 
 def test_no_pass_inside_begin_or_a_list():
@@ -247,3 +261,33 @@ def test_no_pass_inside_begin_or_a_list():
         with pytest.raises(glcompat.ContextError, match="display list"):
             ctx.custom_pass().__enter__()
         gl.glEndList()
+
+
+def test_moderngl_clear_and_scissor_inside_a_pass():
+    """mgl.clear reaches glcompat's framebuffer; taking the depth copy keeps the pass's scissor."""
+    with glcompat.create_context(16, 16) as ctx:
+        with ctx.custom_pass() as p:
+            p.mgl.clear(0.0, 1.0, 0.0, 1.0)
+            p.mgl.scissor = (0, 0, 4, 4)
+            p.depth_texture()
+            _, vao = _fullscreen(p, "#version 330\nout vec4 color; void main() { color = vec4(1, 0, 0, 1); }")
+            vao.render()
+        img = ctx.read_pixels()[::-1]
+    assert (img[:4, :4] == (255, 0, 0, 255)).all()
+    assert (img[4:, :] == (0, 255, 0, 255)).all() and (img[:, 4:] == (0, 255, 0, 255)).all()
+
+
+def test_misuse_of_a_pass_is_a_clear_error():
+    with glcompat.create_context(8, 8) as ctx:
+        with ctx.custom_pass() as p:
+            with pytest.raises(glcompat.ContextError, match="inside a custom pass"):
+                gl.glEnable(c.GL_BLEND)
+            with pytest.raises(glcompat.ContextError, match="inside a custom pass"):
+                gl.glBegin(c.GL_POINTS)
+        with pytest.raises(glcompat.ContextError, match="has ended"):
+            p.depth_texture()
+        gl.glEnable(c.GL_BLEND)          # glcompat's calls work again after the block
+        assert gl.glIsEnabled(c.GL_BLEND)
+        with ctx.custom_pass():
+            ctx.close()                  # closing inside the block ends it without an error
+    assert ctx.closed

@@ -25,6 +25,9 @@ def checked(name):
     if ctx.in_begin:
         record(ctx, c.GL_INVALID_OPERATION, name, f"{name} is not allowed between glBegin and glEnd")
         return None
+    if ctx.in_pass:
+        raise _context.ContextError(f"{name}: glcompat's GL calls are not allowed inside a custom pass "
+                                    "(its state would be drawn with the pass's GL state); call it after the block")
     return ctx
 
 

@@ -8,6 +8,7 @@ coordinate) are the ones current when the list is called, as GL says: the list m
 fills them in at the call.
 """
 import builtins
+import ctypes
 import math
 
 import numpy as np
@@ -309,10 +310,14 @@ def _with_unpack(fn, unpack):
 
 
 def _frozen(arg):
+    """A copy of a recorded argument that later changes to the caller's object cannot reach: GL
+    copies a list's data at compile time."""
     if isinstance(arg, np.ndarray):
         return arg.copy()
     if isinstance(arg, (list, tuple)):
         return np.array(arg) if arg and not isinstance(arg[0], (str, bytes)) else tuple(arg)
     if isinstance(arg, (bytearray, memoryview)):
         return bytes(arg)
+    if isinstance(arg, ctypes.Array):   # PyOpenGL programs pass (GLfloat * 4)(...) and friends
+        return np.ctypeslib.as_array(arg).copy()
     return arg

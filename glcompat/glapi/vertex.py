@@ -108,7 +108,8 @@ def bind(im):
     note_thread()
     im = _NONE if im is None else im
     _tls.im = im
-    _im = im
+    if threading.get_ident() == _first_thread:   # the fast path is the first thread's alone
+        _im = im
 
 
 def _cur():
@@ -142,6 +143,8 @@ def glBegin(mode):
     ctx = _context.current()
     if ctx.in_begin:
         return record(ctx, c.GL_INVALID_OPERATION, "glBegin", "glBegin called again before glEnd")
+    if ctx.in_pass:
+        raise ContextError("glBegin: glcompat's GL calls are not allowed inside a custom pass")
     if mode not in MIN_VERTICES:
         return record(ctx, c.GL_INVALID_ENUM, "glBegin",
                       f"mode must be one of GL_POINTS..GL_POLYGON (0-9), got {mode!r}")
