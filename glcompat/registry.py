@@ -25,7 +25,8 @@ LIST_CONTROL = "list control"  # glNewList, glEndList, glCallList(s): they manag
 @dataclass(frozen=True)
 class EntryPoint:
     name: str
-    version: str       # the GL version that added it ("1.1", "1.2 imaging", ...), "" if none
+    version: str       # the GL version that added it: "1.1" for 1.0 and 1.1 (gl.h does not tell them
+                       # apart), "1.2", "1.2 imaging", ... "2.1"; "" for glcompat's own
     status: str        # EMULATED, NOT_EMULATED, NOT_YET
     in_lists: str      # COMPILED, EXECUTED, GEOMETRY, LIST_CONTROL
     group: int         # the glPushAttrib bit of the state it sets (0: none, or client state)

@@ -85,6 +85,9 @@ def test_fragment_color_hook_with_a_texture_and_uniforms():
     (tolerance 1/255: one rounding of the result)."""
     with glcompat.create_context(16, 16) as ctx:
         tint = _tint_texture((128, 255, 64))
+        scene = _tint_texture((255, 255, 255))      # the scene's own texture on unit 0: white, modulated
+        gl.glBindTexture(c.GL_TEXTURE_2D, scene)
+        gl.glEnable(c.GL_TEXTURE_2D)
         ctx.set_shader_hook("fragment_color", TINT, uniforms={"u_gain": 1.0}, textures={"u_tint": tint})
         _flat_rect((0.8, 0.6, 1.0))
         img = ctx.read_pixels().astype(int)
