@@ -2,7 +2,6 @@
 surfaceless EGL compatibility-profile context, drawing into an RGBA8 + depth24/stencil8 framebuffer
 object.  Needs the test extra (PyOpenGL).  The benchmark (glcompat.bench) sets up the same context
 for its baseline without the read-back."""
-import ctypes
 import os
 
 os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
@@ -12,19 +11,15 @@ import numpy as np  # noqa: E402
 from OpenGL import EGL  # noqa: E402
 from OpenGL import GL, GLU  # noqa: E402
 
+from glcompat.bench import MesaBaseline  # noqa: E402
 
-class MesaOracle:
+
+class MesaOracle(MesaBaseline):
+    """The benchmark's baseline display and config (glcompat.bench.MesaBaseline), with sessions that
+    read the image back."""
+
     def __init__(self):
-        self.display = EGL.eglGetDisplay(EGL.EGL_DEFAULT_DISPLAY)
-        if not EGL.eglInitialize(self.display, None, None):
-            raise RuntimeError("eglInitialize failed")
-        attrs = [EGL.EGL_SURFACE_TYPE, EGL.EGL_PBUFFER_BIT, EGL.EGL_RENDERABLE_TYPE, EGL.EGL_OPENGL_BIT,
-                 EGL.EGL_NONE]
-        self.config = EGL.EGLConfig()
-        n = EGL.EGLint()
-        EGL.eglChooseConfig(self.display, (EGL.EGLint * len(attrs))(*attrs), ctypes.pointer(self.config), 1,
-                            ctypes.pointer(n))
-        EGL.eglBindAPI(EGL.EGL_OPENGL_API)
+        super().__init__(EGL, GL)
 
     def render(self, scene, width, height):
         """Run ``scene(GL, GLU)`` on a fresh compatibility context; the image top row first."""
