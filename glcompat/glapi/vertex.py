@@ -80,7 +80,7 @@ class Immediate:
 
 
 class _ThreadCurrent(threading.local):
-    im = None   # set in __init__ below, per thread
+    im = None   # per thread: the Immediate its vertex calls use (the class default is set below)
 
 
 _NONE = Immediate()              # no context current: every attribute's format is 0, so _grow runs
@@ -123,14 +123,6 @@ def save_current():
 
 def restore_current(values):
     _cur().set_values(values)
-
-
-def set_layout(units, tex0=None):
-    _cur().set_layout(units, tex0)
-
-
-def vertex_floats():
-    return BASE_FLOATS + 4 * _cur().units
 
 
 def set_multi(unit, stqr):
