@@ -84,6 +84,14 @@ REDUNDANT_CALLS = {
     "glActiveTexture": lambda tex: gl.glActiveTexture(c.GL_TEXTURE0),
     "glHint": lambda tex: gl.glHint(c.GL_FOG_HINT, c.GL_DONT_CARE),
     "glLineWidth": lambda tex: gl.glLineWidth(1.0),
+    "glPolygonOffset": lambda tex: gl.glPolygonOffset(0.0, 0.0),
+    "glStencilFunc": lambda tex: gl.glStencilFunc(c.GL_ALWAYS, 0, 0xFF),
+    "glStencilOp": lambda tex: gl.glStencilOp(c.GL_KEEP, c.GL_KEEP, c.GL_KEEP),
+    "glLogicOp": lambda tex: gl.glLogicOp(c.GL_COPY),
+    "glBlendColor": lambda tex: gl.glBlendColor(0, 0, 0, 0),
+    "glViewport": lambda tex: gl.glViewport(0, 0, 64, 64),
+    "glDepthRange": lambda tex: gl.glDepthRange(0.0, 1.0),
+    "glLineStipple": lambda tex: gl.glLineStipple(1, 0xFFFF),
 }
 
 

@@ -96,10 +96,10 @@ def glBlendEquation(mode):
 
 
 def glBlendColor(red, green, blue, alpha):
-    ctx = changing("glBlendColor", RASTER)
+    ctx = checked("glBlendColor")
     if ctx:
-        ctx.state.blend.color = tuple(min(max(v, 0.0), 1.0)
-                                      for v in finite_numbers(ctx, "glBlendColor", (red, green, blue, alpha)))
+        color = tuple(min(max(v, 0.0), 1.0) for v in finite_numbers(ctx, "glBlendColor", (red, green, blue, alpha)))
+        assign(ctx, ctx.state.blend, "color", color, RASTER)
 
 
 # --- alpha test, stencil, logic op -------------------------------------------------------------------
@@ -112,10 +112,9 @@ def glAlphaFunc(func, ref):
 
 
 def glStencilFunc(func, ref, mask):
-    ctx = changing("glStencilFunc", RASTER)
+    ctx = checked("glStencilFunc")
     if ctx and check_enum(ctx, "glStencilFunc", func, COMPARE_FUNCS, "func"):
-        s = ctx.state.stencil
-        s.func, s.ref, s.value_mask = int(func), int(ref), int(mask) & 0xFF
+        assign_fields(ctx, ctx.state.stencil, RASTER, func=int(func), ref=int(ref), value_mask=int(mask) & 0xFF)
 
 
 STENCIL_OPS = (c.GL_KEEP, c.GL_ZERO, c.GL_REPLACE, c.GL_INCR, c.GL_DECR, c.GL_INVERT, c.GL_INCR_WRAP,
@@ -123,20 +122,19 @@ STENCIL_OPS = (c.GL_KEEP, c.GL_ZERO, c.GL_REPLACE, c.GL_INCR, c.GL_DECR, c.GL_IN
 
 
 def glStencilOp(fail, zfail, zpass):
-    ctx = changing("glStencilOp", RASTER)
+    ctx = checked("glStencilOp")
     if ctx and all(check_enum(ctx, "glStencilOp", op, STENCIL_OPS, what)
                    for what, op in (("fail", fail), ("zfail", zfail), ("zpass", zpass))):
-        s = ctx.state.stencil
-        s.fail, s.zfail, s.zpass = int(fail), int(zfail), int(zpass)
+        assign_fields(ctx, ctx.state.stencil, RASTER, fail=int(fail), zfail=int(zfail), zpass=int(zpass))
 
 
 LOGIC_OPS = tuple(range(c.GL_CLEAR, c.GL_SET + 1))
 
 
 def glLogicOp(opcode):
-    ctx = changing("glLogicOp", RASTER)
+    ctx = checked("glLogicOp")
     if ctx and check_enum(ctx, "glLogicOp", opcode, LOGIC_OPS, "opcode"):
-        ctx.state.blend.logic_op = int(opcode)
+        assign(ctx, ctx.state.blend, "logic_op", int(opcode), RASTER)
 
 
 # --- clip planes ---------------------------------------------------------------------------------------

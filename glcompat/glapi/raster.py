@@ -6,7 +6,7 @@ from .. import constants as c
 from .. import state as st
 from ..errors import record
 from . import vertex
-from .common import NOTHING, RASTER, SHADER, UNIFORMS, assign, changing, check_enum, checked, commit, enum_name, \
+from .common import NOTHING, RASTER, SHADER, UNIFORMS, assign, assign_fields, changing, check_enum, checked, commit, enum_name, \
     finite_numbers, no_string, real
 
 # Capabilities whose feature is not emulated yet: enabling one must not silently draw something else.
@@ -183,10 +183,10 @@ def glPolygonMode(face, mode):
 
 
 def glPolygonOffset(factor, units):
-    ctx = changing("glPolygonOffset", RASTER)
+    ctx = checked("glPolygonOffset")
     if ctx:
-        ctx.state.polygon.offset_factor, ctx.state.polygon.offset_units = finite_numbers(
-            ctx, "glPolygonOffset", (factor, units))
+        factor, units = finite_numbers(ctx, "glPolygonOffset", (factor, units))
+        assign_fields(ctx, ctx.state.polygon, RASTER, offset_factor=factor, offset_units=units)
 
 
 def _positive(name, value):
@@ -213,10 +213,10 @@ def glLineWidth(width):
 
 
 def glLineStipple(factor, pattern):
-    ctx = changing("glLineStipple", UNIFORMS)
+    ctx = checked("glLineStipple")
     if ctx:
-        ctx.state.line.stipple_factor = min(max(int(factor), 1), 256)
-        ctx.state.line.stipple_pattern = int(pattern) & 0xFFFF
+        assign_fields(ctx, ctx.state.line, UNIFORMS, stipple_factor=min(max(int(factor), 1), 256),
+                      stipple_pattern=int(pattern) & 0xFFFF)
 
 
 def glScissor(x, y, width, height):

@@ -4,7 +4,7 @@ import numpy as np
 from .. import constants as c
 from .. import matrix as m
 from ..errors import record
-from .common import NOTHING, RASTER, UNIFORMS, changing, check_enum, checked, finite_numbers, number_array, real
+from .common import NOTHING, RASTER, UNIFORMS, assign, changing, check_enum, checked, finite_numbers, number_array, real
 
 MATRIX_MODES = (c.GL_MODELVIEW, c.GL_PROJECTION, c.GL_TEXTURE)
 
@@ -105,7 +105,7 @@ def glPopMatrix():
 
 
 def glViewport(x, y, width, height):
-    ctx = changing("glViewport", (RASTER, UNIFORMS))   # points take its size as uniforms
+    ctx = checked("glViewport")
     if not ctx:
         return
     x, y, width, height = (_int("glViewport", v) for v in (x, y, width, height))
@@ -113,14 +113,15 @@ def glViewport(x, y, width, height):
         return record(ctx, c.GL_INVALID_VALUE, "glViewport",
                       f"width and height must be >= 0, got {width} x {height}")
     limit = 16384  # GL_MAX_VIEWPORT_DIMS: larger values are clamped, as GL says
-    ctx.state.viewport.viewport = (x, y, min(width, limit), min(height, limit))
+    viewport = (x, y, min(width, limit), min(height, limit))
+    assign(ctx, ctx.state.viewport, "viewport", viewport, (RASTER, UNIFORMS))   # points take its size as uniforms
 
 
 def glDepthRange(near, far):
-    ctx = changing("glDepthRange", RASTER)
+    ctx = checked("glDepthRange")
     if ctx:
         n, f = finite_numbers(ctx, "glDepthRange", (near, far))
-        ctx.state.viewport.depth_range = (min(max(n, 0.0), 1.0), min(max(f, 0.0), 1.0))
+        assign(ctx, ctx.state.viewport, "depth_range", (min(max(n, 0.0), 1.0), min(max(f, 0.0), 1.0)), RASTER)
 
 
 glDepthRangef = glDepthRange
