@@ -126,6 +126,54 @@ class QuarterCylinder(Map):
         xyz = _columns(xyz, 3, "QuarterCylinder.inverse")
         return np.stack([np.arctan2(xyz[:, 1], xyz[:, 0]), xyz[:, 2] * self.h], axis=1)
 
+    def intersect(self, origin, direction):
+        """(points, hit) where the rays origin + t direction (t > 0) first meet the quarter
+        (0 <= u <= pi/2) of the cylinder x^2 + y^2 = r^2; hit is False where they miss."""
+        o, d = np.asarray(origin, np.float64), np.asarray(direction, np.float64)
+        a = d[:, 0] ** 2 + d[:, 1] ** 2
+        b = 2 * (o[:, 0] * d[:, 0] + o[:, 1] * d[:, 1])
+        c = o[:, 0] ** 2 + o[:, 1] ** 2 - self.r ** 2
+        disc = b * b - 4 * a * c
+        best = np.full(len(o), np.inf)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            root = np.sqrt(disc)
+            for sign in (-1.0, 1.0):   # the nearer root first: it wins where both are on the quarter
+                t = (-b + sign * root) / (2 * a)
+                p = o + t[:, None] * d
+                u = np.arctan2(p[:, 1], p[:, 0])
+                ok = (disc >= 0) & (t > 0) & (u >= 0) & (u <= np.pi / 2) & (t < best)
+                best = np.where(ok, t, best)
+        hit = np.isfinite(best)
+        return o + np.where(hit, best, 0.0)[:, None] * d, hit
+
+
+class Plane(Map):
+    """F for a plane: (u, v) -> origin + u e1 + v e2 (e1, e2 independent), and back."""
+
+    def __init__(self, origin, e1, e2):
+        self.origin, self.e1, self.e2 = (np.array(v, np.float64).reshape(3) for v in (origin, e1, e2))
+        self.normal = np.cross(self.e1, self.e2)
+        if not np.linalg.norm(self.normal) > 1e-12 * np.linalg.norm(self.e1) * np.linalg.norm(self.e2):
+            raise ValueError(f"Plane: e1 = {self.e1} and e2 = {self.e2} do not span a plane")
+        self._basis = np.stack([self.e1, self.e2], axis=1)
+        self.name = "Plane"
+
+    def forward(self, uv):
+        uv = _columns(uv, 2, "Plane.forward")
+        return self.origin + uv @ self._basis.T
+
+    def inverse(self, xyz):
+        xyz = _columns(xyz, 3, "Plane.inverse")
+        return np.linalg.lstsq(self._basis, (xyz - self.origin).T, rcond=None)[0].T
+
+    def intersect(self, origin, direction):
+        """(points, hit) where the rays origin + t direction (t > 0) meet the plane."""
+        o, d = np.asarray(origin, np.float64), np.asarray(direction, np.float64)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            t = ((self.origin - o) @ self.normal) / (d @ self.normal)
+        hit = np.isfinite(t) & (t > 0)
+        return o + np.where(hit, t, 0.0)[:, None] * d, hit
+
 
 QuarterCylinder.MP = LinearMP(math.pi / 2, 0.0, 0.0, 0.0, 1.0, 0.0)
 QuarterCylinder.MP.name = "QuarterCylinder.MP"
@@ -175,3 +223,151 @@ class ViewProjection(Map):
         obj = ndc @ self._inverse_matrix.T
         with np.errstate(divide="ignore", invalid="ignore"):
             return obj[:, :3] / obj[:, 3:4]
+
+
+class ScreenMap(Map):
+    """M = MVP . F . MP as a map of the texture square onto the window: (s, t) -> (xs, ys).  Its
+    inverse is the backward mapping of 9.3.2: the ray through a window point (gluUnProject at depths
+    0 and 1) meets the surface F, then F^-1 and MP^-1 give (s, t) -- NaN where the ray misses."""
+
+    def __init__(self, view_projection, surface, mp):
+        if not hasattr(surface, "intersect"):
+            raise TypeError(f"ScreenMap needs a surface with intersect (Plane, QuarterCylinder), got {surface.name}")
+        if view_projection.inverse is None:
+            raise ValueError("ScreenMap: the view projection is not invertible")
+        self.view_projection, self.surface, self.mp = view_projection, surface, mp
+        self.name = f"ScreenMap({view_projection.name} . {surface.name} . {mp.name})"
+
+    def forward(self, st):
+        xyz = self.surface.forward(self.mp.forward(st))
+        return self.view_projection.forward(xyz)[:, :2]
+
+    def inverse(self, xy):
+        xy = _columns(xy, 2, "ScreenMap.inverse")
+        vp = self.view_projection
+        near = vp.inverse(np.concatenate([xy, np.zeros((len(xy), 1))], axis=1))
+        far = vp.inverse(np.concatenate([xy, np.ones((len(xy), 1))], axis=1))
+        points, hit = self.surface.intersect(near, far - near)
+        st = self.mp.inverse(self.surface.inverse(points))
+        st[~hit] = np.nan
+        return st
+
+
+def _pixel_points(size, n):
+    """Window coordinates of n x n stratified samples in each pixel of a (width, height) window,
+    shaped (height, width, n * n, 2), rows top first (as read_pixels gives images)."""
+    w, h = size
+    offsets = (np.arange(n) + 0.5) / n
+    ox, oy = np.meshgrid(offsets, offsets)
+    xs = np.arange(w)[None, :, None] + ox.ravel()[None, None, :]
+    ys = (h - 1 - np.arange(h))[:, None, None] + oy.ravel()[None, None, :]
+    xs, ys = np.broadcast_arrays(xs, ys)
+    return np.stack([xs, ys], axis=-1)
+
+
+def _sampled(texture, M, size, n):
+    """(mean texture value over each pixel's n x n samples that hit, share of samples that hit)."""
+    points = _pixel_points(size, n)
+    st = M.inverse(points.reshape(-1, 2))
+    hit = np.isfinite(st).all(axis=1)
+    values = np.zeros((len(st), texture.channels))
+    if hit.any():
+        values[hit] = texture(st[hit])
+    h, w = size[1], size[0]
+    values = values.reshape(h, w, n * n, -1)
+    hits = hit.reshape(h, w, n * n)
+    count = hits.sum(axis=2)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        mean = np.where(count[..., None] > 0, values.sum(axis=2) / count[..., None], 0.0)
+    return mean, count / (n * n)
+
+
+def backward_map(texture, M, size, filter="point", tolerance=1.0 / 1024, max_samples=32):
+    """Backward texture mapping (9.3.2) of the solid space ``texture`` through the ScreenMap ``M`` into
+    a (width, height) window: the (H, W, C) image (top row first) and each pixel's coverage.
+
+    ``"point"``: the texture at the inverse image of each pixel centre -- the aliasing of Figure 9.2.
+    ``"area"``: the average of the texture over the pixel's inverse-mapped footprint, by n x n
+    stratified samples per pixel, n doubling from 2 until no pixel changes by more than ``tolerance``
+    (or n reaches ``max_samples``).  The GL filters draw through the GL layer: see ``gl_map``."""
+    if filter == "point":
+        return _sampled(texture, M, size, 1)
+    if filter != "area":
+        raise ValueError(f"backward_map: filter must be 'point' or 'area' (the GL filters: gl_map), got {filter!r}")
+    n = 2
+    image, coverage = _sampled(texture, M, size, n)
+    while n < max_samples:
+        n *= 2
+        finer, coverage = _sampled(texture, M, size, n)
+        change = np.abs(finer - image).max(initial=0.0)
+        image = finer
+        if change <= tolerance:
+            break
+    return image, coverage
+
+
+GL_FILTERS = ("nearest", "linear", "mipmap")
+
+
+def gl_map(texture, M, size, filter="linear", texels=256, grid=64):
+    """The GPU path of backward mapping: the surface of ``M`` drawn through glcompat's GL layer as a
+    (grid x grid) mesh with texture coordinates (s, t), the texture uploaded at ``texels`` per side
+    and filtered by GL (``"nearest"``, ``"linear"``, ``"mipmap"``: GL_LINEAR_MIPMAP_LINEAR over
+    gluBuild2DMipmaps' chain).  Needs a current glcompat context of at least ``size``; returns the
+    (H, W, C) image as floats, top row first, and the coverage (1 where the surface was drawn)."""
+    from glcompat import gl, glu
+    import glcompat
+
+    if filter not in GL_FILTERS:
+        raise ValueError(f"gl_map: filter must be one of {GL_FILTERS}, got {filter!r}")
+    ctx = glcompat.current_context()
+    vp = M.view_projection
+    gl.glViewport(*(int(v) for v in vp.viewport))
+    gl.glClearColor(0, 0, 0, 0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadMatrixd(vp.projection.T)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadMatrixd(vp.modelview.T)
+    name = _upload_for(texture, texels, filter, gl, glu)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    s = np.linspace(0.0, 1.0, grid + 1)
+    for i in range(grid):
+        st = np.array([(a, b) for a in (s[i], s[i + 1]) for b in s]).reshape(2, -1, 2)
+        xyz = [M.surface.forward(M.mp.forward(row)) for row in st]
+        gl.glBegin(gl.GL_QUAD_STRIP)
+        for k in range(grid + 1):
+            for j in (0, 1):
+                gl.glTexCoord2f(*st[j, k])
+                gl.glVertex3f(*xyz[j][k])
+        gl.glEnd()
+    gl.glDisable(gl.GL_TEXTURE_2D)
+    gl.glDeleteTextures([name])
+    w, h = size
+    image = ctx.read_pixels()[ctx.height - h:, :w].astype(np.float64) / 255.0
+    return image[..., : texture.channels], (image[..., 3] > 0).astype(np.float64)
+
+
+def _upload_for(texture, texels, filter, gl, glu):
+    if texture.dims != 2:
+        raise ValueError("gl_map maps 2-D solid spaces")
+    if filter != "mipmap":
+        name = texture.to_texture(texels)
+        mode = gl.GL_NEAREST if filter == "nearest" else gl.GL_LINEAR
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, mode)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, mode)
+        return name
+    points, sizes = texture.texel_centres(texels)
+    values = np.round(np.clip(texture(points), 0, 1) * 255).astype(np.uint8).reshape(texels, texels, -1)
+    fmt = {1: gl.GL_LUMINANCE, 2: gl.GL_LUMINANCE_ALPHA, 3: gl.GL_RGB, 4: gl.GL_RGBA}[texture.channels]
+    name = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    glu.gluBuild2DMipmaps(gl.GL_TEXTURE_2D, fmt, texels, texels, fmt, gl.GL_UNSIGNED_BYTE, values)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR_MIPMAP_LINEAR)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_LINEAR)
+    wrap = gl.GL_REPEAT if texture.wrap == "repeat" else gl.GL_CLAMP_TO_EDGE
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_S, wrap)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_T, wrap)
+    return name

@@ -1,0 +1,131 @@
+"""Backward texture mapping (9.3.2): the inverse screen map, point and area sampling in float64, and
+GL's filters through the GL layer, on the chapter's receding checkerboard (Figure 9.2)."""
+import math
+
+import numpy as np
+import pytest
+
+import glcompat
+from glcompat.techniques.mapping import (LinearMP, Plane, QuarterCylinder, ScreenMap, ViewProjection,
+                                         backward_map, gl_map)
+from glcompat.techniques.solid import SolidSpace
+
+SIZE = (32, 32)
+RNG = np.random.default_rng(3)
+
+
+def _perspective(fovy, aspect, near, far):
+    f = 1 / math.tan(math.radians(fovy) / 2)
+    return np.array([[f / aspect, 0, 0, 0], [0, f, 0, 0], [0, 0, (far + near) / (near - far), 2 * far * near / (near - far)],
+                     [0, 0, -1, 0]])
+
+
+def _look_at(eye, centre, up):
+    f = np.subtract(centre, eye) / np.linalg.norm(np.subtract(centre, eye))
+    side = np.cross(f, up) / np.linalg.norm(np.cross(f, up))
+    u = np.cross(side, f)
+    m = np.eye(4)
+    m[0, :3], m[1, :3], m[2, :3] = side, u, -f
+    m[:3, 3] = -m[:3, :3] @ np.asarray(eye, float)
+    return m
+
+
+def _floor_map():
+    """A floor receding from z = 2 to z = -28 under a 60-degree perspective, the eye 0.5 above it."""
+    mv = np.eye(4)
+    mv[:3, 3] = (0, -0.5, -1.5)
+    vp = ViewProjection(mv, _perspective(60, 1, 0.1, 50), (0, 0) + SIZE)
+    return ScreenMap(vp, Plane((-4, 0, 2), (8, 0, 0), (0, 0, -30)), LinearMP(1, 0, 0, 0, 1, 0))
+
+
+def _checker(tiles=16):
+    return SolidSpace.from_function(lambda p: ((np.floor(p[:, 0] * tiles) + np.floor(p[:, 1] * tiles)) % 2)[:, None],
+                                    dims=2)
+
+
+def test_the_screen_map_round_trips_on_a_plane_and_the_quarter_cylinder():
+    floor = _floor_map()
+    st = RNG.uniform([0, 0.05], [1, 1], (300, 2))   # t < 1/60 lies behind the eye: no window point
+    np.testing.assert_allclose(floor.inverse(floor.forward(st)), st, atol=1e-10)
+    cylinder = ScreenMap(ViewProjection(_look_at((3.0, 3.0, 1.0), (0.0, 0.0, 1.0), (0, 0, 1)),
+                                        _perspective(45, 1, 0.5, 10), (0, 0) + SIZE),
+                         QuarterCylinder(1.0, 0.5), QuarterCylinder.MP)   # seen from outside, on its convex side
+    st = RNG.uniform(0.05, 0.95, (300, 2))
+    np.testing.assert_allclose(cylinder.inverse(cylinder.forward(st)), st, atol=1e-9)
+
+
+def test_point_sampling_is_the_texture_at_each_pixel_centre():
+    """A plane filling an orthographic view: pixel (row i, column j) samples the texture at
+    s = (j + 0.5) / W, t = (H - i - 0.5) / H; a linear ramp gives exactly that."""
+    vp = ViewProjection(np.eye(4), np.eye(4), (0, 0) + SIZE)
+    M = ScreenMap(vp, Plane((-1, -1, 0), (2, 0, 0), (0, 2, 0)), LinearMP(1, 0, 0, 0, 1, 0))
+    ramp = SolidSpace.from_function(lambda p: np.stack([p[:, 0], p[:, 1]], axis=1), dims=2, channels=2)
+    image, coverage = backward_map(ramp, M, SIZE, "point")
+    w, h = SIZE
+    np.testing.assert_allclose(image[..., 0], np.tile((np.arange(w) + 0.5) / w, (h, 1)), atol=1e-12)
+    np.testing.assert_allclose(image[..., 1], np.tile(((h - np.arange(h) - 0.5) / h)[:, None], (1, w)), atol=1e-12)
+    assert (coverage == 1).all()
+
+
+def test_rays_that_miss_the_surface_are_uncovered_not_zero():
+    """A floor seen from above its horizon: the upper half of the window looks at the sky."""
+    image, coverage = backward_map(_checker(), _floor_map(), SIZE, "point")
+    assert coverage[0].sum() == 0 and coverage[-1].all()
+    assert np.isfinite(image).all()
+
+
+@pytest.fixture(scope="module")
+def truth():
+    """The area-averaged checkerboard, 16 x 16 samples a pixel (converged to 1/512)."""
+    return backward_map(_checker(), _floor_map(), SIZE, "area", tolerance=1 / 512, max_samples=16)
+
+
+def _error(image, truth):
+    reference, coverage = truth
+    covered = coverage > 0.99
+    return np.abs(image[..., 0] - reference[..., 0])[covered].mean()
+
+
+def test_area_averaging_removes_most_of_the_point_samplings_aliasing(truth):
+    """Figure 9.2's moire: point sampling of the receding checkerboard errs by about 0.12 a pixel on
+    average; area averaging (at most 8 x 8 samples) by a tenth of that."""
+    point = _error(backward_map(_checker(), _floor_map(), SIZE, "point")[0], truth)
+    area = _error(backward_map(_checker(), _floor_map(), SIZE, "area", tolerance=1 / 64, max_samples=8)[0], truth)
+    print(f"mean error against the area-averaged truth: point {point:.4f}, area {area:.4f}")
+    assert point > 0.05 and area < point / 5
+
+
+def test_gl_filters_through_the_gl_layer(truth):
+    """GL_NEAREST aliases as point sampling does; the mipmap chain (prefiltered, isotropic) errs less
+    than GL_NEAREST against the area truth, and more than the area average (it blurs along the
+    receding axis)."""
+    with glcompat.create_context(*SIZE):
+        errors = {f: _error(gl_map(_checker(), _floor_map(), SIZE, f, texels=256)[0], truth)
+                  for f in ("nearest", "linear", "mipmap")}
+    point = _error(backward_map(_checker(), _floor_map(), SIZE, "point")[0], truth)
+    print("GL filters' mean error against the area truth:", {k: round(v, 4) for k, v in errors.items()})
+    assert abs(errors["nearest"] - point) < 0.03          # the same aliasing, up to texel rounding
+    assert errors["mipmap"] < errors["nearest"] * 0.8
+
+
+def test_gl_linear_matches_the_float64_linear_sampling_when_magnified():
+    """An 8 x 8 texture magnified on a plane filling an orthographic view: GL_LINEAR on the GPU and
+    the float64 linear sampling agree within 1.5/255 (llvmpipe's 8-bit filter weights and rounding)."""
+    texels = RNG.integers(0, 256, (8, 8, 1)) / 255.0
+    space = SolidSpace.from_array(texels, dims=2, wrap="clamp")
+    vp = ViewProjection(np.eye(4), np.eye(4), (0, 0) + SIZE)
+    M = ScreenMap(vp, Plane((-1, -1, 0), (2, 0, 0), (0, 2, 0)), LinearMP(1, 0, 0, 0, 1, 0))
+    reference, _ = backward_map(space, M, SIZE, "point")
+    with glcompat.create_context(*SIZE):
+        image, coverage = gl_map(space, M, SIZE, "linear", texels=8)
+    assert coverage.all()
+    assert np.abs(image - reference).max() <= 1.5 / 255
+
+
+def test_bad_input():
+    with pytest.raises(ValueError, match="filter must be"):
+        backward_map(_checker(), _floor_map(), SIZE, "bilinear")
+    with pytest.raises(ValueError, match="do not span a plane"):
+        Plane((0, 0, 0), (1, 0, 0), (2, 0, 0))
+    with pytest.raises(TypeError, match="intersect"):
+        ScreenMap(_floor_map().view_projection, LinearMP(1, 0, 0, 0, 1, 0), LinearMP(1, 0, 0, 0, 1, 0))
