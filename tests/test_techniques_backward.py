@@ -7,7 +7,7 @@ import pytest
 
 import glcompat
 from glcompat.techniques.mapping import (LinearMP, Plane, QuarterCylinder, ScreenMap, ViewProjection,
-                                         backward_map, gl_map)
+                                         backward_map, forward_map, gl_map)
 from glcompat.techniques.solid import SolidSpace
 
 SIZE = (32, 32)
@@ -129,3 +129,38 @@ def test_bad_input():
         Plane((0, 0, 0), (1, 0, 0), (2, 0, 0))
     with pytest.raises(TypeError, match="intersect"):
         ScreenMap(_floor_map().view_projection, LinearMP(1, 0, 0, 0, 1, 0), LinearMP(1, 0, 0, 0, 1, 0))
+
+
+# --- forward mapping (9.3.1) ------------------------------------------------------------------------
+
+def test_forward_mapping_covers_each_pixel_by_its_exact_area():
+    """The texture square onto the window rectangle [3.5, 20.25] x [2.0, 10.5] (an orthographic plane):
+    each pixel's coverage is the area of its overlap with that rectangle, to 1e-12."""
+    w, h = SIZE
+    x0, x1, y0, y1 = 3.5, 20.25, 2.0, 10.5
+    to_ndc = lambda v, n: 2 * v / n - 1   # noqa: E731
+    vp = ViewProjection(np.eye(4), np.eye(4), (0, 0) + SIZE)
+    plane = Plane((to_ndc(x0, w), to_ndc(y0, h), 0), (to_ndc(x1, w) - to_ndc(x0, w), 0, 0),
+                  (0, to_ndc(y1, h) - to_ndc(y0, h), 0))
+    M = ScreenMap(vp, plane, LinearMP(1, 0, 0, 0, 1, 0))
+    ones = SolidSpace.from_function(lambda p: np.ones(len(p)), dims=2)
+    image, coverage = forward_map(ones, M, SIZE, texels=7)
+    px = np.arange(w)
+    py = np.arange(h)[::-1]   # rows top first
+    overlap_x = np.clip(np.minimum(px + 1, x1) - np.maximum(px, x0), 0, None)
+    overlap_y = np.clip(np.minimum(py + 1, y1) - np.maximum(py, y0), 0, None)
+    np.testing.assert_allclose(coverage, overlap_y[:, None] * overlap_x[None, :], atol=1e-12)
+    assert (image[coverage > 0] == 1).all()
+
+
+def test_forward_mapping_agrees_with_area_averaged_backward_mapping(truth):
+    """On the receding checkerboard, with texels inside single tiles (64 texels, 16 tiles), forward
+    mapping's exact coverage reproduces the area-averaged truth where a pixel is covered once
+    (mean error < 0.01: the edges flattened to 0.05 pixels and the truth's 1/512 convergence)."""
+    image, coverage = forward_map(_checker(), _floor_map(), SIZE, texels=64)
+    reference, ref_coverage = truth
+    both = (coverage > 0.999) & (coverage < 1.001) & (ref_coverage > 0.999)
+    assert both.sum() > 200
+    error = np.abs(image[..., 0] - reference[..., 0])[both].mean()
+    print(f"forward against the area truth: mean error {error:.4f} over {both.sum()} pixels")
+    assert error < 0.01

@@ -239,8 +239,14 @@ class ScreenMap(Map):
         self.name = f"ScreenMap({view_projection.name} . {surface.name} . {mp.name})"
 
     def forward(self, st):
+        """Window (xs, ys) of texture points; NaN for points on or behind the eye plane, which have
+        none (their clip w is not positive)."""
         xyz = self.surface.forward(self.mp.forward(st))
-        return self.view_projection.forward(xyz)[:, :2]
+        vp = self.view_projection
+        w = np.concatenate([xyz, np.ones((len(xyz), 1))], axis=1) @ vp.matrix[3]
+        window = vp.forward(xyz)[:, :2]
+        window[~(w > 0)] = np.nan
+        return window
 
     def inverse(self, xy):
         xy = _columns(xy, 2, "ScreenMap.inverse")
@@ -371,3 +377,81 @@ def _upload_for(texture, texels, filter, gl, glu):
     gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_S, wrap)
     gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_T, wrap)
     return name
+
+
+def _clip_polygon(poly, x0, y0, x1, y1):
+    """Sutherland-Hodgman: the part of the polygon ``poly`` (k, 2) inside [x0, x1] x [y0, y1]."""
+    for axis, bound, keep_above in ((0, x0, True), (0, x1, False), (1, y0, True), (1, y1, False)):
+        if len(poly) == 0:
+            return poly
+        inside = poly[:, axis] >= bound if keep_above else poly[:, axis] <= bound
+        out = []
+        for k in range(len(poly)):
+            a, b = poly[k - 1], poly[k]
+            ina, inb = inside[k - 1], inside[k]
+            if ina != inb:
+                t = (bound - a[axis]) / (b[axis] - a[axis])
+                out.append(a + t * (b - a))
+            if inb:
+                out.append(b)
+        poly = np.array(out).reshape(-1, 2)
+    return poly
+
+
+def _area(poly):
+    if len(poly) < 3:
+        return 0.0
+    x, y = poly[:, 0], poly[:, 1]
+    return 0.5 * abs(float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1))))
+
+
+def _texel_outline(M, s0, s1, t0, t1, tolerance, max_pieces=16):
+    """The window-space outline of the texel rectangle [s0, s1] x [t0, t1] under M: each edge cut
+    into n pieces, n doubling until every piece's mapped midpoint lies within ``tolerance`` pixels
+    of its chord (or n reaches max_pieces)."""
+    n = 1
+    while True:
+        u = np.linspace(0.0, 1.0, 2 * n + 1)          # the ends and the midpoints of n pieces
+        edges = [np.stack([s0 + (s1 - s0) * u, np.full_like(u, t0)], 1),
+                 np.stack([np.full_like(u, s1), t0 + (t1 - t0) * u], 1),
+                 np.stack([s1 - (s1 - s0) * u, np.full_like(u, t1)], 1),
+                 np.stack([np.full_like(u, s0), t1 - (t1 - t0) * u], 1)]
+        mapped = M.forward(np.concatenate(edges))
+        pts = mapped.reshape(4, 2 * n + 1, 2)
+        chord_mid = 0.5 * (pts[:, 0:-1:2] + pts[:, 2::2])
+        deviation = np.linalg.norm(pts[:, 1::2] - chord_mid, axis=2).max()
+        if deviation <= tolerance or n >= max_pieces:
+            return pts[:, 0:-1:2].reshape(-1, 2)   # each edge's piece starts: a closed polygon
+        n *= 2
+
+
+def forward_map(texture, M, size, texels=64, tolerance=0.05):
+    """Forward texture mapping (9.3.1): each texel of ``texture`` (sampled at its centre on a grid of
+    ``texels`` per side) is splatted through the map ``M`` ((s, t) -> window) into the pixels of a
+    (width, height) window it covers, with the exact fractional area of coverage (the texel's image,
+    a quad with curved edges flattened to ``tolerance`` pixels, clipped against each pixel).
+    Returns the (H, W, C) image -- each pixel the area-weighted mean of the texels on it -- and the
+    coverage (the area covered, 1 for a pixel covered once), rows top first."""
+    w, h = size
+    n = int(texels)
+    points, _ = texture.texel_centres(n)
+    values = texture(points)
+    total = np.zeros((h, w, texture.channels))
+    coverage = np.zeros((h, w))
+    for k, value in enumerate(values):
+        i, j = k % n, k // n
+        poly = _texel_outline(M, i / n, (i + 1) / n, j / n, (j + 1) / n, tolerance)
+        if not np.isfinite(poly).all():
+            continue   # a texel behind the eye has no image
+        lo = np.maximum(np.floor(poly.min(axis=0)).astype(int), 0)
+        hi = np.minimum(np.ceil(poly.max(axis=0)).astype(int), (w, h))
+        for px in range(lo[0], hi[0]):
+            for py in range(lo[1], hi[1]):
+                a = _area(_clip_polygon(poly, px, py, px + 1, py + 1))
+                if a > 0:
+                    row = h - 1 - py
+                    total[row, px] += a * value
+                    coverage[row, px] += a
+    with np.errstate(invalid="ignore", divide="ignore"):
+        image = np.where(coverage[..., None] > 0, total / coverage[..., None], 0.0)
+    return image, coverage
