@@ -36,3 +36,14 @@ def test_bench_textures_quick(tmp_path):
                 "RGBA from GL_FLOAT data", "peak MB added (resident)", "tracemalloc"):
         assert row in text
     assert "glcompat / Mesa" in text and "goal: within 2x" in text
+
+
+def test_bench_mapping_quick(tmp_path):
+    # the speed-against-error table of every mapping method; nothing timed is asserted
+    proc = subprocess.run([sys.executable, "-m", "glcompat.bench", "mapping", "--quick", "--out", str(tmp_path)],
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    text = (tmp_path / "mapping.md").read_text()
+    for scene in ("receding plane", "quarter cylinder"):
+        for method in ("point", "area", "forward", "gl nearest", "gl linear", "gl mipmap"):
+            assert f"| {scene} | checkerboard | {method} |" in text and f"| {scene} | stripes | {method} |" in text

@@ -126,9 +126,10 @@ class QuarterCylinder(Map):
         xyz = _columns(xyz, 3, "QuarterCylinder.inverse")
         return np.stack([np.arctan2(xyz[:, 1], xyz[:, 0]), xyz[:, 2] * self.h], axis=1)
 
-    def intersect(self, origin, direction):
+    def intersect(self, origin, direction, accept=None):
         """(points, hit) where the rays origin + t direction (t > 0) first meet the quarter
-        (0 <= u <= pi/2) of the cylinder x^2 + y^2 = r^2; hit is False where they miss."""
+        (0 <= u <= pi/2) of the cylinder x^2 + y^2 = r^2 at a point ``accept`` takes (default:
+        any); hit is False where they miss."""
         o, d = np.asarray(origin, np.float64), np.asarray(direction, np.float64)
         a = d[:, 0] ** 2 + d[:, 1] ** 2
         b = 2 * (o[:, 0] * d[:, 0] + o[:, 1] * d[:, 1])
@@ -142,6 +143,8 @@ class QuarterCylinder(Map):
                 p = o + t[:, None] * d
                 u = np.arctan2(p[:, 1], p[:, 0])
                 ok = (disc >= 0) & (t > 0) & (u >= 0) & (u <= np.pi / 2) & (t < best)
+                if accept is not None:
+                    ok &= accept(p)
                 best = np.where(ok, t, best)
         hit = np.isfinite(best)
         return o + np.where(hit, best, 0.0)[:, None] * d, hit
@@ -166,13 +169,17 @@ class Plane(Map):
         xyz = _columns(xyz, 3, "Plane.inverse")
         return np.linalg.lstsq(self._basis, (xyz - self.origin).T, rcond=None)[0].T
 
-    def intersect(self, origin, direction):
-        """(points, hit) where the rays origin + t direction (t > 0) meet the plane."""
+    def intersect(self, origin, direction, accept=None):
+        """(points, hit) where the rays origin + t direction (t > 0) meet the plane at a point
+        ``accept`` takes (default: any)."""
         o, d = np.asarray(origin, np.float64), np.asarray(direction, np.float64)
         with np.errstate(invalid="ignore", divide="ignore"):
             t = ((self.origin - o) @ self.normal) / (d @ self.normal)
         hit = np.isfinite(t) & (t > 0)
-        return o + np.where(hit, t, 0.0)[:, None] * d, hit
+        points = o + np.where(hit, t, 0.0)[:, None] * d
+        if accept is not None:
+            hit &= accept(points)
+        return points, hit
 
 
 QuarterCylinder.MP = LinearMP(math.pi / 2, 0.0, 0.0, 0.0, 1.0, 0.0)
@@ -228,7 +235,9 @@ class ViewProjection(Map):
 class ScreenMap(Map):
     """M = MVP . F . MP as a map of the texture square onto the window: (s, t) -> (xs, ys).  Its
     inverse is the backward mapping of 9.3.2: the ray through a window point (gluUnProject at depths
-    0 and 1) meets the surface F, then F^-1 and MP^-1 give (s, t) -- NaN where the ray misses."""
+    0 and 1) meets the surface F where F^-1 and MP^-1 give (s, t) in the texture square -- the first
+    such point: the patch is the image of the square, and a ray may pass its edge to meet it farther
+    on -- and NaN where the ray misses the patch."""
 
     def __init__(self, view_projection, surface, mp):
         if not hasattr(surface, "intersect"):
@@ -253,10 +262,15 @@ class ScreenMap(Map):
         vp = self.view_projection
         near = vp.inverse(np.concatenate([xy, np.zeros((len(xy), 1))], axis=1))
         far = vp.inverse(np.concatenate([xy, np.ones((len(xy), 1))], axis=1))
-        points, hit = self.surface.intersect(near, far - near)
+        points, hit = self.surface.intersect(near, far - near, accept=self._in_square)
         st = self.mp.inverse(self.surface.inverse(points))
         st[~hit] = np.nan
         return st
+
+    def _in_square(self, points):
+        with np.errstate(invalid="ignore"):
+            st = self.mp.inverse(self.surface.inverse(points))
+            return ((st >= 0.0) & (st <= 1.0)).all(axis=1)
 
 
 def _pixel_points(size, n):
