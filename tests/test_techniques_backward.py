@@ -1,55 +1,31 @@
 """Backward texture mapping (9.3.2): the inverse screen map, point and area sampling in float64, and
 GL's filters through the GL layer, on the chapter's receding checkerboard (Figure 9.2)."""
-import math
-
 import numpy as np
 import pytest
 
 import glcompat
-from glcompat.techniques.mapping import (LinearMP, Plane, QuarterCylinder, ScreenMap, ViewProjection,
+from glcompat.techniques.mapping import (LinearMP, Plane, ScreenMap, ViewProjection,
                                          backward_map, forward_map, gl_map)
+from glcompat.techniques.aliasing import checkerboard, quarter_cylinder, receding_plane
 from glcompat.techniques.solid import SolidSpace
 
 SIZE = (32, 32)
 RNG = np.random.default_rng(3)
 
 
-def _perspective(fovy, aspect, near, far):
-    f = 1 / math.tan(math.radians(fovy) / 2)
-    return np.array([[f / aspect, 0, 0, 0], [0, f, 0, 0], [0, 0, (far + near) / (near - far), 2 * far * near / (near - far)],
-                     [0, 0, -1, 0]])
-
-
-def _look_at(eye, centre, up):
-    f = np.subtract(centre, eye) / np.linalg.norm(np.subtract(centre, eye))
-    side = np.cross(f, up) / np.linalg.norm(np.cross(f, up))
-    u = np.cross(side, f)
-    m = np.eye(4)
-    m[0, :3], m[1, :3], m[2, :3] = side, u, -f
-    m[:3, 3] = -m[:3, :3] @ np.asarray(eye, float)
-    return m
-
-
 def _floor_map():
-    """A floor receding from z = 2 to z = -28 under a 60-degree perspective, the eye 0.5 above it."""
-    mv = np.eye(4)
-    mv[:3, 3] = (0, -0.5, -1.5)
-    vp = ViewProjection(mv, _perspective(60, 1, 0.1, 50), (0, 0) + SIZE)
-    return ScreenMap(vp, Plane((-4, 0, 2), (8, 0, 0), (0, 0, -30)), LinearMP(1, 0, 0, 0, 1, 0))
+    return receding_plane(SIZE)
 
 
-def _checker(tiles=16):
-    return SolidSpace.from_function(lambda p: ((np.floor(p[:, 0] * tiles) + np.floor(p[:, 1] * tiles)) % 2)[:, None],
-                                    dims=2)
+def _checker():
+    return checkerboard(16)
 
 
 def test_the_screen_map_round_trips_on_a_plane_and_the_quarter_cylinder():
     floor = _floor_map()
     st = RNG.uniform([0, 0.05], [1, 1], (300, 2))   # t < 1/60 lies behind the eye: no window point
     np.testing.assert_allclose(floor.inverse(floor.forward(st)), st, atol=1e-10)
-    cylinder = ScreenMap(ViewProjection(_look_at((3.0, 3.0, 1.0), (0.0, 0.0, 1.0), (0, 0, 1)),
-                                        _perspective(45, 1, 0.5, 10), (0, 0) + SIZE),
-                         QuarterCylinder(1.0, 0.5), QuarterCylinder.MP)   # seen from outside, on its convex side
+    cylinder = quarter_cylinder(SIZE)   # seen from outside, on its convex side
     st = RNG.uniform(0.05, 0.95, (300, 2))
     np.testing.assert_allclose(cylinder.inverse(cylinder.forward(st)), st, atol=1e-9)
 
