@@ -8,6 +8,7 @@ CI runs GLCOMPAT_FUZZ_EXAMPLES sequences (default 1500); a longer run is
 import os
 from collections import Counter
 
+import pytest
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
@@ -126,10 +127,30 @@ DIVERGENT_SHARE = 0.002
 NOT_EMULATED_SHARE = 0.01
 
 
+def test_random_call_sequences_in_a_process_of_their_own():
+    """The sequence test below, run alone in a fresh interpreter: hypothesis draws other sequences
+    when the same test runs among the whole suite's (its state is the process's), and the suite's
+    composition must not decide which sequences are tried."""
+    import subprocess
+    import sys
+
+    if os.environ.get("GLCOMPAT_FUZZ_CHILD"):
+        pytest.skip("this is the child run")
+    env = dict(os.environ, GLCOMPAT_FUZZ_CHILD="1")
+    proc = subprocess.run([sys.executable, "-m", "pytest", "-q", "-s", "-p", "no:cacheprovider",
+                           f"{__file__}::test_random_call_sequences_agree_with_mesa"],
+                          capture_output=True, text=True, env=env, cwd=os.path.dirname(__file__), timeout=1800)
+    print(proc.stdout[-4000:])
+    assert proc.returncode == 0, proc.stdout[-6000:] + proc.stderr[-2000:]
+
+
 def test_random_call_sequences_agree_with_mesa(mesa):
     """Every sequence leaves Mesa's GL errors; every image agrees with Mesa's at the project's bar
     but for DIVERGENT_SHARE of them; sequences that reach a call glcompat does not emulate are left
-    out, but for NOT_EMULATED_SHARE of them.  Both kinds are reported."""
+    out, but for NOT_EMULATED_SHARE of them.  Both kinds are reported.  In a whole-suite run it is
+    skipped for the run in a process of its own above."""
+    if not os.environ.get("GLCOMPAT_FUZZ_CHILD"):
+        pytest.skip("runs in a process of its own (test_random_call_sequences_in_a_process_of_their_own)")
     tried, not_emulated, divergent = [0], Counter(), []
 
     # derandomized and without the example database: a run of the same tests tries the same sequences
