@@ -131,23 +131,27 @@ class QuarterCylinder(Map):
         (0 <= u <= pi/2) of the cylinder x^2 + y^2 = r^2 at a point ``accept`` takes (default:
         any); hit is False where they miss."""
         o, d = np.asarray(origin, np.float64), np.asarray(direction, np.float64)
-        a = d[:, 0] ** 2 + d[:, 1] ** 2
-        b = 2 * (o[:, 0] * d[:, 0] + o[:, 1] * d[:, 1])
-        c = o[:, 0] ** 2 + o[:, 1] ** 2 - self.r ** 2
-        disc = b * b - 4 * a * c
+        roots = quadratic_roots(d[:, 0] ** 2 + d[:, 1] ** 2, 2 * (o[:, 0] * d[:, 0] + o[:, 1] * d[:, 1]),
+                                o[:, 0] ** 2 + o[:, 1] ** 2 - self.r ** 2)
         best = np.full(len(o), np.inf)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            root = np.sqrt(disc)
-            for sign in (-1.0, 1.0):   # the nearer root first: it wins where both are on the quarter
-                t = (-b + sign * root) / (2 * a)
+        with np.errstate(invalid="ignore"):
+            for t in roots.T:   # the nearer root first: it wins where both are on the quarter
                 p = o + t[:, None] * d
                 u = np.arctan2(p[:, 1], p[:, 0])
-                ok = (disc >= 0) & (t > 0) & (u >= 0) & (u <= np.pi / 2) & (t < best)
+                ok = (t > 0) & (u >= 0) & (u <= np.pi / 2) & (t < best)
                 if accept is not None:
                     ok &= accept(p)
                 best = np.where(ok, t, best)
         hit = np.isfinite(best)
         return o + np.where(hit, best, 0.0)[:, None] * d, hit
+
+
+def quadratic_roots(a, b, c):
+    """The roots (nearer, farther) of a t^2 + b t + c = 0 per row, (n, 2); NaN where there is no real
+    root: where a ray o + t d meets a quadric."""
+    with np.errstate(invalid="ignore", divide="ignore"):
+        root = np.sqrt(b * b - 4 * a * c)
+        return np.stack([(-b - root) / (2 * a), (-b + root) / (2 * a)], axis=1)
 
 
 class Plane(Map):

@@ -15,7 +15,21 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .mapping import quadratic_roots
+
 STRATEGIES = ("surface normal", "object normal", "centroid")
+
+
+def _azimuth(d):
+    """The angle about the z axis as s in [0, 1) (atan2)."""
+    return (np.arctan2(d[:, 1], d[:, 0]) / (2 * np.pi)) % 1.0
+
+
+def _first_root(roots):
+    """The smallest root t >= 0 of each row (inf if none); a point already on the surface (t = 0 up
+    to rounding) is there."""
+    roots = np.where(roots > -1e-9, roots, np.inf)
+    return np.maximum(roots.min(axis=1), 0.0)
 
 
 class Sphere:
@@ -27,7 +41,7 @@ class Sphere:
 
     def st(self, p):
         d = p - self.centre
-        s = (np.arctan2(d[:, 1], d[:, 0]) / (2 * np.pi)) % 1.0
+        s = _azimuth(d)
         t = np.arccos(np.clip(d[:, 2] / np.linalg.norm(d, axis=1), -1, 1)) / np.pi
         return np.stack([s, 1.0 - t], axis=1)
 
@@ -37,14 +51,9 @@ class Sphere:
         return self.centre + self.radius * d / np.linalg.norm(d, axis=1, keepdims=True)
 
     def ray(self, o, d):
-        """First t > 0 (or the exit, from inside) where o + t d meets the sphere; NaN for a miss."""
+        """First t >= 0 (the exit, from inside) where o + t d meets the sphere; inf for a miss."""
         oc = o - self.centre
-        a, b, c = (d * d).sum(1), 2 * (oc * d).sum(1), (oc * oc).sum(1) - self.radius ** 2
-        disc = b * b - 4 * a * c
-        with np.errstate(invalid="ignore", divide="ignore"):
-            roots = np.stack([(-b - np.sqrt(disc)) / (2 * a), (-b + np.sqrt(disc)) / (2 * a)], 1)
-        roots[~(roots > -1e-9)] = np.inf   # a point on the surface already is there (t = 0)
-        return np.maximum(roots.min(axis=1), 0.0)
+        return _first_root(quadratic_roots((d * d).sum(1), 2 * (oc * d).sum(1), (oc * oc).sum(1) - self.radius ** 2))
 
     def poles(self, p):
         d = p - self.centre
@@ -60,8 +69,7 @@ class Cylinder:
 
     def st(self, p):
         d = p - self.centre
-        s = (np.arctan2(d[:, 1], d[:, 0]) / (2 * np.pi)) % 1.0
-        return np.stack([s, d[:, 2] / self.height + 0.5], axis=1)
+        return np.stack([_azimuth(d), d[:, 2] / self.height + 0.5], axis=1)
 
     def foot(self, p):
         d = p - self.centre
@@ -69,15 +77,10 @@ class Cylinder:
         return self.centre + np.concatenate([d[:, :2] * self.radius / r, d[:, 2:3]], axis=1)
 
     def ray(self, o, d):
+        """First t >= 0 where o + t d meets the (infinite) cylinder; inf for a miss."""
         oc = o - self.centre
-        a = d[:, 0] ** 2 + d[:, 1] ** 2
-        b = 2 * (oc[:, 0] * d[:, 0] + oc[:, 1] * d[:, 1])
-        c = oc[:, 0] ** 2 + oc[:, 1] ** 2 - self.radius ** 2
-        disc = b * b - 4 * a * c
-        with np.errstate(invalid="ignore", divide="ignore"):
-            roots = np.stack([(-b - np.sqrt(disc)) / (2 * a), (-b + np.sqrt(disc)) / (2 * a)], 1)
-        roots[~(roots > -1e-9)] = np.inf   # a point on the surface already is there (t = 0)
-        return np.maximum(roots.min(axis=1), 0.0)
+        return _first_root(quadratic_roots(d[:, 0] ** 2 + d[:, 1] ** 2, 2 * (oc[:, 0] * d[:, 0] + oc[:, 1] * d[:, 1]),
+                                           oc[:, 0] ** 2 + oc[:, 1] ** 2 - self.radius ** 2))
 
     def poles(self, p):
         d = p - self.centre
