@@ -4,6 +4,15 @@ import pytest
 from test_immediate import COLORS, RING, _projection
 
 
+def _coloured(gl, mode, points):
+    """One primitive of ``mode`` through ``points``, each vertex its colour from COLORS."""
+    gl.glBegin(mode)
+    for (x, y), col in zip(points, COLORS):
+        gl.glColor3f(*col)
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+
+
 def _quad(gl, x0, y0, x1, y1, z=0.0, color=(0.5, 0.5, 0.5)):
     gl.glColor3f(*color)
     gl.glBegin(gl.GL_QUADS)
@@ -93,11 +102,7 @@ def test_point_size(differential, size):
     def scene(gl, glu):
         _projection(gl)
         gl.glPointSize(size)
-        gl.glBegin(gl.GL_POINTS)
-        for (x, y), col in zip(RING, COLORS):
-            gl.glColor3f(*col)
-            gl.glVertex2f(x, y)
-        gl.glEnd()
+        _coloured(gl, gl.GL_POINTS, RING)
     differential(scene)
 
 
@@ -141,11 +146,7 @@ def test_line_width(differential, width):
     def scene(gl, glu):
         _projection(gl)
         gl.glLineWidth(width)
-        gl.glBegin(gl.GL_LINE_LOOP)
-        for (x, y), col in zip(RING, COLORS):
-            gl.glColor3f(*col)
-            gl.glVertex2f(x, y)
-        gl.glEnd()
+        _coloured(gl, gl.GL_LINE_LOOP, RING)
     differential(scene)
 
 
@@ -156,11 +157,7 @@ def test_line_stipple(differential, mode, factor, pattern):
         _projection(gl)
         gl.glEnable(gl.GL_LINE_STIPPLE)
         gl.glLineStipple(factor, pattern)
-        gl.glBegin(getattr(gl, mode))
-        for (x, y), col in zip(RING, COLORS):
-            gl.glColor3f(*col)
-            gl.glVertex2f(x, y)
-        gl.glEnd()
+        _coloured(gl, getattr(gl, mode), RING)
     differential(scene)
 
 
@@ -186,11 +183,7 @@ def test_line_stipple_starts_where_the_line_enters_the_view(differential, name, 
             gl.glEnable(gl.GL_CLIP_PLANE0)
         gl.glEnable(gl.GL_LINE_STIPPLE)
         gl.glLineStipple(2, 0x3F07)
-        gl.glBegin(getattr(gl, mode))
-        for (x, y), col in zip(points, COLORS):
-            gl.glColor3f(*col)
-            gl.glVertex2f(x, y)
-        gl.glEnd()
+        _coloured(gl, getattr(gl, mode), points)
     differential(scene)
 
 
@@ -204,11 +197,7 @@ def test_wide_stippled_lines(differential, width, factor, pattern):
         gl.glEnable(gl.GL_LINE_STIPPLE)
         gl.glLineStipple(factor, pattern)
         gl.glLineWidth(width)
-        gl.glBegin(gl.GL_LINE_LOOP)
-        for (x, y), col in zip(RING, COLORS):
-            gl.glColor3f(*col)
-            gl.glVertex2f(x, y)
-        gl.glEnd()
+        _coloured(gl, gl.GL_LINE_LOOP, RING)
         gl.glBegin(gl.GL_LINES)
         gl.glVertex2f(14.3, 20.2); gl.glVertex2f(50.1, 44.4)
         gl.glVertex2f(40.2, 12.3); gl.glVertex2f(24.1, 52.2)
@@ -229,11 +218,7 @@ def test_polygon_mode(differential, prim, mode, shade):
         gl.glShadeModel(getattr(gl, shade))
         gl.glPolygonMode(gl.GL_FRONT_AND_BACK, getattr(gl, mode))
         gl.glPointSize(2.0)
-        gl.glBegin(getattr(gl, prim))
-        for (x, y), col in zip(PRIMITIVES[prim], COLORS):
-            gl.glColor3f(*col)
-            gl.glVertex2f(x, y)
-        gl.glEnd()
+        _coloured(gl, getattr(gl, prim), PRIMITIVES[prim])
     differential(scene)
 
 
@@ -323,11 +308,7 @@ def test_point_mode_polygons_are_clipped_first(differential, prim, plane):
             gl.glEnable(gl.GL_CLIP_PLANE0)
         gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_POINT)
         gl.glPointSize(3.0)
-        gl.glBegin(getattr(gl, prim))
-        for (x, y), col in zip(points, COLORS):
-            gl.glColor3f(*col)
-            gl.glVertex2f(x, y)
-        gl.glEnd()
+        _coloured(gl, getattr(gl, prim), points)
     differential(scene)
 
 
