@@ -113,6 +113,14 @@ def test_null_data_builds_no_client_array(ctx):
     assert gl.glGetTexLevelParameteriv(c.GL_TEXTURE_2D, 0, c.GL_TEXTURE_WIDTH) == 2048
 
 
+def _nearest_texture(g, target):
+    """A new texture bound to ``target``, filtered GL_NEAREST, with rows unpacked unpadded."""
+    g.glBindTexture(target, g.glGenTextures(1))
+    for pname in (g.GL_TEXTURE_MIN_FILTER, g.GL_TEXTURE_MAG_FILTER):
+        g.glTexParameteri(target, pname, g.GL_NEAREST)
+    g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 1)
+
+
 # --- GL_OUT_OF_MEMORY ---------------------------------------------------------------------------------
 
 def _volume_after_a_failed_image(errors, size):
@@ -120,10 +128,7 @@ def _volume_after_a_failed_image(errors, size):
     the error the big image raised and the width of the level it left."""
     def scene(g, u):
         ortho(g)
-        g.glBindTexture(g.GL_TEXTURE_3D, g.glGenTextures(1))
-        for pname in (g.GL_TEXTURE_MIN_FILTER, g.GL_TEXTURE_MAG_FILTER):
-            g.glTexParameteri(g.GL_TEXTURE_3D, pname, g.GL_NEAREST)
-        g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 1)
+        _nearest_texture(g, g.GL_TEXTURE_3D)
         g.glTexImage3D(g.GL_TEXTURE_3D, 0, g.GL_RGBA8, 4, 4, 4, 0, g.GL_RGBA, g.GL_UNSIGNED_BYTE,
                        np.random.default_rng(3).integers(0, 256, (4, 4, 4, 4), dtype=np.uint8))
         try:
@@ -194,10 +199,7 @@ def test_memory_running_out_while_converting_is_out_of_memory(ctx, monkeypatch):
 def test_null_sub_image_writes_nothing(differential):
     def scene(g, u):
         ortho(g)
-        g.glBindTexture(g.GL_TEXTURE_2D, g.glGenTextures(1))
-        for pname in (g.GL_TEXTURE_MIN_FILTER, g.GL_TEXTURE_MAG_FILTER):
-            g.glTexParameteri(g.GL_TEXTURE_2D, pname, g.GL_NEAREST)
-        g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 1)
+        _nearest_texture(g, g.GL_TEXTURE_2D)
         g.glTexImage2D(g.GL_TEXTURE_2D, 0, g.GL_RGB, 4, 4, 0, g.GL_RGB, g.GL_UNSIGNED_BYTE,
                        np.random.default_rng(5).integers(0, 256, (4, 4, 3), dtype=np.uint8))
         g.glTexSubImage2D(g.GL_TEXTURE_2D, 0, 1, 1, 2, 2, g.GL_RGB, g.GL_UNSIGNED_BYTE, None)
