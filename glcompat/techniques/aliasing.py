@@ -9,33 +9,16 @@ bins of max(0, |F(method)|^2 - |F(truth)|^2), over the truth's total power (both
 pixels, mean removed).  The texture's frequencies above the pixel Nyquist limit fold into false low
 frequencies there, and the area average has (nearly) none.
 """
-import math
 import time
 
 import numpy as np
 
+from ..matrix import look_at, perspective   # gluPerspective's and gluLookAt's matrices, in float64
 from .mapping import (LinearMP, Plane, QuarterCylinder, ScreenMap, ViewProjection, backward_map, forward_map,
                       gl_map)
 from .solid import SolidSpace
 
 METHODS = ("point", "area", "forward", "gl nearest", "gl linear", "gl mipmap")
-
-
-def perspective(fovy, aspect, near, far):
-    """gluPerspective's matrix (math convention: matrix @ point)."""
-    f = 1 / math.tan(math.radians(fovy) / 2)
-    return np.array([[f / aspect, 0, 0, 0], [0, f, 0, 0],
-                     [0, 0, (far + near) / (near - far), 2 * far * near / (near - far)], [0, 0, -1, 0]])
-
-
-def look_at(eye, centre, up):
-    """gluLookAt's matrix (math convention)."""
-    f = np.subtract(centre, eye) / np.linalg.norm(np.subtract(centre, eye))
-    side = np.cross(f, up) / np.linalg.norm(np.cross(f, up))
-    m = np.eye(4)
-    m[0, :3], m[1, :3], m[2, :3] = side, np.cross(side, f), -f
-    m[:3, 3] = -m[:3, :3] @ np.asarray(eye, float)
-    return m
 
 
 def receding_plane(size):
