@@ -66,12 +66,6 @@ def test_quarter_cylinder_round_trips_near_its_edges():
     _round_trip(compose(f, QuarterCylinder.MP), st)
 
 
-def _view():
-    mv = np.array(gl.glGetDoublev(gl.GL_MODELVIEW_MATRIX)).T
-    pr = np.array(gl.glGetDoublev(gl.GL_PROJECTION_MATRIX)).T
-    return mv, pr, gl.glGetIntegerv(gl.GL_VIEWPORT)
-
-
 def test_view_projection_is_glu_project_and_unproject():
     """Against libGLU through PyOpenGL (float64 both): 1e-9 relative."""
     from OpenGL import GLU
@@ -83,7 +77,7 @@ def test_view_projection_is_glu_project_and_unproject():
         glcompat.glu.gluLookAt(1.0, 2.0, 5.0, 0, 0, 0, 0, 1, 0)
         gl.glRotatef(25, 0.3, 1, 0.2)
         mvp = ViewProjection.current()
-        mv, pr, vp = _view()
+    mv, pr, vp = mvp.modelview, mvp.projection, mvp.viewport
     points = RNG.uniform(-1.5, 1.5, (20, 3))
     window = mvp.forward(points)
     for p, w in zip(points, window):
