@@ -257,6 +257,7 @@ class SamplerState:
     min_lod: float = -1000.0
     max_lod: float = 1000.0
     generate_mipmap: bool = False
+    max_anisotropy: float = 1.0      # EXT/ARB_texture_filter_anisotropic, where the context has it
 
 
 @dataclass
@@ -414,8 +415,9 @@ class TextureStore:
             if tex.applied.get(pname) != value:
                 raw.glTexParameteri(target, pname, value)
                 tex.applied[pname] = value
-        for pname, value in ((c.GL_TEXTURE_MIN_LOD, s.min_lod), (c.GL_TEXTURE_MAX_LOD, s.max_lod)):
-            if tex.applied.get(pname) != value:
+        for pname, value in ((c.GL_TEXTURE_MIN_LOD, s.min_lod), (c.GL_TEXTURE_MAX_LOD, s.max_lod),
+                             (c.GL_TEXTURE_MAX_ANISOTROPY, s.max_anisotropy)):
+            if tex.applied.get(pname, 1.0 if pname == c.GL_TEXTURE_MAX_ANISOTROPY else None) != value:
                 raw.glTexParameterf(target, pname, value)
                 tex.applied[pname] = value
         _comps, swizzle, keep = BASE_FORMATS[tex.base_format()]

@@ -74,14 +74,16 @@ def test_area_averaging_removes_most_of_the_point_samplings_aliasing(truth):
 def test_gl_filters_through_the_gl_layer(truth):
     """GL_NEAREST aliases as point sampling does; the mipmap chain (prefiltered, isotropic) errs less
     than GL_NEAREST against the area truth, and more than the area average (it blurs along the
-    receding axis)."""
+    receding axis); anisotropic filtering takes several mipmap probes along the footprint's long
+    axis, so it blurs less there and errs less than the isotropic chain."""
     with glcompat.create_context(*SIZE):
         errors = {f: _error(gl_map(_checker(), _floor_map(), SIZE, f, texels=256)[0], truth)
-                  for f in ("nearest", "linear", "mipmap")}
+                  for f in ("nearest", "linear", "mipmap", "anisotropic")}
     point = _error(backward_map(_checker(), _floor_map(), SIZE, "point")[0], truth)
     print("GL filters' mean error against the area truth:", {k: round(v, 4) for k, v in errors.items()})
     assert abs(errors["nearest"] - point) < 0.03          # the same aliasing, up to texel rounding
     assert errors["mipmap"] < errors["nearest"] * 0.8
+    assert errors["anisotropic"] < errors["mipmap"]
 
 
 def test_gl_linear_matches_the_float64_linear_sampling_when_magnified():
@@ -140,3 +142,26 @@ def test_forward_mapping_agrees_with_area_averaged_backward_mapping(truth):
     error = np.abs(image[..., 0] - reference[..., 0])[both].mean()
     print(f"forward against the area truth: mean error {error:.4f} over {both.sum()} pixels")
     assert error < 0.01
+
+
+def test_a_pixel_whose_footprint_is_the_whole_texture_takes_its_mean():
+    """The unit square mapped onto exactly one pixel of a 4 x 4 window: its area average is the
+    checkerboard's mean 1/2 (within 1/32: 32 x 32 jittered strata over 16 x 16 squares put a whole
+    number of squares' edges in each stratum, so the estimate is exact up to the 8-sample levels'
+    noise the convergence test passes through), and so is GL's mipmap chain at its 1 x 1 level
+    (within 1/255, gluBuild2DMipmaps' rounding), while point sampling and GL_NEAREST see one
+    square: 0 or 1."""
+    size = (4, 4)
+    vp = ViewProjection(np.eye(4), np.eye(4), (0, 0) + size)
+    M = ScreenMap(vp, Plane((-0.5, -0.5, 0), (0.5, 0, 0), (0, 0.5, 0)), LinearMP(1, 0, 0, 0, 1, 0))
+    area, coverage = backward_map(_checker(), M, size, "area", tolerance=1 / 512, max_samples=32)
+    assert coverage[2, 1] == 1 and coverage.sum() == 1
+    assert abs(area[2, 1, 0] - 0.5) <= 1 / 32
+    point, _ = backward_map(_checker(), M, size, "point")
+    assert point[2, 1, 0] in (0.0, 1.0)
+    with glcompat.create_context(*size):
+        mip, gl_coverage = gl_map(_checker(), M, size, "mipmap", texels=256, grid=1)
+        nearest, _ = gl_map(_checker(), M, size, "nearest", texels=256, grid=1)
+    assert gl_coverage[2, 1] == 1 and gl_coverage.sum() == 1
+    assert abs(mip[2, 1, 0] - 0.5) <= 1 / 255
+    assert nearest[2, 1, 0] in (0.0, 1.0)

@@ -222,6 +222,39 @@ def test_level_and_lod_ranges(differential, params):
     differential(scene)
 
 
+@pytest.mark.parametrize("anisotropy", [2.0, 16.0])
+def test_anisotropic_filtering(differential, anisotropy):
+    """GL_TEXTURE_MAX_ANISOTROPY on the steeply receding, mipmapped plane: the same samples as
+    Mesa's (both on llvmpipe's anisotropic sampler), and visibly different from isotropic."""
+    def scene(g, u):
+        _mip_texture(g)
+        g.glTexParameteri(g.GL_TEXTURE_2D, g.GL_TEXTURE_MIN_FILTER, g.GL_LINEAR_MIPMAP_LINEAR)
+        g.glTexParameterf(g.GL_TEXTURE_2D, c.GL_TEXTURE_MAX_ANISOTROPY, anisotropy)
+        assert g.glGetTexParameterfv(g.GL_TEXTURE_2D, c.GL_TEXTURE_MAX_ANISOTROPY) == anisotropy
+        g.glEnable(g.GL_TEXTURE_2D)
+        _minified(g, u)
+    ours, *_ = differential(scene)
+
+    def isotropic(g, u):
+        _mip_texture(g)
+        g.glTexParameteri(g.GL_TEXTURE_2D, g.GL_TEXTURE_MIN_FILTER, g.GL_LINEAR_MIPMAP_LINEAR)
+        g.glEnable(g.GL_TEXTURE_2D)
+        _minified(g, u)
+    plain, *_ = differential(isotropic)
+    assert np.abs(ours.astype(int) - plain).max() > 16
+
+
+def test_anisotropy_parameter_errors_and_limits(ctx):
+    make_texture(gl, texels(4, 4, 3))
+    limit = gl.glGetFloatv(c.GL_MAX_TEXTURE_MAX_ANISOTROPY)
+    assert limit >= 2.0 and b"GL_EXT_texture_filter_anisotropic" in gl.glGetString(c.GL_EXTENSIONS)
+    gl.glTexParameterf(c.GL_TEXTURE_2D, c.GL_TEXTURE_MAX_ANISOTROPY, limit * 4)
+    assert gl.glGetTexParameterfv(c.GL_TEXTURE_2D, c.GL_TEXTURE_MAX_ANISOTROPY) == limit   # clamped
+    with pytest.raises(glcompat.GLError, match="must be >= 1.0, got 0.5"):
+        gl.glTexParameterf(c.GL_TEXTURE_2D, c.GL_TEXTURE_MAX_ANISOTROPY, 0.5)
+    assert gl.glGetTexParameterfv(c.GL_TEXTURE_2D, c.GL_TEXTURE_MAX_ANISOTROPY) == limit
+
+
 WRAPS = ["GL_REPEAT", "GL_CLAMP", "GL_CLAMP_TO_EDGE", "GL_CLAMP_TO_BORDER", "GL_MIRRORED_REPEAT"]
 
 

@@ -61,6 +61,7 @@ def _table():
         c.GL_DEPTH_BITS: (lambda ctx: [24], None), c.GL_STENCIL_BITS: (lambda ctx: [8], None),
         c.GL_DOUBLEBUFFER: (lambda ctx: [0], None),
         c.GL_MAX_TEXTURE_SIZE: (lambda ctx: [16384], None),
+        c.GL_MAX_TEXTURE_MAX_ANISOTROPY: (lambda ctx: [float(ctx.mgl.max_anisotropy)], None),
     }
     for mode, pname, depth, max_depth in (
             (c.GL_MODELVIEW, c.GL_MODELVIEW_MATRIX, c.GL_MODELVIEW_STACK_DEPTH, c.GL_MAX_MODELVIEW_STACK_DEPTH),
@@ -198,6 +199,14 @@ def glGetError():
     return err
 
 
+def _extensions(ctx):
+    """The extensions glcompat passes through from the context's GL (the rest of GL 1.x is core)."""
+    names = []
+    if ctx.mgl.max_anisotropy >= 1.0:
+        names += ["GL_EXT_texture_filter_anisotropic", "GL_ARB_texture_filter_anisotropic"]
+    return " ".join(names).encode()
+
+
 def glGetString(name):
     ctx = changing("glGetString", NOTHING)
     if not ctx:
@@ -207,7 +216,7 @@ def glGetString(name):
         c.GL_VENDOR: b"glcompat",
         c.GL_RENDERER: f"glcompat on {info['GL_RENDERER']}".encode(),
         c.GL_VERSION: f"1.5 glcompat (on {info['GL_VERSION']})".encode(),
-        c.GL_EXTENSIONS: b"",
+        c.GL_EXTENSIONS: _extensions(ctx),
     }
     if name not in strings:
         return record(ctx, c.GL_INVALID_ENUM, "glGetString",

@@ -440,7 +440,17 @@ _PARAMS = {
     c.GL_TEXTURE_MIN_LOD: ("min_lod", None), c.GL_TEXTURE_MAX_LOD: ("max_lod", None),
     c.GL_GENERATE_MIPMAP: ("generate_mipmap", None), c.GL_TEXTURE_BORDER_COLOR: ("border_color", None),
     c.GL_TEXTURE_PRIORITY: ("priority", None),
+    c.GL_TEXTURE_MAX_ANISOTROPY: ("max_anisotropy", None),   # only where the context has it, see _known
 }
+
+
+def max_anisotropy(ctx):
+    """GL_MAX_TEXTURE_MAX_ANISOTROPY of the context's GL (0 where it lacks the extension)."""
+    return float(ctx.mgl.max_anisotropy)
+
+
+def _known(ctx, pname):
+    return pname in _PARAMS and (pname != c.GL_TEXTURE_MAX_ANISOTROPY or max_anisotropy(ctx) >= 1.0)
 
 
 def _tex_parameter(name, vector):
@@ -448,7 +458,7 @@ def _tex_parameter(name, vector):
         ctx = changing(name)
         if not ctx or not check_enum(ctx, name, target, st.TEXTURE_TARGET_CAPS, "target"):
             return
-        if pname not in _PARAMS or (pname == c.GL_TEXTURE_BORDER_COLOR and not vector):
+        if not _known(ctx, pname) or (pname == c.GL_TEXTURE_BORDER_COLOR and not vector):
             if pname in (c.GL_TEXTURE_COMPARE_MODE, c.GL_TEXTURE_COMPARE_FUNC, c.GL_DEPTH_TEXTURE_MODE):
                 raise NotImplementedError(f"{name}({enum_name(pname)}): depth textures are not emulated")
             return record(ctx, c.GL_INVALID_ENUM, name, f"pname {enum_name(pname)} is not a texture parameter")
@@ -471,6 +481,10 @@ def _tex_parameter(name, vector):
             setattr(tex.sampler, field, int(v))
         elif field == "generate_mipmap":
             tex.sampler.generate_mipmap = bool(v)
+        elif field == "max_anisotropy":
+            if not v >= 1.0:
+                return record(ctx, c.GL_INVALID_VALUE, name, f"GL_TEXTURE_MAX_ANISOTROPY must be >= 1.0, got {v}")
+            tex.sampler.max_anisotropy = min(float(v), max_anisotropy(ctx))   # clamped when set, as Mesa does
         elif field != "priority":  # priorities are hints glcompat ignores
             setattr(tex.sampler, field, float(v))
     call.__name__ = call.__qualname__ = name
@@ -575,7 +589,7 @@ def glGetTexParameterfv(target, pname):
     ctx = changing("glGetTexParameterfv", NOTHING)
     if not ctx or not check_enum(ctx, "glGetTexParameterfv", target, st.TEXTURE_TARGET_CAPS, "target"):
         return None
-    if pname not in _PARAMS:
+    if not _known(ctx, pname):
         return record(ctx, c.GL_INVALID_ENUM, "glGetTexParameterfv", f"pname {enum_name(pname)}")
     field = _PARAMS[pname][0]
     value = getattr(bound(ctx, target).sampler, field, 1.0)

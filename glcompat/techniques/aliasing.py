@@ -1,6 +1,6 @@
 """The aliasing study of 9.3 (Figure 9.2): periodic textures on a receding plane and on the quarter
 cylinder of Example 9.2, mapped by every method -- point and area backward mapping, exact-coverage
-forward mapping, GL's nearest, linear and mipmap filters -- and measured against a heavily
+forward mapping, GL's nearest, linear, mipmap and anisotropic filters -- and measured against a heavily
 supersampled area-averaged truth.
 
 For each method: the mean and 99th-percentile error per covered pixel, the moire energy, and the time.
@@ -18,7 +18,7 @@ from .mapping import (LinearMP, Plane, QuarterCylinder, ScreenMap, ViewProjectio
                       gl_map)
 from .solid import SolidSpace
 
-METHODS = ("point", "area", "forward", "gl nearest", "gl linear", "gl mipmap")
+METHODS = ("point", "area", "forward", "gl nearest", "gl linear", "gl mipmap", "gl anisotropic")
 
 
 def receding_plane(size):

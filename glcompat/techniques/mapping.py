@@ -278,13 +278,18 @@ class ScreenMap(Map):
 
 
 def _pixel_points(size, n):
-    """Window coordinates of n x n stratified samples in each pixel of a (width, height) window,
-    shaped (height, width, n * n, 2), rows top first (as read_pixels gives images)."""
+    """Window coordinates of n x n samples in each pixel of a (width, height) window, shaped
+    (height, width, n * n, 2), rows top first (as read_pixels gives images).  One sample is the
+    pixel centre; more are jittered stratified (one uniform sample in each of n x n strata, seeded
+    by n): a regular grid would alias with a regular texture -- where a pixel covers a whole
+    checkerboard, every grid point can fall on squares of one colour and the average converges to
+    0 or 1 instead of the mean."""
     w, h = size
-    offsets = (np.arange(n) + 0.5) / n
-    ox, oy = np.meshgrid(offsets, offsets)
-    xs = np.arange(w)[None, :, None] + ox.ravel()[None, None, :]
-    ys = (h - 1 - np.arange(h))[:, None, None] + oy.ravel()[None, None, :]
+    base = np.arange(n)
+    jitter = 0.5 if n == 1 else np.random.default_rng(n).random((h, w, n * n, 2))
+    ox, oy = (np.stack(np.meshgrid(base, base), axis=-1).reshape(-1, 2)[None, None] + jitter).transpose(3, 0, 1, 2) / n
+    xs = np.arange(w)[None, :, None] + ox
+    ys = (h - 1 - np.arange(h))[:, None, None] + oy
     xs, ys = np.broadcast_arrays(xs, ys)
     return np.stack([xs, ys], axis=-1)
 
@@ -312,7 +317,7 @@ def backward_map(texture, M, size, filter="point", tolerance=1.0 / 1024, max_sam
 
     ``"point"``: the texture at the inverse image of each pixel centre -- the aliasing of Figure 9.2.
     ``"area"``: the average of the texture over the pixel's inverse-mapped footprint, by n x n
-    stratified samples per pixel, n doubling from 2 until no pixel changes by more than ``tolerance``
+    jittered stratified samples per pixel, n doubling from 2 until no pixel changes by more than ``tolerance``
     (or n reaches ``max_samples``).  The GL filters draw through the GL layer: see ``gl_map``."""
     if filter == "point":
         return _sampled(texture, M, size, 1)
@@ -330,14 +335,15 @@ def backward_map(texture, M, size, filter="point", tolerance=1.0 / 1024, max_sam
     return image, coverage
 
 
-GL_FILTERS = ("nearest", "linear", "mipmap")
+GL_FILTERS = ("nearest", "linear", "mipmap", "anisotropic")
 
 
 def gl_map(texture, M, size, filter="linear", texels=256, grid=64):
     """The GPU path of backward mapping: the surface of ``M`` drawn through glcompat's GL layer as a
     (grid x grid) mesh with texture coordinates (s, t), the texture uploaded at ``texels`` per side
     and filtered by GL (``"nearest"``, ``"linear"``, ``"mipmap"``: GL_LINEAR_MIPMAP_LINEAR over
-    gluBuild2DMipmaps' chain).  Needs a current glcompat context of at least ``size``; returns the
+    gluBuild2DMipmaps' chain; ``"anisotropic"``: the same chain at the context's greatest
+    GL_TEXTURE_MAX_ANISOTROPY, where the context has the extension).  Needs a current glcompat context of at least ``size``; returns the
     (H, W, C) image as floats, top row first, and the coverage (1 where the surface was drawn)."""
     from glcompat import gl, glu
     import glcompat
@@ -345,6 +351,9 @@ def gl_map(texture, M, size, filter="linear", texels=256, grid=64):
     if filter not in GL_FILTERS:
         raise ValueError(f"gl_map: filter must be one of {GL_FILTERS}, got {filter!r}")
     ctx = glcompat.current_context()
+    if filter == "anisotropic" and b"texture_filter_anisotropic" not in gl.glGetString(gl.GL_EXTENSIONS):
+        raise ValueError("gl_map: this context has no anisotropic filtering "
+                         "(GL_EXT_texture_filter_anisotropic); use 'mipmap'")
     vp = M.view_projection
     gl.glViewport(*(int(v) for v in vp.viewport))
     gl.glClearColor(0, 0, 0, 0)
@@ -376,7 +385,7 @@ def gl_map(texture, M, size, filter="linear", texels=256, grid=64):
 def _upload_for(texture, texels, filter, gl, glu):
     if texture.dims != 2:
         raise ValueError("gl_map maps 2-D solid spaces")
-    if filter != "mipmap":
+    if filter not in ("mipmap", "anisotropic"):
         name = texture.to_texture(texels)
         mode = gl.GL_NEAREST if filter == "nearest" else gl.GL_LINEAR
         gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, mode)
@@ -391,6 +400,9 @@ def _upload_for(texture, texels, filter, gl, glu):
     glu.gluBuild2DMipmaps(gl.GL_TEXTURE_2D, fmt, texels, texels, fmt, gl.GL_UNSIGNED_BYTE, values)
     gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR_MIPMAP_LINEAR)
     gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_LINEAR)
+    if filter == "anisotropic":
+        gl.glTexParameterf(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAX_ANISOTROPY,
+                           gl.glGetFloatv(gl.GL_MAX_TEXTURE_MAX_ANISOTROPY))
     wrap = gl.GL_REPEAT if texture.wrap == "repeat" else gl.GL_CLAMP_TO_EDGE
     gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_S, wrap)
     gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_T, wrap)
