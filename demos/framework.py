@@ -139,7 +139,7 @@ class Demo:
 def checker(n=64, squares=8, colors=((230, 230, 230), (40, 90, 200))):
     import numpy as np
 
-    idx = (np.indices((n, n)).sum(axis=0) // (n // squares)) % 2
+    idx = (np.indices((n, n)) // (n // squares)).sum(axis=0) % 2
     return np.array(colors, np.uint8)[idx]
 
 

@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 import trimesh
 
+import glcompat
 from glcompat.techniques.twopart import STRATEGIES, Box, Cylinder, Sphere, seam_artefacts, two_part_uv
 
 
@@ -76,3 +77,76 @@ def test_bad_input_is_a_clear_error():
     flat = trimesh.Trimesh([[0.5, 0, 0], [0.6, 0, 0], [0.7, 0, 0]], [[0, 1, 2]], process=False)   # zero area
     result = two_part_uv(flat, Sphere(), "centroid")
     assert result.uv.shape == (3, 2)
+
+
+def _drawn(result, uv=None):
+    """``result`` drawn by twopart.draw (or its coordinates ``uv`` sent as float32 without the
+    reduction) with an 8 x 8 nearest-filtered, repeating checker, into a 64 x 64 image."""
+    from glcompat import gl, glu
+    from glcompat.techniques.twopart import draw
+
+    with glcompat.create_context(64, 64) as ctx:
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        glu.gluPerspective(40, 1, 0.5, 10)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        glu.gluLookAt(2.2, 1.8, 2.6, 0, 0, 0, 0, 1, 0)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        name = checker_texture()
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        if uv is None:
+            draw(result)
+        else:
+            faces = result.mesh.faces.ravel()
+            gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+            gl.glEnableClientState(gl.GL_TEXTURE_COORD_ARRAY)
+            gl.glVertexPointer(3, gl.GL_FLOAT, 0, np.asarray(result.mesh.vertices, np.float32)[faces])
+            gl.glTexCoordPointer(2, gl.GL_FLOAT, 0, uv.astype(np.float32)[faces])
+            gl.glDrawArrays(gl.GL_TRIANGLES, 0, len(faces))
+        gl.glDeleteTextures([name])
+        return ctx.read_pixels()[..., :3].astype(int)
+
+
+def checker_texture():
+    from glcompat import gl
+
+    image = ((np.indices((8, 8)).sum(axis=0) % 2) * 255).astype(np.uint8)
+    name = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_LUMINANCE, 8, 8, 0, gl.GL_LUMINANCE, gl.GL_UNSIGNED_BYTE, image)
+    for pname in (gl.GL_TEXTURE_MIN_FILTER, gl.GL_TEXTURE_MAG_FILTER):
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, pname, gl.GL_NEAREST)
+    return name
+
+
+def test_texture_coordinates_of_a_million_are_reduced_before_float32():
+    """A unit box far from the world's origin (x = 1e6) with world-anchored coordinates: s and t
+    are about 1e6, where float32 steps by 1/16.  draw reduces each triangle by whole periods in
+    float64 first, so the image equals that of the same box at the origin (exactly: the reduced
+    coordinates agree to 1e-10); sending the float32 coordinates unreduced visibly does not."""
+    near = two_part_uv(trimesh.creation.box(), Box(half=(0.5,) * 3, scale="world", texel=0.25, anchor="world"))
+    far_box = Box(centre=(1e6, 0, 0), half=(0.5,) * 3, scale="world", texel=0.25, anchor="world")
+    moved = trimesh.creation.box()
+    moved.apply_translation((1e6, 0, 0))
+    far = two_part_uv(moved, far_box)
+    assert np.abs(far.uv).max() > 3.9e6
+    far.mesh.vertices = near.mesh.vertices          # drawn where the near box is, with the far box's uv
+    reference = _drawn(near)
+    assert (reference.max(axis=2) > 200).mean() > 0.05 and (reference.max(axis=2) < 40).mean() > 0.05
+    assert np.array_equal(_drawn(far), reference)
+    naive = _drawn(far, far.uv)
+    assert (np.abs(naive - reference).max(axis=2) > 100).mean() > 0.02
+
+
+def test_demo_9_1_puts_both_texture_colours_on_every_object():
+    """Every panel of the Exercise 9.1 demo shows the checker's cream and red squares (lit)."""
+    import importlib
+
+    image = importlib.import_module("glcompat.demos.twopart_9_1").DEMO.render((480, 320), frames=1)
+    for row in range(2):
+        for col in range(3):
+            panel = image[row * 160:(row + 1) * 160, col * 160:(col + 1) * 160, :3].astype(int)
+            red = (panel[..., 0] > 100) & (panel[..., 1] < 0.5 * panel[..., 0])
+            cream = (panel.min(axis=2) > 120) & (panel[..., 2] > 0.6 * panel[..., 0])
+            assert red.mean() > 0.03 and cream.mean() > 0.03, (row, col, red.mean(), cream.mean())

@@ -90,14 +90,18 @@ class Cylinder:
 class Box:
     """An axis-aligned box: each face projects its two other axes.  ``scale="face"``: (s, t) spans
     [0, 1] on every face; ``scale="world"``: (s, t) are world lengths divided by ``texel`` (Exercise
-    9.11: the same pattern size on every face of boxes of any size)."""
+    9.11: the same pattern size on every face of boxes of any size), measured from the box's corner
+    (``anchor="box"``) or from the world's origin (``anchor="world"``: neighbouring boxes continue
+    one pattern; far from the origin the coordinates are large, which ``draw`` handles)."""
     wraps = False
 
-    def __init__(self, centre=(0, 0, 0), half=(1, 1, 1), scale="face", texel=1.0):
+    def __init__(self, centre=(0, 0, 0), half=(1, 1, 1), scale="face", texel=1.0, anchor="box"):
         if scale not in ("face", "world"):
             raise ValueError(f"scale must be 'face' or 'world', got {scale!r}")
+        if anchor not in ("box", "world"):
+            raise ValueError(f"anchor must be 'box' or 'world', got {anchor!r}")
         self.centre, self.half = np.asarray(centre, float), np.asarray(half, float)
-        self.scale, self.texel = scale, float(texel)
+        self.scale, self.texel, self.anchor = scale, float(texel), anchor
 
     per_face = True   # a vertex on an edge or corner belongs to several faces: coordinates per triangle
 
@@ -113,7 +117,11 @@ class Box:
         rows = np.arange(len(d))
         u, v = d[rows, a], d[rows, b]
         if self.scale == "world":
-            return np.stack([(u + self.half[a]) / self.texel, (v + self.half[b]) / self.texel], axis=1)
+            if self.anchor == "world":
+                u, v = p[rows, a], p[rows, b]
+            else:
+                u, v = u + self.half[a], v + self.half[b]
+            return np.stack([u / self.texel, v / self.texel], axis=1)
         return np.stack([(u / self.half[a] + 1) / 2, (v / self.half[b] + 1) / 2], axis=1)
 
     def foot(self, p):
@@ -251,3 +259,32 @@ def seam_artefacts(result):
     """Triangles that still interpolate across the wrap of s (|s range| > 0.5): 0 after the split."""
     s = result.uv[result.mesh.faces, 0]
     return int(((s.max(axis=1) - s.min(axis=1)) > 0.5).sum())
+
+
+def draw(result):
+    """Draw a TwoPartUV's mesh through glcompat's GL layer with the bound texture (the caller sets
+    texturing, lighting and the rest of the state): one glDrawArrays of its reached triangles from
+    client arrays of vertices, normals and texture coordinates.  Each triangle's coordinates are
+    reduced by whole periods (its minimum's floor) in float64 before they become float32: under
+    GL_REPEAT that changes nothing, and coordinates of 1e6 keep their fractions (float32 steps by
+    1/16 there).  Returns the number of triangles left out because a vertex was not reached."""
+    from glcompat import gl
+
+    faces = np.asarray(result.mesh.faces)
+    corners = result.uv[faces]                                   # (F, 3, 2)
+    reached = np.isfinite(corners).all(axis=(1, 2))
+    corners = corners[reached]
+    uv = (corners - np.floor(corners.min(axis=1, keepdims=True))).reshape(-1, 2)
+    kept = faces[reached].ravel()
+    vertices = np.asarray(result.mesh.vertices, np.float32)[kept]
+    normals = np.asarray(result.mesh.vertex_normals, np.float32)[kept]
+    client = (gl.GL_VERTEX_ARRAY, gl.GL_NORMAL_ARRAY, gl.GL_TEXTURE_COORD_ARRAY)
+    for cap in client:
+        gl.glEnableClientState(cap)
+    gl.glVertexPointer(3, gl.GL_FLOAT, 0, vertices)
+    gl.glNormalPointer(gl.GL_FLOAT, 0, normals)
+    gl.glTexCoordPointer(2, gl.GL_FLOAT, 0, uv.astype(np.float32))
+    gl.glDrawArrays(gl.GL_TRIANGLES, 0, len(vertices))
+    for cap in client:
+        gl.glDisableClientState(cap)
+    return int((~reached).sum())
