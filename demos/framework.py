@@ -159,3 +159,25 @@ def upload(image, mipmaps=False, min_filter=None, mag_filter=None, internal=None
                        min_filter or (gl.GL_LINEAR_MIPMAP_LINEAR if mipmaps else gl.GL_LINEAR))
     gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, mag_filter or gl.GL_LINEAR)
     return name
+
+
+def floor(repeats=(6, 40), z=(1.0, -14.0), y=-0.4, half_width=1.0):
+    """The receding textured floor of the chapter's figures, the bound texture repeated ``repeats``
+    times across and along it."""
+    gl.glBegin(gl.GL_QUADS)
+    for (s, t), (x, zz) in zip(((0, 0), (repeats[0], 0), (repeats[0], repeats[1]), (0, repeats[1])),
+                               ((-half_width, z[0]), (half_width, z[0]), (half_width, z[1]), (-half_width, z[1]))):
+        gl.glTexCoord2f(s, t)
+        gl.glVertex3f(x, y, zz)
+    gl.glEnd()
+
+
+def pixel_ortho():
+    """Projection and modelview in the panel's pixels (origin bottom left); returns (width, height)."""
+    x, y, w, h = gl.glGetIntegerv(gl.GL_VIEWPORT)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glOrtho(0, w, 0, h, -1, 1)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    return w, h

@@ -1,6 +1,6 @@
 """9.5 OpenGL texture mapping: one texture on a receding floor, with and without mipmaps and each
 filter side by side (nearest, linear, nearest-mipmap-nearest, linear-mipmap-linear)."""
-from glcompat.demos.framework import Demo, checker, upload
+from glcompat.demos.framework import Demo, checker, floor, upload
 from glcompat import gl
 
 FILTERS = [("GL_NEAREST", False), ("GL_LINEAR", False), ("GL_NEAREST_MIPMAP_NEAREST", True),
@@ -18,12 +18,7 @@ def draw(option, st):
     gl.glBindTexture(gl.GL_TEXTURE_2D, st["textures"][option])
     gl.glEnable(gl.GL_TEXTURE_2D)
     gl.glColor3f(1, 1, 1)
-    gl.glBegin(gl.GL_QUADS)
-    gl.glTexCoord2f(0, 0); gl.glVertex3f(-1, -0.4, 1)
-    gl.glTexCoord2f(6, 0); gl.glVertex3f(1, -0.4, 1)
-    gl.glTexCoord2f(6, 40); gl.glVertex3f(1, -0.4, -14)
-    gl.glTexCoord2f(0, 40); gl.glVertex3f(-1, -0.4, -14)
-    gl.glEnd()
+    floor()
 
 
 DEMO = Demo("9.5 texture mapping", [name for name, _ in FILTERS], draw, setup)

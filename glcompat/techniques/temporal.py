@@ -41,9 +41,18 @@ def draw_wheel(angle, spokes=8, radius=0.9, width=0.07):
     gl.glEnd()
 
 
-def _exposure_offsets(subframes):
-    """Sub-frame times within a frame, in frames, centred on the frame's time."""
-    return (np.arange(subframes) + 0.5) / subframes - 0.5
+def draw_exposed_wheel(angle, step, spokes=8, subframes=1):
+    """The wheel as a frame exposed while it turns by ``step`` about ``angle`` (its angle at the
+    frame's middle): ``subframes`` white sub-frames of 1/subframes each, added by GL blending."""
+    from glcompat import gl
+
+    gl.glPushAttrib(gl.GL_COLOR_BUFFER_BIT | gl.GL_CURRENT_BIT)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_ONE, gl.GL_ONE)
+    gl.glColor3f(1.0 / subframes, 1.0 / subframes, 1.0 / subframes)
+    for offset in (np.arange(subframes) + 0.5) / subframes - 0.5:
+        draw_wheel(angle + offset * step, spokes)
+    gl.glPopAttrib()
 
 
 def render_wheel(angles, spokes=8, subframes=1, size=128):
@@ -59,13 +68,9 @@ def render_wheel(angles, spokes=8, subframes=1, size=128):
     with glcompat.create_context(size, size) as ctx:
         gl.glMatrixMode(gl.GL_PROJECTION)
         gl.glOrtho(-1, 1, -1, 1, -1, 1)
-        gl.glEnable(gl.GL_BLEND)
-        gl.glBlendFunc(gl.GL_ONE, gl.GL_ONE)
-        gl.glColor3f(1.0 / subframes, 1.0 / subframes, 1.0 / subframes)
         for angle, step in zip(angles, steps):
             gl.glClear(gl.GL_COLOR_BUFFER_BIT)
-            for offset in _exposure_offsets(subframes):
-                draw_wheel(angle + offset * step, spokes)
+            draw_exposed_wheel(angle, step, spokes, subframes)
             frames.append(ctx.read_pixels()[::-1, :, 0].astype(np.float64) / 255.0)
     return np.array(frames)
 
@@ -113,10 +118,13 @@ def wagon_wheel(omega, fps=30.0, spokes=8, subframes=1, frames=8, size=128):
 FILTERS = {"nearest": "GL_NEAREST", "linear": "GL_LINEAR", "mipmap": "GL_LINEAR_MIPMAP_LINEAR"}
 
 
-def stripe_texture(texels=64):
+def stripe_texture(filter="nearest", texels=64):
     """A repeating square wave: one cycle of ``texels`` texels, half white and half black, with its
-    mipmap chain (gluBuild2DMipmaps), bound; returns its name."""
+    mipmap chain (gluBuild2DMipmaps), filtered by the named filter of FILTERS, bound; returns its name."""
     from glcompat import gl, glu
+
+    if filter not in FILTERS:
+        raise ValueError(f"filter must be one of {tuple(FILTERS)}, got {filter!r}")
 
     row = (np.arange(texels) < texels // 2).astype(np.uint8) * 255
     image = np.ascontiguousarray(np.tile(row, (2, 1)))
@@ -124,7 +132,22 @@ def stripe_texture(texels=64):
     gl.glBindTexture(gl.GL_TEXTURE_2D, name)
     gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
     glu.gluBuild2DMipmaps(gl.GL_TEXTURE_2D, gl.GL_LUMINANCE, texels, 2, gl.GL_LUMINANCE, gl.GL_UNSIGNED_BYTE, image)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, getattr(gl, FILTERS[filter]))
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST if filter == "nearest" else gl.GL_LINEAR)
     return name
+
+
+def draw_stripes(offset, period, width, height):
+    """A (width, height) rectangle at the origin textured with the bound stripes, one cycle every
+    ``period`` units, shifted right by ``offset``."""
+    from glcompat import gl
+
+    s0 = (-offset / period) % 1.0    # reduced by whole cycles in float64 (GL_REPEAT) before float32
+    gl.glBegin(gl.GL_QUADS)
+    for x, y in ((0, 0), (width, 0), (width, height), (0, height)):
+        gl.glTexCoord2f(s0 + x / period, y / height)
+        gl.glVertex2f(x, y)
+    gl.glEnd()
 
 
 def render_stripes(offsets, period, filter="nearest", width=132, height=8):
@@ -133,27 +156,16 @@ def render_stripes(offsets, period, filter="nearest", width=132, height=8):
     import glcompat
     from glcompat import gl
 
-    if filter not in FILTERS:
-        raise ValueError(f"filter must be one of {tuple(FILTERS)}, got {filter!r}")
     rows = []
     with glcompat.create_context(width, height) as ctx:
         gl.glMatrixMode(gl.GL_PROJECTION)
         gl.glOrtho(0, width, 0, height, -1, 1)
-        name = stripe_texture()
-        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, getattr(gl, FILTERS[filter]))
-        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER,
-                           gl.GL_NEAREST if filter == "nearest" else gl.GL_LINEAR)
+        name = stripe_texture(filter)
         gl.glEnable(gl.GL_TEXTURE_2D)
         gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
         for offset in offsets:
-            # s in cycles, reduced by whole cycles in float64 (GL_REPEAT) before it becomes float32
-            s0 = (-offset / period) % 1.0
             gl.glClear(gl.GL_COLOR_BUFFER_BIT)
-            gl.glBegin(gl.GL_QUADS)
-            for x, y in ((0, 0), (width, 0), (width, height), (0, height)):
-                gl.glTexCoord2f(s0 + x / period, y / height)
-                gl.glVertex2f(x, y)
-            gl.glEnd()
+            draw_stripes(offset, period, width, height)
             rows.append(ctx.read_pixels()[height // 2, :, 0].astype(np.float64) / 255.0)
         gl.glDeleteTextures([name])
     return np.array(rows)
