@@ -45,5 +45,9 @@ def test_bench_mapping_quick(tmp_path):
     assert proc.returncode == 0, proc.stderr[-2000:]
     text = (tmp_path / "mapping.md").read_text()
     for scene in ("receding plane", "quarter cylinder"):
-        for method in ("point", "area", "forward", "gl nearest", "gl linear", "gl mipmap"):
+        for method in ("point", "area", "forward", "gl nearest", "gl linear", "gl mipmap", "gl anisotropic"):
             assert f"| {scene} | checkerboard | {method} |" in text and f"| {scene} | stripes | {method} |" in text
+    assert "| post: 4 x 4 gl nearest, box-averaged |" in text and "| pre: gl mipmap |" in text
+    for surface in ("sphere", "cylinder", "box"):
+        for strategy in ("surface normal", "object normal", "centroid"):
+            assert f"| {surface} | {strategy} | 2 |" in text
