@@ -10,8 +10,14 @@ from pathlib import Path
 
 
 def run_program(args):
+    import random
+
+    import numpy as np
+
     from . import glut, shim
 
+    random.seed(0)          # programs that scatter things at random draw the same each run
+    np.random.seed(0)
     shim.install()
     glut.configure(frames=args.frames, out=args.out, window=args.window, seconds=args.seconds)
     sys.argv = [args.program] + args.args

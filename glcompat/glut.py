@@ -16,7 +16,7 @@ import numpy as np
 
 from . import gl, glu
 from .glut_constants import *  # noqa: F401,F403
-from .glut_constants import (GLUT_DOWN, GLUT_ELAPSED_TIME, GLUT_INIT_WINDOW_HEIGHT, GLUT_INIT_WINDOW_WIDTH,
+from .glut_constants import (GLUT_DOUBLE, GLUT_DOWN, GLUT_ELAPSED_TIME, GLUT_INIT_WINDOW_HEIGHT, GLUT_INIT_WINDOW_WIDTH,
                              GLUT_INIT_WINDOW_X, GLUT_INIT_WINDOW_Y, GLUT_SCREEN_HEIGHT, GLUT_SCREEN_WIDTH,
                              GLUT_UP, GLUT_VISIBLE, GLUT_WINDOW_HEIGHT, GLUT_WINDOW_WIDTH, GLUT_WINDOW_X,
                              GLUT_WINDOW_Y)
@@ -57,6 +57,8 @@ class Window:
         self.redisplay = True
         self.handle = None
         self.frame_ms = 0.0
+        self.double = bool(_state["mode"] & GLUT_DOUBLE)
+        self.frames = 0                  # frames shown: swaps, or single-buffered display callbacks
         if options.window:
             self.handle = _glfw_window(title, size, position)
             self.context = glcompat.create_context(self.width, self.height, backend="window",
@@ -67,11 +69,20 @@ class Window:
         self.shown = False
 
     def present(self):
-        """glutSwapBuffers: the frame to the window (or kept for saving, headless)."""
+        """glutSwapBuffers: the frame to the window (or saved, headless)."""
         if self.handle is not None:
             self.context.present()
             import glfw
             glfw.swap_buffers(self.handle)
+        self.shown_frame()
+
+    def shown_frame(self):
+        """One more frame shown: headless, saved as frame_NNNN.png in ``options.out`` (when set)
+        unless the run already has all the frames it asked for."""
+        if self.handle is None and options.out is not None and self.frames < options.frames:
+            suffix = f"_w{self.id}" if len(_state["windows"]) > 1 else ""
+            self.context.save(Path(options.out) / f"frame{suffix}_{self.frames:04d}.png")
+        self.frames += 1
 
 
 _state = {"mode": 0, "size": (300, 300), "position": (-1, -1), "windows": {}, "current": None,
@@ -265,28 +276,46 @@ def _frame(windows):
             t = time.perf_counter()
             win.callbacks["display"]()
             win.frame_ms = (time.perf_counter() - t) * 1000
+            if not win.double and win.id in _state["windows"]:
+                win.shown_frame()        # a single-buffered window shows what its display drew
     if _state["idle"] is not None:
         _state["idle"]()
 
 
+def _pending():
+    """Whether the loop has anything left to do: a redisplay, an idle function or a timer."""
+    return (_state["idle"] is not None or bool(_state["timers"])
+            or any(win.redisplay and "display" in win.callbacks for win in _state["windows"].values()))
+
+
+def _frames_left():
+    shown = [win.frames for win in _state["windows"].values() if "display" in win.callbacks]
+    return bool(shown) and min(shown) < options.frames
+
+
 def glutMainLoop():
-    """Headless: draw ``options.frames`` frames (saving them to ``options.out``); with windows, run
-    until the windows close, glutLeaveMainLoop is called or ``options.seconds`` pass."""
+    """Headless: run until every window has shown ``options.frames`` frames -- frame i is the image
+    at its i-th glutSwapBuffers (for a GLUT_SINGLE window, at the end of its i-th display callback),
+    saved to ``options.out`` -- or until nothing is left to do (no redisplay, idle function or timer
+    pending: a static program shows its one frame).  With windows, run until they close,
+    glutLeaveMainLoop is called or ``options.seconds`` pass.  Headless time is virtual: 1/60 s an
+    iteration of the loop, so that runs repeat exactly."""
     _state["leave"] = False
     if any(win.handle is not None for win in _state["windows"].values()):
         return _window_loop()
-    out = Path(options.out) if options.out else None
-    if out is not None:
-        out.mkdir(parents=True, exist_ok=True)
-    for frame in range(options.frames):
-        _frame(list(_state["windows"].values()))
-        if out is not None:
-            for win in _state["windows"].values():
-                suffix = f"_w{win.id}" if len(_state["windows"]) > 1 else ""
-                win.context.save(out / f"frame{suffix}_{frame:04d}.png")
-        _state["clock"] += 1.0 / 60.0
-        if _state["leave"] or not _state["windows"]:
+    if options.out is not None:
+        Path(options.out).mkdir(parents=True, exist_ok=True)
+    idle_iterations = 0
+    while _state["windows"] and not _state["leave"] and _frames_left() and idle_iterations < MAX_IDLE_ITERATIONS:
+        if not _pending() and all(win.shown for win in _state["windows"].values()):
             break
+        before = sum(win.frames for win in _state["windows"].values())
+        _frame(list(_state["windows"].values()))
+        _state["clock"] += 1.0 / 60.0
+        idle_iterations = 0 if sum(win.frames for win in _state["windows"].values()) > before else idle_iterations + 1
+
+
+MAX_IDLE_ITERATIONS = 60 * 60 * 10   # ten minutes of virtual time without a frame: the program shows none
 
 
 def _window_loop():

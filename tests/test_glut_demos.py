@@ -2,7 +2,6 @@
 import inspect
 import os
 import runpy
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -16,6 +15,7 @@ from glcompat import glut
 from oracle import agreement
 from conftest import BAR
 import glut_stub
+from xvfb import start as start_xvfb, stop as stop_xvfb
 
 ROOT = Path(__file__).parent.parent
 PROGRAMS = Path(__file__).parent / "programs"
@@ -127,21 +127,6 @@ def test_leave_main_loop_and_shapes(headless_glut, tmp_path):
         assert (img[qy - 8:qy + 8, qx - 8:qx + 8] > 60).mean() > 0.2, (qy, qx)
 
 
-def _xvfb():
-    if shutil.which("Xvfb") is None:
-        pytest.skip("Xvfb is not installed (.ci/run installs it with apt-get)")
-    read, write = os.pipe()   # Xvfb picks a free display and writes its number here when ready
-    proc = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0", "320x240x24", "-nolisten", "tcp"],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, pass_fds=(write,))
-    os.close(write)
-    with os.fdopen(read) as pipe:
-        number = pipe.readline().strip()   # empty when Xvfb exits first
-    if not number:
-        proc.kill()
-        pytest.skip("Xvfb did not start")
-    return proc, ":" + number
-
-
 def draw_triangle(gl):
     """The frame both the window and the headless context draw."""
     gl.glClearColor(0.1, 0.2, 0.3, 1.0)
@@ -176,7 +161,7 @@ np.save(sys.argv[1], shots[0])
 
 
 def test_real_window_under_xvfb_matches_headless(tmp_path):
-    xvfb, display = _xvfb()
+    xvfb, display = start_xvfb("320x240x24")
     try:
         script = tmp_path / "window.py"
         script.write_text(WINDOW_SCRIPT)
@@ -187,8 +172,7 @@ def test_real_window_under_xvfb_matches_headless(tmp_path):
         assert proc.returncode == 0, proc.stderr
         window = np.load(tmp_path / "shot.npy")
     finally:
-        xvfb.terminate()
-        xvfb.wait(timeout=10)
+        stop_xvfb(xvfb)
     with glcompat.create_context(80, 60) as ctx:
         draw_triangle(glcompat.gl)
         headless = ctx.read_pixels()
