@@ -14,7 +14,7 @@ import numpy as np
 
 from . import constants as c
 from .backends import create_loader, release_current
-from .errors import ContextError
+from .errors import ContextError, NoContext
 from .matrix import MatrixStack
 from .rawgl import RawGL
 from .pixels import UnpackState
@@ -65,7 +65,7 @@ def current():
         from .glapi import vertex
 
         vertex.note_thread()   # from now on the hot path looks up this thread's context too
-        raise ContextError(no_context_message())
+        raise NoContext(no_context_message())
     return ctx
 
 

@@ -18,7 +18,11 @@ DESCRIPTIONS = {
 }
 
 
-class GLError(Exception):
+class Error(Exception):
+    """The base of glcompat's GL errors, as PyOpenGL's ``OpenGL.error.Error`` is of its own."""
+
+
+class GLError(Error):
     """A GL call failed: ``err`` is the GL error code, ``description`` GL's wording (bytes, as in
     PyOpenGL), ``baseOperation`` the name of the call and ``message`` what was expected and given."""
 
@@ -35,8 +39,21 @@ class GLError(Exception):
                 f"{', ' + self.message if self.message else ''})")
 
 
-class ContextError(RuntimeError):
+class ContextError(Error, RuntimeError):
     """No usable context: none current, a closed one used, or no backend could be created."""
+
+
+class NoContext(ContextError):
+    """A GL call with no context current in the calling thread (PyOpenGL's ``OpenGL.error.NoContext``)."""
+
+
+class NullFunctionError(Error, NotImplementedError):
+    """A call of an entry point glcompat does not emulate (PyOpenGL raises its NullFunctionError for
+    an entry point the driver lacks); it is a NotImplementedError too."""
+
+
+class CopyError(Error):
+    """PyOpenGL's ``OpenGL.error.CopyError`` (an array copied while ``OpenGL.ERROR_ON_COPY`` is set)."""
 
 
 def record(ctx, err, func, message, args=()):
@@ -69,7 +86,7 @@ def unsupported(name, why="is not emulated by glcompat"):
     """Make a GL entry point that raises NotImplementedError naming itself: never a silent no-op."""
 
     def call(*args, **kwargs):
-        raise NotImplementedError(f"{name} {why}")
+        raise NullFunctionError(f"{name} {why}")
 
     call.__name__ = name
     call.__qualname__ = name

@@ -11,7 +11,7 @@ import sys
 from .constants import *  # noqa: F401,F403  (every GL enumerant, as in PyOpenGL)
 from .errors import GLError  # noqa: F401
 from . import registry as _registry
-from .glapi import arrays, fragment, lighting, lists, query, raster, texenv, texture, transform, vertex
+from .glapi import arrays, fragment, lighting, lists, query, raster, texenv, texture, transform, typed, vertex
 
 
 def _implementations():
@@ -25,7 +25,8 @@ def _implementations():
 
 #: Every entry point's status, display-list behaviour, attribute group and glGet names.
 REGISTRY = _registry.install(globals(), _implementations())
-del arrays, fragment, lighting, lists, query, raster, texenv, texture, transform, vertex
+typed.install(globals())   # PyOpenGL's polymorphic and typed conveniences over the entry points
+del arrays, fragment, lighting, lists, query, raster, texenv, texture, transform, typed, vertex
 
 # The C type names, as PyOpenGL exports them.
 GLbyte, GLubyte, GLshort, GLushort = ctypes.c_byte, ctypes.c_ubyte, ctypes.c_short, ctypes.c_ushort

@@ -11,7 +11,8 @@ import sys
 from dataclasses import dataclass
 
 from . import constants as c
-from .gl_functions import ALIASES, VERSIONS
+from .errors import NullFunctionError
+from .gl_functions import ALIASES, LATER, VERSIONS
 
 EMULATED, NOT_EMULATED, NOT_YET = "emulated", "not emulated", "not emulated yet"
 
@@ -175,6 +176,9 @@ def _in_lists(name):
 
 
 def _entry(name, implemented):
+    if name in LATER and not implemented:
+        return EntryPoint(name, LATER[name], NOT_EMULATED, EXECUTED, 0, (), (),
+                          f"GL {LATER[name]} core; glcompat emulates GL 1.x and 2.x")
     feature = "" if implemented else _by_prefix(name, _FEATURE_PREFIXES, "")
     status = EMULATED if implemented else (NOT_YET if feature in _PLANNED else NOT_EMULATED)
     gets = tuple(getattr(c, g) for g in _by_prefix(name, _GET_PREFIXES, "").split())
@@ -184,24 +188,39 @@ def _entry(name, implemented):
 
 
 def build(implementations):
-    """The registry: an EntryPoint per GL 1.0-2.1 function and per function glcompat implements
+    """The registry: an EntryPoint per GL 1.0-4.6 function and per function glcompat implements
     (``implementations``: name -> callable)."""
-    names = (set(VERSIONS) | set(implementations)) - set(ALIASES)
+    names = (set(VERSIONS) | set(LATER) | set(implementations)) - set(ALIASES)
     return {name: _entry(name, name in implementations) for name in sorted(names)}
 
 
+class Stub:
+    """The entry point of a call glcompat does not emulate: calling it raises NullFunctionError (a
+    NotImplementedError) naming itself and its feature -- never a silent no-op -- and, as
+    PyOpenGL's entry points the driver lacks, it is false: ``if glBindFramebuffer:`` is a test of
+    availability."""
+
+    __glcompat_stub__ = True
+
+    def __init__(self, entry):
+        self.entry = entry
+        self.__name__ = self.__qualname__ = entry.name
+        why = f" ({entry.feature})" if entry.feature else ""
+        self.__doc__ = f"Not emulated: {entry.name}{why}."
+        self.message = f"{entry.name} is {entry.status} by glcompat{why}"
+
+    def __call__(self, *args, **kwargs):
+        raise NullFunctionError(self.message)
+
+    def __bool__(self):
+        return False
+
+    def __repr__(self):
+        return f"<glcompat stub {self.__name__}>"
+
+
 def stub(entry):
-    """The entry point of a call glcompat does not emulate: it raises NotImplementedError naming
-    itself and its feature -- never a silent no-op."""
-    why = f" ({entry.feature})" if entry.feature else ""
-
-    def call(*args, **kwargs):
-        raise NotImplementedError(f"{entry.name} is {entry.status} by glcompat{why}")
-
-    call.__name__ = call.__qualname__ = entry.name
-    call.__doc__ = f"Not emulated: {entry.name}{why}."
-    call.__glcompat_stub__ = True
-    return call
+    return Stub(entry)
 
 
 def install(namespace, implementations):

@@ -132,22 +132,32 @@ def glFogCoordPointer(type, stride, pointer):
         _set_pointer(ctx, "glFogCoordPointer", "fog", 1, type, int(stride), pointer)
 
 
-# PyOpenGL's typed shorthands: glVertexPointerf(array) takes the size from the array's last axis.
-def _typed(setter, gl_type, fixed_size=None):
+# PyOpenGL's typed shorthands: glVertexPointerf(array) converts the array to the suffix's type (as
+# PyOpenGL does: glVertexPointerb's bytes go to GL as GL_INT, the smallest type GL takes for
+# vertices) and takes the size from the array's last axis.
+_SUFFIXES = {"b": (np.int8, c.GL_BYTE), "d": (np.float64, c.GL_DOUBLE), "f": (np.float32, c.GL_FLOAT),
+             "i": (np.int32, c.GL_INT), "s": (np.int16, c.GL_SHORT), "ub": (np.uint8, c.GL_UNSIGNED_BYTE),
+             "ui": (np.uint32, c.GL_UNSIGNED_INT), "us": (np.uint16, c.GL_UNSIGNED_SHORT)}
+
+
+def _typed(setter, suffix, fixed_size=None):
+    dtype, gl_type = _SUFFIXES["i" if setter is glVertexPointer and suffix == "b" else suffix]
+
     def call(array):
-        a = np.asarray(array)
+        a = np.ascontiguousarray(array, dtype=dtype)
         size = fixed_size or (a.shape[-1] if a.ndim > 1 else 1)
         if fixed_size is None:
             return setter(size, gl_type, 0, a)
         return setter(gl_type, 0, a)
+    call.__name__ = call.__qualname__ = setter.__name__ + suffix
     return call
 
 
-glVertexPointerf, glVertexPointerd = _typed(glVertexPointer, c.GL_FLOAT), _typed(glVertexPointer, c.GL_DOUBLE)
-glColorPointerf, glColorPointerd = _typed(glColorPointer, c.GL_FLOAT), _typed(glColorPointer, c.GL_DOUBLE)
-glColorPointerub = _typed(glColorPointer, c.GL_UNSIGNED_BYTE)
-glNormalPointerf, glNormalPointerd = _typed(glNormalPointer, c.GL_FLOAT, 3), _typed(glNormalPointer, c.GL_DOUBLE, 3)
-glTexCoordPointerf, glTexCoordPointerd = _typed(glTexCoordPointer, c.GL_FLOAT), _typed(glTexCoordPointer, c.GL_DOUBLE)
+for _setter, _suffixes, _size in ((glVertexPointer, "b d f i s", None), (glColorPointer, "b d f i s ub ui us", None),
+                                  (glNormalPointer, "b d f i s", 3), (glTexCoordPointer, "b d f i s", None)):
+    for _suffix in _suffixes.split():
+        globals()[_setter.__name__ + _suffix] = _typed(_setter, _suffix, _size)
+del _setter, _suffixes, _size, _suffix
 
 # glInterleavedArrays formats: (texcoord size, colour (size, type), normal?, vertex size), GL 1.5 table 2.5
 _INTERLEAVED = {

@@ -21,7 +21,7 @@ import threading
 from .. import constants as c
 from .. import context as _context
 from ..assembly import INDEPENDENT_SIZE, MIN_VERTICES
-from ..errors import ContextError, raise_pending, record
+from ..errors import ContextError, NoContext, raise_pending, record
 from ..state import MAX_TEXTURE_UNITS
 from .common import real, texture_unit
 
@@ -197,7 +197,7 @@ def _add_range(batch, mode, first, count, width):
 def _grow(im, attr, size):
     """Attribute ``attr`` needs ``size`` components, more than the vertex format ``im.fmt`` has."""
     if im is _NONE:
-        raise ContextError(_context.no_context_message())
+        raise NoContext(_context.no_context_message())
     ctx = im.ctx
     if ctx.compiling:
         im.fmt = _NO_FORMAT
