@@ -15,6 +15,7 @@ import warnings
 import numpy as np
 
 from glcompat import errata
+from glcompat.techniques import twopart
 
 # cbrt(machine epsilon): the central-difference step that balances truncation (h^2) against
 # rounding (eps / h) for a function whose values and parameters are of order 1.
@@ -48,7 +49,7 @@ def _unit(v):
     return v / np.linalg.norm(v, axis=1, keepdims=True)
 
 
-def perturbed_normal(P_u, P_v, d_u, d_v, *, d=None, n_u=None, n_v=None, flip="clamp"):
+def perturbed_normal(P_u, P_v, d_u, d_v, *, d=None, n_u=None, n_v=None, flip="clamp", normal=None):
     """Blinn's perturbed unit normal of P' = P + d(u, v) n, for (N, 3) partials and (N,) bump
     derivatives.  With P'_u = P_u + d_u n + d n_u and P'_v = P_v + d_v n + d n_v (n the unit
     normal), n x n = 0 leaves
@@ -59,6 +60,10 @@ def perturbed_normal(P_u, P_v, d_u, d_v, *, d=None, n_u=None, n_v=None, flip="cl
     The chapter prints n + d_u (n x P_v) + d_v (n x P_u): the second sign is wrong, and n stands
     where P_u x P_v belongs (they agree only where |P_u x P_v| = 1).  ``glcompat.book_mode()``
     computes the printed form, with a BookModeWarning.
+
+    ``normal``: the surface's outward unit normals where they need not point along P_u x P_v, as on
+    a mesh whose UV layout is mirrored (there P_u x P_v points inwards): n is then ``normal`` and the
+    result is oriented with it, s (P'_u x P'_v) for s = sign((P_u x P_v) . n).
 
     ``flip``: where a large bump turns N' to the back of the surface (N' . n <= 0), "clamp" bends it
     back to just above the horizon (N' . n = HORIZON |N'|), "raise" raises ValueError."""
@@ -77,7 +82,12 @@ def perturbed_normal(P_u, P_v, d_u, d_v, *, d=None, n_u=None, n_v=None, flip="cl
         raise ValueError(f"P_u x P_v has zero length at {int(flat.sum())} of {count} points (first: "
                          f"index {int(np.flatnonzero(flat)[0])}): the parametrization is degenerate there; "
                          "ParametricSurface.bumped_normal takes the limit from the surface's interior")
-    n = base / length
+    n, hand = base / length, np.ones((count, 1))
+    if normal is not None:
+        n = _unit(_rows("normal", normal))
+        if n.shape != base.shape:
+            raise ValueError(f"normal must be one per point, {base.shape}; got shape {n.shape}")
+        hand = np.where(np.einsum("ij,ij->i", base, n) < 0, -1.0, 1.0)[:, None]
     if errata.enabled():
         errata.warn_once("n' = n + d_u (n x P_v) + d_v (n x P_u)",
                          "P_u x P_v + d_u (n x P_v) - d_v (n x P_u) (the sign of the d_v term, and P_u x P_v for n)")
@@ -89,8 +99,8 @@ def perturbed_normal(P_u, P_v, d_u, d_v, *, d=None, n_u=None, n_v=None, flip="cl
         d = _column("d", d, count)
         pu = P_u + d_u[:, None] * n + d[:, None] * _rows("n_u", n_u)
         pv = P_v + d_v[:, None] * n + d[:, None] * _rows("n_v", n_v)
-        return _finish(np.cross(pu, pv), n, flip)
-    return _finish(base + d_u[:, None] * np.cross(n, P_v) - d_v[:, None] * np.cross(n, P_u), n, flip)
+        return _finish(hand * np.cross(pu, pv), n, flip)
+    return _finish(hand * (base + d_u[:, None] * np.cross(n, P_v) - d_v[:, None] * np.cross(n, P_u)), n, flip)
 
 
 def _finish(normal, n, flip):
@@ -137,15 +147,18 @@ def central(f, u, v, step=None):
 class ParametricSurface:
     """P(u, v) over the unit square: a callable (u, v) -> (N, 3), with analytic partials P_u, P_v
     or central differences, and optionally the analytic unit normal (where P_u x P_v vanishes,
-    as at a sphere's poles, the limit from the interior is taken without one)."""
+    as at a sphere's poles, the limit from the interior is taken without one).  ``ray``: what the
+    float64 ray caster needs, an object with ``ray(origins, directions)`` (the first t >= 0, inf
+    for a miss) and ``st(points)`` (their (u, v)), as glcompat.techniques.twopart's surfaces have;
+    the sphere, plane and cylinder have one."""
 
-    def __init__(self, P, P_u=None, P_v=None, normal=None, name="surface"):
+    def __init__(self, P, P_u=None, P_v=None, normal=None, name="surface", ray=None):
         if not callable(P) or any(f is not None and not callable(f) for f in (P_u, P_v, normal)):
             raise TypeError("ParametricSurface takes callables P(u, v) -> (N, 3) and optional P_u, P_v, normal")
         if (P_u is None) != (P_v is None):
             raise ValueError("give both analytic partials P_u and P_v, or neither (central differences)")
         self._P, self._P_u, self._P_v, self._normal = P, P_u, P_v, normal
-        self.name = name
+        self.name, self.ray = name, ray
 
     def __repr__(self):
         return f"<ParametricSurface {self.name}>"
@@ -224,7 +237,8 @@ class ParametricSurface:
             p, t = angles(u, v)
             return -np.pi * r * np.stack([np.cos(p) * np.cos(t), np.sin(p) * np.cos(t), -np.sin(t)], axis=1)
 
-        return cls(P, P_u, P_v, normal=lambda u, v: (P(u, v) - c) / r, name=f"sphere r={r}")
+        return cls(P, P_u, P_v, normal=lambda u, v: (P(u, v) - c) / r, name=f"sphere r={r}",
+                   ray=twopart.Sphere(c, r))
 
     @classmethod
     def plane(cls, size=1.0):
@@ -232,7 +246,7 @@ class ParametricSurface:
         s = float(size)
         return cls(lambda u, v: np.stack([(u - 0.5) * s, (v - 0.5) * s, 0 * u], axis=1),
                    lambda u, v: np.tile([s, 0.0, 0.0], (len(u), 1)),
-                   lambda u, v: np.tile([0.0, s, 0.0], (len(u), 1)), name=f"plane {s}")
+                   lambda u, v: np.tile([0.0, s, 0.0], (len(u), 1)), name=f"plane {s}", ray=_SquareRay(s))
 
     @classmethod
     def cylinder(cls, radius=1.0, height=2.0):
@@ -244,7 +258,8 @@ class ParametricSurface:
             return np.stack([r * np.cos(p), r * np.sin(p), (v - 0.5) * h], axis=1)
 
         return cls(P, lambda u, v: 2 * np.pi * r * np.stack([-np.sin(2 * np.pi * u), np.cos(2 * np.pi * u), 0 * u], axis=1),
-                   lambda u, v: np.tile([0.0, 0.0, h], (len(u), 1)), name=f"cylinder r={r} h={h}")
+                   lambda u, v: np.tile([0.0, 0.0, h], (len(u), 1)), name=f"cylinder r={r} h={h}",
+                   ray=_CappedRay(twopart.Cylinder((0, 0, 0), r, h)))
 
     @classmethod
     def torus(cls, R=1.0, r=0.35):
@@ -261,6 +276,39 @@ class ParametricSurface:
             return np.stack([np.cos(t) * np.cos(p), np.cos(t) * np.sin(p), np.sin(t)], axis=1)
 
         return cls(P, normal=normal, name=f"torus R={R} r={r}")
+
+
+class _SquareRay:
+    """Rays against the plane's square [-size/2, size/2]^2 in z = 0."""
+
+    def __init__(self, size):
+        self.size = size
+
+    def ray(self, o, d):
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = -o[:, 2] / d[:, 2]
+        p = o + np.nan_to_num(t)[:, None] * d
+        inside = (np.abs(p[:, :2]) <= self.size / 2).all(axis=1) & (t >= 0)
+        return np.where(inside, t, np.inf)
+
+    def st(self, p):
+        return p[:, :2] / self.size + 0.5
+
+
+class _CappedRay:
+    """An open surface's rays kept where (u, v) falls in the unit square (a cylinder's length)."""
+
+    def __init__(self, surface):
+        self.surface = surface
+
+    def ray(self, o, d):
+        t = self.surface.ray(o, d)
+        p = o + np.where(np.isfinite(t), t, 0.0)[:, None] * d
+        v = self.st(p)[:, 1]
+        return np.where((v >= 0) & (v <= 1), t, np.inf)
+
+    def st(self, p):
+        return self.surface.st(p)
 
 
 class BumpFunction:
@@ -347,6 +395,10 @@ class HeightMap:
         w, h = (size, size) if np.isscalar(size) else size
         s, t = np.meshgrid((np.arange(w) + 0.5) / w, (np.arange(h) + 0.5) / h)
         return cls(np.asarray(bump(s.ravel(), t.ravel()), np.float64).reshape(h, w))
+
+    def scaled(self, amplitude):
+        """The same texels, heights times ``amplitude`` (the scale multiplied)."""
+        return HeightMap(self.heights, self.scale * float(amplitude), self.wrap)
 
     def __repr__(self):
         h, w = self.heights.shape

@@ -1,0 +1,184 @@
+"""Bump mapping (9.7), rendering: the per-fragment program at the fragment_normal hook against the
+float64 ray-cast reference (same GL lights, material and fog), against glcompat's own per-fragment
+lighting with a flat bump, and tangent frames from a mesh's UV layout (mirrored UVs included)."""
+import numpy as np
+import pytest
+import trimesh
+
+import glcompat
+from glcompat import gl, glu
+from glcompat.techniques import bump_render as br
+from glcompat.techniques.bump import HeightMap, ParametricSurface
+from glcompat.techniques.twopart import Sphere, two_part_uv
+
+SIZE = 96
+SPHERE = ParametricSurface.sphere(1.0)
+
+
+def ripples(amplitude, texels=128):
+    return HeightMap.from_function(lambda u, v: np.sin(12 * np.pi * u) * np.sin(6 * np.pi * v), texels).scaled(amplitude)
+
+
+def lit_scene(fog=False):
+    """A perspective view of the unit sphere, two lights (one positional, attenuated, a spotlight),
+    specular material, optional linear fog: GL state the bumped sphere must be lit with."""
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    glu.gluPerspective(32, 1, 1, 10)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glEnable(gl.GL_LIGHT1)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (-0.5, 0.6, 1, 0))       # eye space, directional
+    gl.glLightfv(gl.GL_LIGHT1, gl.GL_POSITION, (2.0, -1.0, -1.0, 1))     # eye space, positional
+    gl.glLightfv(gl.GL_LIGHT1, gl.GL_DIFFUSE, (0.3, 0.4, 0.9, 1))
+    gl.glLightf(gl.GL_LIGHT1, gl.GL_LINEAR_ATTENUATION, 0.3)
+    gl.glLightfv(gl.GL_LIGHT1, gl.GL_SPOT_DIRECTION, (-0.6, 0.3, -0.7))
+    gl.glLightf(gl.GL_LIGHT1, gl.GL_SPOT_CUTOFF, 50)
+    gl.glLightf(gl.GL_LIGHT1, gl.GL_SPOT_EXPONENT, 3)
+    glu.gluLookAt(0, -4, 1.2, 0, 0, 0, 0, 0, 1)
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.8, 0.3, 0.2, 1))
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, (0.6, 0.6, 0.6, 1))
+    gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 24)
+    if fog:
+        gl.glEnable(gl.GL_FOG)
+        gl.glFogi(gl.GL_FOG_MODE, gl.GL_LINEAR)
+        gl.glFogf(gl.GL_FOG_START, 3.0)
+        gl.glFogf(gl.GL_FOG_END, 6.0)
+        gl.glFogfv(gl.GL_FOG_COLOR, (0.2, 0.3, 0.5, 1))
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+
+
+def interior(hit, width=2):
+    """The hit pixels at least ``width`` pixels inside the silhouette: there the tessellated mesh
+    and the exact sphere cover the same pixels (at the silhouette a 128 x 64 mesh's edge is up to a
+    pixel inside the sphere's)."""
+    inner = hit.copy()
+    for _ in range(width):
+        inner[1:-1, 1:-1] &= inner[:-2, 1:-1] & inner[2:, 1:-1] & inner[1:-1, :-2] & inner[1:-1, 2:]
+        inner[[0, -1], :] = inner[:, [0, -1]] = False
+    return inner
+
+
+def errors(image, expected, mask):
+    e = np.abs(image[..., :3].astype(float) / 255 - expected[..., :3]).max(axis=2)[mask] * 255
+    return e.mean(), np.percentile(e, 99), e.max()
+
+
+@pytest.mark.parametrize("fog", [False, True])
+def test_per_fragment_bump_matches_the_float64_ray_cast(fog):
+    """Bound: mean < 0.75/255 and 99th percentile < 3/255 inside the silhouette.  The GPU computes in
+    float32 on a 128 x 64 mesh whose interpolated (u, v) and partials differ from the exact sphere's
+    by the chord error (~1e-4); the 8-bit framebuffer rounds (0.5/255).  The worst pixels are at the
+    poles, where the mesh's fan of thin triangles carries (u, v) least accurately."""
+    with glcompat.create_context(SIZE, SIZE):
+        lit_scene(fog)
+        height = br.HeightTexture(ripples(0.03))
+        br.draw_bumped(br.tessellate(SPHERE, 128, 64), height)
+        image = glcompat.current_context().read_pixels()
+        expected, hit = br.reference_image(SPHERE, height.quantized, SIZE, SIZE)
+        flat, _ = br.reference_image(SPHERE, ripples(0.0), SIZE, SIZE)
+    mean, p99, worst = errors(image, expected, interior(hit))
+    print(f"fog={fog}: per-fragment bump vs float64 ray cast: mean {mean:.2f}/255, p99 {p99:.2f}/255, max {worst:.0f}/255")
+    assert mean < 0.75 and p99 < 3.0
+    assert errors(image, flat, interior(hit))[0] > 3 * mean   # the bumps are really there
+
+
+def test_a_flat_bump_is_glcompats_own_per_fragment_lighting():
+    """Height 0: the hook's normal is the interpolated one, so the image is the fixed-function
+    per-fragment lighting (LIGHTING_HINT GL_NICEST) of the same mesh, to rounding (1/255)."""
+    mesh = br.tessellate(SPHERE, 48, 24)
+    images = []
+    for bumped in (True, False):
+        with glcompat.create_context(SIZE, SIZE) as ctx:
+            lit_scene(fog=True)
+            if bumped:
+                br.draw_bumped(mesh, br.HeightTexture(ripples(0.0, 8)))
+            else:
+                gl.glHint(glcompat.LIGHTING_HINT, gl.GL_NICEST)
+                br.draw_vertex_bumped(mesh, mesh.normals)
+            images.append(ctx.read_pixels().astype(int))
+    assert images[1][..., :3].any()
+    assert np.abs(images[0] - images[1]).max() <= 1
+
+
+def test_per_vertex_bumps_are_as_coarse_as_the_mesh():
+    """GL's own way, normals bumped on the CPU at the vertices and lit per vertex: on a 64 x 32 mesh
+    the ripples (6 x 3 periods) are resolved only roughly, so the error from the float64 reference is
+    several times the per-fragment program's."""
+    bump = ripples(0.03)
+    mesh = br.tessellate(SPHERE, 64, 32)
+    with glcompat.create_context(SIZE, SIZE) as ctx:
+        lit_scene()
+        br.draw_vertex_bumped(mesh, SPHERE.bumped_normal(bump, *mesh.uv.T))
+        per_vertex = ctx.read_pixels()
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        height = br.HeightTexture(bump)
+        br.draw_bumped(mesh, height)
+        per_fragment = ctx.read_pixels()
+        expected, hit = br.reference_image(SPHERE, height.quantized, SIZE, SIZE)
+    inner = interior(hit)
+    v, f = errors(per_vertex, expected, inner), errors(per_fragment, expected, inner)
+    print(f"per vertex mean {v[0]:.2f}/255 p99 {v[1]:.1f}; per fragment mean {f[0]:.2f}/255 p99 {f[1]:.1f}")
+    assert v[0] > 2 * f[0]
+
+
+def test_mesh_tangents_from_the_uv_layout_match_the_surface_partials():
+    """An icosphere with two-part sphere UVs (seams split): per-vertex P_u, P_v from the UV layout
+    point along the sphere's own partials; the direction error is the mesh's facet error (~0.1 rad on a
+    subdivision-3 icosphere, away from the poles where P_u vanishes)."""
+    uvmesh = two_part_uv(trimesh.creation.icosphere(3), Sphere(), "surface normal").mesh
+    mesh = br.from_trimesh(uvmesh)
+    keep = (mesh.uv[:, 1] > 0.15) & (mesh.uv[:, 1] < 0.85)
+    P_u, P_v = SPHERE.partials(*mesh.uv[keep].T)
+    for got, want in ((mesh.P_u[keep], P_u), (mesh.P_v[keep], P_v)):
+        cos = np.einsum("ij,ij->i", got, want) / np.linalg.norm(got, axis=1) / np.linalg.norm(want, axis=1)
+        assert np.percentile(np.arccos(np.clip(cos, -1, 1)), 95) < 0.15
+    with pytest.raises(ValueError, match="no texture coordinates"):
+        br.from_trimesh(trimesh.creation.icosphere(1))
+
+
+def test_mirrored_uvs_split_vertices_and_bump_the_same():
+    """A plane whose right half reuses the left half's texture mirrored (u -> 1 - u): the shared
+    column of vertices on the mirror line is split (each copy averages only faces of its own
+    handedness), P_u flips on the mirrored half, and with the mesh's normals given the bumped normals
+    equal those of the unmirrored layout with the height map mirrored."""
+    n = 8
+    x, y = np.meshgrid(np.linspace(-1, 1, n + 1), np.linspace(-1, 1, n + 1))
+    positions = np.stack([x.ravel(), y.ravel(), 0 * x.ravel()], 1)
+    k = np.arange(n)[:, None] * (n + 1) + np.arange(n)[None, :]
+    a = k.ravel()
+    faces = np.concatenate([np.stack([a, a + 1, a + n + 2], 1), np.stack([a, a + n + 2, a + n + 1], 1)])
+    mirrored_u = 1 - np.abs(x.ravel())          # u runs 0 -> 1 -> 0 across the plane
+    uv = np.stack([mirrored_u, (y.ravel() + 1) / 2], 1)
+    mesh = br.mesh_tangents(positions, faces, uv)
+    assert len(mesh.positions) == len(positions) + (n + 1)   # the mirror line's column, doubled
+    right = mesh.positions[:, 0] > 1e-9
+    left = mesh.positions[:, 0] < -1e-9
+    assert (mesh.P_u[right, 0] < 0).all() and (mesh.P_u[left, 0] > 0).all()
+    np.testing.assert_allclose(np.abs(mesh.P_u[:, 0]), 1.0, atol=1e-12)   # the layout's 1 unit of u per unit x
+    heights = np.random.default_rng(3).random((16, 16)) * 0.05
+    from glcompat.techniques.bump import perturbed_normal
+
+    bump = HeightMap(heights, wrap="clamp")
+    d, d_u, d_v = bump.derivatives(*mesh.uv.T)
+    assert (perturbed_normal(mesh.P_u, mesh.P_v, d_u, d_v)[right, 2] < 0).all()   # P_u x P_v: inwards there
+    mirrored = perturbed_normal(mesh.P_u, mesh.P_v, d_u, d_v, normal=mesh.normals)
+    straight_u = (mesh.positions[:, 0] + 1) / 2             # the unmirrored layout, u = (x + 1) / 2
+    full = np.concatenate([heights, heights[:, ::-1]], axis=1)   # the same heights, laid out straight
+    d2, du2, dv2 = HeightMap(full, wrap="clamp").derivatives(straight_u, mesh.uv[:, 1])
+    straight = perturbed_normal(np.tile([2.0, 0, 0], (len(straight_u), 1)), mesh.P_v, du2, dv2)
+    inner = np.abs(mesh.positions[:, 0]) < 0.9   # away from the clamped edges
+    np.testing.assert_allclose(mirrored[inner], straight[inner], atol=1e-12)
+
+
+def test_draw_bumped_needs_lighting_and_the_reference_a_ray():
+    with glcompat.create_context(8, 8):
+        with pytest.raises(ValueError, match="enable GL_LIGHTING"):
+            br.draw_bumped(br.tessellate(SPHERE, 4, 2), br.HeightTexture(ripples(0.01, 4)))
+        with pytest.raises(ValueError, match="no ray intersection"):
+            br.reference_image(ParametricSurface.torus(), ripples(0.01, 4), 8, 8)
+    with pytest.raises(ValueError, match="at least 1 x 1"):
+        br.tessellate(SPHERE, 0, 4)
