@@ -11,6 +11,14 @@ import glcompat
 from glcompat import gl, glu, glut
 
 
+def z_up(st):
+    """For scenes whose z axis is up: undo the frame's yaw about y, stand z up the screen, and yaw
+    about z instead (the drag still turns the scene about its vertical)."""
+    gl.glRotatef(-st.get("yaw", 0.0), 0, 1, 0)
+    gl.glRotatef(-90, 1, 0, 0)
+    gl.glRotatef(st.get("yaw", 0.0), 0, 0, 1)
+
+
 class Demo:
     def __init__(self, name, options, draw, setup=None, title=None):
         self.name = name

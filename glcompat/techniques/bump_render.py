@@ -248,10 +248,11 @@ def draw_vertex_bumped(mesh, surface_normals, color_texture=None):
 # --- the float64 reference ---------------------------------------------------------------------------
 
 def pixel_rays(scene, width, height):
-    """Object-space rays (origins, unit directions) through the pixel centres, top row first, by
-    inverting the projection and modelview GL draws with."""
+    """Object-space rays (origins, unit directions) through the centres of the width x height pixels
+    from the viewport's lower left corner, top row first, by inverting the projection and modelview
+    GL draws with."""
     x0, y0, w, h = scene.viewport
-    px, py = np.meshgrid(np.arange(width) + 0.5, np.arange(height)[::-1] + 0.5)
+    px, py = np.meshgrid(x0 + np.arange(width) + 0.5, y0 + np.arange(height)[::-1] + 0.5)
     ndc = np.stack([(px.ravel() - x0) / w * 2 - 1, (py.ravel() - y0) / h * 2 - 1], axis=1)
     inv = np.linalg.inv(scene.projection @ scene.modelview)
     ends = []
