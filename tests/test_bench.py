@@ -47,3 +47,14 @@ def test_bench_mapping_quick(tmp_path):
     for scene in ("receding plane", "quarter cylinder"):
         for method in ("point", "area", "forward", "gl nearest", "gl linear", "gl mipmap"):
             assert f"| {scene} | checkerboard | {method} |" in text and f"| {scene} | stripes | {method} |" in text
+
+
+def test_bench_bump_quick(tmp_path):
+    # per vertex, per fragment and DOT3 bump mapping: time against error; nothing timed is asserted
+    proc = subprocess.run([sys.executable, "-m", "glcompat.bench", "bump", "--quick", "--out", str(tmp_path)],
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    text = (tmp_path / "bump.md").read_text()
+    for method in ("unbumped", "per vertex", "per fragment", "DOT3"):
+        assert f"| {method} |" in text
+    assert "analytic derivatives" in text and "numeric derivatives" in text and "height map" in text

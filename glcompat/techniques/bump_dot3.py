@@ -60,12 +60,12 @@ def dot3_scene(mesh, texels, light_object, diffuse):
     """A function ``scene(g, glu)`` that draws the mesh DOT3-bumped with GL namespace ``g`` (glcompat.gl
     or PyOpenGL's GL), the current matrices and depth state as they are: unit 0 GL_COMBINE GL_DOT3_RGB of the
     normal map (GL_TEXTURE) and the light vector (GL_PRIMARY_COLOR), unit 1 GL_MODULATE of that and
-    ``diffuse`` (light diffuse times material diffuse, as GL_CONSTANT).  Immediate mode, so each
-    vertex is the same three calls on both sides."""
-    colors = light_colors(mesh, light_object)
-    corners = mesh.faces.ravel()
-    rows = [(tuple(int(x) for x in colors[i]), tuple(float(x) for x in mesh.uv[i]),
-             tuple(float(x) for x in mesh.positions[i])) for i in corners]
+    ``diffuse`` (light diffuse times material diffuse, as GL_CONSTANT).  Vertex arrays (the same
+    numpy arrays on both sides) and glDrawElements."""
+    colors = np.ascontiguousarray(light_colors(mesh, light_object))
+    positions = np.ascontiguousarray(mesh.positions, np.float32)
+    uv = np.ascontiguousarray(mesh.uv, np.float32)
+    indices = np.ascontiguousarray(mesh.faces.ravel(), np.uint32)
     data = np.ascontiguousarray(texels, np.uint8)
 
     def scene(g, glu):
@@ -75,6 +75,9 @@ def dot3_scene(mesh, texels, light_object, diffuse):
             g.glEnable(g.GL_TEXTURE_2D)
             g.glBindTexture(g.GL_TEXTURE_2D, name)
             g.glTexEnvi(g.GL_TEXTURE_ENV, g.GL_TEXTURE_ENV_MODE, g.GL_COMBINE)
+            g.glClientActiveTexture(g.GL_TEXTURE0 + unit)
+            g.glEnableClientState(g.GL_TEXTURE_COORD_ARRAY)
+            g.glTexCoordPointer(2, g.GL_FLOAT, 0, uv)
         g.glActiveTexture(g.GL_TEXTURE0)
         g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 1)
         g.glTexImage2D(g.GL_TEXTURE_2D, 0, g.GL_RGB, data.shape[1], data.shape[0], 0, g.GL_RGB,
@@ -89,17 +92,18 @@ def dot3_scene(mesh, texels, light_object, diffuse):
         g.glTexEnvi(g.GL_TEXTURE_ENV, g.GL_SOURCE0_RGB, g.GL_PREVIOUS)
         g.glTexEnvi(g.GL_TEXTURE_ENV, g.GL_SOURCE1_RGB, g.GL_CONSTANT)
         g.glTexEnvfv(g.GL_TEXTURE_ENV, g.GL_TEXTURE_ENV_COLOR, tuple(diffuse[:3]) + (1.0,))
-        g.glActiveTexture(g.GL_TEXTURE0)
-        g.glBegin(g.GL_TRIANGLES)
-        for color, uv, position in rows:
-            g.glColor3ub(*color)
-            g.glMultiTexCoord2f(g.GL_TEXTURE0, *uv)
-            g.glMultiTexCoord2f(g.GL_TEXTURE1, *uv)
-            g.glVertex3f(*position)
-        g.glEnd()
+        g.glEnableClientState(g.GL_VERTEX_ARRAY)
+        g.glVertexPointer(3, g.GL_FLOAT, 0, positions)
+        g.glEnableClientState(g.GL_COLOR_ARRAY)
+        g.glColorPointer(3, g.GL_UNSIGNED_BYTE, 0, colors)
+        g.glDrawElements(g.GL_TRIANGLES, indices.size, g.GL_UNSIGNED_INT, indices)
         for unit in (1, 0):
             g.glActiveTexture(g.GL_TEXTURE0 + unit)
             g.glDisable(g.GL_TEXTURE_2D)
+            g.glClientActiveTexture(g.GL_TEXTURE0 + unit)
+            g.glDisableClientState(g.GL_TEXTURE_COORD_ARRAY)
+        g.glDisableClientState(g.GL_VERTEX_ARRAY)
+        g.glDisableClientState(g.GL_COLOR_ARRAY)
         g.glDeleteTextures([name])
 
     return scene
