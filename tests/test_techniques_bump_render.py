@@ -19,7 +19,7 @@ def ripples(amplitude, texels=128):
     return HeightMap.from_function(lambda u, v: np.sin(12 * np.pi * u) * np.sin(6 * np.pi * v), texels).scaled(amplitude)
 
 
-def lit_scene(fog=False):
+def lit_scene(fog=False, eye=(0, -4, 1.2)):
     """A perspective view of the unit sphere, two lights (one positional, attenuated, a spotlight),
     specular material, optional linear fog: GL state the bumped sphere must be lit with."""
     gl.glMatrixMode(gl.GL_PROJECTION)
@@ -37,7 +37,7 @@ def lit_scene(fog=False):
     gl.glLightfv(gl.GL_LIGHT1, gl.GL_SPOT_DIRECTION, (-0.6, 0.3, -0.7))
     gl.glLightf(gl.GL_LIGHT1, gl.GL_SPOT_CUTOFF, 50)
     gl.glLightf(gl.GL_LIGHT1, gl.GL_SPOT_EXPONENT, 3)
-    glu.gluLookAt(0, -4, 1.2, 0, 0, 0, 0, 0, 1)
+    glu.gluLookAt(*eye, 0, 0, 0, 0, 0, 1)
     gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.8, 0.3, 0.2, 1))
     gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, (0.6, 0.6, 0.6, 1))
     gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 24)
@@ -84,6 +84,24 @@ def test_per_fragment_bump_matches_the_float64_ray_cast(fog):
     print(f"fog={fog}: per-fragment bump vs float64 ray cast: mean {mean:.2f}/255, p99 {p99:.2f}/255, max {worst:.0f}/255")
     assert mean < 0.75 and p99 < 3.0
     assert errors(image, flat, interior(hit))[0] > 3 * mean   # the bumps are really there
+
+
+def test_no_crack_at_the_height_maps_wrap():
+    """Looking at the seam (u = 0 = 1, the +x meridian), where the mesh's doubled vertices meet and
+    the height texture wraps (GL_REPEAT): the pixels along the seam agree with the float64 reference
+    as well as the rest do (mean within 0.75/255 of the seam's 3-pixel band; no crack)."""
+    with glcompat.create_context(SIZE, SIZE):
+        lit_scene(eye=(4, 0.0, 0.6))
+        height = br.HeightTexture(ripples(0.03))
+        br.draw_bumped(br.tessellate(SPHERE, 128, 64), height)
+        image = glcompat.current_context().read_pixels()
+        expected, hit = br.reference_image(SPHERE, height.quantized, SIZE, SIZE)
+    inner = interior(hit)
+    seam = np.zeros_like(inner)
+    seam[:, SIZE // 2 - 1:SIZE // 2 + 2] = True   # the +x meridian projects to the middle column
+    at_seam, elsewhere = errors(image, expected, inner & seam), errors(image, expected, inner & ~seam)
+    print(f"seam band: mean {at_seam[0]:.2f}/255, max {at_seam[2]:.0f}/255; elsewhere mean {elsewhere[0]:.2f}/255")
+    assert at_seam[0] < elsewhere[0] + 0.75 and at_seam[1] < 3.0
 
 
 def test_a_flat_bump_is_glcompats_own_per_fragment_lighting():
