@@ -8,7 +8,7 @@ from glcompat.demos.framework import Demo, z_up
 from glcompat import gl, glu
 from glcompat.techniques import bump_render as br
 from glcompat.techniques.bump import HeightMap
-from glcompat.techniques.bump_dot3 import dot3_scene, normal_map
+from glcompat.techniques.bump_dot3 import dot3_scene, normal_map, object_direction
 
 BUMP = HeightMap.from_function(lambda u, v: np.sin(16 * np.pi * u) * np.sin(8 * np.pi * v), 256).scaled(0.02)
 DIFFUSE = (0.9, 0.55, 0.2, 1)
@@ -23,12 +23,6 @@ def setup(st):
     st["distance"] = 3.8
 
 
-def light_in_object_space():
-    m = np.asarray(gl.glGetDoublev(gl.GL_MODELVIEW_MATRIX), np.float64).T[:3, :3]
-    d = np.linalg.solve(m, np.array(LIGHT))
-    return tuple(d / np.linalg.norm(d)) + (0.0,)
-
-
 def draw(option, st):
     light(diffuse=DIFFUSE)
     z_up(st)
@@ -37,7 +31,7 @@ def draw(option, st):
         br.draw_bumped(st["mesh"], st["height"])
     elif option == 1:
         gl.glDisable(gl.GL_LIGHTING)
-        dot3_scene(st["mesh"], st["normal_map"], light_in_object_space(), DIFFUSE)(gl, glu)
+        dot3_scene(st["mesh"], st["normal_map"], object_direction(LIGHT), DIFFUSE)(gl, glu)
     else:
         br.draw_vertex_bumped(st["mesh"], st["vertex_normals"])
 

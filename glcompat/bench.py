@@ -322,6 +322,25 @@ def plot(rows, path):
     return True
 
 
+def write_report(out, stem, text, plot, rows):
+    """Print ``text`` and write it to OUT/STEM.md, and with matplotlib (the report extra) the figure
+    ``plot(plt, rows)`` makes to OUT/STEM.png: the speed-against-error reports of the techniques."""
+    print(text)
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / f"{stem}.md").write_text(text + "\n")
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return
+    fig = plot(plt, rows)
+    fig.tight_layout()
+    fig.savefig(out / f"{stem}.png", dpi=100)
+    print(f"wrote {out / f'{stem}.md'} and {out / f'{stem}.png'}")
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("benchmark", nargs="?", choices=("all", "textures", "mapping", "bump"), default="all",

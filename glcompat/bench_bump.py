@@ -8,16 +8,16 @@ unbumped sphere's frame measured in the same run as the baseline; "prep" is the 
 (no ambient, no highlight): DOT3's own accuracy.  Writes bump.md and, with matplotlib, bump.png."""
 import dataclasses
 import time
-from pathlib import Path
 
 import numpy as np
 
 import glcompat
+from .bench import write_report
 from glcompat import gl, glu
 from .techniques import bump_render as br
 from .techniques.bump import BumpFunction, HeightMap, ParametricSurface
-from .techniques.bump_dot3 import dot3_scene, normal_map
-from .techniques.lighting import GLScene
+from .techniques.bump_dot3 import dot3_scene, normal_map, object_direction
+from .techniques.lighting import GLScene, camera
 
 SPHERE = ParametricSurface.sphere(1.0)
 
@@ -42,19 +42,12 @@ DIFFUSE = (0.8, 0.3, 0.2)
 
 
 def scene():
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    glu.gluPerspective(32, 1, 1, 10)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
     gl.glEnable(gl.GL_LIGHTING)
     gl.glEnable(gl.GL_LIGHT0)
-    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, LIGHT_EYE + (0.0,))
-    glu.gluLookAt(0, -4, 1.2, 0, 0, 0, 0, 0, 1)
+    camera(gl, glu, (0, -4, 1.2), lights=[(gl.GL_LIGHT0, LIGHT_EYE + (0.0,))])
     gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, DIFFUSE + (1,))
     gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, (0.6, 0.6, 0.6, 1))
     gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 24)
-    gl.glEnable(gl.GL_DEPTH_TEST)
 
 
 def _frame_ms(ctx, draw, frames):
@@ -66,12 +59,6 @@ def _frame_ms(ctx, draw, frames):
         image = ctx.read_pixels()
         times.append(time.perf_counter() - start)
     return float(np.median(times[1:])) * 1e3, image
-
-
-def _light_object():
-    m = np.asarray(gl.glGetDoublev(gl.GL_MODELVIEW_MATRIX), np.float64).T[:3, :3]
-    d = np.linalg.solve(m, np.array(LIGHT_EYE))
-    return tuple(d / np.linalg.norm(d)) + (0.0,)
 
 
 def _timed(f):
@@ -101,7 +88,7 @@ def _cases(bump, numeric, quick):
     dot3_mesh = br.tessellate(SPHERE, 96, 48)
     for size in texels[-2:]:
         def prep(size=size):
-            draw = dot3_scene(dot3_mesh, normal_map(SPHERE, bump, size), _light_object(), DIFFUSE)
+            draw = dot3_scene(dot3_mesh, normal_map(SPHERE, bump, size), object_direction(LIGHT_EYE), DIFFUSE)
             return lambda: (gl.glDisable(gl.GL_LIGHTING), draw(gl, glu), gl.glEnable(gl.GL_LIGHTING))
         cases.append(("DOT3", f"normal map {size} x {size}, 96 x 48 mesh", prep))
     return cases
@@ -160,23 +147,12 @@ def run(out, quick=False):
     rows = study(size, frames, quick)
     text = (f"Bump mapping at {size} x {size} pixels against the float64 ray-cast reference of the analytic "
             f"ripples (error per pixel inside the silhouette):\n\n" + table(rows))
-    print(text)
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    (out / "bump.md").write_text(text + "\n")
-    if plot(rows, out / "bump.png"):
-        print(f"wrote {out / 'bump.md'} and {out / 'bump.png'}")
+    write_report(out, "bump", text, plot, rows)
     return rows
 
 
-def plot(rows, path):
+def plot(plt, rows):
     """Time per frame against mean error, a colour per method."""
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
-        return False
     bumps = list(dict.fromkeys(r["bump"] for r in rows))
     fig, axes = plt.subplots(1, len(bumps), figsize=(6 * len(bumps), 4.5), squeeze=False)
     for ax, bump in zip(axes[0], bumps):
@@ -191,6 +167,4 @@ def plot(rows, path):
         ax.set_yscale("log")
         ax.set_title(bump)
         ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    return True
+    return fig

@@ -6,7 +6,8 @@ import glcompat
 from glcompat import gl
 from glcompat.techniques import bump_render as br
 from glcompat.techniques.bump import HeightMap, ParametricSurface
-from glcompat.techniques.bump_dot3 import dot3_scene, normal_map, tangent_frames
+from glcompat.techniques.bump_dot3 import dot3_scene, normal_map, object_direction, tangent_frames
+from glcompat.techniques.lighting import camera
 
 SIZE = 96
 SPHERE = ParametricSurface.sphere(1.0)
@@ -17,22 +18,14 @@ DIFFUSE = (0.8, 0.3, 0.2)
 
 
 def view(g, glu):
-    g.glMatrixMode(g.GL_PROJECTION)
-    g.glLoadIdentity()
-    glu.gluPerspective(32, 1, 1, 10)
-    g.glMatrixMode(g.GL_MODELVIEW)
-    g.glLoadIdentity()
-    glu.gluLookAt(0, -4, 1.2, 0, 0, 0, 0, 0, 1)
-    g.glEnable(g.GL_DEPTH_TEST)
+    camera(g, glu, (0, -4, 1.2))
 
 
 def light_in_object_space():
     """LIGHT_EYE taken back through gluLookAt's rotation (the sphere's object space is the world)."""
     with glcompat.create_context(4, 4):
         view(gl, glcompat.glu)
-        m = np.asarray(gl.glGetDoublev(gl.GL_MODELVIEW_MATRIX)).T[:3, :3]
-    d = np.linalg.solve(m, LIGHT_EYE)
-    return tuple(d / np.linalg.norm(d)) + (0.0,)
+        return object_direction(LIGHT_EYE)
 
 
 TEXELS = normal_map(SPHERE, BUMP, 128)
@@ -55,13 +48,8 @@ def reference(specular):
     """The per-fragment float64 reference of the same sphere and light; ``specular``: with the
     material's highlight and an ambient term (what the per-fragment program lights with), else the
     diffuse term alone (what DOT3 computes)."""
-    view(gl, glcompat.glu)
+    camera(gl, glcompat.glu, (0, -4, 1.2), lights=[(gl.GL_LIGHT0, tuple(LIGHT_EYE) + (0.0,))])
     gl.glEnable(gl.GL_LIGHT0)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glPushMatrix()
-    gl.glLoadIdentity()
-    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, tuple(LIGHT_EYE) + (0.0,))
-    gl.glPopMatrix()
     gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, (0.2, 0.2, 0.2, 1) if specular else (0, 0, 0, 1))
     gl.glMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT, DIFFUSE + (1,) if specular else (0, 0, 0, 1))
     gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, DIFFUSE + (1,))

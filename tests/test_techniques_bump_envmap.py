@@ -6,7 +6,7 @@ import pytest
 import glcompat
 from glcompat import gl, glu
 from glcompat.techniques import envmap
-from glcompat.techniques.lighting import GLScene
+from glcompat.techniques.lighting import GLScene, camera
 
 SIZE = 128
 MIRROR = ((0.0, 0.0, 0.0), 1.0)
@@ -14,13 +14,7 @@ ENV = envmap.Environment.default()
 
 
 def view():
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    glu.gluPerspective(40, 1, 0.5, 20)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
-    glu.gluLookAt(0.5, -4.5, 1.0, 0, 0, 0, 0, 0, 1)
-    gl.glEnable(gl.GL_DEPTH_TEST)
+    camera(gl, glu, (0.5, -4.5, 1.0), fovy=40, near=0.5, far=20)
 
 
 def test_sphere_map_directions_invert_gls_formula():

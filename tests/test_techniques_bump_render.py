@@ -9,6 +9,7 @@ import glcompat
 from glcompat import gl, glu
 from glcompat.techniques import bump_render as br
 from glcompat.techniques.bump import HeightMap, ParametricSurface
+from glcompat.techniques.lighting import camera
 from glcompat.techniques.twopart import Sphere, two_part_uv
 
 SIZE = 96
@@ -22,22 +23,16 @@ def ripples(amplitude, texels=128):
 def lit_scene(fog=False, eye=(0, -4, 1.2)):
     """A perspective view of the unit sphere, two lights (one positional, attenuated, a spotlight),
     specular material, optional linear fog: GL state the bumped sphere must be lit with."""
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    glu.gluPerspective(32, 1, 1, 10)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
     gl.glEnable(gl.GL_LIGHTING)
     gl.glEnable(gl.GL_LIGHT0)
     gl.glEnable(gl.GL_LIGHT1)
-    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (-0.5, 0.6, 1, 0))       # eye space, directional
-    gl.glLightfv(gl.GL_LIGHT1, gl.GL_POSITION, (2.0, -1.0, -1.0, 1))     # eye space, positional
     gl.glLightfv(gl.GL_LIGHT1, gl.GL_DIFFUSE, (0.3, 0.4, 0.9, 1))
     gl.glLightf(gl.GL_LIGHT1, gl.GL_LINEAR_ATTENUATION, 0.3)
     gl.glLightfv(gl.GL_LIGHT1, gl.GL_SPOT_DIRECTION, (-0.6, 0.3, -0.7))
     gl.glLightf(gl.GL_LIGHT1, gl.GL_SPOT_CUTOFF, 50)
     gl.glLightf(gl.GL_LIGHT1, gl.GL_SPOT_EXPONENT, 3)
-    glu.gluLookAt(*eye, 0, 0, 0, 0, 0, 1)
+    camera(gl, glu, eye, lights=[(gl.GL_LIGHT0, (-0.5, 0.6, 1, 0)),       # eye space, directional
+                                 (gl.GL_LIGHT1, (2.0, -1.0, -1.0, 1))])   # eye space, positional
     gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.8, 0.3, 0.2, 1))
     gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, (0.6, 0.6, 0.6, 1))
     gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 24)
@@ -47,7 +42,6 @@ def lit_scene(fog=False, eye=(0, -4, 1.2)):
         gl.glFogf(gl.GL_FOG_START, 3.0)
         gl.glFogf(gl.GL_FOG_END, 6.0)
         gl.glFogfv(gl.GL_FOG_COLOR, (0.2, 0.3, 0.5, 1))
-    gl.glEnable(gl.GL_DEPTH_TEST)
     gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
 
 

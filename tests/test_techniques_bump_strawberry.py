@@ -7,6 +7,7 @@ import glcompat
 from glcompat import gl, glu
 from glcompat.techniques import bump_render as br
 from glcompat.techniques.bump import HeightMap, ParametricSurface
+from glcompat.techniques.lighting import camera
 from glcompat.techniques.strawberry import seed_directions, strawberry_bump
 
 SEEDS = seed_directions(150)
@@ -59,15 +60,10 @@ SIZE = 160
 
 def _render(height):
     with glcompat.create_context(SIZE, SIZE) as ctx:
-        gl.glMatrixMode(gl.GL_PROJECTION)
-        glu.gluPerspective(30, 1, 1, 10)
-        gl.glMatrixMode(gl.GL_MODELVIEW)
         gl.glEnable(gl.GL_LIGHTING)
         gl.glEnable(gl.GL_LIGHT0)
-        gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.3, 0.3, 1, 0))
-        glu.gluLookAt(0, -4, 0.5, 0, 0, 0, 0, 0, 1)
+        camera(gl, glu, (0, -4, 0.5), fovy=30, lights=[(gl.GL_LIGHT0, (0.3, 0.3, 1, 0))])
         gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.8, 0.1, 0.1, 1))
-        gl.glEnable(gl.GL_DEPTH_TEST)
         br.draw_bumped(br.tessellate(SPHERE, 128, 64), br.HeightTexture(height))
         image = ctx.read_pixels()[..., :3].astype(float)
         window = [glu.gluProject(*s) for s in SEEDS]

@@ -8,10 +8,8 @@ functions (analytic, numeric, or height maps sampled as GL samples a texture).
 
 Parameters (u, v) run over the unit square for every surface here, as texture coordinates (s, t)
 do, so a height map lies on a surface as its texture would.  The rendering halves (per fragment on
-the GPU, the float64 ray-cast reference, DOT3) are in bump_render.
+the GPU, the float64 ray-cast reference) are in bump_render, DOT3 in bump_dot3.
 """
-import warnings
-
 import numpy as np
 
 from glcompat import errata
@@ -173,8 +171,9 @@ class ParametricSurface:
             return _rows("P_u", self._P_u(u, v)), _rows("P_v", self._P_v(u, v))
         return central(self._P, u, v)
 
-    def _interior(self, u, v):
-        """(u, v) with degenerate points moved a little into the square, towards its centre."""
+    def interior(self, u, v):
+        """(u, v) with degenerate points moved a little into the square, towards its centre: where
+        the partials and bump derivatives are taken for the limit normal there."""
         P_u, P_v = self.partials(u, v)
         length = np.linalg.norm(np.cross(P_u, P_v), axis=1)
         scale = np.maximum(np.linalg.norm(P_u, axis=1), np.linalg.norm(P_v, axis=1))
@@ -191,7 +190,7 @@ class ParametricSurface:
         u, v = _uv(u, v)
         if self._normal is not None:
             return _unit(_rows("normal", self._normal(u, v)))
-        u, v = self._interior(u, v)
+        u, v = self.interior(u, v)
         P_u, P_v = self.partials(u, v)
         return _unit(np.cross(P_u, P_v))
 
@@ -200,7 +199,7 @@ class ParametricSurface:
         ``exact`` (with the d n_u, d n_v terms, n_u and n_v by central differences).  At degenerate
         points the frame and the bump's derivatives are taken a little inside the square: the
         limit, for a bump that is smooth on the surface."""
-        u, v = self._interior(*_uv(u, v))
+        u, v = self.interior(*_uv(u, v))
         P_u, P_v = self.partials(u, v)
         d, d_u, d_v = bump.derivatives(u, v)
         if not exact:

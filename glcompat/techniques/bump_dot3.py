@@ -40,11 +40,21 @@ def normal_map(surface, bump, size):
     at v near 0 as glTexImage2D takes it)."""
     s = (np.arange(size) + 0.5) / size
     u, v = (g.ravel() for g in np.meshgrid(s, s))
-    iu, iv = surface._interior(u, v)
+    iu, iv = surface.interior(u, v)
     P_u, P_v = surface.partials(iu, iv)
     frames = tangent_frames(P_u, P_v, surface.normal(u, v))
     bumped = surface.bumped_normal(bump, u, v)
     return encode(to_tangent(bumped, frames)).reshape(size, size, 3)
+
+
+def object_direction(eye_direction, g=None):
+    """A direction given in eye space (a directional light's, say) taken back through the current
+    modelview's rotation of GL namespace ``g`` (default glcompat.gl): (x, y, z, 0), unit length."""
+    if g is None:
+        from glcompat import gl as g
+    m = np.asarray(g.glGetDoublev(g.GL_MODELVIEW_MATRIX), np.float64).reshape(4, 4).T[:3, :3]
+    d = np.linalg.solve(m, np.asarray(eye_direction, np.float64)[:3])
+    return tuple(d / np.linalg.norm(d)) + (0.0,)
 
 
 def light_colors(mesh, light_object):

@@ -19,7 +19,7 @@ from importlib import resources
 import numpy as np
 
 from glcompat import gl
-from glcompat.techniques.bump import ParametricSurface
+from glcompat.techniques.bump import HeightMap, ParametricSurface
 from glcompat.techniques.lighting import GLScene, fogged, lit
 
 UV_UNIT, PU_UNIT, PV_UNIT = 0, 1, 2
@@ -44,7 +44,7 @@ def tessellate(surface, nu=64, nv=32):
         raise ValueError(f"tessellate needs at least 1 x 1 cells, got nu={nu!r}, nv={nv!r}")
     u, v = np.meshgrid(np.linspace(0, 1, nu + 1), np.linspace(0, 1, nv + 1))
     u, v = u.ravel(), v.ravel()
-    iu, iv = surface._interior(u, v)
+    iu, iv = surface.interior(u, v)
     P_u, P_v = surface.partials(iu, iv)
     k = np.arange(nv)[:, None] * (nu + 1) + np.arange(nu)[None, :]
     a, b, c, d = k.ravel(), k.ravel() + 1, k.ravel() + nu + 2, k.ravel() + nu + 1
@@ -121,8 +121,6 @@ class HeightTexture:
     float64 reference."""
 
     def __init__(self, height_map):
-        from glcompat.techniques.bump import HeightMap
-
         h = height_map.heights
         lo, span = float(h.min()), float(np.ptp(h)) or 1.0
         stored = np.round((h - lo) / span * 65535.0).astype(np.uint16)

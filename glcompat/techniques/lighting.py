@@ -34,6 +34,21 @@ class GLScene:
                        p.lighting["separate_specular"], p.fog, p.modelview, p.projection, p.viewport)
 
 
+def camera(g, glu, eye, fovy=32.0, near=1.0, far=10.0, lights=()):
+    """A perspective view of the origin from ``eye`` with z up, through GL namespace ``g`` (glcompat's
+    or PyOpenGL's) and its GLU: the projection, then ``lights`` ((GL_LIGHTi, position) pairs) placed in
+    eye space before the look-at, and the depth test on."""
+    g.glMatrixMode(g.GL_PROJECTION)
+    g.glLoadIdentity()
+    glu.gluPerspective(fovy, 1, near, far)
+    g.glMatrixMode(g.GL_MODELVIEW)
+    g.glLoadIdentity()
+    for light, position in lights:
+        g.glLightfv(light, g.GL_POSITION, tuple(position))
+    glu.gluLookAt(*eye, 0, 0, 0, 0, 0, 1)
+    g.glEnable(g.GL_DEPTH_TEST)
+
+
 def _spot(light, vp):
     if light["spot_cutoff"] == 180.0:
         return 1.0
