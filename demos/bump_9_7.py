@@ -30,7 +30,7 @@ def light(diffuse=(0.85, 0.1, 0.1, 1), specular=(0.7, 0.7, 0.7, 1), shininess=40
 def setup(st):
     seeds = seed_directions(220)
     st["mesh"] = br.tessellate(SPHERE, 128, 64)
-    st["height"] = br.HeightTexture(HeightMap.from_function(strawberry_bump(seeds), (1024, 512)))
+    st["height"] = br.HeightTexture(HeightMap.from_function(strawberry_bump(seeds), (512, 256)))
     st["flat"] = br.HeightTexture(HeightMap(np.zeros((2, 2))))
     st["seeds"] = upload(seed_texture(seeds))
     st["distance"] = 3.8
