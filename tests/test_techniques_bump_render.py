@@ -152,38 +152,82 @@ def test_mesh_tangents_from_the_uv_layout_match_the_surface_partials():
         br.from_trimesh(trimesh.creation.icosphere(1))
 
 
-def test_mirrored_uvs_split_vertices_and_bump_the_same():
-    """A plane whose right half reuses the left half's texture mirrored (u -> 1 - u): the shared
-    column of vertices on the mirror line is split (each copy averages only faces of its own
-    handedness), P_u flips on the mirrored half, and with the mesh's normals given the bumped normals
-    equal those of the unmirrored layout with the height map mirrored."""
-    n = 8
+def mirrored_plane(n=8):
+    """A plane in z = 0 over [-1, 1]^2 whose right half reuses the left half's texture mirrored:
+    (positions, faces, the mirrored layout u = 1 - |x|, the straight layout u = (x + 1) / 2), with
+    v = (y + 1) / 2 in both."""
     x, y = np.meshgrid(np.linspace(-1, 1, n + 1), np.linspace(-1, 1, n + 1))
     positions = np.stack([x.ravel(), y.ravel(), 0 * x.ravel()], 1)
-    k = np.arange(n)[:, None] * (n + 1) + np.arange(n)[None, :]
-    a = k.ravel()
+    a = (np.arange(n)[:, None] * (n + 1) + np.arange(n)[None, :]).ravel()
     faces = np.concatenate([np.stack([a, a + 1, a + n + 2], 1), np.stack([a, a + n + 2, a + n + 1], 1)])
-    mirrored_u = 1 - np.abs(x.ravel())          # u runs 0 -> 1 -> 0 across the plane
-    uv = np.stack([mirrored_u, (y.ravel() + 1) / 2], 1)
+    v = (y.ravel() + 1) / 2
+    return positions, faces, np.stack([1 - np.abs(x.ravel()), v], 1), np.stack([(x.ravel() + 1) / 2, v], 1)
+
+
+HEIGHTS = np.random.default_rng(3).random((16, 16)) * 0.05
+MIRRORED = HeightMap(HEIGHTS, wrap="clamp")                                             # on u = 1 - |x|
+STRAIGHT = HeightMap(np.concatenate([HEIGHTS, HEIGHTS[:, ::-1]], axis=1), wrap="clamp")   # the same, on u = (x + 1) / 2
+
+
+def test_mirrored_uvs_split_vertices_and_bump_the_same():
+    """The shared column of vertices on the mirror line is split (each copy averages only faces of
+    its own handedness), P_u flips on the mirrored half, and with the mesh's normals given the
+    bumped normals equal those of the straight layout with the height map laid out straight."""
+    n = 8
+    positions, faces, uv, straight_uv = mirrored_plane(n)
     mesh = br.mesh_tangents(positions, faces, uv)
     assert len(mesh.positions) == len(positions) + (n + 1)   # the mirror line's column, doubled
     right = mesh.positions[:, 0] > 1e-9
     left = mesh.positions[:, 0] < -1e-9
     assert (mesh.P_u[right, 0] < 0).all() and (mesh.P_u[left, 0] > 0).all()
     np.testing.assert_allclose(np.abs(mesh.P_u[:, 0]), 1.0, atol=1e-12)   # the layout's 1 unit of u per unit x
-    heights = np.random.default_rng(3).random((16, 16)) * 0.05
     from glcompat.techniques.bump import perturbed_normal
 
-    bump = HeightMap(heights, wrap="clamp")
-    d, d_u, d_v = bump.derivatives(*mesh.uv.T)
+    d, d_u, d_v = MIRRORED.derivatives(*mesh.uv.T)
     assert (perturbed_normal(mesh.P_u, mesh.P_v, d_u, d_v)[right, 2] < 0).all()   # P_u x P_v: inwards there
     mirrored = perturbed_normal(mesh.P_u, mesh.P_v, d_u, d_v, normal=mesh.normals)
-    straight_u = (mesh.positions[:, 0] + 1) / 2             # the unmirrored layout, u = (x + 1) / 2
-    full = np.concatenate([heights, heights[:, ::-1]], axis=1)   # the same heights, laid out straight
-    d2, du2, dv2 = HeightMap(full, wrap="clamp").derivatives(straight_u, mesh.uv[:, 1])
-    straight = perturbed_normal(np.tile([2.0, 0, 0], (len(straight_u), 1)), mesh.P_v, du2, dv2)
+    _, du2, dv2 = STRAIGHT.derivatives((mesh.positions[:, 0] + 1) / 2, mesh.uv[:, 1])
+    straight = perturbed_normal(np.tile([2.0, 0, 0], (len(mesh.uv), 1)), mesh.P_v, du2, dv2)
     inner = np.abs(mesh.positions[:, 0]) < 0.9   # away from the clamped edges
     np.testing.assert_allclose(mirrored[inner], straight[inner], atol=1e-12)
+
+
+def test_the_per_fragment_program_follows_a_mirrored_layout():
+    """The same plane drawn bumped through the fragment_normal hook with the mirrored layout and with
+    the straight one: the program flips the bump's tangent terms where P_u x P_v points against the
+    normal, so the two images agree (1/255: float32 interpolation of different (u, v))."""
+    positions, faces, uv, straight_uv = mirrored_plane(16)
+    images = []
+    for layout, heights in ((uv, MIRRORED), (straight_uv, STRAIGHT)):
+        with glcompat.create_context(SIZE, SIZE) as ctx:
+            lit_scene(eye=(0.3, -1.6, 2.2))
+            br.draw_bumped(br.mesh_tangents(positions, faces, layout), br.HeightTexture(heights.scaled(0.4)))
+            images.append(ctx.read_pixels().astype(int))
+    flat = images[1][..., :3]
+    assert flat.std() > 5   # the bumps show
+    assert np.abs(images[0] - images[1]).max() <= 1
+
+
+def test_huge_bumps_are_clamped_on_the_gpu_as_in_float64():
+    """The first-order normal keeps |P_u x P_v| along n, so it tilts towards the horizon but never
+    past it; with slopes of thousands (amplitude 300 on the unit sphere) many reach the clamp at
+    HORIZON, on the GPU as in float64, and the images still agree (mean < 2/255; no NaN speckle).
+    The exact normal of so displaced a surface really turns over (d < -1 inverts the sphere's
+    tangents): flip='raise' reports it."""
+    with glcompat.create_context(SIZE, SIZE) as ctx:
+        lit_scene()
+        height = br.HeightTexture(ripples(300.0))
+        br.draw_bumped(br.tessellate(SPHERE, 128, 64), height)
+        image = ctx.read_pixels()
+        expected, hit = br.reference_image(SPHERE, height.quantized, SIZE, SIZE)
+    mean, p99, _ = errors(image, expected, interior(hit))
+    print(f"amplitude 300: mean {mean:.2f}/255, p99 {p99:.1f}/255")
+    assert mean < 2.0
+    u, v = (np.random.default_rng(1).uniform(0.1, 0.9, 2000) for _ in range(2))
+    along = np.einsum("ij,ij->i", SPHERE.bumped_normal(height.quantized, u, v), SPHERE.normal(u, v))
+    assert (along <= 1.0001e-3).mean() > 0.5   # most normals sit at the clamp
+    with pytest.raises(ValueError, match="to the back of the surface"):
+        SPHERE.bumped_normal(ripples(1.5), u, v, exact=True, flip="raise")
 
 
 def test_draw_bumped_needs_lighting_and_the_reference_a_ray():
