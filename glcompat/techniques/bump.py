@@ -63,8 +63,11 @@ def perturbed_normal(P_u, P_v, d_u, d_v, *, d=None, n_u=None, n_v=None, flip="cl
     a mesh whose UV layout is mirrored (there P_u x P_v points inwards): n is then ``normal`` and the
     result is oriented with it, s (P'_u x P'_v) for s = sign((P_u x P_v) . n).
 
-    ``flip``: where a large bump turns N' to the back of the surface (N' . n <= 0), "clamp" bends it
-    back to just above the horizon (N' . n = HORIZON |N'|), "raise" raises ValueError."""
+    ``flip``: where N' reaches the horizon or turns past it (N' . n <= HORIZON |N'|), "clamp" bends
+    it back to just above the horizon (N' . n = HORIZON |N'|), "raise" raises ValueError.  The
+    first-order normal keeps |P_u x P_v| along n and never turns past it, but steep bumps bring it
+    to the clamp; the exact normal of a surface displaced by more than its curvature radius (and
+    the printed form) can really turn over."""
     if flip not in FLIPS:
         raise ValueError(f"flip must be one of {FLIPS}, got {flip!r}")
     P_u, P_v = _rows("P_u", P_u), _rows("P_v", P_v)
