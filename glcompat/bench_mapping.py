@@ -3,9 +3,8 @@ chapter (glcompat.techniques.aliasing), on the receding plane and the quarter cy
 checkerboard and stripes, for pre- against post-filtering (Exercise 9.7), and for every intermediate
 surface and strategy of two-part mapping (glcompat.techniques.twopart_study); writes mapping.md and,
 with matplotlib (the report extra), mapping.png."""
-from pathlib import Path
-
 import glcompat
+from .bench import write_report
 from .techniques import aliasing, twopart_study
 
 
@@ -22,12 +21,7 @@ def run(out, quick=False):
             + filtering_table(filtering)
             + "\n\nTwo-part mapping of an icosphere against the exact mapping of the sphere "
               "(texture coordinates' error in texels of a 256-texel texture):\n\n" + twopart_study.table(strategies))
-    print(text)
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    (out / "mapping.md").write_text(text + "\n")
-    if plot(rows, strategies, out / "mapping.png"):
-        print(f"wrote {out / 'mapping.md'} and {out / 'mapping.png'}")
+    write_report(out, "mapping", text, plot, (rows, strategies))
     return rows + filtering + strategies
 
 
@@ -37,15 +31,10 @@ def filtering_table(rows):
     return "\n".join(lines)
 
 
-def plot(rows, strategies, path):
+def plot(plt, reports):
     """Time against mean error: one panel per aliasing scene (a marker per method and texture) and
     one for two-part mapping (a line per surface and strategy through the mesh subdivisions)."""
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
-        return False
+    rows, strategies = reports
     scenes = sorted({r["scene"] for r in rows})
     fig, axes = plt.subplots(1, len(scenes) + 1, figsize=(5 * (len(scenes) + 1), 4), squeeze=False)
     for ax, scene in zip(axes[0], scenes):
@@ -68,6 +57,4 @@ def plot(rows, strategies, path):
     ax.set_ylabel("mean error, texels")
     ax.set_title("two-part mapping (icosphere subdivisions 1..)")
     ax.legend(fontsize=6)
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    return True
+    return fig
