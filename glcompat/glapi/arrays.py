@@ -282,14 +282,14 @@ _MODES = tuple(range(10))
 
 
 def _offset(pointer):
-    """A buffer offset as PyOpenGL passes it (None, an int, or ctypes.c_void_p), else None."""
+    """A buffer offset as PyOpenGL passes it (None, an int, ctypes.c_void_p, a VBO), else None."""
     if pointer is None:
         return 0
     if isinstance(pointer, (int, np.integer)):
         return int(pointer)
     if isinstance(pointer, ctypes.c_void_p):
         return pointer.value or 0
-    return None
+    return getattr(pointer, "__glcompat_buffer_offset__", None)   # the shim's VBO and its offsets
 
 
 def _check_draw(ctx, name, mode, count):

@@ -199,12 +199,26 @@ def glGetError():
     return err
 
 
-def _extensions(ctx):
-    """The extensions glcompat passes through from the context's GL (the rest of GL 1.x is core)."""
-    names = []
-    if ctx.mgl.max_anisotropy >= 1.0:
-        names += ["GL_EXT_texture_filter_anisotropic", "GL_ARB_texture_filter_anisotropic"]
-    return " ".join(names).encode()
+# The extensions whose functionality glcompat emulates (their entry points and enumerants are GL
+# 1.x-2.1's), listed in GL_EXTENSIONS for the programs that test for them.  GL_ARB_vertex_buffer_object
+# lacks buffer mapping (glMapBufferARB raises NotImplementedError naming it).
+EMULATED_EXTENSIONS = tuple("""
+    GL_ARB_multitexture GL_ARB_transpose_matrix GL_ARB_vertex_buffer_object GL_ARB_texture_env_add
+    GL_ARB_texture_env_combine GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_ARB_texture_cube_map
+    GL_ARB_texture_border_clamp GL_ARB_texture_mirrored_repeat GL_ARB_texture_non_power_of_two
+    GL_EXT_blend_color GL_EXT_blend_equation_separate GL_EXT_blend_func_separate GL_EXT_blend_minmax
+    GL_EXT_blend_subtract GL_EXT_draw_range_elements GL_EXT_fog_coord GL_EXT_polygon_offset GL_EXT_texture_object
+    GL_EXT_texture_env_add GL_EXT_texture_env_combine GL_EXT_texture_env_dot3 GL_EXT_texture_cube_map GL_EXT_bgra
+    GL_EXT_packed_pixels GL_EXT_rescale_normal GL_EXT_separate_specular_color GL_EXT_stencil_wrap
+    GL_IBM_texture_mirrored_repeat GL_NV_texgen_reflection GL_SGIS_generate_mipmap GL_SGIS_texture_border_clamp
+    GL_SGIS_texture_edge_clamp GL_SGIS_texture_lod""".split())
+# passed through from the context's own GL where it has them
+_PASSED_THROUGH = ("GL_EXT_texture_filter_anisotropic", "GL_ARB_texture_filter_anisotropic")
+
+
+def extensions(ctx):
+    """The extension names glcompat offers on ``ctx``."""
+    return EMULATED_EXTENSIONS + (_PASSED_THROUGH if ctx.mgl.max_anisotropy >= 1.0 else ())
 
 
 def glGetString(name):
@@ -216,7 +230,7 @@ def glGetString(name):
         c.GL_VENDOR: b"glcompat",
         c.GL_RENDERER: f"glcompat on {info['GL_RENDERER']}".encode(),
         c.GL_VERSION: f"1.5 glcompat (on {info['GL_VERSION']})".encode(),
-        c.GL_EXTENSIONS: _extensions(ctx),
+        c.GL_EXTENSIONS: " ".join(extensions(ctx)).encode(),
     }
     if name not in strings:
         return record(ctx, c.GL_INVALID_ENUM, "glGetString",

@@ -123,6 +123,13 @@ def _typed_elements(ns, gl_type):
     return call
 
 
+def _typed_pointer(ns, base, gl_type):
+    """glIndexPointerf(array), glEdgeFlagPointerb(array): the type from the suffix, stride 0."""
+    def call(array):
+        return ns[base](gl_type, 0, np.ascontiguousarray(array, dtype=DTYPES[gl_type]))
+    return call
+
+
 def conveniences(ns):
     """name -> (function, the entry point it stands on) for every convenience of the module."""
     out = {name: (ns[target], target) for name, target in ALIASES.items()}
@@ -137,6 +144,10 @@ def conveniences(ns):
         out["glGetTexImage" + suffix] = (get, "glGetTexImage")
     for suffix in ("ub", "ui", "us"):
         out["glDrawElements" + suffix] = (_typed_elements(ns, SUFFIX_TYPES[suffix]), "glDrawElements")
+    for suffix in ("b", "d", "f", "i", "s", "ub"):
+        out["glIndexPointer" + suffix] = (_typed_pointer(ns, "glIndexPointer", SUFFIX_TYPES[suffix]), "glIndexPointer")
+    out["glEdgeFlagPointerb"] = (_typed_pointer(ns, "glEdgeFlagPointer", c.GL_BYTE), "glEdgeFlagPointer")
+    out["glGetPolygonStippleub"] = (lambda: ns["glGetPolygonStipple"](), "glGetPolygonStipple")
     return out
 
 
