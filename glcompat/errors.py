@@ -92,3 +92,26 @@ def unsupported(name, why="is not emulated by glcompat"):
     call.__qualname__ = name
     call.__doc__ = f"Not emulated: {name} {why}."
     return call
+
+
+class ShortArrayWarning(UserWarning):
+    """A four-valued parameter given three values, which PyOpenGL passes on (GL reads a fourth past
+    the array) and glcompat completes: alpha or w = 1.0, a plane's d = 0.0."""
+
+
+def warn_at_caller(message, category):
+    """Warn once per line of the program that called into glcompat (the first frame outside the
+    glcompat package), as Python's default filter does for a warning raised there."""
+    import os
+    import sys
+    import warnings
+
+    here = os.path.dirname(os.path.abspath(__file__))
+    frame = sys._getframe(1)
+    while frame is not None and os.path.abspath(frame.f_code.co_filename).startswith(here + os.sep):
+        frame = frame.f_back
+    if frame is None:
+        return warnings.warn(message, category, stacklevel=2)
+    registry = frame.f_globals.setdefault("__warningregistry__", {})
+    warnings.warn_explicit(message, category, frame.f_code.co_filename, frame.f_lineno,
+                           module=frame.f_globals.get("__name__"), registry=registry)

@@ -103,8 +103,11 @@ def layout(unpack, width, height, depth, fmt, gl_type):
 
 
 def as_buffer(data, gl_type):
-    """The client's data as a flat uint8 array, as PyOpenGL hands it to GL: bytes-likes as they are,
-    arrays and sequences in the array type of ``gl_type``; no copy where the data already is that."""
+    """The client's data as a flat uint8 array, as PyOpenGL hands it to GL: bytes-likes as they are, a
+    str as its UTF-8 bytes (PyOpenGL's as_8_bit), arrays and sequences in the array type of
+    ``gl_type``; no copy where the data already is that."""
+    if isinstance(data, str):
+        data = data.encode("utf-8")
     if isinstance(data, memoryview) and not data.c_contiguous:
         data = bytes(data)
     if isinstance(data, (bytes, bytearray, memoryview)):

@@ -163,7 +163,11 @@ class HintState:  # GL_HINT_BIT
     hints: dict = field(default_factory=lambda: {
         c.GL_PERSPECTIVE_CORRECTION_HINT: c.GL_DONT_CARE, c.GL_POINT_SMOOTH_HINT: c.GL_DONT_CARE,
         c.GL_LINE_SMOOTH_HINT: c.GL_DONT_CARE, c.GL_POLYGON_SMOOTH_HINT: c.GL_DONT_CARE,
-        c.GL_FOG_HINT: c.GL_DONT_CARE, LIGHTING_HINT: c.GL_DONT_CARE, TEXGEN_HINT: c.GL_DONT_CARE})
+        c.GL_FOG_HINT: c.GL_DONT_CARE, LIGHTING_HINT: c.GL_DONT_CARE, TEXGEN_HINT: c.GL_DONT_CARE,
+        # hints that change nothing glcompat does (gluBuild2DMipmaps and GL_GENERATE_MIPMAP filter one
+        # way; nothing is compressed), kept for glGet
+        c.GL_GENERATE_MIPMAP_HINT: c.GL_DONT_CARE, c.GL_TEXTURE_COMPRESSION_HINT: c.GL_DONT_CARE,
+        c.GL_FRAGMENT_SHADER_DERIVATIVE_HINT: c.GL_DONT_CARE})
 
 
 MAX_TEXTURE_UNITS = 8
@@ -221,9 +225,13 @@ CAPS = (c.GL_DEPTH_TEST, c.GL_CULL_FACE, c.GL_SCISSOR_TEST, c.GL_LINE_STIPPLE, c
         c.GL_RESCALE_NORMAL, c.GL_POLYGON_OFFSET_FILL, c.GL_POLYGON_OFFSET_LINE,
         c.GL_POLYGON_OFFSET_POINT, c.GL_LIGHTING, c.GL_FOG, c.GL_ALPHA_TEST,
         c.GL_STENCIL_TEST, c.GL_COLOR_LOGIC_OP, c.GL_POLYGON_STIPPLE, c.GL_COLOR_MATERIAL) + LIGHT_CAPS + CLIP_CAPS
+# Multisampling's capabilities: state only, as GL says they are when the framebuffer has no sample
+# buffers (GL_SAMPLE_BUFFERS is 0 in glcompat's).
+MULTISAMPLE_CAPS = (c.GL_MULTISAMPLE, c.GL_SAMPLE_ALPHA_TO_COVERAGE, c.GL_SAMPLE_ALPHA_TO_ONE, c.GL_SAMPLE_COVERAGE)
+CAPS += MULTISAMPLE_CAPS
 
 # Caps that default to on.
-_DEFAULT_ON = {c.GL_DITHER}
+_DEFAULT_ON = {c.GL_DITHER, c.GL_MULTISAMPLE}
 
 
 @dataclass

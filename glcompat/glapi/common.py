@@ -7,7 +7,7 @@ import numpy as np
 
 from .. import constants as c
 from .. import context as _context
-from ..errors import record
+from ..errors import ShortArrayWarning, record, warn_at_caller
 
 
 # What a state change makes the renderer recompute (Renderer.dirty): like Mesa's _NEW_* bits, each
@@ -139,6 +139,20 @@ def number_array(name, values):
         return np.atleast_1d(array.astype(np.float64)).ravel()
     except (TypeError, ValueError):
         raise TypeError(f"{name}: expected a sequence or array of numbers, got {values!r}") from None
+
+
+def completed(name, pname, values, size, fill):
+    """``values`` (a list) with at least ``size`` entries: where a four-valued parameter has three,
+    as PyOpenGL lets a program pass them, the fourth is ``fill`` with a ShortArrayWarning (once per
+    line of the program); fewer is a ValueError naming the call."""
+    if len(values) >= size:
+        return values
+    what = f"{name}({enum_name(pname)})"
+    if size == 4 and len(values) == 3:
+        warn_at_caller(f"{what} was given 3 values: the fourth is taken as {fill} (PyOpenGL would pass GL "
+                       f"whatever follows the array)", ShortArrayWarning)
+        return list(values) + [fill]
+    raise ValueError(f"{what} needs {size} values, got {len(values)}")
 
 
 def integer_query(values, normalized):

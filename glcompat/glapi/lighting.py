@@ -9,8 +9,8 @@ from .. import constants as c
 from .. import state as st
 from ..errors import record
 from . import vertex
-from .common import NOTHING, UNIFORMS, assign, assign_fields, changing, check_enum, checked, commit, enum_name, \
-    integer_query, number_array, real
+from .common import NOTHING, UNIFORMS, assign, assign_fields, changing, check_enum, checked, commit, completed, \
+    enum_name, integer_query, number_array, real
 
 _COLOR_PARAMS = (c.GL_AMBIENT, c.GL_DIFFUSE, c.GL_SPECULAR)
 _LIGHT_SIZES = {c.GL_AMBIENT: 4, c.GL_DIFFUSE: 4, c.GL_SPECULAR: 4, c.GL_POSITION: 4, c.GL_SPOT_DIRECTION: 3,
@@ -35,8 +35,7 @@ def _params(name, pname, params, sizes, vector, integer, colors=()):
         record(ctx, c.GL_INVALID_ENUM, name, f"pname {enum_name(pname)} is not accepted by {name}")
         return None, None
     values = [params] if not vector else list(number_array(name, params))
-    if len(values) < sizes[pname]:
-        raise ValueError(f"{name}({enum_name(pname)}) needs {sizes[pname]} values, got {len(values)}")
+    values = completed(name, pname, values, sizes[pname], 1.0)
     try:
         values = [real(v) for v in values[:sizes[pname]]]
     except (TypeError, ValueError):

@@ -62,6 +62,15 @@ def _table():
         c.GL_DOUBLEBUFFER: (lambda ctx: [0], None),
         c.GL_MAX_TEXTURE_SIZE: (lambda ctx: [16384], None),
         c.GL_MAX_TEXTURE_MAX_ANISOTROPY: (lambda ctx: [float(ctx.mgl.max_anisotropy)], None),
+        # the framebuffer: RGBA, single, no accumulation, auxiliary or multisample buffers, not stereo
+        c.GL_RGBA_MODE: (lambda ctx: [1], None), c.GL_INDEX_MODE: (lambda ctx: [0], None),
+        c.GL_STEREO: (lambda ctx: [0], None), c.GL_AUX_BUFFERS: (lambda ctx: [0], None),
+        c.GL_SAMPLE_BUFFERS: (lambda ctx: [0], None), c.GL_SAMPLES: (lambda ctx: [0], None),
+        c.GL_ACCUM_RED_BITS: (lambda ctx: [0], None), c.GL_ACCUM_GREEN_BITS: (lambda ctx: [0], None),
+        c.GL_ACCUM_BLUE_BITS: (lambda ctx: [0], None), c.GL_ACCUM_ALPHA_BITS: (lambda ctx: [0], None),
+        c.GL_RENDER_MODE: (lambda ctx: [c.GL_RENDER], None),
+        c.GL_LIST_MODE: (lambda ctx: [ctx.compile_mode if ctx.compiling is not None else 0], None),
+        c.GL_LIST_INDEX: (lambda ctx: [ctx.compile_name if ctx.compiling is not None else 0], None),
     }
     for mode, pname, depth, max_depth in (
             (c.GL_MODELVIEW, c.GL_MODELVIEW_MATRIX, c.GL_MODELVIEW_STACK_DEPTH, c.GL_MAX_MODELVIEW_STACK_DEPTH),
@@ -72,7 +81,8 @@ def _table():
         t[depth] = ((lambda g: lambda ctx: [g(ctx).depth])(get), None)
         t[max_depth] = ((lambda g: lambda ctx: [g(ctx).max_depth])(get), None)
     for target in (c.GL_PERSPECTIVE_CORRECTION_HINT, c.GL_POINT_SMOOTH_HINT, c.GL_LINE_SMOOTH_HINT,
-                   c.GL_POLYGON_SMOOTH_HINT, c.GL_FOG_HINT):
+                   c.GL_POLYGON_SMOOTH_HINT, c.GL_FOG_HINT, c.GL_GENERATE_MIPMAP_HINT, c.GL_TEXTURE_COMPRESSION_HINT,
+                   c.GL_FRAGMENT_SHADER_DERIVATIVE_HINT):
         t[target] = ((lambda k: s(lambda st: [st.hint.hints[k]]))(target), None)
     for cap in CAPS:
         t.setdefault(cap, ((lambda k: s(lambda st: [int(st.enable.caps[k])]))(cap), None))
@@ -147,6 +157,30 @@ def _client(ctx):
 
 _GETTERS = _table()
 
+# GL 1.x-2.1 state of features glcompat does not emulate yet, by name prefix: a query of one says so.
+_UNKEPT_PNAMES = {
+    "evaluators": "GL_MAP1_ GL_MAP2_ GL_MAX_EVAL_ORDER GL_AUTO_NORMAL",
+    "raster positions and pixel transfers": "GL_CURRENT_RASTER_ GL_ZOOM_ GL_PIXEL_MAP_ GL_MAX_PIXEL_MAP_TABLE "
+                                            "GL_RED_SCALE GL_RED_BIAS GL_GREEN_SCALE GL_GREEN_BIAS GL_BLUE_SCALE "
+                                            "GL_BLUE_BIAS GL_ALPHA_SCALE GL_ALPHA_BIAS GL_DEPTH_SCALE GL_DEPTH_BIAS "
+                                            "GL_INDEX_SHIFT GL_INDEX_OFFSET GL_MAP_COLOR GL_MAP_STENCIL",
+    "selection and feedback": "GL_SELECTION_BUFFER_ GL_FEEDBACK_BUFFER_ GL_NAME_STACK_DEPTH GL_MAX_NAME_STACK_DEPTH",
+    "the accumulation buffer": "GL_ACCUM_CLEAR_VALUE",
+    "colour-index mode": "GL_INDEX_CLEAR_VALUE GL_INDEX_WRITEMASK GL_INDEX_LOGIC_OP GL_CURRENT_INDEX GL_INDEX_ARRAY",
+    "edge flags": "GL_EDGE_FLAG",
+    "secondary colours": "GL_CURRENT_SECONDARY_COLOR GL_COLOR_SUM GL_SECONDARY_COLOR_ARRAY",
+    "multisampling": "GL_SAMPLE_COVERAGE_",
+    "GLSL programs (GL 2.0)": "GL_CURRENT_PROGRAM GL_MAX_VERTEX_ATTRIBS GL_MAX_VERTEX_UNIFORM_COMPONENTS "
+                              "GL_MAX_FRAGMENT_UNIFORM_COMPONENTS GL_MAX_VARYING_FLOATS GL_MAX_DRAW_BUFFERS",
+}
+_UNKEPT_PREFIXES = [(prefix, feature) for feature, words in _UNKEPT_PNAMES.items() for prefix in words.split()]
+
+
+def unkept_feature(pname):
+    """The feature of a GL 1.x-2.1 state enum glcompat keeps no state for, or ""."""
+    names = [n for n, v in vars(c).items() if v == pname and n.startswith("GL_")]
+    return next((feature for prefix, feature in _UNKEPT_PREFIXES for n in names if n.startswith(prefix)), "")
+
 
 def _get(name, pname, dtype):
     ctx = changing(name, NOTHING)
@@ -154,6 +188,9 @@ def _get(name, pname, dtype):
         return None
     entry = _GETTERS.get(pname)
     if entry is None:
+        feature = unkept_feature(pname)
+        if feature:
+            raise NotImplementedError(f"{name}({enum_name(pname)}): {feature} are not emulated yet by glcompat")
         return record(ctx, c.GL_INVALID_ENUM, name, f"pname {enum_name(pname)} is not a state glcompat keeps")
     sync_current(ctx)
     getter, kind = entry

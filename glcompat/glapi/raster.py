@@ -14,6 +14,19 @@ NOT_EMULATED_CAPS = {
     c.GL_POLYGON_STIPPLE: "polygon stipple", c.GL_POINT_SMOOTH: "antialiased points",
     c.GL_LINE_SMOOTH: "antialiased lines", c.GL_POLYGON_SMOOTH: "antialiased polygons",
 }
+# GL 1.x-2.1 capabilities of features glcompat keeps no state for: glEnable raises
+# NotImplementedError naming the feature (never an invalid enum: they are GL's), glDisable leaves
+# them as they are (off) and glIsEnabled says they are off.
+_UNKEPT_FEATURES = {
+    "evaluators": "GL_AUTO_NORMAL " + " ".join(f"GL_MAP{d}_{t}" for d in (1, 2) for t in (
+        "COLOR_4 INDEX NORMAL TEXTURE_COORD_1 TEXTURE_COORD_2 TEXTURE_COORD_3 TEXTURE_COORD_4 VERTEX_3 "
+        "VERTEX_4").split()),
+    "colour-index mode": "GL_INDEX_LOGIC_OP",
+    "GLSL programs (GL 2.0)": "GL_VERTEX_PROGRAM_POINT_SIZE GL_VERTEX_PROGRAM_TWO_SIDE",
+    "point sprites": "GL_POINT_SPRITE",
+    "secondary colours": "GL_COLOR_SUM",
+}
+UNKEPT_CAPS = {getattr(c, cap): feature for feature, caps in _UNKEPT_FEATURES.items() for cap in caps.split()}
 
 
 UNIT_CAPS = st.TEXTURE_TARGET_CAPS + st.TEXGEN_CAPS  # per texture unit: the active one's
@@ -22,6 +35,10 @@ UNIT_CAPS = st.TEXTURE_TARGET_CAPS + st.TEXGEN_CAPS  # per texture unit: the act
 def _cap(ctx, name, cap):
     if no_string(name, cap, "cap") in st.CAPS or cap in UNIT_CAPS:
         return True
+    if cap in UNKEPT_CAPS:
+        if name == "glEnable":
+            raise NotImplementedError(f"glEnable({enum_name(cap)}): {UNKEPT_CAPS[cap]} are not emulated yet by glcompat")
+        return False   # glDisable: already off; glIsEnabled: off
     record(ctx, c.GL_INVALID_ENUM, name, f"cap {enum_name(cap)} is not a capability glcompat knows")
     return False
 
@@ -43,7 +60,7 @@ def glDisable(cap):
 # Caps applied with glEnable itself, which no shader key or uniform depends on.
 RASTER_CAPS = frozenset((c.GL_BLEND, c.GL_DEPTH_TEST, c.GL_STENCIL_TEST, c.GL_SCISSOR_TEST, c.GL_CULL_FACE,
                          c.GL_POLYGON_OFFSET_FILL, c.GL_POLYGON_OFFSET_LINE, c.GL_POLYGON_OFFSET_POINT,
-                         c.GL_COLOR_LOGIC_OP, c.GL_DITHER))
+                         c.GL_COLOR_LOGIC_OP, c.GL_DITHER) + st.MULTISAMPLE_CAPS)
 
 
 def _set_cap(ctx, cap, on):

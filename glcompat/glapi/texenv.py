@@ -5,8 +5,8 @@ import numpy as np
 from .. import constants as c
 from .. import state as st
 from ..errors import record
-from .common import NOTHING, SHADER, UNIFORMS, changing, check_enum, checked, enum_name, finite_numbers, \
-    integer_query, number_array, staged
+from .common import NOTHING, SHADER, UNIFORMS, changing, check_enum, checked, completed, enum_name, \
+    finite_numbers, integer_query, number_array, staged
 
 ENV_MODES = (c.GL_MODULATE, c.GL_REPLACE, c.GL_DECAL, c.GL_BLEND, c.GL_ADD, c.GL_COMBINE)
 COMBINE_RGB = (c.GL_REPLACE, c.GL_MODULATE, c.GL_ADD, c.GL_ADD_SIGNED, c.GL_INTERPOLATE, c.GL_SUBTRACT,
@@ -30,8 +30,9 @@ def _env(ctx):
 
 def _set_env(ctx, name, vector, env, pname, values):
     if pname == c.GL_TEXTURE_ENV_COLOR:
-        if not vector or len(values) < 4:
+        if not vector:
             return record(ctx, c.GL_INVALID_ENUM, name, "GL_TEXTURE_ENV_COLOR takes 4 values (the v form)")
+        values = completed(name, pname, list(values), 4, 1.0)
         if name.endswith("iv"):
             values = [(2.0 * v + 1.0) / 4294967295.0 for v in values]
         env.color = tuple(min(max(v, 0.0), 1.0) for v in values[:4])
@@ -133,10 +134,7 @@ def _tex_gen(name, vector):
         elif pname in (c.GL_OBJECT_PLANE, c.GL_EYE_PLANE):
             if not vector:
                 return record(ctx, c.GL_INVALID_ENUM, name, f"{enum_name(pname)} takes 4 values (the v form)")
-            plane = number_array(name, param)
-            if plane.size < 4:
-                raise ValueError(f"{name}({enum_name(pname)}) needs 4 values, got {plane.size}")
-            plane = plane[:4]
+            plane = completed(name, pname, list(number_array(name, param)), 4, 0.0)[:4]
             if pname == c.GL_OBJECT_PLANE:
                 unit.object_plane[i] = tuple(float(x) for x in plane)
             else:  # transformed by the inverse of the modelview at the call (GL 1.5, 2.11.4)

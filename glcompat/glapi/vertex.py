@@ -293,18 +293,31 @@ def glVertex4f(x, y, z, w):
     ext(v); ext(im.color); ext(im.normal); ext(im.tex)
 
 
+def _wrong_count(name, count, v):
+    return ValueError(f"{name} needs a sequence of {count} numbers, got {v!r}")
+
+
 def glVertex2fv(v):
-    x, y = v
+    try:
+        x, y = v
+    except (TypeError, ValueError):
+        raise _wrong_count("glVertex2fv", 2, v) from None
     glVertex2f(x, y)
 
 
 def glVertex3fv(v):
-    x, y, z = v
+    try:
+        x, y, z = v
+    except (TypeError, ValueError):
+        raise _wrong_count("glVertex3fv", 3, v) from None
     glVertex3f(x, y, z)
 
 
 def glVertex4fv(v):
-    x, y, z, w = v
+    try:
+        x, y, z, w = v
+    except (TypeError, ValueError):
+        raise _wrong_count("glVertex4fv", 4, v) from None
     glVertex4f(x, y, z, w)
 
 
@@ -331,12 +344,18 @@ def glColor4f(r, g, b, a):
 
 
 def glColor3fv(v):
-    r, g, b = v
+    try:
+        r, g, b = v
+    except (TypeError, ValueError):
+        raise _wrong_count("glColor3fv", 3, v) from None
     glColor3f(r, g, b)
 
 
 def glColor4fv(v):
-    r, g, b, a = v
+    try:
+        r, g, b, a = v
+    except (TypeError, ValueError):
+        raise _wrong_count("glColor4fv", 4, v) from None
     glColor4f(r, g, b, a)
 
 
@@ -351,7 +370,10 @@ def glNormal3f(x, y, z):
 
 
 def glNormal3fv(v):
-    x, y, z = v
+    try:
+        x, y, z = v
+    except (TypeError, ValueError):
+        raise _wrong_count("glNormal3fv", 3, v) from None
     glNormal3f(x, y, z)
 
 
@@ -366,7 +388,10 @@ def glTexCoord2f(s, t):
 
 
 def glTexCoord2fv(v):
-    s, t = v
+    try:
+        s, t = v
+    except (TypeError, ValueError):
+        raise _wrong_count("glTexCoord2fv", 2, v) from None
     glTexCoord2f(s, t)
 
 
