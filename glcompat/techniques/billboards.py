@@ -1,0 +1,267 @@
+"""Billboards of 9.12 (smoke) and 9.13 (vapor trails): a particle system's active list drawn as
+camera-facing textured quads, all of a system in one vertex-array draw through the public GL
+namespace, so that fog, the texture environment, blending and the depth test apply to them as to
+any geometry.
+
+    puff = puff_texture(radial_puff(64))                # or load_puff("puff.png"), gas_puff(...)
+    style = smoke(puff, color=(0.75, 0.75, 0.78))       # GL_MODULATE, blended, no depth writes
+    style.draw(system)                                  # with the current modelview and projection
+
+The quads are built in float64 from the current modelview: ``"spherical"`` billboards face the eye
+point; ``"cylindrical"`` ones turn about an axis (upright, like a column of smoke seen from a
+plane) to face it as nearly as that allows.  Sorted back to front when blending is on.
+"""
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .particles import ParticleSystem, Particles, _finite
+
+MODES = ("spherical", "cylindrical")
+CORNERS = np.array([(-1, -1), (1, -1), (1, 1), (-1, 1)], np.float64)   # in (right, up), counter-clockwise
+TRIANGLES = np.array([0, 1, 2, 0, 2, 3])                                 # two triangles per quad
+TEXCOORDS = (CORNERS + 1) / 2
+
+
+def _gl(gl):
+    if gl is None:
+        from glcompat import gl
+    return gl
+
+
+def _unit(v, what):
+    n = np.linalg.norm(v, axis=-1, keepdims=True)
+    if np.any(n == 0):
+        raise ValueError(f"{what} has no direction (a zero vector)")
+    return v / n
+
+
+def camera(modelview):
+    """(eye position, right, up, back) in the modelview's object space (the world): the inverse
+    modelview's translation and its unit x, y and z axes."""
+    inverse = np.linalg.inv(_finite(modelview, "the modelview"))
+    axes = _unit(inverse[:3, :3].T, "the modelview's inverse")
+    return inverse[:3, 3], axes[0], axes[1], axes[2]
+
+
+def _project_out(v, axis):
+    return v - np.sum(v * axis, axis=-1, keepdims=True) * axis
+
+
+def _normalize_or(v, fallback):
+    """Rows of ``v`` made unit; rows too short to have a direction become ``fallback``'s rows."""
+    n = np.linalg.norm(v, axis=-1, keepdims=True)
+    short = n[:, 0] <= 1e-9 * max(1.0, float(np.max(n, initial=0.0)))
+    out = np.divide(v, n, out=np.zeros_like(v), where=n > 0)
+    out[short] = fallback[short] if np.ndim(fallback) == 2 else fallback
+    return out
+
+
+def billboard_axes(positions, modelview, mode="spherical", axis=(0, 1, 0)):
+    """Unit (right, up) vectors (N, 3) each of the billboards at ``positions`` (N, 3).
+
+    spherical: the quad's normal points at the eye; up is the camera's up made perpendicular to it.
+    A billboard at the eye (no direction to it) is parallel to the screen; one straight above or
+    below the eye takes the camera's right.  cylindrical: up is ``axis``; the quad turns about it
+    towards the eye; with the eye on the axis's line it takes the camera's right."""
+    eye, right_cam, up_cam, back_cam = camera(modelview)
+    positions = _finite(positions, "billboard positions").reshape(-1, 3)
+    to_eye = eye - positions
+    if mode == "spherical":
+        normal = _normalize_or(to_eye, back_cam)
+        right = _normalize_or(np.cross(up_cam, normal), _normalize_or(_project_out(right_cam[None], normal), up_cam))
+        return right, np.cross(normal, right)
+    if mode == "cylindrical":
+        up = _unit(_vector3(axis), "the cylindrical billboards' axis")
+        facing = _project_out(to_eye, up)
+        sideways = _normalize_or(_project_out(right_cam, up)[None], np.cross(up, back_cam)[None])[0]
+        right = _normalize_or(np.cross(up, facing), sideways)
+        return right, np.broadcast_to(up, right.shape)
+    raise ValueError(f"billboard mode must be one of {', '.join(MODES)}, got {mode!r}")
+
+
+def _vector3(v):
+    a = _finite(v, "axis")
+    if a.shape != (3,):
+        raise ValueError(f"axis must be 3 numbers, got shape {a.shape}")
+    return a
+
+
+def billboard_corners(particles, modelview, mode="spherical", axis=(0, 1, 0)):
+    """The (N, 4, 3) float64 corners of each particle's quad: the centre +- size / 2 along its
+    right and up turned by its angle, counter-clockwise as seen from the eye (texture coordinates
+    (0, 0), (1, 0), (1, 1), (0, 1))."""
+    right, up = billboard_axes(particles.position, modelview, mode, axis)
+    c, s = np.cos(particles.angle)[:, None], np.sin(particles.angle)[:, None]
+    right, up = c * right + s * up, c * up - s * right
+    half = 0.5 * particles.size[:, None, None]
+    offsets = CORNERS[None, :, :1] * right[:, None] + CORNERS[None, :, 1:] * up[:, None]
+    return particles.position[:, None] + half * offsets
+
+
+def back_to_front(positions, modelview):
+    """The order that draws the farthest first: increasing eye-space z (stable for equal depths)."""
+    depth = positions @ np.asarray(modelview, np.float64)[2, :3]
+    return np.argsort(depth, kind="stable")
+
+
+def vertex_arrays(particles, modelview, color=(1, 1, 1, 1), mode="spherical", axis=(0, 1, 0), sort=False):
+    """float32 (vertices (6N, 3), texture coordinates (6N, 2), colours (6N, 4)) of the particles'
+    quads as triangles; each colour is ``color`` with its alpha times the particle's opacity."""
+    rgba = _finite(color, "color").ravel()
+    if rgba.shape not in ((3,), (4,)):
+        raise ValueError(f"color must be RGB or RGBA, got {rgba.tolist()}")
+    rgba = np.append(rgba, 1.0)[:4]
+    if sort and len(particles):
+        particles = _subset(particles, back_to_front(particles.position, modelview))
+    corners = billboard_corners(particles, modelview, mode, axis)
+    n = len(particles)
+    vertices = corners[:, TRIANGLES].reshape(-1, 3).astype(np.float32)
+    texcoords = np.tile(TEXCOORDS[TRIANGLES], (n, 1)).astype(np.float32)
+    colors = np.empty((n, 6, 4), np.float32)
+    colors[:, :, :3] = rgba[:3]
+    colors[:, :, 3] = (rgba[3] * particles.opacity)[:, None]
+    return vertices, texcoords, colors.reshape(-1, 4)
+
+
+def _subset(particles, index):
+    return Particles(*(getattr(particles, f)[index] for f in Particles.__dataclass_fields__))
+
+
+def _active(system):
+    if isinstance(system, ParticleSystem):
+        return system.particles()
+    if isinstance(system, Particles):
+        return system
+    raise TypeError(f"billboards draw a ParticleSystem or its Particles, got {type(system).__name__}")
+
+
+def current_modelview(gl=None):
+    """The current modelview as a float64 (4, 4) matrix (GL returns it column by column)."""
+    g = _gl(gl)
+    return np.array(g.glGetFloatv(g.GL_MODELVIEW_MATRIX), np.float64).reshape(4, 4).T
+
+
+_ARRAYS = ("GL_VERTEX_ARRAY", "GL_TEXTURE_COORD_ARRAY", "GL_COLOR_ARRAY")
+
+
+def draw_billboards(system, color=(1, 1, 1, 1), mode="spherical", axis=(0, 1, 0), sort=None, gl=None):
+    """Draw a ParticleSystem's live particles (or a Particles) with the current GL state and
+    modelview: glVertexPointer, glTexCoordPointer, glColorPointer and one glDrawArrays(GL_TRIANGLES).
+    ``sort``: back to front; None sorts when GL_BLEND is enabled.  ``gl``: the GL namespace
+    (glcompat.gl by default; any with the GL 1.1 calls, PyOpenGL's included).  The vertex, texture
+    coordinate and colour arrays are left disabled.  Returns how many billboards were drawn."""
+    g = _gl(gl)
+    particles = _active(system)
+    if len(particles) == 0:
+        return 0
+    if sort is None:
+        sort = bool(g.glIsEnabled(g.GL_BLEND))
+    vertices, texcoords, colors = vertex_arrays(particles, current_modelview(g), color, mode, axis, sort)
+    for name in _ARRAYS:
+        g.glEnableClientState(getattr(g, name))
+    g.glVertexPointer(3, g.GL_FLOAT, 0, vertices)
+    g.glTexCoordPointer(2, g.GL_FLOAT, 0, texcoords)
+    g.glColorPointer(4, g.GL_FLOAT, 0, colors)
+    g.glDrawArrays(g.GL_TRIANGLES, 0, len(vertices))
+    for name in _ARRAYS:   # glcompat answers glIsEnabled for capabilities, not for client arrays
+        g.glDisableClientState(getattr(g, name))
+    return len(particles)
+
+
+# --- styles: the GL state of smoke and of vapor trails ---------------------------------------------------
+
+@dataclass
+class BillboardStyle:
+    """How a system's billboards are drawn: ``texture`` (a glcompat texture name, or None) under
+    GL_MODULATE, ``color`` (RGBA: the smoke's colour, and its alpha the overall transparency),
+    blending ``blend`` (GL names of the source and destination factors), depth writes off unless
+    ``depth_write``.  ``draw`` sets that state inside glPushAttrib / glPopAttrib, so that what the
+    scene set (fog, the depth test, lighting ...) applies and nothing leaks out."""
+    texture: int = None
+    color: tuple = (1.0, 1.0, 1.0, 1.0)
+    mode: str = "spherical"
+    axis: tuple = (0.0, 1.0, 0.0)
+    blend: tuple = ("GL_SRC_ALPHA", "GL_ONE_MINUS_SRC_ALPHA")
+    depth_write: bool = False
+
+    def draw(self, system, gl=None):
+        """Draw ``system`` (a ParticleSystem or Particles); returns how many billboards."""
+        g = _gl(gl)
+        g.glPushAttrib(g.GL_ENABLE_BIT | g.GL_COLOR_BUFFER_BIT | g.GL_DEPTH_BUFFER_BIT | g.GL_TEXTURE_BIT)
+        try:
+            if self.texture is not None:
+                g.glEnable(g.GL_TEXTURE_2D)
+                g.glBindTexture(g.GL_TEXTURE_2D, int(self.texture))
+                g.glTexEnvi(g.GL_TEXTURE_ENV, g.GL_TEXTURE_ENV_MODE, g.GL_MODULATE)
+            g.glEnable(g.GL_BLEND)
+            g.glBlendFunc(getattr(g, self.blend[0]), getattr(g, self.blend[1]))
+            g.glDepthMask(g.GL_TRUE if self.depth_write else g.GL_FALSE)
+            return draw_billboards(system, self.color, self.mode, self.axis, sort=True, gl=g)
+        finally:
+            g.glPopAttrib()
+
+
+def smoke(texture, color=(0.8, 0.8, 0.82), opacity=0.8, mode="spherical", axis=(0, 1, 0)):
+    """9.12: a luminance-alpha puff modulated by the quad's colour and alpha."""
+    return BillboardStyle(texture, tuple(color[:3]) + (float(opacity),), mode, tuple(axis))
+
+
+def vapor_trail(texture, opacity=0.9, mode="spherical"):
+    """9.13: an alpha-only texture modulating white billboards."""
+    return BillboardStyle(texture, (1.0, 1.0, 1.0, float(opacity)), mode)
+
+
+# --- puff images --------------------------------------------------------------------------------------
+
+def radial_puff(size=64, falloff=1.5, alpha_only=False):
+    """A round puff (size, size, 2) uint8 luminance-alpha (or (size, size, 1) alpha alone): alpha
+    (1 - r)^falloff, luminance from 200 at the rim to 255 at the centre, r the distance from the
+    centre in units of the half-width."""
+    if not isinstance(size, (int, np.integer)) or size < 2 or not falloff > 0:
+        raise ValueError(f"radial_puff: size an int >= 2 and falloff > 0, got {size!r} and {falloff!r}")
+    y, x = (np.mgrid[0:size, 0:size] + 0.5) / size * 2 - 1
+    inside = np.clip(1 - np.hypot(x, y), 0.0, 1.0)
+    alpha = np.round(inside ** falloff * 255).astype(np.uint8)
+    if alpha_only:
+        return alpha[..., None]
+    return np.stack([np.round(200 + 55 * inside).astype(np.uint8), alpha], axis=-1)
+
+
+def load_puff(path, alpha_only=False):
+    """A puff image from a file (Pillow), rows bottom first as glTexImage2D takes them: luminance and
+    alpha (h, w, 2), or with ``alpha_only`` the alpha (h, w, 1) -- an image without an alpha
+    channel gives its luminance as the alpha."""
+    from PIL import Image
+
+    with Image.open(path) as image:
+        bands = image.getbands()
+        la = np.asarray(image.convert("LA"))
+        if alpha_only:
+            channel = la[..., 1] if "A" in bands or "transparency" in image.info else la[..., 0]
+            la = channel[..., None]
+    return np.ascontiguousarray(la[::-1])
+
+
+def puff_texture(image, gl=None):
+    """Upload a puff image as a 2-D texture of the current context: (h, w, 2) uint8 as
+    GL_LUMINANCE_ALPHA, (h, w) or (h, w, 1) as GL_ALPHA; linear filtering, clamped to the edge
+    (the rim must stay transparent).  Returns the texture's name."""
+    g = _gl(gl)
+    image = np.asarray(image)
+    if image.ndim == 2:
+        image = image[..., None]
+    if image.dtype != np.uint8 or image.ndim != 3 or image.shape[2] not in (1, 2) or min(image.shape[:2]) < 1:
+        raise ValueError(f"a puff image is uint8 (h, w, 2) luminance-alpha or (h, w, 1) alpha, got "
+                         f"{image.dtype} {image.shape}")
+    fmt = g.GL_LUMINANCE_ALPHA if image.shape[2] == 2 else g.GL_ALPHA
+    name = g.glGenTextures(1)
+    g.glBindTexture(g.GL_TEXTURE_2D, name)
+    g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 1)
+    g.glTexImage2D(g.GL_TEXTURE_2D, 0, fmt, image.shape[1], image.shape[0], 0, fmt, g.GL_UNSIGNED_BYTE,
+                   np.ascontiguousarray(image))
+    for pname, value in ((g.GL_TEXTURE_MIN_FILTER, g.GL_LINEAR), (g.GL_TEXTURE_MAG_FILTER, g.GL_LINEAR),
+                         (g.GL_TEXTURE_WRAP_S, g.GL_CLAMP_TO_EDGE), (g.GL_TEXTURE_WRAP_T, g.GL_CLAMP_TO_EDGE)):
+        g.glTexParameteri(g.GL_TEXTURE_2D, pname, value)
+    return int(name)
