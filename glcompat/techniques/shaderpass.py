@@ -1,0 +1,119 @@
+"""Running the techniques' GLSL twins over arrays: one item per pixel of an offscreen float target.
+
+    values = evaluate("result = vec4(lattice_noise_split(ivec3(a.xyz), b.xyz), 0, 0, 0);",
+                      {"a": cells, "b": fractions}, libraries=("noise.glsl",))
+
+Each input is an (N, k) array (k <= 4) uploaded as an RGBA32F texture; item i sits at pixel
+(i % width, i // width) of every input and of the output, so the fragment reads its inputs with
+texelFetch and writes ``vec4 result``.  The pass runs inside the current glcompat context's
+``custom_pass()`` (the render-pass seam), on a framebuffer of its own, and reads back float32.
+Programs are compiled once per context and source.
+"""
+import weakref
+from importlib import resources
+
+import numpy as np
+
+ROW = 1024                       # items per row of the offscreen target
+_PROGRAMS = weakref.WeakKeyDictionary()   # glcompat context -> {source: moderngl program}
+
+FULLSCREEN_VERTEX = """#version 330
+in vec2 pos;
+void main() { gl_Position = vec4(pos, 0.0, 1.0); }
+"""
+_FULLSCREEN_TRIANGLE = np.array([-1, -1, 3, -1, -1, 3], "f4")
+
+
+def shader_source(name):
+    """A GLSL file of the top-level shaders/ folder (installed as glcompat.shaders)."""
+    return resources.files("glcompat.shaders").joinpath(name).read_text()
+
+
+def program_source(body, inputs, libraries=(), declarations=""):
+    """The fragment shader that runs ``body`` for one item: the libraries, the declarations, one
+    ``vec4 <name>`` per input fetched at the item's pixel, and ``vec4 result`` written out."""
+    samplers = "".join(f"uniform sampler2D in_{n};\n" for n in inputs)
+    fetches = "".join(f"    vec4 {n} = texelFetch(in_{n}, pixel, 0);\n" for n in inputs)
+    libs = "\n".join(shader_source(name) for name in libraries)
+    return (f"#version 330\n{libs}\n{declarations}\n{samplers}out vec4 frag_result;\n"
+            f"void main() {{\n    ivec2 pixel = ivec2(gl_FragCoord.xy);\n{fetches}    vec4 result = vec4(0.0);\n"
+            f"    {body}\n    frag_result = result;\n}}\n")
+
+
+def program(p, fragment_source, vertex_source=FULLSCREEN_VERTEX):
+    """The moderngl program of these sources on the pass's context, compiled once per context."""
+    from glcompat.context import current
+
+    cache = _PROGRAMS.setdefault(current(), {})
+    key = (vertex_source, fragment_source)
+    if key not in cache:
+        cache[key] = p.mgl.program(vertex_shader=vertex_source, fragment_shader=fragment_source)
+    return cache[key]
+
+
+def set_uniforms(prog, uniforms):
+    """Set the uniforms the compiler kept (an unused one is optimized away and not there)."""
+    for name, value in uniforms.items():
+        if name in prog:
+            prog[name].value = value
+
+
+def fullscreen(p, prog):
+    """Draw one triangle over the whole bound framebuffer with ``prog``."""
+    vbo = p.mgl.buffer(_FULLSCREEN_TRIANGLE.tobytes())
+    vao = p.mgl.vertex_array(prog, [(vbo, "2f", "pos")])
+    vao.render()
+    vao.release()
+    vbo.release()
+
+
+def _layout(n):
+    width = max(1, min(n, ROW))
+    return width, max(1, -(-n // width))
+
+
+def _input_texture(mgl, array, width, height):
+    a = np.asarray(array, np.float64)
+    if a.ndim == 1:
+        a = a[:, None]
+    if a.ndim != 2 or not 1 <= a.shape[1] <= 4:
+        raise ValueError(f"an input to evaluate is an (N, 1..4) array, got shape {a.shape}")
+    texels = np.zeros((width * height, 4), np.float32)
+    texels[: len(a), : a.shape[1]] = a
+    tex = mgl.texture((width, height), 4, texels.tobytes(), dtype="f4")
+    tex.filter = (mgl.NEAREST, mgl.NEAREST)
+    return tex
+
+
+def evaluate(body, inputs, libraries=(), declarations="", uniforms=None, textures=(), channels=4):
+    """Run ``body`` once per item of the equally long arrays ``inputs`` (name -> (N, k)) on the GPU of
+    the current glcompat context; returns the (N, channels) float32 ``result`` values as float64.
+    ``textures``: (uniform name, glcompat texture name) pairs of the context's own textures."""
+    n = len(next(iter(inputs.values())))
+    if any(len(a) != n for a in inputs.values()):
+        raise ValueError(f"evaluate: the inputs differ in length {[len(a) for a in inputs.values()]}")
+    from glcompat.context import current
+
+    width, height = _layout(n)
+    with current().custom_pass() as p:
+        prog = program(p, program_source(body, inputs, libraries, declarations))
+        owned = [_input_texture(p.mgl, a, width, height) for a in inputs.values()]
+        target = p.mgl.texture((width, height), 4, dtype="f4")
+        fbo = p.mgl.framebuffer(color_attachments=[target])
+        try:
+            for unit, (name, tex) in enumerate(zip(inputs, owned)):
+                tex.use(unit)
+                set_uniforms(prog, {f"in_{name}": unit})
+            for unit, (uniform, name) in enumerate(textures, start=len(owned)):
+                p.texture(name).use(unit)
+                set_uniforms(prog, {uniform: unit})
+            set_uniforms(prog, uniforms or {})
+            fbo.use()
+            p.mgl.disable(p.mgl.BLEND | p.mgl.DEPTH_TEST)
+            p.mgl.viewport = (0, 0, width, height)
+            fullscreen(p, prog)
+            out = np.frombuffer(fbo.read(components=4, dtype="f4"), np.float32).reshape(-1, 4)
+        finally:
+            for obj in owned + [fbo, target]:
+                obj.release()
+    return out[:n, :channels].astype(np.float64)
