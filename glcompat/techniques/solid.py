@@ -153,11 +153,13 @@ class SolidSpace:
         grid = np.meshgrid(*axes[::-1], indexing="ij")[::-1]   # the last coordinate varies slowest
         return np.stack([g.ravel() for g in grid], axis=1), sizes
 
-    def to_texture(self, size=None, time=0.0):
+    def to_texture(self, size=None, time=0.0, bits=8, scale=1.0):
         """Upload the space, evaluated at the texel centres of a ``size`` grid (default: an array's
         own), as a glcompat 2-D or 3-D texture of the current context (glTexImage2D / glTexImage3D
-        through the public GL namespace); returns its name.  Values are clamped to [0, 1] and kept
-        at 8 bits as GL keeps GL_LUMINANCE / GL_LUMINANCE_ALPHA / GL_RGB / GL_RGBA (1-4 channels)."""
+        through the public GL namespace); returns its name.  Values are divided by ``scale``, clamped
+        to [0, 1] and kept at 8 bits as GL keeps GL_LUMINANCE / GL_LUMINANCE_ALPHA / GL_RGB / GL_RGBA
+        (1-4 channels), or with ``bits=16`` at 16 (GL_LUMINANCE16 ... GL_RGBA16, from
+        GL_UNSIGNED_SHORT texels)."""
         from glcompat import gl
 
         if self.channels not in (1, 2, 3, 4):
@@ -169,17 +171,25 @@ class SolidSpace:
         points, sizes = self.texel_centres(size)
         if self.timed:
             points = np.concatenate([points, np.full((len(points), 1), float(time))], axis=1)
-        values = self(points).reshape(tuple(sizes[::-1]) + (self.channels,))
-        texels = np.round(np.clip(values, 0.0, 1.0) * 255.0).astype(np.uint8)
+        if bits not in (8, 16):
+            raise ValueError(f"to_texture keeps 8 or 16 bits a component, got bits={bits!r}")
+        if not (np.isfinite(scale) and scale > 0):
+            raise ValueError(f"to_texture: scale must be finite and > 0, got {scale!r}")
+        values = self(points).reshape(tuple(sizes[::-1]) + (self.channels,)) / scale
+        top, dtype, gl_type = (255.0, np.uint8, gl.GL_UNSIGNED_BYTE) if bits == 8 else \
+            (65535.0, np.uint16, gl.GL_UNSIGNED_SHORT)
+        texels = np.round(np.clip(values, 0.0, 1.0) * top).astype(dtype)
         fmt = {1: gl.GL_LUMINANCE, 2: gl.GL_LUMINANCE_ALPHA, 3: gl.GL_RGB, 4: gl.GL_RGBA}[self.channels]
+        internal = fmt if bits == 8 else {1: gl.GL_LUMINANCE16, 2: gl.GL_LUMINANCE16_ALPHA16, 3: gl.GL_RGB16,
+                                          4: gl.GL_RGBA16}[self.channels]
         target = gl.GL_TEXTURE_2D if self.dims == 2 else gl.GL_TEXTURE_3D
         name = gl.glGenTextures(1)
         gl.glBindTexture(target, name)
         gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
         if self.dims == 2:
-            gl.glTexImage2D(target, 0, fmt, sizes[0], sizes[1], 0, fmt, gl.GL_UNSIGNED_BYTE, texels)
+            gl.glTexImage2D(target, 0, internal, sizes[0], sizes[1], 0, fmt, gl_type, texels)
         else:
-            gl.glTexImage3D(target, 0, fmt, sizes[0], sizes[1], sizes[2], 0, fmt, gl.GL_UNSIGNED_BYTE, texels)
+            gl.glTexImage3D(target, 0, internal, sizes[0], sizes[1], sizes[2], 0, fmt, gl_type, texels)
         gl_filter = gl.GL_NEAREST if self.sampling == "nearest" else gl.GL_LINEAR
         gl_wrap = gl.GL_REPEAT if self.wrap == "repeat" else gl.GL_CLAMP_TO_EDGE
         gl.glTexParameteri(target, gl.GL_TEXTURE_MIN_FILTER, gl_filter)
