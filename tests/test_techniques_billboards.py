@@ -10,7 +10,8 @@ import glcompat
 from glcompat import gl
 from glcompat.matrix import look_at
 from glcompat.techniques.billboards import (billboard_axes, billboard_corners, back_to_front, draw_billboards,
-                                            load_puff, puff_texture, radial_puff, smoke, vapor_trail)
+                                            smoke, vapor_trail)
+from glcompat.techniques.puffs import gas_puff, load_puff, puff_texture, radial_puff
 from glcompat.techniques.particles import Keyframes, ParticleSystem, Particles, over_life
 from conftest import BAR
 
@@ -93,6 +94,22 @@ def test_puff_images_from_files(tmp_path):
     with glcompat.create_context(8, 8):
         with pytest.raises(ValueError, match=r"uint8 \(h, w, 2\) luminance-alpha or \(h, w, 1\) alpha"):
             puff_texture(np.zeros((4, 4, 3), np.uint8))
+
+
+def test_gas_puff_is_the_emission_absorption_sum_of_its_gas():
+    """A uniform gas rho0: every ray's opacity is 1 - exp(-k rho0) (the sum of equal terms), and a
+    row's luminance is the light reaching it, ambient + (1 - ambient) exp(-k rho0 * (rows above) / n),
+    the same for every sample of the ray; both exact up to the 8-bit rounding (half a level)."""
+    rho0, k, ambient, n = 0.3, 4.0, 0.4, 12
+    image = gas_puff(lambda p: np.full(len(p), rho0), size=n, depth=7, extinction=k, ambient=ambient)
+    np.testing.assert_allclose(image[..., 1] / 255, 1 - np.exp(-k * rho0), atol=0.5 / 255)
+    rows_above = n - 1 - np.arange(n)
+    light = ambient + (1 - ambient) * np.exp(-k * rho0 * rows_above / n)
+    np.testing.assert_allclose(image[..., 0] / 255, np.repeat(light[:, None], n, axis=1), atol=0.5 / 255)
+    puff = gas_puff(size=16)                          # the default SphericalGas: nothing at the corners
+    assert puff[0, 0, 1] == 0 and puff[8, 8, 1] > 100
+    with pytest.raises(ValueError, match="size an int >= 2"):
+        gas_puff(size=1)
 
 
 # --- against Mesa ------------------------------------------------------------------------------------

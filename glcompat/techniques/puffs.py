@@ -1,0 +1,93 @@
+"""Puff images for billboards (9.12): the cross section of a puff of smoke with luminance and
+alpha, or alpha alone for a vapor trail (9.13) -- round (radial_puff), from a file (load_puff), or
+rendered from a gas of the solid space (gas_puff: the chapter's volume integral of a basic_gas
+inside a sphere, self-shadowed by a light from above) -- and their upload (puff_texture).
+"""
+import numpy as np
+
+
+def radial_puff(size=64, falloff=1.5, alpha_only=False):
+    """A round puff (size, size, 2) uint8 luminance-alpha (or (size, size, 1) alpha alone): alpha
+    (1 - r)^falloff, luminance from 200 at the rim to 255 at the centre, r the distance from the
+    centre in units of the half-width."""
+    if not isinstance(size, (int, np.integer)) or size < 2 or not falloff > 0:
+        raise ValueError(f"radial_puff: size an int >= 2 and falloff > 0, got {size!r} and {falloff!r}")
+    y, x = (np.mgrid[0:size, 0:size] + 0.5) / size * 2 - 1
+    inside = np.clip(1 - np.hypot(x, y), 0.0, 1.0)
+    alpha = np.round(inside ** falloff * 255).astype(np.uint8)
+    if alpha_only:
+        return alpha[..., None]
+    return np.stack([np.round(200 + 55 * inside).astype(np.uint8), alpha], axis=-1)
+
+
+def load_puff(path, alpha_only=False):
+    """A puff image from a file (Pillow), rows bottom first as glTexImage2D takes them: luminance and
+    alpha (h, w, 2), or with ``alpha_only`` the alpha (h, w, 1) -- an image without an alpha
+    channel gives its luminance as the alpha."""
+    from PIL import Image
+
+    with Image.open(path) as image:
+        bands = image.getbands()
+        la = np.asarray(image.convert("LA"))
+        if alpha_only:
+            channel = la[..., 1] if "A" in bands or "transparency" in image.info else la[..., 0]
+            la = channel[..., None]
+    return np.ascontiguousarray(la[::-1])
+
+
+def puff_texture(image, gl=None):
+    """Upload a puff image as a 2-D texture of the current context: (h, w, 2) uint8 as
+    GL_LUMINANCE_ALPHA, (h, w) or (h, w, 1) as GL_ALPHA; linear filtering, clamped to the edge
+    (the rim must stay transparent).  Returns the texture's name."""
+    if gl is None:
+        from glcompat import gl
+    g = gl
+    image = np.asarray(image)
+    if image.ndim == 2:
+        image = image[..., None]
+    if image.dtype != np.uint8 or image.ndim != 3 or image.shape[2] not in (1, 2) or min(image.shape[:2]) < 1:
+        raise ValueError(f"a puff image is uint8 (h, w, 2) luminance-alpha or (h, w, 1) alpha, got "
+                         f"{image.dtype} {image.shape}")
+    fmt = g.GL_LUMINANCE_ALPHA if image.shape[2] == 2 else g.GL_ALPHA
+    name = g.glGenTextures(1)
+    g.glBindTexture(g.GL_TEXTURE_2D, name)
+    g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 1)
+    g.glTexImage2D(g.GL_TEXTURE_2D, 0, fmt, image.shape[1], image.shape[0], 0, fmt, g.GL_UNSIGNED_BYTE,
+                   np.ascontiguousarray(image))
+    for pname, value in ((g.GL_TEXTURE_MIN_FILTER, g.GL_LINEAR), (g.GL_TEXTURE_MAG_FILTER, g.GL_LINEAR),
+                         (g.GL_TEXTURE_WRAP_S, g.GL_CLAMP_TO_EDGE), (g.GL_TEXTURE_WRAP_T, g.GL_CLAMP_TO_EDGE)):
+        g.glTexParameteri(g.GL_TEXTURE_2D, pname, value)
+    return int(name)
+
+
+def gas_puff(gas=None, size=48, depth=None, extinction=6.0, ambient=0.45, alpha_only=False):
+    """A puff rendered from a gas of the unit cube (default: glcompat.techniques.gas.SphericalGas)
+    looking down -z, in float64: the chapter's emission-absorption sum along each pixel's ray of
+    ``depth`` samples (default ``size``), with opacity 1 - exp(-extinction * sum rho dz) and each
+    sample lit by a light straight above, attenuated by the gas between (self-shadowing), plus
+    ``ambient``.  Returns (size, size, 2) uint8 luminance-alpha (rows bottom first), or the alpha
+    alone."""
+    from .gas import SphericalGas
+
+    gas = SphericalGas() if gas is None else gas
+    depth = size if depth is None else depth
+    if not isinstance(size, (int, np.integer)) or size < 2 or not isinstance(depth, (int, np.integer)) or depth < 1:
+        raise ValueError(f"gas_puff: size an int >= 2 and depth an int >= 1, got {size!r} and {depth!r}")
+    if not (extinction > 0 and 0 <= ambient <= 1):
+        raise ValueError(f"gas_puff: extinction > 0 and ambient in [0, 1], got {extinction!r} and {ambient!r}")
+    across, along = (np.arange(size) + 0.5) / size, (np.arange(depth) + 0.5) / depth
+    z, y, x = np.meshgrid(along[::-1], across, across, indexing="ij")       # front (z = 1) first
+    rho = np.asarray(gas(np.stack([x.ravel(), y.ravel(), z.ravel()], axis=1)), np.float64)
+    rho = extinction * np.clip(rho, 0.0, None).reshape(depth, size, size)
+    dz, dy = 1.0 / depth, 1.0 / size
+    above = np.cumsum(rho[:, ::-1], axis=1)[:, ::-1] - rho               # the gas above each sample (rows: y)
+    light = ambient + (1 - ambient) * np.exp(-above * dy)
+    absorbed = 1 - np.exp(-rho * dz)                                      # each sample's opacity
+    in_front = np.exp(-(np.cumsum(rho, axis=0) - rho) * dz)              # transmittance from the eye to it
+    alpha = 1 - np.exp(-rho.sum(axis=0) * dz)
+    color = np.sum(in_front * absorbed * light, axis=0)                  # premultiplied by alpha
+    luminance = np.divide(color, alpha, out=np.ones_like(alpha), where=alpha > 1e-12)
+    a = np.round(alpha * 255).astype(np.uint8)
+    if alpha_only:
+        return a[..., None]
+    return np.stack([np.round(np.clip(luminance, 0, 1) * 255).astype(np.uint8), a], axis=-1)
