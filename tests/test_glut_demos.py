@@ -250,16 +250,31 @@ def test_demo_fog_far_is_foggier():
     assert np.abs(top - fog).sum(axis=-1).mean() < np.abs(bottom - fog).sum(axis=-1).mean()
 
 
-@pytest.mark.parametrize("name", ["smoke_9_12", "vapor_9_13"])
-def test_particle_demos_draw_fading_billboards(name):
-    demo = _demo(name)
-    img = demo.render((320, 160), frames=45)
-    grey = img[..., :3].astype(int)
-    whiteish = (grey.min(axis=2) > 120) & (np.ptp(grey, axis=2) < 40)
-    assert whiteish.mean() > 0.005                          # puffs are there
-    background = np.all(np.abs(grey - (25, 25, 31)) <= 2, axis=2)
-    partial = ~whiteish & ~background & (grey.min(axis=2) > 35)
-    assert partial.mean() > 0.002                           # and they fade into the background
+def _smoke_slope(panel):
+    """How far right the smoke goes per row up (grey pixels: the sky is dark, the ground green and
+    the chimney red), by least squares over the smoke's pixels."""
+    rgb = panel[..., :3].astype(int)
+    grey = (rgb.min(axis=2) > 70) & (np.ptp(rgb, axis=2) < 16)
+    rows, cols = np.nonzero(grey)
+    assert len(rows) > 100, "no smoke"
+    return np.polyfit(-rows.astype(float), cols.astype(float), 1)[0]
+
+
+def test_smoke_demo_rises_in_still_air_and_leans_in_the_wind():
+    demo = _demo("smoke_9_12")
+    img = demo.render((480, 160), frames=2)
+    still, windy = _smoke_slope(img[:, :160]), _smoke_slope(img[:, 160:320])
+    assert abs(still) < 0.3 and windy > 1.0, (still, windy)
+    assert demo.stats["programs_compiled"] <= 6
+
+
+def test_vapor_demo_trails_are_white_and_fade_into_the_sky():
+    demo = _demo("vapor_9_13")
+    img = demo.render((320, 160), frames=30)
+    clear = img[:, :160, :3].astype(int)
+    lift = clear[..., 0] - 76                               # the sky's red, 0.3; how much white covers it
+    assert (lift > 100).mean() > 0.002                      # dense trail near the jet
+    assert ((lift > 15) & (lift < 80)).mean() > 0.01        # and the faded, older part
     assert demo.stats["programs_compiled"] <= 6
 
 
