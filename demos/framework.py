@@ -53,17 +53,24 @@ class Demo:
 
     def render(self, size=(480, 320), frames=1):
         """Headless: ``frames`` frames (animations advance 1/30 s each), the last as an image."""
+        (image,) = self.frames(size, max(frames, 1), every=False)
+        return image
+
+    def frames(self, size=(480, 320), count=1, dt=1 / 30, every=True):
+        """Headless: draw ``count`` frames ``dt`` seconds apart (frame k at time k dt) and yield each
+        one's image, or with ``every=False`` only the last one's."""
         width, height = size
         with glcompat.create_context(width, height) as ctx:
             self.state = {"time": 0.0, "yaw": 25.0}
             if self.setup:
                 self.setup(self.state)
-            for _ in range(max(frames, 1)):
+            for k in range(count):
+                self.state["time"] = k * dt
                 self.frame(width, height)
-                self.state["time"] += 1 / 30
-            image = ctx.read_pixels()
-            self.stats = dict(ctx.stats)
-        return image
+                if every or k == count - 1:
+                    image = ctx.read_pixels()
+                    self.stats = dict(ctx.stats)
+                    yield image
 
     def run(self, argv=None):
         parser = argparse.ArgumentParser(description=self.title)

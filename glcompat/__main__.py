@@ -2,6 +2,8 @@
 
     python -m glcompat run PROGRAM.py [--frames N] [--out DIR] [--window]
     python -m glcompat gallery --out DIR [--size WxH] [--frames N] [--only NAME,...]
+    python -m glcompat animate DEMO --seconds S --fps F --out FILE [--size WxH]
+        (FILE: a .gif, .webp or .png animation, or a folder for a PNG sequence)
 """
 import argparse
 import runpy
@@ -39,6 +41,18 @@ def gallery(args):
     return 0
 
 
+def animate(args):
+    from .animation import animate_demo
+
+    try:
+        n = animate_demo(args.demo, args.seconds, args.fps, args.out, size=tuple(int(v) for v in args.size.split("x")))
+    except ValueError as exc:
+        print(f"glcompat animate: {exc}", file=sys.stderr)
+        return 2
+    print(f"wrote {n} frames to {args.out}")
+    return 0
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(prog="python -m glcompat", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -55,11 +69,17 @@ def main(argv=None):
     gal.add_argument("--frames", type=int, default=60)
     gal.add_argument("--only", help="comma-separated entries to render (default: all), "
                                     "e.g. fog_9_9,chapter9_s9_9_fog")
+    ani = sub.add_parser("animate", help="render a demo's animation: a GIF, WebP or PNG, or a PNG sequence")
+    ani.add_argument("demo", help="a demo's name, e.g. smoke_9_12")
+    ani.add_argument("--seconds", type=float, default=3.0)
+    ani.add_argument("--fps", type=float, default=30.0)
+    ani.add_argument("--out", required=True, help="FILE.gif / FILE.webp / FILE.png, or a folder")
+    ani.add_argument("--size", default="480x320")
     args, extra = parser.parse_known_args(argv)   # what glcompat does not know goes to the program
     if extra and args.command != "run":
         parser.error(f"unrecognized arguments: {' '.join(extra)}")
     args.args = extra
-    return {"run": run_program, "gallery": gallery}[args.command](args)
+    return {"run": run_program, "gallery": gallery, "animate": animate}[args.command](args)
 
 
 if __name__ == "__main__":
