@@ -47,3 +47,15 @@ def test_bench_mapping_quick(tmp_path):
     for scene in ("receding plane", "quarter cylinder"):
         for method in ("point", "area", "forward", "gl nearest", "gl linear", "gl mipmap"):
             assert f"| {scene} | checkerboard | {method} |" in text and f"| {scene} | stripes | {method} |" in text
+
+
+def test_bench_billboards_quick(tmp_path):
+    # every way of drawing the billboards has its row, at both viewports; nothing timed is asserted
+    proc = subprocess.run([sys.executable, "-m", "glcompat.bench", "billboards", "--quick", "--out", str(tmp_path)],
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    text = (tmp_path / "billboards.md").read_text()
+    for row in ("the billboard library", "today's demos' loop", "bare immediate-mode calls", "PyOpenGL on Mesa",
+                "advancing the system"):
+        assert row in text
+    assert "goal: >= 20x" in text and "glcompat / Mesa = " in text and "| 1 x 1 |" in text

@@ -45,16 +45,33 @@ def camera(modelview):
     return inverse[:3, 3], axes[0], axes[1], axes[2]
 
 
+def _dot(a, b):
+    return np.einsum("ij,ij->i", a, np.broadcast_to(b, a.shape))
+
+
+def _cross(a, b):
+    """Row-wise a x b of (N, 3) arrays (or a 3-vector against rows): np.cross without its overhead."""
+    a, b = np.broadcast_arrays(a, b)
+    out = np.empty(a.shape)
+    out[:, 0] = a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1]
+    out[:, 1] = a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2]
+    out[:, 2] = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
+    return out
+
+
 def _project_out(v, axis):
-    return v - np.sum(v * axis, axis=-1, keepdims=True) * axis
+    return v - _dot(v, axis)[:, None] * axis
 
 
 def _normalize_or(v, fallback):
-    """Rows of ``v`` made unit; rows too short to have a direction become ``fallback``'s rows."""
-    n = np.linalg.norm(v, axis=-1, keepdims=True)
-    short = n[:, 0] <= 1e-9 * max(1.0, float(np.max(n, initial=0.0)))
-    out = np.divide(v, n, out=np.zeros_like(v), where=n > 0)
-    out[short] = fallback[short] if np.ndim(fallback) == 2 else fallback
+    """Rows of ``v`` made unit; rows too short to have a direction become those of ``fallback`` (a
+    vector, rows, or a callable giving them, called only when some row needs it)."""
+    n = np.sqrt(_dot(v, v))
+    short = n <= 1e-9 * max(1.0, float(np.max(n, initial=0.0)))
+    out = v / np.where(short, 1.0, n)[:, None]
+    if short.any():
+        fallback = fallback() if callable(fallback) else fallback
+        out[short] = fallback[short] if np.ndim(fallback) == 2 else fallback
     return out
 
 
@@ -70,13 +87,15 @@ def billboard_axes(positions, modelview, mode="spherical", axis=(0, 1, 0)):
     to_eye = eye - positions
     if mode == "spherical":
         normal = _normalize_or(to_eye, back_cam)
-        right = _normalize_or(np.cross(up_cam, normal), _normalize_or(_project_out(right_cam[None], normal), up_cam))
-        return right, np.cross(normal, right)
+        right = _normalize_or(_cross(up_cam, normal),      # straight above or below the eye: the camera's right
+                              lambda: _normalize_or(_project_out(np.broadcast_to(right_cam, normal.shape), normal),
+                                                    up_cam))
+        return right, _cross(normal, right)
     if mode == "cylindrical":
         up = _unit(_vector3(axis), "the cylindrical billboards' axis")
         facing = _project_out(to_eye, up)
-        sideways = _normalize_or(_project_out(right_cam, up)[None], np.cross(up, back_cam)[None])[0]
-        right = _normalize_or(np.cross(up, facing), sideways)
+        sideways = _normalize_or(_project_out(right_cam[None], up), _cross(up[None], back_cam))[0]
+        right = _normalize_or(_cross(up, facing), sideways)
         return right, np.broadcast_to(up, right.shape)
     raise ValueError(f"billboard mode must be one of {', '.join(MODES)}, got {mode!r}")
 
@@ -92,12 +111,19 @@ def billboard_corners(particles, modelview, mode="spherical", axis=(0, 1, 0)):
     """The (N, 4, 3) float64 corners of each particle's quad: the centre +- size / 2 along its
     right and up turned by its angle, counter-clockwise as seen from the eye (texture coordinates
     (0, 0), (1, 0), (1, 1), (0, 1))."""
+    return _quad_points(particles, modelview, mode, axis, CORNERS, np.float64)
+
+
+def _quad_points(particles, modelview, mode, axis, pattern, dtype):
+    """centre + pattern[k, 0] * half right + pattern[k, 1] * half up for each quad and each row k."""
     right, up = billboard_axes(particles.position, modelview, mode, axis)
-    c, s = np.cos(particles.angle)[:, None], np.sin(particles.angle)[:, None]
+    half = 0.5 * particles.size[:, None]
+    c, s = np.cos(particles.angle)[:, None] * half, np.sin(particles.angle)[:, None] * half
     right, up = c * right + s * up, c * up - s * right
-    half = 0.5 * particles.size[:, None, None]
-    offsets = CORNERS[None, :, :1] * right[:, None] + CORNERS[None, :, 1:] * up[:, None]
-    return particles.position[:, None] + half * offsets
+    out = np.empty((len(right), len(pattern), 3), dtype)
+    for k, (a, b) in enumerate(pattern):
+        out[:, k] = particles.position + a * right + b * up
+    return out
 
 
 def back_to_front(positions, modelview):
@@ -115,10 +141,9 @@ def vertex_arrays(particles, modelview, color=(1, 1, 1, 1), mode="spherical", ax
     rgba = np.append(rgba, 1.0)[:4]
     if sort and len(particles):
         particles = _subset(particles, back_to_front(particles.position, modelview))
-    corners = billboard_corners(particles, modelview, mode, axis)
     n = len(particles)
-    vertices = corners[:, TRIANGLES].reshape(-1, 3).astype(np.float32)
-    texcoords = np.tile(TEXCOORDS[TRIANGLES], (n, 1)).astype(np.float32)
+    vertices = _quad_points(particles, modelview, mode, axis, CORNERS[TRIANGLES], np.float32).reshape(-1, 3)
+    texcoords = np.tile(TEXCOORDS[TRIANGLES].astype(np.float32), (n, 1))
     colors = np.empty((n, 6, 4), np.float32)
     colors[:, :, :3] = rgba[:3]
     colors[:, :, 3] = (rgba[3] * particles.opacity)[:, None]
