@@ -1,7 +1,7 @@
 """9.12 smoke: a chimney in still air, in the wind, and in the wind seen through fog.  Puffs of a
 luminance-alpha image rendered from the gas solid space grow, drift and fade; a particle system
-(glcompat.techniques.particles) draws them as billboards, one vertex-array draw a frame, with the
-scene's depth test and fog."""
+(glcompat.techniques.particles) draws them as soft billboards, one vertex-array draw a frame, with
+the scene's depth test and fog."""
 from glcompat.demos.framework import Demo
 from glcompat import gl, glut
 from glcompat.techniques.billboards import smoke
@@ -26,7 +26,8 @@ def chimney_smoke(wind, seed):
 
 
 def setup(st):
-    st["style"] = smoke(puff_texture(gas_puff(size=40)), color=(0.62, 0.62, 0.66), opacity=0.75)
+    # soft: no hard line where the first puffs cut through the chimney's top
+    st["style"] = smoke(puff_texture(gas_puff(size=40)), color=(0.62, 0.62, 0.66), opacity=0.75, soft=0.15)
     st["systems"] = [chimney_smoke((0, 0, 0), 1), chimney_smoke((1.1, 0, 0.2), 2), chimney_smoke((1.1, 0, 0.2), 3)]
     st["distance"] = 5.0
     st["pitch"] = 12.0

@@ -3,6 +3,7 @@ billboard library (glcompat.techniques.billboards: quads built with numpy, one v
 against the same quads drawn by a Python loop of immediate-mode calls on glcompat, and against the
 library's own calls on PyOpenGL with Mesa's compatibility profile, all in the same run; writes
 billboards.md and, with matplotlib, billboards.png."""
+import dataclasses
 from pathlib import Path
 
 import numpy as np
@@ -128,6 +129,9 @@ def measure(count, repeat):
         system, style, modelview = _setup(cgl, count)
         library_frame(cgl, system, style)
         times["library"] = _viewports(cgl, lambda: library_frame(cgl, system, style), repeat)
+        soft = dataclasses.replace(style, soft=0.3)
+        library_frame(cgl, system, soft)
+        times["soft"] = _viewports(cgl, lambda: library_frame(cgl, system, soft), repeat)
         times["simulate"] = (_best(lambda: (system.advance(system.time + 1 / 60), system.particles()), repeat),) * 2
         quads = immediate_quads(system, style, modelview)
         times["immediate"] = _viewports(cgl, lambda: immediate_frame(cgl, quads, style), max(2, repeat // 2))
@@ -152,6 +156,7 @@ def _state(g, style):
 
 
 WAYS = [("library", "glcompat, the billboard library (numpy quads, one glDrawArrays)"),
+        ("soft", "glcompat, the library with soft particles (depth copy, distance pass, fragment_color hook)"),
         ("old demos", "glcompat, today's demos' loop (a Python object per puff, numpy per quad, immediate mode)"),
         ("immediate", "glcompat, the bare immediate-mode calls from prepared lists (glColor4f, 4 x glTexCoord2f + "
                       "glVertex3f)"),
@@ -162,6 +167,8 @@ WAYS = [("library", "glcompat, the billboard library (numpy quads, one glDrawArr
 def _against(key, t, k):
     if key in ("old demos", "immediate"):
         return f"{t[key][k] / t['library'][k]:.1f}x the library's time (goal: >= 20x)"
+    if key == "soft":
+        return f"+{(t[key][k] - t['library'][k]) * 1e3:.1f} ms"
     if key == "mesa":
         return f"glcompat / Mesa = {t['library'][k] / t[key][k]:.2f} (goal: <= 1)"
     return ""

@@ -55,7 +55,7 @@ def test_bench_billboards_quick(tmp_path):
                           capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr[-2000:]
     text = (tmp_path / "billboards.md").read_text()
-    for row in ("the billboard library", "today's demos' loop", "bare immediate-mode calls", "PyOpenGL on Mesa",
+    for row in ("the billboard library", "with soft particles", "today's demos' loop", "bare immediate-mode calls", "PyOpenGL on Mesa",
                 "advancing the system"):
         assert row in text
     assert "goal: >= 20x" in text and "glcompat / Mesa = " in text and "| 1 x 1 |" in text

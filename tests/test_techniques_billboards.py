@@ -221,3 +221,15 @@ def test_a_billboard_exactly_at_the_eye_draws_nothing_and_breaks_nothing():
             images.append(ctx.read_pixels())
     assert images[0][..., :3].any()
     np.testing.assert_array_equal(images[1], images[0])
+
+
+def test_a_style_leaves_the_scene_state_as_it_found_it():
+    with glcompat.create_context(16, 16):
+        style = smoke(puff_texture(radial_puff(8)))
+        other = puff_texture(radial_puff(4))                 # bound now
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+        style.draw(_particles([(0, 0, -2)]))
+        assert int(np.ravel(gl.glGetIntegerv(gl.GL_TEXTURE_BINDING_2D))[0]) == other
+        assert int(np.ravel(gl.glGetTexEnviv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE))[0]) == gl.GL_REPLACE
+        assert not gl.glIsEnabled(gl.GL_BLEND) and not gl.glIsEnabled(gl.GL_TEXTURE_2D)
+        assert bool(np.ravel(gl.glGetBooleanv(gl.GL_DEPTH_WRITEMASK))[0])

@@ -210,13 +210,28 @@ class BillboardStyle:
     axis: tuple = (0.0, 1.0, 0.0)
     blend: tuple = ("GL_SRC_ALPHA", "GL_ONE_MINUS_SRC_ALPHA")
     depth_write: bool = False
+    soft: float = None
 
     def draw(self, system, gl=None):
         """Draw ``system`` (a ParticleSystem or Particles); returns how many billboards."""
         g = _gl(gl)
-        g.glPushAttrib(g.GL_ENABLE_BIT | g.GL_COLOR_BUFFER_BIT | g.GL_DEPTH_BUFFER_BIT | g.GL_TEXTURE_BIT)
+        if self.soft is None:
+            return self._draw(system, g)
+        import glcompat.gl
+        from .softparticles import soft_particles
+
+        if g is not glcompat.gl:
+            raise ValueError("soft particles read the depth through glcompat's render pass: draw them with glcompat.gl")
+        with soft_particles(self.soft):
+            return self._draw(system, g)
+
+    def _draw(self, system, g):
+        # GL_TEXTURE_BIT would save every unit's whole state (most of a push's cost): the binding
+        # and the environment mode this changes are put back by hand instead
+        g.glPushAttrib(g.GL_ENABLE_BIT | g.GL_COLOR_BUFFER_BIT | g.GL_DEPTH_BUFFER_BIT)
+        texture = _TextureState(g) if self.texture is not None else None
         try:
-            if self.texture is not None:
+            if texture:
                 g.glEnable(g.GL_TEXTURE_2D)
                 g.glBindTexture(g.GL_TEXTURE_2D, int(self.texture))
                 g.glTexEnvi(g.GL_TEXTURE_ENV, g.GL_TEXTURE_ENV_MODE, g.GL_MODULATE)
@@ -225,14 +240,29 @@ class BillboardStyle:
             g.glDepthMask(g.GL_TRUE if self.depth_write else g.GL_FALSE)
             return draw_billboards(system, self.color, self.mode, self.axis, sort=True, gl=g)
         finally:
+            if texture:
+                texture.restore()
             g.glPopAttrib()
 
 
-def smoke(texture, color=(0.8, 0.8, 0.82), opacity=0.8, mode="spherical", axis=(0, 1, 0)):
+class _TextureState:
+    """The 2-D texture binding and the texture environment mode of the active unit, to put back."""
+
+    def __init__(self, g):
+        self.g = g
+        self.binding = int(np.ravel(g.glGetIntegerv(g.GL_TEXTURE_BINDING_2D))[0])
+        self.mode = int(np.ravel(g.glGetTexEnviv(g.GL_TEXTURE_ENV, g.GL_TEXTURE_ENV_MODE))[0])
+
+    def restore(self):
+        self.g.glBindTexture(self.g.GL_TEXTURE_2D, self.binding)
+        self.g.glTexEnvi(self.g.GL_TEXTURE_ENV, self.g.GL_TEXTURE_ENV_MODE, self.mode)
+
+
+def smoke(texture, color=(0.8, 0.8, 0.82), opacity=0.8, mode="spherical", axis=(0, 1, 0), soft=None):
     """9.12: a luminance-alpha puff modulated by the quad's colour and alpha."""
-    return BillboardStyle(texture, tuple(color[:3]) + (float(opacity),), mode, tuple(axis))
+    return BillboardStyle(texture, tuple(color[:3]) + (float(opacity),), mode, tuple(axis), soft=soft)
 
 
-def vapor_trail(texture, opacity=0.9, mode="spherical"):
+def vapor_trail(texture, opacity=0.9, mode="spherical", soft=None):
     """9.13: an alpha-only texture modulating white billboards."""
-    return BillboardStyle(texture, (1.0, 1.0, 1.0, float(opacity)), mode)
+    return BillboardStyle(texture, (1.0, 1.0, 1.0, float(opacity)), mode, soft=soft)
