@@ -8,30 +8,42 @@ uint noise_pcg(uint v) {   // PCG's RXS-M-XS output permutation, as noise.py's _
     return (word >> 22u) ^ word;
 }
 
-int noise_wrap(int c, int period) {   // c mod period in [0, period); GLSL's % is undefined for c < 0
-    return c >= 0 ? c % period : period - 1 - (-c - 1) % period;
-}
-
+// c mod period in [0, period) for |c| < 2^24 (the cells the CPU hands over are reduced modulo the
+// period in float64 already).  GLSL's % is undefined for c < 0, and integer division is scalar code
+// on llvmpipe, so the quotient comes from a float division (exact operands, rounded: off by at most
+// one) and the remainder is corrected once.
 ivec3 noise_wrap3(ivec3 c, int period) {
-    return ivec3(noise_wrap(c.x, period), noise_wrap(c.y, period), noise_wrap(c.z, period));
+    ivec3 r = c - period * ivec3(floor(vec3(c) / float(period)));
+    r += period * ivec3(lessThan(r, ivec3(0)));
+    return r - period * ivec3(greaterThanEqual(r, ivec3(period)));
 }
 
-float lattice_value(ivec3 c, uint seed) {   // c already wrapped into [0, size)
-    uint h = noise_pcg(seed);
-    h = noise_pcg(uint(c.z) + h);
-    h = noise_pcg(uint(c.y) + h);
-    h = noise_pcg(uint(c.x) + h);
-    return float(h >> 8u) / 16777216.0;
+// c in [0, 2 period) -> [0, period): the cheap wrap of a doubled cell (integer % is scalar code on
+// llvmpipe, about ten times the cost of a compare)
+ivec3 noise_wrap_once(ivec3 c, int period) {
+    return c - period * ivec3(greaterThanEqual(c, ivec3(period)));
+}
+
+// The lattice's values at the cell's eight corners are PCG(PCG(PCG(PCG(seed) + z) + y) + x), as
+// noise.py's lattice_value; the corners share their z and y prefixes, so 1 + 2 + 4 + 8 hashes.
+float lattice_noise_wrapped(ivec3 c0, vec3 f, uint seed, int size) {   // c0 in [0, size)
+    ivec3 c1 = noise_wrap_once(c0 + 1, size);
+    uint hs = noise_pcg(seed);
+    uint hz0 = noise_pcg(uint(c0.z) + hs), hz1 = noise_pcg(uint(c1.z) + hs);
+    uint h00 = noise_pcg(uint(c0.y) + hz0), h10 = noise_pcg(uint(c1.y) + hz0);
+    uint h01 = noise_pcg(uint(c0.y) + hz1), h11 = noise_pcg(uint(c1.y) + hz1);
+    uint x0 = uint(c0.x), x1 = uint(c1.x);
+    vec4 lo = vec4(noise_pcg(x0 + h00) >> 8u, noise_pcg(x0 + h10) >> 8u, noise_pcg(x0 + h01) >> 8u,
+                   noise_pcg(x0 + h11) >> 8u) / 16777216.0;
+    vec4 hi = vec4(noise_pcg(x1 + h00) >> 8u, noise_pcg(x1 + h10) >> 8u, noise_pcg(x1 + h01) >> 8u,
+                   noise_pcg(x1 + h11) >> 8u) / 16777216.0;
+    vec4 x = mix(lo, hi, f.x);                      // (y0 z0, y1 z0, y0 z1, y1 z1)
+    vec2 y = mix(x.xz, x.yw, f.y);                  // (z0, z1)
+    return mix(y.x, y.y, f.z);
 }
 
 float lattice_noise_split(ivec3 cell, vec3 f, uint seed, int size) {
-    ivec3 c0 = noise_wrap3(cell, size);
-    ivec3 c1 = noise_wrap3(c0 + 1, size);
-    float x00 = mix(lattice_value(c0, seed), lattice_value(ivec3(c1.x, c0.y, c0.z), seed), f.x);
-    float x10 = mix(lattice_value(ivec3(c0.x, c1.y, c0.z), seed), lattice_value(ivec3(c1.x, c1.y, c0.z), seed), f.x);
-    float x01 = mix(lattice_value(ivec3(c0.x, c0.y, c1.z), seed), lattice_value(ivec3(c1.x, c0.y, c1.z), seed), f.x);
-    float x11 = mix(lattice_value(ivec3(c0.x, c1.y, c1.z), seed), lattice_value(c1, seed), f.x);
-    return mix(mix(x00, x10, f.y), mix(x01, x11, f.y), f.z);
+    return lattice_noise_wrapped(noise_wrap3(cell, size), f, seed, size);
 }
 
 float lattice_noise(vec3 p, uint seed, int size) {
@@ -86,6 +98,10 @@ float noise_of(int kind, ivec3 cell, vec3 f, uint seed, int size) {
     return kind == 1 ? perlin_noise_split(cell, f) : lattice_noise_split(cell, f, seed, size);
 }
 
+float noise_of_wrapped(int kind, ivec3 cell, vec3 f, uint seed, int size) {   // cell in [0, period)
+    return kind == 1 ? perlin_noise_split(cell, f) : lattice_noise_wrapped(cell, f, seed, size);
+}
+
 // The chapter's turbulence: sum of noise(p f_k) / 2^k over ``octaves`` octaves; f_k = 2^k as
 // intended, 2^(k(k+1)/2) as printed (the loop's cumulative pnt /= scale).  Doubling a split point
 // is exact: the fraction's integer part moves into the cell.
@@ -97,10 +113,10 @@ float turbulence_split(ivec3 cell, vec3 f, int octaves, bool printed, int kind, 
         int doublings = printed ? k : min(k, 1);
         for (int d = 0; d < doublings; ++d) {
             vec3 g = floor(2.0 * f);
-            cell = noise_wrap3(cell * 2 + ivec3(g), period);
+            cell = noise_wrap_once(cell * 2 + ivec3(g), period);
             f = 2.0 * f - g;
         }
-        total += noise_of(kind, cell, f, seed, size) * amplitude;
+        total += noise_of_wrapped(kind, cell, f, seed, size) * amplitude;
         amplitude *= 0.5;
     }
     return total;

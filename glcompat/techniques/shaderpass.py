@@ -52,10 +52,12 @@ def program(p, fragment_source, vertex_source=FULLSCREEN_VERTEX):
 
 
 def set_uniforms(prog, uniforms):
-    """Set the uniforms the compiler kept (an unused one is optimized away and not there)."""
+    """Set the uniforms the compiler kept (an unused one is optimized away and not there).  A list
+    sets an array; moderngl takes an array of one element as a plain value."""
     for name, value in uniforms.items():
         if name in prog:
-            prog[name].value = value
+            uniform = prog[name]
+            uniform.value = value[0] if isinstance(value, list) and uniform.array_length == 1 else value
 
 
 def fullscreen(p, prog):

@@ -1,0 +1,78 @@
+"""The GPU half of the volume renderer: shaders/volume.glsl through the render-pass seam.
+
+``march_gpu`` runs one ray per pixel of an offscreen float target (glcompat.techniques.shaderpass)
+and reads the (brightness, transmittance) back; ``draw_volume`` marches one ray per pixel of the
+current frame -- the rays of the current projection and modelview, stopped at the depth the
+fixed-function geometry left -- and blends the gas over what the GL layer drew ("create a buffer
+fragment"): colour = B * gas colour + T * scene.  The shadow table is computed on the GPU by the
+same shadow rays, at the voxel centres, and uploaded through glTexImage3D of the GL layer (RGBA16,
+one light a component), once per density, lights and settings.
+"""
+import weakref
+from collections import OrderedDict
+
+import numpy as np
+
+from .shaderpass import FULLSCREEN_VERTEX, evaluate, fullscreen, program, set_uniforms, shader_source
+from .solid import SolidSpace
+from .volume import MAX_STEPS, SHADOWS, clip
+
+TABLES_KEPT = 8                              # shadow tables kept per context (least recently used go)
+_TABLES = weakref.WeakKeyDictionary()        # glcompat context -> OrderedDict((density, settings) -> name)
+
+
+def defines(s):
+    return (f"#define VOL_LIGHTS {len(s.lights)}\n#define VOL_SHADOWS {SHADOWS.index(s.shadows)}\n"
+            f"#define VOL_QUADRATURE {int(s.quadrature == 'exact')}\n#define VOL_PHASE {s.phase[0]}\n"
+            f"#define VOL_MAX_STEPS {MAX_STEPS}\n")
+
+
+def uniforms(s):
+    values = {"vol_lo": s.lo, "vol_hi": s.hi, "vol_tau": s.tau, "vol_step": s.step, "vol_early_stop": s.early_stop,
+              "vol_ambient": s.ambient, "vol_g": s.phase[1]}
+    if s.lights:
+        values["vol_light_position"] = [lt.position for lt in s.lights]
+        values["vol_light_intensity"] = [lt.intensity for lt in s.lights]
+    return values
+
+
+def _parts(density, s, shadows=None):
+    """(declarations, uniforms, textures) of the marcher for this density and these settings."""
+    source, density_uniforms, textures = density.glsl()
+    textures = list(textures)
+    if (shadows or s.shadows) == "table":
+        textures.append(("vol_shadow_table", shadow_table_gpu(density, s)))
+    return defines(s) + source + shader_source("volume.glsl"), dict(density_uniforms, **uniforms(s)), textures
+
+
+def shadow_table_gpu(density, s):
+    """The glcompat texture name of the shadow table of (density, s), computed on the GPU."""
+    from glcompat import gl
+    from glcompat.context import current
+
+    tables = _TABLES.setdefault(current(), OrderedDict())
+    key = (density, s.lo, s.hi, s.tau, s.step, s.lights, s.table_size)
+    if key in tables:
+        tables.move_to_end(key)
+        return tables[key]
+    centres, _ = SolidSpace.from_array(np.zeros((1, 1, 1)), dims=3).texel_centres(s.table_size)
+    world = np.array(s.lo) + centres * (np.array(s.hi) - np.array(s.lo))
+    declarations, values, textures = _parts(density, s, shadows="none")
+    attenuation = evaluate("result = vol_shadow_rays(x.xyz);", {"x": world}, declarations=declarations,
+                           uniforms=values, textures=textures)
+    table = SolidSpace.from_array(attenuation.reshape((s.table_size,) * 3 + (4,)), dims=3, wrap="clamp")
+    tables[key] = table.to_texture(bits=16)
+    if len(tables) > TABLES_KEPT:
+        gl.glDeleteTextures([tables.popitem(last=False)[1]])
+    return tables[key]
+
+
+def march_gpu(o, d, density, s, j, far=None):
+    """(brightness, transmittance) of each ray on the GPU; the rays are clipped to the box in
+    float64 on the CPU (as the reference clips them), then marched in float32."""
+    near, end = clip(o, d, s.lo, s.hi, far)
+    declarations, values, textures = _parts(density, s)
+    out = evaluate("result.xy = vol_march(origin.xyz, direction.xyz, span.x, span.y, span.z);",
+                   {"origin": o, "direction": d, "span": np.stack([near, end, j], axis=1)},
+                   declarations=declarations, uniforms=values, textures=textures)
+    return out[:, 0], out[:, 1]

@@ -1,0 +1,153 @@
+// The ray marcher of section 9.10 (Ebert and Parent's model): the GLSL twin of
+// glcompat/techniques/volume.py's float64 reference; see that module for the model.  Needs
+// float density(vec3 p) on the unit cube before it, and the #defines VOL_LIGHTS (0..4),
+// VOL_SHADOWS (0 none, 1 rays, 2 table), VOL_QUADRATURE (0 riemann, 1 exact), VOL_PHASE (0 none,
+// 1 isotropic, 2 rayleigh, 3 Henyey-Greenstein) and VOL_MAX_STEPS.
+
+uniform vec3 vol_lo;              // the world box mapped to the unit cube
+uniform vec3 vol_hi;
+uniform float vol_tau;
+uniform float vol_step;
+uniform float vol_early_stop;
+uniform float vol_ambient;
+uniform float vol_g;
+#if VOL_LIGHTS > 0
+uniform vec4 vol_light_position[VOL_LIGHTS];   // GL's (x, y, z, w): w = 0 toward the light
+uniform float vol_light_intensity[VOL_LIGHTS];
+#endif
+#if VOL_SHADOWS == 2
+uniform sampler3D vol_shadow_table;            // the attenuation toward light k in component k
+#endif
+
+const float VOL_PI = 3.14159265358979;
+const float VOL_CHUNK = 64.0;
+
+vec3 vol_unit(vec3 x) { return (x - vol_lo) / (vol_hi - vol_lo); }
+
+float vol_density(vec3 x) { return max(density(vol_unit(x)), 0.0); }
+
+// A sum in two levels: the last VOL_CHUNK terms apart from the total (x total, y chunk, z count),
+// so that a small term is added to a large total once a chunk, not once a step: over 1e5 steps a
+// float32 running sum would drift by about 1e5 half-ulps.
+void vol_add(inout vec3 acc, float term) {
+    acc.y += term;
+    acc.z += 1.0;
+    if (acc.z >= VOL_CHUNK) { acc.x += acc.y; acc.y = 0.0; acc.z = 0.0; }
+}
+
+float vol_total(vec3 acc) { return acc.x + acc.y; }
+
+// [near, far] of the ray inside the box (faces included), near >= 0; far <= near: a miss.
+vec2 vol_clip(vec3 o, vec3 d, float far) {
+    float enter = 0.0, leave = far;
+    for (int a = 0; a < 3; ++a) {
+        if (d[a] == 0.0) {
+            if (o[a] < vol_lo[a] || o[a] > vol_hi[a]) return vec2(0.0, -1.0);
+        } else {
+            float t0 = (vol_lo[a] - o[a]) / d[a], t1 = (vol_hi[a] - o[a]) / d[a];
+            enter = max(enter, min(t0, t1));
+            leave = min(leave, max(t0, t1));
+        }
+    }
+    return vec2(enter, leave);
+}
+
+int vol_segments(vec2 span) {
+    return span.y > span.x ? min(int(ceil((span.y - span.x) / vol_step)), VOL_MAX_STEPS) : 0;
+}
+
+// sum rho l from x along dir up to reach inside the box, midpoint samples (the shadow rays)
+float vol_optical_depth(vec3 x, vec3 dir, float reach) {
+    vec2 span = vol_clip(x, dir, reach);
+    int n = vol_segments(span);
+    vec3 acc = vec3(0.0);
+    for (int i = 0; i < n; ++i) {
+        float start = span.x + float(i) * vol_step;
+        float len = clamp(span.y - start, 0.0, vol_step);
+        vol_add(acc, vol_density(x + (start + 0.5 * len) * dir) * len);
+    }
+    return vol_total(acc);
+}
+
+// (1 - exp(-x)) / x without the cancellation of 1 - exp(-x) near 0 (float32 has no expm1)
+float vol_one_minus_exp_over(float x) {
+    return x < 1e-3 ? 1.0 - x * (0.5 - x / 6.0) : (1.0 - exp(-x)) / x;
+}
+
+float vol_phase_value(float c) {
+#if VOL_PHASE == 1
+    return 1.0 / (4.0 * VOL_PI);
+#elif VOL_PHASE == 2
+    return 3.0 / (16.0 * VOL_PI) * (1.0 + c * c);
+#elif VOL_PHASE == 3
+    return (1.0 - vol_g * vol_g) / (4.0 * VOL_PI * pow(1.0 + vol_g * vol_g - 2.0 * vol_g * c, 1.5));
+#else
+    return 1.0;
+#endif
+}
+
+#if VOL_LIGHTS > 0
+vec3 vol_toward(int k, vec3 x) {
+    vec4 p = vol_light_position[k];
+    vec3 v = p.w == 0.0 ? p.xyz : p.xyz / p.w - x;
+    float n = length(v);
+    return n > 0.0 ? v / n : vec3(0.0);
+}
+
+float vol_reach(int k, vec3 x) {
+    vec4 p = vol_light_position[k];
+    return p.w == 0.0 ? 3.0e38 : length(p.xyz / p.w - x);
+}
+
+// the attenuation toward each light by shadow rays (what the shadow table holds)
+vec4 vol_shadow_rays(vec3 x) {
+    vec4 attenuation = vec4(1.0);
+    for (int k = 0; k < VOL_LIGHTS; ++k)
+        attenuation[k] = exp(-vol_tau * vol_optical_depth(x, vol_toward(k, x), vol_reach(k, x)));
+    return attenuation;
+}
+#endif
+
+float vol_illumination(vec3 x, vec3 d) {
+    float total = vol_ambient;
+#if VOL_LIGHTS > 0
+#if VOL_SHADOWS == 2
+    vec4 shadow = texture(vol_shadow_table, vol_unit(x));
+#endif
+    for (int k = 0; k < VOL_LIGHTS; ++k) {
+        vec3 l = vol_toward(k, x);
+        float received = vol_light_intensity[k] * vol_phase_value(dot(l, d));
+#if VOL_SHADOWS == 1
+        received *= exp(-vol_tau * vol_optical_depth(x, l, vol_reach(k, x)));
+#elif VOL_SHADOWS == 2
+        received *= shadow[k];
+#endif
+        total += received;
+    }
+#endif
+    return total;
+}
+
+// (brightness, transmittance) along o + u d, u in [near, far], sample offset j in [0, 1)
+vec2 vol_march(vec3 o, vec3 d, float near, float far, float j) {
+    int n = vol_segments(vec2(near, far));
+    vec3 depth = vec3(0.0), bright = vec3(0.0);
+    float t = 1.0;
+    for (int i = 0; i < n; ++i) {
+        float start = near + float(i) * vol_step;      // u0 + i du, never u += du
+        float len = clamp(far - start, 0.0, vol_step); // the last step clamped to the box
+        vec3 x = o + (start + j * len) * d;
+        float rho = vol_density(x);
+        if (rho > 0.0) {
+            float w = rho * len;
+#if VOL_QUADRATURE == 1
+            w *= vol_one_minus_exp_over(vol_tau * rho * len);
+#endif
+            vol_add(bright, t * vol_illumination(x, d) * w);
+            vol_add(depth, rho * len);
+            t = exp(-vol_tau * vol_total(depth));
+        }
+        if (t < vol_early_stop) break;
+    }
+    return vec2(vol_total(bright), t);
+}
