@@ -186,17 +186,52 @@ def table(count, t):
     return "\n".join(lines)
 
 
+def against_volume(quick):
+    """The chapter's trade-off: the same gas ray marched and as puffs (glcompat.techniques.puffcloud)."""
+    import glcompat
+    from .techniques import puffcloud
+
+    size, cells, steps = ((48, 48), (6, 12), (0.2, 0.05)) if quick else ((128, 128), (8, 12, 16, 24, 32),
+                                                                       (0.5, 0.2, 0.1, 0.05, 0.02))
+    with glcompat.create_context(*size):
+        rows = puffcloud.study(size=size, cells=cells, steps=steps, repeat=2 if quick else 3)
+    text = (f"A SphericalGas (tau 4) at {size[0]} x {size[1]}, ray marched (shaders/volume.glsl) and as tent-shaped "
+            "billboard puffs on a grid, against the marcher at step 0.004; differences in 8-bit levels of the "
+            "grey image (white gas over 0.2 grey):\n\n" + puffcloud.table(rows))
+    return rows, text
+
+
 def run(out, quick=False):
     count, repeat = (2_000, 3) if quick else (10_000, 15)   # the best of many: the machine is shared
     times = measure(count, repeat)
-    text = table(count, times)
+    rows, volume_text = against_volume(quick)
+    text = table(count, times) + "\n\n" + volume_text
     print(text)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     (out / "billboards.md").write_text(text + "\n")
-    if plot(times, out / "billboards.png", count):
-        print(f"wrote {out / 'billboards.md'} and {out / 'billboards.png'}")
-    return times
+    if plot(times, out / "billboards.png", count) and plot_volume(rows, out / "billboards_volume.png"):
+        print(f"wrote {out / 'billboards.md'}, {out / 'billboards.png'} and {out / 'billboards_volume.png'}")
+    return times, rows
+
+
+def plot_volume(rows, path):
+    """Time per frame against the mean difference, the marcher's steps and the puffs' grids."""
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for method, marker in (("volume", "o"), ("billboards", "s")):
+        chosen = [r for r in rows if r["method"] == method]
+        ax.plot([r["seconds"] * 1e3 for r in chosen], [r["mean"] for r in chosen], marker=marker, label=method)
+        for r in chosen:
+            ax.annotate(r["setting"], (r["seconds"] * 1e3, r["mean"]), fontsize=7)
+    ax.set_xscale("log")
+    ax.set_xlabel("ms per frame")
+    ax.set_ylabel("mean difference from the fine volume (8-bit levels)")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    return True
 
 
 def plot(times, path, count):

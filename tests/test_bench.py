@@ -59,3 +59,6 @@ def test_bench_billboards_quick(tmp_path):
                 "advancing the system"):
         assert row in text
     assert "goal: >= 20x" in text and "glcompat / Mesa = " in text and "| 1 x 1 |" in text
+    for row in ("| volume | step 0.2 |", "| volume | step 0.05 |", "| billboards | 6^3 grid |", "| billboards | 12^3 grid |"):
+        assert row in text
+    assert (tmp_path / "billboards_volume.png").exists()

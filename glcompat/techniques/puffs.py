@@ -91,3 +91,18 @@ def gas_puff(gas=None, size=48, depth=None, extinction=6.0, ambient=0.45, alpha_
     if alpha_only:
         return a[..., None]
     return np.stack([np.round(np.clip(luminance, 0, 1) * 255).astype(np.uint8), a], axis=-1)
+
+
+def tent_puff(size=65):
+    """Alpha (size, size, 1) uint8, a tent (1 - |x|)(1 - |y|) on [-1, 1]^2 as GL_LINEAR samples it:
+    billboards of edge 2h at the points of a grid of spacing h then sum to about 1 everywhere
+    between them (a partition of unity), so a cloud of them interpolates a density across the view
+    (see puffcloud).  The texel centres lie at x = (k + 1/2) / size * 2 - 1; each holds
+    1 - |x| size / (size - 1), so that the outermost texels are 0 (the clamped border adds nothing)
+    and, for an odd size, the middle one is 1 (the peak is exact; halfway between two centres the
+    tents sum to 1 - 1 / (2 (size - 1)))."""
+    if not isinstance(size, (int, np.integer)) or size < 3:
+        raise ValueError(f"tent_puff: size an int >= 3, got {size!r}")
+    x = (np.arange(size) + 0.5) / size * 2 - 1
+    tent = np.clip(1 - np.abs(x) * size / (size - 1), 0.0, 1.0)
+    return np.round(np.outer(tent, tent) * 255).astype(np.uint8)[..., None]
