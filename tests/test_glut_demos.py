@@ -278,6 +278,15 @@ def test_vapor_demo_trails_are_white_and_fade_into_the_sky():
     assert demo.stats["programs_compiled"] <= 6
 
 
+def test_billboards_volume_demo_puffs_come_closer_to_the_volume_on_a_finer_grid():
+    demo = _demo("billboards_volume")
+    img = demo.render((288, 96), frames=1).astype(int)
+    volume, coarse, fine = img[:, :96, 0], img[:, 96:192, 0], img[:, 192:, 0]
+    assert volume.max() > 200 and volume.min() < 60              # a gas, and the background around it
+    assert np.abs(fine - volume).mean() < np.abs(coarse - volume).mean()
+    assert np.abs(fine - volume).mean() < 5
+
+
 def test_gallery(tmp_path):
     proc = _run_cli("gallery", "--out", str(tmp_path), "--frames", "5", "--size", "240x160", timeout=300)
     assert proc.returncode == 0, proc.stderr[-3000:]
