@@ -96,17 +96,23 @@ def test_puff_images_from_files(tmp_path):
             puff_texture(np.zeros((4, 4, 3), np.uint8))
 
 
-def test_gas_puff_is_the_emission_absorption_sum_of_its_gas():
-    """A uniform gas rho0: every ray's opacity is 1 - exp(-k rho0) (the sum of equal terms), and a
-    row's luminance is the light reaching it, ambient + (1 - ambient) exp(-k rho0 * (rows above) / n),
-    the same for every sample of the ray; both exact up to the 8-bit rounding (half a level)."""
+@pytest.mark.parametrize("backend", ["numpy", "gpu"])
+def test_gas_puff_is_the_volume_integral_of_its_gas(backend):
+    """A uniform medium rho0 filling the cube: every ray's opacity is 1 - exp(-k rho0) and a row's
+    luminance the light reaching it, ambient + (1 - ambient) exp(-k rho0 (1 - y)) at the row's
+    height y, the same at every sample of the ray.  1/255: the 8-bit rounding (half a level) and
+    the GPU's float32."""
+    from glcompat.techniques.solid import SolidSpace
+
     rho0, k, ambient, n = 0.3, 4.0, 0.4, 12
-    image = gas_puff(lambda p: np.full(len(p), rho0), size=n, depth=7, extinction=k, ambient=ambient)
-    np.testing.assert_allclose(image[..., 1] / 255, 1 - np.exp(-k * rho0), atol=0.5 / 255)
-    rows_above = n - 1 - np.arange(n)
-    light = ambient + (1 - ambient) * np.exp(-k * rho0 * rows_above / n)
-    np.testing.assert_allclose(image[..., 0] / 255, np.repeat(light[:, None], n, axis=1), atol=0.5 / 255)
-    puff = gas_puff(size=16)                          # the default SphericalGas: nothing at the corners
+    uniform = SolidSpace.from_array(np.full((2, 2, 2), rho0), dims=3)
+    with glcompat.create_context(8, 8):
+        image = gas_puff(uniform, size=n, depth=7, extinction=k, ambient=ambient, backend=backend)
+        puff = gas_puff(size=16, backend=backend)           # the default SphericalGas: nothing at the corners
+    np.testing.assert_allclose(image[..., 1] / 255, 1 - np.exp(-k * rho0), atol=1 / 255)
+    height = (np.arange(n) + 0.5) / n
+    light = ambient + (1 - ambient) * np.exp(-k * rho0 * (1 - height))
+    np.testing.assert_allclose(image[..., 0] / 255, np.repeat(light[:, None], n, axis=1), atol=1 / 255)
     assert puff[0, 0, 1] == 0 and puff[8, 8, 1] > 100
     with pytest.raises(ValueError, match="size an int >= 2"):
         gas_puff(size=1)

@@ -60,14 +60,17 @@ def puff_texture(image, gl=None):
     return int(name)
 
 
-def gas_puff(gas=None, size=48, depth=None, extinction=6.0, ambient=0.45, alpha_only=False):
+def gas_puff(gas=None, size=48, depth=None, extinction=6.0, ambient=0.45, alpha_only=False, backend="gpu"):
     """A puff rendered from a gas of the unit cube (default: glcompat.techniques.gas.SphericalGas)
-    looking down -z, in float64: the chapter's emission-absorption sum along each pixel's ray of
-    ``depth`` samples (default ``size``), with opacity 1 - exp(-extinction * sum rho dz) and each
-    sample lit by a light straight above, attenuated by the gas between (self-shadowing), plus
-    ``ambient``.  Returns (size, size, 2) uint8 luminance-alpha (rows bottom first), or the alpha
-    alone."""
+    by the volume renderer (glcompat.techniques.volume.march), looking down -z through the cube:
+    ``depth`` samples a ray (default ``size``), the exact quadrature (a sample's opacity
+    1 - exp(-extinction rho dz)), each sample lit by ``ambient`` plus a light straight above
+    attenuated by the gas between (shadow rays: self-shadowing).  The alpha is 1 - T and the
+    luminance the light the gas sends, over its alpha.  Returns (size, size, 2) uint8
+    luminance-alpha (rows bottom first), or the alpha alone; ``backend`` "gpu" (the current
+    context) or "numpy" (the float64 reference)."""
     from .gas import SphericalGas
+    from .volume import Light, march
 
     gas = SphericalGas() if gas is None else gas
     depth = size if depth is None else depth
@@ -75,19 +78,18 @@ def gas_puff(gas=None, size=48, depth=None, extinction=6.0, ambient=0.45, alpha_
         raise ValueError(f"gas_puff: size an int >= 2 and depth an int >= 1, got {size!r} and {depth!r}")
     if not (extinction > 0 and 0 <= ambient <= 1):
         raise ValueError(f"gas_puff: extinction > 0 and ambient in [0, 1], got {extinction!r} and {ambient!r}")
-    across, along = (np.arange(size) + 0.5) / size, (np.arange(depth) + 0.5) / depth
-    z, y, x = np.meshgrid(along[::-1], across, across, indexing="ij")       # front (z = 1) first
-    rho = np.asarray(gas(np.stack([x.ravel(), y.ravel(), z.ravel()], axis=1)), np.float64)
-    rho = extinction * np.clip(rho, 0.0, None).reshape(depth, size, size)
-    dz, dy = 1.0 / depth, 1.0 / size
-    above = np.cumsum(rho[:, ::-1], axis=1)[:, ::-1] - rho               # the gas above each sample (rows: y)
-    light = ambient + (1 - ambient) * np.exp(-above * dy)
-    absorbed = 1 - np.exp(-rho * dz)                                      # each sample's opacity
-    in_front = np.exp(-(np.cumsum(rho, axis=0) - rho) * dz)              # transmittance from the eye to it
-    alpha = 1 - np.exp(-rho.sum(axis=0) * dz)
-    color = np.sum(in_front * absorbed * light, axis=0)                  # premultiplied by alpha
-    luminance = np.divide(color, alpha, out=np.ones_like(alpha), where=alpha > 1e-12)
-    a = np.round(alpha * 255).astype(np.uint8)
+    across = (np.arange(size) + 0.5) / size
+    y, x = np.meshgrid(across, across, indexing="ij")                 # rows bottom first
+    origins = np.stack([x.ravel(), y.ravel(), np.full(x.size, 2.0)], axis=1)
+    directions = np.broadcast_to((0.0, 0.0, -1.0), origins.shape)
+    brightness, transmittance = march(origins, directions, gas, bounds=((0, 0, 0), (1, 1, 1)), tau=extinction,
+                                      step=1.0 / depth, lights=[Light((0, 1, 0, 0), 1.0 - ambient)], ambient=ambient,
+                                      shadows="rays", quadrature="exact", early_stop=0.0, backend=backend)
+    alpha = (1.0 - transmittance).reshape(size, size)
+    # extinction * B is the light sent, premultiplied by the alpha
+    luminance = np.divide(extinction * brightness.reshape(size, size), alpha, out=np.ones_like(alpha),
+                          where=alpha > 1e-9)
+    a = np.round(np.clip(alpha, 0, 1) * 255).astype(np.uint8)
     if alpha_only:
         return a[..., None]
     return np.stack([np.round(np.clip(luminance, 0, 1) * 255).astype(np.uint8), a], axis=-1)
