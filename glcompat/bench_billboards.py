@@ -67,10 +67,10 @@ def immediate_frame(g, quads, style):
 
 
 def immediate_quads(system, style, modelview):
-    from .techniques.billboards import _subset, back_to_front, billboard_corners
+    from .techniques.billboards import back_to_front, billboard_corners
 
     particles = system.particles()
-    particles = _subset(particles, back_to_front(particles.position, modelview))
+    particles = particles.take(back_to_front(particles.position, modelview))
     corners = billboard_corners(particles, modelview, style.mode, style.axis).tolist()
     colors = [tuple(style.color[:3]) + (style.color[3] * a,) for a in particles.opacity.tolist()]
     return list(zip(colors, corners))

@@ -13,7 +13,6 @@ from glcompat.techniques.billboards import (billboard_axes, billboard_corners, b
                                             smoke, vapor_trail)
 from glcompat.techniques.puffs import gas_puff, load_puff, puff_texture, radial_puff
 from glcompat.techniques.particles import Keyframes, ParticleSystem, Particles, over_life
-from conftest import BAR
 
 
 def _particles(positions, size=1.0, angle=0.0, opacity=1.0):

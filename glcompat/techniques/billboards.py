@@ -11,12 +11,11 @@ The quads are built in float64 from the current modelview: ``"spherical"`` billb
 point; ``"cylindrical"`` ones turn about an axis (upright, like a column of smoke seen from a
 plane) to face it as nearly as that allows.  Sorted back to front when blending is on.
 """
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
-from .particles import ParticleSystem, Particles, _finite
+from .particles import ParticleSystem, Particles, finite
 
 MODES = ("spherical", "cylindrical")
 CORNERS = np.array([(-1, -1), (1, -1), (1, 1), (-1, 1)], np.float64)   # in (right, up), counter-clockwise
@@ -40,7 +39,7 @@ def _unit(v, what):
 def camera(modelview):
     """(eye position, right, up, back) in the modelview's object space (the world): the inverse
     modelview's translation and its unit x, y and z axes."""
-    inverse = np.linalg.inv(_finite(modelview, "the modelview"))
+    inverse = np.linalg.inv(finite(modelview, "the modelview"))
     axes = _unit(inverse[:3, :3].T, "the modelview's inverse")
     return inverse[:3, 3], axes[0], axes[1], axes[2]
 
@@ -83,7 +82,7 @@ def billboard_axes(positions, modelview, mode="spherical", axis=(0, 1, 0)):
     below the eye takes the camera's right.  cylindrical: up is ``axis``; the quad turns about it
     towards the eye; with the eye on the axis's line it takes the camera's right."""
     eye, right_cam, up_cam, back_cam = camera(modelview)
-    positions = _finite(positions, "billboard positions").reshape(-1, 3)
+    positions = finite(positions, "billboard positions").reshape(-1, 3)
     to_eye = eye - positions
     if mode == "spherical":
         normal = _normalize_or(to_eye, back_cam)
@@ -101,7 +100,7 @@ def billboard_axes(positions, modelview, mode="spherical", axis=(0, 1, 0)):
 
 
 def _vector3(v):
-    a = _finite(v, "axis")
+    a = finite(v, "axis")
     if a.shape != (3,):
         raise ValueError(f"axis must be 3 numbers, got shape {a.shape}")
     return a
@@ -135,12 +134,12 @@ def back_to_front(positions, modelview):
 def vertex_arrays(particles, modelview, color=(1, 1, 1, 1), mode="spherical", axis=(0, 1, 0), sort=False):
     """float32 (vertices (6N, 3), texture coordinates (6N, 2), colours (6N, 4)) of the particles'
     quads as triangles; each colour is ``color`` with its alpha times the particle's opacity."""
-    rgba = _finite(color, "color").ravel()
+    rgba = finite(color, "color").ravel()
     if rgba.shape not in ((3,), (4,)):
         raise ValueError(f"color must be RGB or RGBA, got {rgba.tolist()}")
     rgba = np.append(rgba, 1.0)[:4]
     if sort and len(particles):
-        particles = _subset(particles, back_to_front(particles.position, modelview))
+        particles = particles.take(back_to_front(particles.position, modelview))
     n = len(particles)
     vertices = _quad_points(particles, modelview, mode, axis, CORNERS[TRIANGLES], np.float32).reshape(-1, 3)
     texcoords = np.tile(TEXCOORDS[TRIANGLES].astype(np.float32), (n, 1))
@@ -148,10 +147,6 @@ def vertex_arrays(particles, modelview, color=(1, 1, 1, 1), mode="spherical", ax
     colors[:, :, :3] = rgba[:3]
     colors[:, :, 3] = (rgba[3] * particles.opacity)[:, None]
     return vertices, texcoords, colors.reshape(-1, 4)
-
-
-def _subset(particles, index):
-    return Particles(*(getattr(particles, f)[index] for f in Particles.__dataclass_fields__))
 
 
 def _active(system):

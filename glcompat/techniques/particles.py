@@ -25,7 +25,8 @@ import numpy as np
 RANDOM_COLUMNS = 6   # per particle: 3 for the velocity spread, 1 angle, 1 spin, 1 lifetime jitter
 
 
-def _finite(values, what):
+def finite(values, what):
+    """``values`` as a float64 array; a ValueError naming ``what`` if any is NaN or infinite."""
     a = np.asarray(values, np.float64)
     if not np.all(np.isfinite(a)):
         raise ValueError(f"{what} must be finite, got {a.tolist() if a.size <= 12 else 'NaN or infinite values'}")
@@ -33,7 +34,7 @@ def _finite(values, what):
 
 
 def _vector(values, what):
-    a = _finite(values, what)
+    a = finite(values, what)
     if a.shape != (3,):
         raise ValueError(f"{what} must be 3 numbers (x, y, z), got shape {a.shape}")
     return a
@@ -45,8 +46,8 @@ class Keyframes:
     are numbers (size, opacity, angle) or 3-vectors (a drift)."""
 
     def __init__(self, times, values, over_life=False):
-        self.times = _finite(times, "Keyframes times").ravel()
-        self.values = _finite(values, "Keyframes values")
+        self.times = finite(times, "Keyframes times").ravel()
+        self.values = finite(values, "Keyframes values")
         if len(self.times) < 1 or np.any(np.diff(self.times) < 0):
             raise ValueError(f"Keyframes times must be one or more, increasing; got {self.times.tolist()}")
         if self.values.shape[:1] != self.times.shape or self.values.ndim > 2:
@@ -80,7 +81,7 @@ def _time_function(value, what):
     """A constant, Keyframes or callable as a callable; constants are checked here."""
     if callable(value):
         return value
-    constant = _finite(value, what)
+    constant = finite(value, what)
     return lambda t: np.broadcast_to(constant, np.shape(t) + constant.shape)
 
 
@@ -97,6 +98,10 @@ class Particles:
 
     def __len__(self):
         return len(self.age)
+
+    def take(self, index):
+        """The particles at ``index`` (an index array or a boolean mask), in that order."""
+        return Particles(*(getattr(self, f)[index] for f in self.__dataclass_fields__))
 
 
 def unit_ball(u):
@@ -136,8 +141,9 @@ class ParticleSystem:
     ``drag`` (1/s) and ``acceleration`` (m/s^2, e.g. buoyancy) move every particle; the time
     functions ``size``, ``opacity``, ``angle`` (added to a random initial angle when
     ``random_angle``) and ``drift`` (an offset added to the position) are constants, Keyframes or
-    callables of age (``over_life`` for the fraction of life).  When the buffer is full a new
-    particle replaces the oldest and ``overflowed`` counts it."""
+    callables of age (``over_life`` for the fraction of life); each particle turns at a random rate
+    in [-spin, spin] rad/s.  ``seed`` seeds the random parts.  When the buffer is full a new
+    particle replaces the oldest and ``overflowed`` counts it (if that one was still alive)."""
 
     def __init__(self, capacity, lifetime, *, lifetime_jitter=0.0, wind=(0, 0, 0), drag=0.0,
                  acceleration=(0, 0, 0), size=1.0, opacity=1.0, angle=0.0, drift=None, spin=0.0,
@@ -145,12 +151,12 @@ class ParticleSystem:
         if not isinstance(capacity, (int, np.integer)) or capacity < 1:
             raise ValueError(f"capacity must be a positive int, got {capacity!r}")
         self.capacity = int(capacity)
-        self.lifetime = float(_finite(lifetime, "lifetime"))
-        self.lifetime_jitter = float(_finite(lifetime_jitter, "lifetime_jitter"))
+        self.lifetime = float(finite(lifetime, "lifetime"))
+        self.lifetime_jitter = float(finite(lifetime_jitter, "lifetime_jitter"))
         if self.lifetime < 0 or not 0 <= self.lifetime_jitter <= 1:
             raise ValueError(f"lifetime must be >= 0 and lifetime_jitter in [0, 1], "
                              f"got {lifetime!r} and {lifetime_jitter!r}")
-        self.spin = float(_finite(spin, "spin"))
+        self.spin = float(finite(spin, "spin"))
         self.random_angle = bool(random_angle)
         self.size, self.opacity, self.angle, self.drift = size, opacity, angle, drift
         self.rng = np.random.default_rng(seed)
@@ -164,7 +170,7 @@ class ParticleSystem:
         self._spin = np.zeros(n)
         self._alive = np.zeros(n, bool)
         self._head = 0                     # the slot the next particle goes to: the oldest one
-        self._wind, self._drag, self._acceleration = _vector(wind, "wind"), 0.0, _vector(acceleration, "acceleration")
+        self._wind, self._acceleration = _vector(wind, "wind"), _vector(acceleration, "acceleration")
         self._drag = self._checked_drag(drag)
         self.time = 0.0
         self.emitted = 0
@@ -182,7 +188,7 @@ class ParticleSystem:
 
     @staticmethod
     def _checked_drag(drag):
-        drag = float(_finite(drag, "drag"))
+        drag = float(finite(drag, "drag"))
         if drag < 0:
             raise ValueError(f"drag must be >= 0 (1/s), got {drag}")
         return drag
@@ -237,7 +243,7 @@ class ParticleSystem:
     def advance(self, time):
         """Run the system to ``time`` (seconds, not before the current time): each emitter's
         particles born since, then the deaths."""
-        time = float(_finite(time, "time"))
+        time = float(finite(time, "time"))
         if time < self.time:
             raise ValueError(f"advance: time runs forward; the system is at {self.time}, got {time}")
         if self.emitters:
@@ -259,19 +265,19 @@ class ParticleSystem:
 
     def step(self, dt):
         """``advance(time + dt)``."""
-        self.advance(self.time + float(_finite(dt, "dt")))
+        self.advance(self.time + float(finite(dt, "dt")))
 
     def spawn(self, births, positions, velocities, spread=0.0):
         """Particles born at ``births`` (N,) seconds at ``positions`` (N, 3) with ``velocities``
         (N, 3) plus a random vector uniform in a ball of radius ``spread`` (a number or (N,)); each takes a slot of the
         ring, the oldest first (counted in ``overflowed`` when that one is still alive then)."""
-        births = _finite(births, "birth times").ravel()
-        positions = _finite(positions, "particle positions").reshape(-1, 3)
-        velocities = _finite(velocities, "particle velocities").reshape(-1, 3)
+        births = finite(births, "birth times").ravel()
+        positions = finite(positions, "particle positions").reshape(-1, 3)
+        velocities = finite(velocities, "particle velocities").reshape(-1, 3)
         if not len(births) == len(positions) == len(velocities):
             raise ValueError(f"spawn: {len(births)} birth times, {len(positions)} positions, "
                              f"{len(velocities)} velocities")
-        spread = np.broadcast_to(_finite(spread, "spread"), births.shape)
+        spread = np.broadcast_to(finite(spread, "spread"), births.shape)
         for k in range(0, len(births), self.capacity):   # a batch overwrites each slot once
             part = slice(k, k + self.capacity)
             self._fill(births[part], positions[part], velocities[part], spread[part])
@@ -317,7 +323,7 @@ class ParticleSystem:
         opacity = self._evaluate(self.opacity, age, fraction, "opacity")
         if np.any(size < 0):
             raise ValueError(f"size(age) must be >= 0, got {size.min()}")
-        return Particles(_finite(position, "particle positions"), size, np.clip(opacity, 0.0, 1.0), angle, age, life)
+        return Particles(finite(position, "particle positions"), size, np.clip(opacity, 0.0, 1.0), angle, age, life)
 
     @staticmethod
     def _evaluate(function, age, fraction, what, shape=None):
@@ -329,7 +335,7 @@ class ParticleSystem:
         except ValueError:
             raise ValueError(f"{what}(t) must give an array of shape {shape} (or one broadcast to it) "
                              f"for {len(age)} particles, got shape {value.shape}") from None
-        return _finite(value, f"{what}(t)")
+        return finite(value, f"{what}(t)")
 
     def __repr__(self):
         return (f"<ParticleSystem {len(self)}/{self.capacity} live at t={self.time:g} s, emitted {self.emitted}, "
@@ -349,14 +355,14 @@ class Emitter:
             raise ValueError(f"an emitter takes a rate (per second) or a spacing (metres), exactly one; "
                              f"got rate={rate!r}, spacing={spacing!r}")
         self.path = path_function(path)
-        self.rate = None if rate is None else float(_finite(rate, "rate"))
-        self.spacing = None if spacing is None else float(_finite(spacing, "spacing"))
+        self.rate = None if rate is None else float(finite(rate, "rate"))
+        self.spacing = None if spacing is None else float(finite(spacing, "spacing"))
         if (self.rate is not None and self.rate <= 0) or (self.spacing is not None and self.spacing <= 0):
             raise ValueError(f"rate and spacing must be > 0, got rate={rate!r}, spacing={spacing!r}")
         self.velocity = _vector(velocity, "velocity")
-        self.spread = float(_finite(spread, "spread"))
-        self.start = float(_finite(start, "start"))
-        self.resolution = float(_finite(resolution, "resolution"))
+        self.spread = float(finite(spread, "spread"))
+        self.start = float(finite(start, "start"))
+        self.resolution = float(finite(resolution, "resolution"))
         if self.spread < 0 or self.resolution <= 0:
             raise ValueError(f"spread must be >= 0 and resolution > 0, got {spread!r} and {resolution!r}")
         self._next = 0                    # the index k of the next birth
@@ -405,7 +411,7 @@ def path_function(path):
             return np.array(points).reshape(-1, 3)
         return along
     if isinstance(path, tuple) and len(path) == 2:
-        times, points = _finite(path[0], "path times").ravel(), _finite(path[1], "path points")
+        times, points = finite(path[0], "path times").ravel(), finite(path[1], "path points")
         if points.shape != (len(times), 3) or len(times) == 0 or np.any(np.diff(times) <= 0):
             raise ValueError(f"sampled path: increasing times (N,) and points (N, 3), got {times.shape} and "
                              f"{points.shape}")
