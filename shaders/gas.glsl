@@ -1,5 +1,5 @@
-// Gases (section 9.11): the GLSL twins of glcompat/techniques/gas.py; needs noise.glsl and its
-// uniforms (noise_kind, noise_seed, noise_size, noise_octaves, noise_printed) before it.
+// Gases (section 9.11): the GLSL twins of glcompat/techniques/gas.py; needs noise.glsl, its
+// uniforms and the generated turbulence_octaves (noise.py's turbulence_glsl) before it.
 
 uniform float gas_max_density;    // the chapter's parms[1]
 uniform float gas_exponent;       // parms[2]
@@ -15,8 +15,7 @@ uniform float gas_spread;
 float gas_basic(vec3 p) {         // (turbulence * parms[1]) ^ parms[2]; no gas where the base is <= 0
     vec3 q = p * gas_frequency + gas_offset_frac;
     vec3 c = floor(q);
-    float turb = turbulence_split(ivec3(c) + gas_offset_cell, q - c, noise_octaves, noise_printed,
-                                  noise_kind, noise_seed, noise_size);
+    float turb = turbulence_octaves(ivec3(c) + gas_offset_cell, q - c);
     float base = turb * gas_max_density;
     return base > 0.0 ? pow(base, gas_exponent) : 0.0;
 }

@@ -42,13 +42,10 @@ float lattice_noise_wrapped(ivec3 c0, vec3 f, uint seed, int size) {   // c0 in 
     return mix(y.x, y.y, f.z);
 }
 
-float lattice_noise_split(ivec3 cell, vec3 f, uint seed, int size) {
-    return lattice_noise_wrapped(noise_wrap3(cell, size), f, seed, size);
-}
-
+// For shaders of one's own: the noises at a point of modest size (float32 keeps its fraction).
 float lattice_noise(vec3 p, uint seed, int size) {
     vec3 c = floor(p);
-    return lattice_noise_split(ivec3(c), p - c, seed, size);
+    return lattice_noise_wrapped(noise_wrap3(ivec3(c), size), p - c, seed, size);
 }
 
 const int PERLIN_PERMUTATION[256] = int[256](
@@ -93,36 +90,6 @@ float perlin_noise(vec3 p) {
     return perlin_noise_split(ivec3(c), p - c);
 }
 
-// kind 0: lattice noise of (seed, size); kind 1: Perlin's improved noise.
-float noise_of(int kind, ivec3 cell, vec3 f, uint seed, int size) {
-    return kind == 1 ? perlin_noise_split(cell, f) : lattice_noise_split(cell, f, seed, size);
-}
-
-float noise_of_wrapped(int kind, ivec3 cell, vec3 f, uint seed, int size) {   // cell in [0, period)
-    return kind == 1 ? perlin_noise_split(cell, f) : lattice_noise_wrapped(cell, f, seed, size);
-}
-
-// The chapter's turbulence: sum of noise(p f_k) / 2^k over ``octaves`` octaves; f_k = 2^k as
-// intended, 2^(k(k+1)/2) as printed (the loop's cumulative pnt /= scale).  Doubling a split point
-// is exact: the fraction's integer part moves into the cell.
-float turbulence_split(ivec3 cell, vec3 f, int octaves, bool printed, int kind, uint seed, int size) {
-    int period = kind == 1 ? 256 : size;
-    cell = noise_wrap3(cell, period);
-    float total = 0.0, amplitude = 1.0;
-    for (int k = 0; k < octaves; ++k) {
-        int doublings = printed ? k : min(k, 1);
-        for (int d = 0; d < doublings; ++d) {
-            vec3 g = floor(2.0 * f);
-            cell = noise_wrap_once(cell * 2 + ivec3(g), period);
-            f = 2.0 * f - g;
-        }
-        total += noise_of_wrapped(kind, cell, f, seed, size) * amplitude;
-        amplitude *= 0.5;
-    }
-    return total;
-}
-
-float turbulence(vec3 p, int octaves, bool printed, int kind, uint seed, int size) {
-    vec3 c = floor(p);
-    return turbulence_split(ivec3(c), p - c, octaves, printed, kind, seed, size);
-}
+// The chapter's turbulence and the choice of noise are generated (noise.py's turbulence_glsl and
+// noise_glsl): without a loop, since llvmpipe ends a fragment program after 65535 loop iterations in
+// all and a ray marcher samples turbulence thousands of times; and for one noise, not both.

@@ -20,22 +20,17 @@ uniform sampler3D vol_shadow_table;            // the attenuation toward light k
 #endif
 
 const float VOL_PI = 3.14159265358979;
-const float VOL_CHUNK = 64.0;
 
 vec3 vol_unit(vec3 x) { return (x - vol_lo) / (vol_hi - vol_lo); }
 
 float vol_density(vec3 x) { return max(density(vol_unit(x)), 0.0); }
 
-// A sum in two levels: the last VOL_CHUNK terms apart from the total (x total, y chunk, z count),
-// so that a small term is added to a large total once a chunk, not once a step: over 1e5 steps a
-// float32 running sum would drift by about 1e5 half-ulps.
-void vol_add(inout vec3 acc, float term) {
-    acc.y += term;
-    acc.z += 1.0;
-    if (acc.z >= VOL_CHUNK) { acc.x += acc.y; acc.y = 0.0; acc.z = 0.0; }
-}
-
-float vol_total(vec3 acc) { return acc.x + acc.y; }
+// Steps run in chunks of VOL_CHUNK: each chunk's terms are summed apart and added to the total once,
+// so that a small term is added to a large total once a chunk, not once a step (over 1e5 steps a
+// float32 running sum would drift by about 1e5 half-ulps).  Inside a chunk two view steps make one
+// loop iteration: llvmpipe ends a fragment program after 65535 loop iterations in all (volume_gpu.py
+// checks the settings against that); more copies of the density would cost seconds of compiling.
+const int VOL_CHUNK = 64;
 
 // [near, far] of the ray inside the box (faces included), near >= 0; far <= near: a miss.
 vec2 vol_clip(vec3 o, vec3 d, float far) {
@@ -60,13 +55,17 @@ int vol_segments(vec2 span) {
 float vol_optical_depth(vec3 x, vec3 dir, float reach) {
     vec2 span = vol_clip(x, dir, reach);
     int n = vol_segments(span);
-    vec3 acc = vec3(0.0);
-    for (int i = 0; i < n; ++i) {
-        float start = span.x + float(i) * vol_step;
-        float len = clamp(span.y - start, 0.0, vol_step);
-        vol_add(acc, vol_density(x + (start + 0.5 * len) * dir) * len);
+    float depth = 0.0;
+    for (int c = 0; c < n; c += VOL_CHUNK) {
+        float chunk = 0.0;
+        for (int i = c; i < min(c + VOL_CHUNK, n); ++i) {
+            float start = span.x + float(i) * vol_step;
+            float len = clamp(span.y - start, 0.0, vol_step);
+            chunk += vol_density(x + (start + 0.5 * len) * dir) * len;
+        }
+        depth += chunk;
     }
-    return vol_total(acc);
+    return depth;
 }
 
 // (1 - exp(-x)) / x without the cancellation of 1 - exp(-x) near 0 (float32 has no expm1)
@@ -128,26 +127,36 @@ float vol_illumination(vec3 x, vec3 d) {
     return total;
 }
 
+// Step i of a view ray (nothing once it has ended or stopped): adds to the chunk's (depth,
+// brightness) and updates the transmittance t = exp(-tau D).
+void vol_view_step(vec3 o, vec3 d, vec2 span, float j, float depth, int i, inout vec2 chunk, inout float t) {
+    float start = span.x + float(i) * vol_step;      // u0 + i du, never u += du
+    float len = clamp(span.y - start, 0.0, vol_step); // the last step clamped to the box
+    if (len <= 0.0 || t < vol_early_stop) return;
+    vec3 x = o + (start + j * len) * d;
+    float rho = vol_density(x);
+    if (rho <= 0.0) return;
+    float w = rho * len;
+#if VOL_QUADRATURE == 1
+    w *= vol_one_minus_exp_over(vol_tau * rho * len);
+#endif
+    chunk += vec2(rho * len, t * vol_illumination(x, d) * w);
+    t = exp(-vol_tau * (depth + chunk.x));
+}
+
 // (brightness, transmittance) along o + u d, u in [near, far], sample offset j in [0, 1)
 vec2 vol_march(vec3 o, vec3 d, float near, float far, float j) {
-    int n = vol_segments(vec2(near, far));
-    vec3 depth = vec3(0.0), bright = vec3(0.0);
+    vec2 span = vec2(near, far);
+    int n = vol_segments(span);
+    vec2 total = vec2(0.0);                               // (optical depth, brightness)
     float t = 1.0;
-    for (int i = 0; i < n; ++i) {
-        float start = near + float(i) * vol_step;      // u0 + i du, never u += du
-        float len = clamp(far - start, 0.0, vol_step); // the last step clamped to the box
-        vec3 x = o + (start + j * len) * d;
-        float rho = vol_density(x);
-        if (rho > 0.0) {
-            float w = rho * len;
-#if VOL_QUADRATURE == 1
-            w *= vol_one_minus_exp_over(vol_tau * rho * len);
-#endif
-            vol_add(bright, t * vol_illumination(x, d) * w);
-            vol_add(depth, rho * len);
-            t = exp(-vol_tau * vol_total(depth));
+    for (int c = 0; c < n && t >= vol_early_stop; c += VOL_CHUNK) {
+        vec2 chunk = vec2(0.0);
+        for (int i = c; i < min(c + VOL_CHUNK, n) && t >= vol_early_stop; i += 2) {
+            vol_view_step(o, d, span, j, total.x, i, chunk, t);
+            vol_view_step(o, d, span, j, total.x, i + 1, chunk, t);
         }
-        if (t < vol_early_stop) break;
+        total += chunk;
     }
-    return vec2(vol_total(bright), t);
+    return vec2(total.y, t);
 }

@@ -144,3 +144,15 @@ def test_glsl_printed_turbulence(gpu):
 def test_noise_without_a_glsl_twin_is_a_value_error(gpu):
     with pytest.raises(ValueError, match="GPU twin"):
         nz.noise_gpu(np.zeros((2, 3)), noise=lambda p: p[:, 0])
+
+
+def test_glsl_point_forms_for_shaders_of_ones_own(gpu):
+    """lattice_noise(vec3 p, seed, size) and perlin_noise(vec3 p) take a float32 point: for points of
+    modest size they agree with float64 as the split forms do."""
+    from glcompat.techniques.shaderpass import evaluate
+
+    p = RNG.uniform(-20, 20, (2000, 3)).astype(np.float32).astype(np.float64)   # exactly what the GPU gets
+    got = evaluate("result.xy = vec2(lattice_noise(p.xyz, 4u, 16), perlin_noise(p.xyz));", {"p": p},
+                   libraries=("noise.glsl",))
+    np.testing.assert_allclose(got[:, 0], nz.lattice_noise(p, seed=4, size=16), atol=GPU_TOLERANCE)
+    np.testing.assert_allclose(got[:, 1], nz.perlin_noise(p), atol=GPU_TOLERANCE)

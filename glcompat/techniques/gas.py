@@ -20,7 +20,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .noise import NOISE_UNIFORMS, as_points, glsl_noise, lattice_noise, noise_uniforms, split, turbulence
+from .noise import (NOISE_UNIFORMS, as_points, glsl_noise, lattice_noise, noise_uniforms, split, turbulence,
+                    turbulence_glsl)
 
 
 def power_density(base, exponent):
@@ -106,14 +107,15 @@ class BasicGas:
         textures): noise.glsl, gas.glsl and this gas's shape."""
         from .shaderpass import shader_source
 
-        source = (shader_source("noise.glsl") + NOISE_UNIFORMS + shader_source("gas.glsl") +
+        source = (shader_source("noise.glsl") + NOISE_UNIFORMS + turbulence_glsl(self.pixel_size, self.printed, self.noise) +
+                  shader_source("gas.glsl") +
                   f"float density(vec3 p) {{ return gas_basic(p) * ({self.shape_glsl}); }}\n")
         return source, self.uniforms(), ()
 
     def uniforms(self):
         _kind, _seed, period = glsl_noise(self.noise)
         cell, frac = split(self.offset(self.time)[None], period)
-        values = noise_uniforms(self.noise, self.pixel_size, self.printed)
+        values = noise_uniforms(self.noise)
         values.update({"gas_max_density": self.max_density, "gas_exponent": self.exponent,
                        "gas_frequency": self.frequency, "gas_offset_cell": tuple(int(v) for v in cell[0]),
                        "gas_offset_frac": tuple(frac[0])})

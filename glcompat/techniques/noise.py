@@ -202,37 +202,60 @@ def glsl_noise(noise):
     raise ValueError(f"the GPU twin knows lattice_noise (with seed / size) and perlin_noise, got {noise!r}")
 
 
-def noise_uniforms(noise, pixel_size=None, printed=False):
-    """Values of the uniforms NOISE_UNIFORMS declares (the octaves only with a pixel_size)."""
-    kind, seed, size = glsl_noise(noise)
-    values = {"noise_kind": kind, "noise_seed": seed, "noise_size": size}
-    if pixel_size is not None:
-        values.update({"noise_octaves": octaves(pixel_size), "noise_printed": bool(printed)})
-    return values
+def noise_uniforms(noise):
+    """Values of the uniforms NOISE_UNIFORMS declares."""
+    _kind, seed, size = glsl_noise(noise)
+    return {"noise_seed": seed, "noise_size": size}
 
 
-NOISE_UNIFORMS = ("uniform int noise_kind; uniform uint noise_seed; uniform int noise_size;\n"
-                  "uniform int noise_octaves; uniform bool noise_printed;\n")
+NOISE_UNIFORMS = "uniform uint noise_seed; uniform int noise_size;\n"
+# the GLSL of each kind of noise at a wrapped split point (cell, f), and its period
+_GLSL_NOISE = {0: ("lattice_noise_wrapped(cell, f, noise_seed, noise_size)", "noise_size"),
+               1: ("perlin_noise_split(cell, f)", "256")}
 
 
-def _on_gpu(points, body, noise, pixel_size=None, printed=False):
+def noise_glsl(noise):
+    """GLSL of ``float noise_split(ivec3 cell, vec3 f)``: ``noise``'s twin in noise.glsl, for any cell."""
+    call, period = _GLSL_NOISE[glsl_noise(noise)[0]]
+    return f"float noise_split(ivec3 cell, vec3 f) {{ cell = noise_wrap3(cell, {period}); return {call}; }}\n"
+
+
+def turbulence_glsl(pixel_size, printed=False, noise=lattice_noise):
+    """GLSL of ``float turbulence_octaves(ivec3 cell, vec3 f)``: noise.glsl's twin of ``noise`` (of
+    the NOISE_UNIFORMS) summed over the octaves of pixel_size, written out without a loop (llvmpipe
+    ends a fragment program after 65535 loop iterations in all) and for this one noise (a choice at
+    run time would compile both).  Each octave doubles the split point once (printed: k times at
+    octave k), exactly: the fraction's integer part moves into the cell."""
+    call, period = _GLSL_NOISE[glsl_noise(noise)[0]]
+    lines = ["float turbulence_octaves(ivec3 cell, vec3 f) {",
+             f"    cell = noise_wrap3(cell, {period});",
+             "    vec3 g;",
+             "    float total = 0.0;"]
+    for k in range(octaves(pixel_size)):
+        for _ in range(k if printed else min(k, 1)):
+            lines.append(f"    g = floor(2.0 * f); cell = noise_wrap_once(cell * 2 + ivec3(g), {period}); f = 2.0 * f - g;")
+        lines.append(f"    total += {call} * {2.0 ** -k!r};")
+    lines += ["    return total;", "}", ""]
+    return "\n".join(lines)
+
+
+def _on_gpu(points, body, noise, declarations):
     from .shaderpass import evaluate
 
     _kind, _seed, period = glsl_noise(noise)
     cells, frac = split(points, period)
     return evaluate(body, {"cell": cells, "frac": frac}, libraries=("noise.glsl",),
-                    declarations=NOISE_UNIFORMS, uniforms=noise_uniforms(noise, pixel_size, printed))[:, 0]
+                    declarations=NOISE_UNIFORMS + declarations, uniforms=noise_uniforms(noise))[:, 0]
 
 
 def noise_gpu(points, noise=lattice_noise):
     """``noise`` (lattice_noise or perlin_noise) at the points, computed by noise.glsl on the current
     context's GPU (float32; the points reduced and split in float64 first)."""
-    return _on_gpu(points, "result.x = noise_of(noise_kind, ivec3(cell.xyz), frac.xyz, noise_seed, noise_size);",
-                   noise)
+    return _on_gpu(points, "result.x = noise_split(ivec3(cell.xyz), frac.xyz);", noise, noise_glsl(noise))
 
 
 def turbulence_gpu(points, pixel_size, noise=lattice_noise, printed=None):
-    """turbulence() computed by noise.glsl on the current context's GPU."""
+    """turbulence() computed by turbulence_glsl on the current context's GPU."""
     printed = use_printed(printed)
-    return _on_gpu(points, "result.x = turbulence_split(ivec3(cell.xyz), frac.xyz, noise_octaves, noise_printed, "
-                           "noise_kind, noise_seed, noise_size);", noise, pixel_size, printed)
+    return _on_gpu(points, "result.x = turbulence_octaves(ivec3(cell.xyz), frac.xyz);", noise,
+                   turbulence_glsl(pixel_size, printed, noise))

@@ -178,7 +178,7 @@ def rays(origins, directions):
 
 def clip(o, d, lo, hi, far=None):
     """[near, far] of each ray inside the box (slab method, faces included: a ray along a face
-    grazes it and is traced), near >= 0; far <= near where a ray misses."""
+    grazes it and is traced), near >= 0; [0, 0] where a ray misses."""
     lo, hi = np.asarray(lo), np.asarray(hi)
     with np.errstate(divide="ignore", invalid="ignore"):
         t0, t1 = (lo - o) / d, (hi - o) / d
@@ -189,7 +189,8 @@ def clip(o, d, lo, hi, far=None):
     near, end = np.maximum(enter.max(axis=1), 0.0), leave.min(axis=1)
     if far is not None:
         end = np.minimum(end, far)
-    return near, end
+    miss = ~(end > near)
+    return np.where(miss, 0.0, near), np.where(miss, 0.0, end)    # a miss: the empty span [0, 0]
 
 
 def segments(near, far, step, j):

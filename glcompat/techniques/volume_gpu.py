@@ -17,6 +17,7 @@ from .shaderpass import FULLSCREEN_VERTEX, evaluate, fullscreen, program, set_un
 from .solid import SolidSpace
 from .volume import MAX_STEPS, SHADOWS, clip
 
+LLVMPIPE_LOOP_LIMIT = 65535                  # loop iterations llvmpipe lets one fragment program run, in all
 TABLES_KEPT = 8                              # shadow tables kept per context (least recently used go)
 _TABLES = weakref.WeakKeyDictionary()        # glcompat context -> OrderedDict((density, settings) -> name)
 
@@ -57,6 +58,7 @@ def shadow_table_gpu(density, s):
         return tables[key]
     centres, _ = SolidSpace.from_array(np.zeros((1, 1, 1)), dims=3).texel_centres(s.table_size)
     world = np.array(s.lo) + centres * (np.array(s.hi) - np.array(s.lo))
+    check_loop_limit(1, s, shadow_rays=True)
     declarations, values, textures = _parts(density, s, shadows="none")
     attenuation = evaluate("result = vol_shadow_rays(x.xyz);", {"x": world}, declarations=declarations,
                            uniforms=values, textures=textures)
@@ -67,10 +69,35 @@ def shadow_table_gpu(density, s):
     return tables[key]
 
 
+def loop_iterations(view_steps, s, shadow_rays=None):
+    """The most loop iterations one ray's program runs: the view steps two at a time, and, with
+    shadow rays, one shadow ray per step and light across at most the box's diagonal (chunks of 64
+    count once more each)."""
+    shadow_rays = s.shadows == "rays" if shadow_rays is None else shadow_rays
+    shadow = 0
+    if shadow_rays:
+        shadow_steps = int(np.ceil(np.linalg.norm(np.subtract(s.hi, s.lo)) / s.step))
+        shadow = len(s.lights) * (shadow_steps + -(-shadow_steps // 64))
+    return -(-view_steps // 2) + -(-view_steps // 64) + view_steps * shadow
+
+
+def check_loop_limit(view_steps, s, shadow_rays=None):
+    """llvmpipe silently ends a fragment program's loops after 65535 iterations in all: settings
+    that need more are refused there, with what to change."""
+    from glcompat.context import current
+
+    needed = loop_iterations(view_steps, s, shadow_rays)
+    if needed > LLVMPIPE_LOOP_LIMIT and "llvmpipe" in current().mgl.info.get("GL_RENDERER", ""):
+        raise ValueError(f"llvmpipe ends a fragment program after {LLVMPIPE_LOOP_LIMIT} loop iterations and these "
+                         f"settings need up to {needed} ({view_steps} steps a ray, shadows={s.shadows!r}): use a larger "
+                         "step, shadows='table', or backend='numpy'")
+
+
 def march_gpu(o, d, density, s, j, far=None):
     """(brightness, transmittance) of each ray on the GPU; the rays are clipped to the box in
     float64 on the CPU (as the reference clips them), then marched in float32."""
     near, end = clip(o, d, s.lo, s.hi, far)
+    check_loop_limit(int(np.ceil(np.max(end - near, initial=0.0) / s.step)), s)
     declarations, values, textures = _parts(density, s)
     out = evaluate("result.xy = vol_march(origin.xyz, direction.xyz, span.x, span.y, span.z);",
                    {"origin": o, "direction": d, "span": np.stack([near, end, j], axis=1)},

@@ -1,0 +1,305 @@
+"""The volume renderer (9.10): both backends against closed forms derived here, numerical stability,
+and the GPU against the float64 reference at equal settings.
+
+Notation: a constant medium of density rho, optical depth tau, steps du, k = tau rho du, and L the
+length of the ray inside the box."""
+import math
+
+import numpy as np
+import pytest
+
+import glcompat
+from glcompat.techniques.density import GLSLDensity
+from glcompat.techniques.gas import BasicGas, SphericalGas, Steam
+from glcompat.techniques.volume import Light, march, one_minus_exp_over
+
+UNIT = ((0.0, 0.0, 0.0), (1.0, 1.0, 1.0))
+BACKENDS = ["numpy", "gpu"]
+# float32 on the GPU: exp and sums at about 1e-7 relative, summed over at most a few hundred steps
+GPU_CLOSE = 2e-5
+LSB = 1.0 / 255
+
+
+@pytest.fixture(scope="module", autouse=True)
+def gpu():
+    with glcompat.create_context(8, 8) as context:
+        yield context
+
+
+def constant(rho):
+    return GLSLDensity("uniform float rho; float density(vec3 p) { return rho; }",
+                       numpy=lambda p: np.full(len(p), rho), uniforms={"rho": rho})
+
+
+def slab_rays(n=16):
+    """Rays along +z through the unit box from z = -1 (L = 1), at scattered (x, y)."""
+    xy = np.random.default_rng(3).uniform(0.05, 0.95, (n, 2))
+    return np.column_stack([xy, np.full(n, -1.0)]), np.tile([0.0, 0.0, 1.0], (n, 1))
+
+
+def slab(backend, rho=1.0, **kw):
+    o, d = slab_rays()
+    kw.setdefault("early_stop", 0.0)
+    return march(o, d, constant(rho), bounds=UNIT, backend=backend, **kw)
+
+
+def close(backend):
+    return 1e-12 if backend == "numpy" else GPU_CLOSE
+
+
+# --- closed forms --------------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("backend", BACKENDS)
+@pytest.mark.parametrize("step", [0.1, 0.3, 0.0137])
+def test_constant_slab_is_exact_with_the_exact_quadrature_at_any_step(backend, step):
+    """Self-lit (ambient 1): B = integral of exp(-tau rho u) rho du = (1 - exp(-tau rho L)) / tau,
+    T = exp(-tau rho L).  Each segment's exponential integrated exactly: the sum telescopes."""
+    B, T = slab(backend, rho=1.5, tau=2.0, step=step, quadrature="exact")
+    np.testing.assert_allclose(T, math.exp(-3.0), rtol=close(backend))
+    np.testing.assert_allclose(B, (1 - math.exp(-3.0)) / 2.0, rtol=close(backend))
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_riemann_relative_error_approaches_k_over_2(backend):
+    """Riemann: B_r = rho du sum_i exp(-k i) = rho du (1 - e^{-kn}) / (1 - e^{-k}), against the exact
+    (1 - e^{-kn}) / tau: B_r / B = k / (1 - e^{-k}) = 1 + k/2 + k^2/12 + ..., so the relative error
+    over k/2 is 1 + k/6 + O(k^2)."""
+    tau = 2.0
+    for step in (0.1, 0.02, 0.005):
+        k = tau * step
+        B, _T = slab(backend, tau=tau, step=step)
+        relative = B / ((1 - math.exp(-tau)) / tau) - 1
+        np.testing.assert_allclose(relative, k / (1 - math.exp(-k)) - 1, rtol=1e-10 if backend == "numpy" else 1e-3)
+        # float32 keeps B to about 1e-6 relative: that much of the error is rounding on the GPU
+        rounding = 0.0 if backend == "numpy" else 2e-6 / (k / 2)
+        assert abs(relative[0] / (k / 2) - 1 - k / 6) < k * k / 10 + rounding
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+@pytest.mark.parametrize("phase, value", [("none", 1.0), ("isotropic", 1 / (4 * math.pi)),
+                                          ("rayleigh", 3 / (16 * math.pi) * 2), (("hg", 0.6), 0.64 / (4 * math.pi * 1.6 ** 3)),
+                                          (("hg", -0.3), 0.91 / (4 * math.pi * 0.7 ** 3))])
+def test_light_behind_the_eye_without_shadows(backend, phase, value):
+    """A directional light behind the eye (toward it: -d, cos theta = -1, back-scattering): every
+    sample receives I phase(pi), so B = I phase(pi) (1 - exp(-tau rho L)) / tau (exact quadrature).
+    HG at cos -1: (1 - g^2) / (4 pi (1 + g)^3)."""
+    B, _T = slab(backend, tau=1.5, step=0.05, quadrature="exact", lights=[Light((0, 0, -1, 0), 2.0)], phase=phase)
+    np.testing.assert_allclose(B, 2.0 * value * (1 - math.exp(-1.5)) / 1.5, rtol=close(backend))
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+@pytest.mark.parametrize("shadows", ["rays", "table"])
+def test_light_behind_the_eye_with_self_shadowing(backend, shadows):
+    """The light enters where the ray does: at depth u both paths have optical depth rho u, so
+    B = I rho integral exp(-2 tau rho u) du = I (1 - e^{-2 tau rho L}) / (2 tau).  Discretely (exact
+    quadrature, shadow rays from the midpoints, exact for a constant medium) B_d = rho du phi(k)
+    e^{-k/2} (1 - e^{-2kn}) / (1 - e^{-2k}) with phi(k) = (1 - e^{-k}) / k, i.e. B / cosh(k/2).
+    The table holds exp(-tau rho z) at voxel centres and interpolates it linearly: between centres
+    that is a chord of the exponential, off by at most (tau rho h)^2 / 8 relative with h the
+    voxel size, and held constant in the outer half voxels."""
+    tau, rho, du = 2.0, 1.0, 0.02
+    k = tau * rho * du
+    B, _T = slab(backend, tau=tau, step=du, quadrature="exact", lights=[Light((0, 0, -1, 0))], shadows=shadows,
+                 table_size=64)
+    n = round(1 / du)
+    discrete = rho * du * (1 - math.exp(-k)) / k * math.exp(-k / 2) * (1 - math.exp(-2 * k * n)) / (1 - math.exp(-2 * k))
+    continuous = (1 - math.exp(-2 * tau * rho)) / (2 * tau)
+    assert discrete == pytest.approx(continuous / math.cosh(k / 2), rel=1e-12)
+    if shadows == "rays":
+        np.testing.assert_allclose(B, discrete, rtol=close(backend))
+    else:
+        h = 1 / 64
+        np.testing.assert_allclose(B, discrete, rtol=(tau * rho * h) ** 2 / 8 + tau * rho * h / 2)
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_light_facing_the_eye_with_self_shadowing(backend):
+    """The light behind the slab, shining at the eye (cos theta = 1): at depth u the light crossed
+    L - u, the way to the eye u: exp(-tau rho L) everywhere, B = I rho L exp(-tau rho L).  Discretely
+    the midpoint's shadow is e^{-tau rho (L - (i + 1/2) du)}: B_d = B phi(k) e^{k/2} = B 2 sinh(k/2) / k."""
+    tau, rho, du = 1.0, 2.0, 0.05
+    k = tau * rho * du
+    B, _T = slab(backend, rho=rho, tau=tau, step=du, quadrature="exact", lights=[Light((0, 0, 1, 0), 3.0)],
+                 shadows="rays")
+    continuous = 3.0 * rho * math.exp(-tau * rho)
+    np.testing.assert_allclose(B, continuous * 2 * math.sinh(k / 2) / k, rtol=close(backend))
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_linear_ramp(backend):
+    """rho = a z: the optical depth to z is a z^2 / 2, so T = exp(-tau a / 2); the midpoint sample
+    of a linear density is its segment mean, so the discrete depth is exact, and with the exact
+    quadrature (telescoping) B = (1 - T) / tau at any step."""
+    a, tau = 3.0, 1.2
+    ramp = GLSLDensity("float density(vec3 p) { return 3.0 * p.z; }", numpy=lambda p: a * p[:, 2])
+    o, d = slab_rays()
+    B, T = march(o, d, ramp, bounds=UNIT, tau=tau, step=0.07, quadrature="exact", early_stop=0, backend=backend)
+    np.testing.assert_allclose(T, math.exp(-tau * a / 2), rtol=close(backend))
+    np.testing.assert_allclose(B, (1 - math.exp(-tau * a / 2)) / tau, rtol=close(backend))
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_sphere_of_constant_density(backend):
+    """A ray at distance b from the centre crosses the chord c = 2 sqrt(R^2 - b^2): T = exp(-tau rho c),
+    B = (1 - T) / tau.  The sphere's edge falls inside a step at entry and at exit: the discrete
+    chord is off by at most du at each, so |dT| <= T tau rho 2 du."""
+    R, rho, tau, du = 0.4, 2.0, 1.0, 0.002
+    ball = GLSLDensity("float density(vec3 p) { return length(p - 0.5) < 0.4 ? 2.0 : 0.0; }",
+                       numpy=lambda p: np.where(np.linalg.norm(p - 0.5, axis=1) < R, rho, 0.0))
+    b = np.linspace(0.0, 0.39, 12)
+    o = np.column_stack([0.5 + b, np.full(12, 0.5), np.full(12, -1.0)])
+    d = np.tile([0.0, 0.0, 1.0], (12, 1))
+    B, T = march(o, d, ball, bounds=UNIT, tau=tau, step=du, quadrature="exact", early_stop=0, backend=backend)
+    expected = np.exp(-tau * rho * 2 * np.sqrt(R ** 2 - b ** 2))
+    assert np.all(np.abs(T - expected) <= expected * tau * rho * 2 * du + 1e-6)
+    np.testing.assert_allclose(B, (1 - T) / tau, rtol=close(backend) * 10)
+
+
+# --- numerical stability ---------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_optical_depth_over_100000_steps_does_not_drift(backend):
+    """du = 1e-5 over L = 1: T = e^{-1}.  A float32 running sum of 1e5 equal terms would drift by
+    about 1e5 half-ulps of 1 (3e-3); summed in chunks of 64 the total rounds 1600 times: <= 1e-4.
+    (And more than 65535 steps: llvmpipe ends a longer loop there.)"""
+    _B, T = slab(backend, tau=1.0, step=1e-5)
+    # float64: numpy's running sum of 1e5 terms rounds by at most 1e5 half-ulps, 1e-11
+    np.testing.assert_allclose(T, math.exp(-1.0), rtol=1e-10 if backend == "numpy" else 1e-4)
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_one_minus_exp_near_zero_has_no_cancellation(backend):
+    """tau = 1e-8: B = (1 - e^{-1e-8}) / 1e-8 = 1 - 5e-9.  In float32 1 - exp(-1e-9) is 0: the naive
+    segment weight would give B = 0."""
+    assert one_minus_exp_over(1e-8) == pytest.approx(1 - 5e-9, abs=1e-16)
+    B, T = slab(backend, tau=1e-8, step=0.1, quadrature="exact")
+    np.testing.assert_allclose(B, 1 - 5e-9, rtol=1e-12 if backend == "numpy" else 1e-6)
+    assert np.all(T <= 1.0)
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_large_tau_underflows_without_nan(backend):
+    for quadrature in ("riemann", "exact"):
+        B, T = slab(backend, tau=1e30, step=0.1, quadrature=quadrature)
+        assert np.isfinite(B).all() and np.isfinite(T).all() and (T == 0).all()
+    B, _T = slab(backend, tau=1e6, step=0.1, quadrature="exact")
+    np.testing.assert_allclose(B, 1e-6, rtol=close(backend))       # (1 - 0) / tau
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_empty_segments_and_the_clamped_last_step(backend):
+    """Density only in z > 1/2 (numpy twin: it fails on a sample outside the box, so the last step
+    must be clamped to it): T = exp(-tau rho / 2), B = (1 - T) / tau; 0.3 steps end at 0.9 + 0.1."""
+    def half(p):
+        assert (p >= 0).all() and (p <= 1).all(), "a sample outside the box"
+        return np.where(p[:, 2] > 0.5, 2.0, 0.0)
+
+    dens = GLSLDensity("float density(vec3 p) { return p.z > 0.5 ? 2.0 : 0.0; }", numpy=half)
+    o, d = slab_rays()
+    B, T = march(o, d, dens, bounds=UNIT, tau=1.0, step=0.25, quadrature="exact", early_stop=0, backend=backend)
+    np.testing.assert_allclose(T, math.exp(-1.0), rtol=close(backend))
+    np.testing.assert_allclose(B, (1 - math.exp(-1.0)), rtol=close(backend))
+    _B, T = march(o, d, constant(1.0), bounds=UNIT, tau=1.0, step=0.3, early_stop=0, backend=backend)
+    np.testing.assert_allclose(T, math.exp(-1.0), rtol=close(backend))   # 0.3 + 0.3 + 0.3 + 0.1
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_rays_that_graze_miss_or_start_inside(backend):
+    o = np.array([[0.0, 0.5, -1.0],     # along the face x = 0: grazes it, traced over L = 1
+                  [1.5, 0.5, -1.0],     # beside the box: misses
+                  [0.5, 0.5, 2.0],      # behind the box looking away
+                  [0.5, 0.5, 0.5],      # inside: from u = 0, L = 1/2
+                  [0.5, 0.5, -1.0]])    # through the box along its axis
+    d = np.array([[0, 0, 1.0], [0, 0, 1.0], [0, 0, 1.0], [0, 0, 1.0], [0, 0, 2.0]])   # lengths do not matter
+    B, T = march(o, d, constant(1.0), bounds=UNIT, tau=1.0, step=0.1, quadrature="exact", early_stop=0,
+                 backend=backend)
+    np.testing.assert_allclose(T, [math.exp(-1), 1, 1, math.exp(-0.5), math.exp(-1)], rtol=close(backend))
+    assert B[1] == 0 and B[2] == 0 and np.isfinite(B).all()
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_early_termination(backend):
+    """tau rho L = 10 (T = 4.5e-5 at the far side): tracing stops after the first sample whose
+    transparency is below 0.01, so T lies in [0.01 e^{-k}, 0.01); the brightness left out is at most
+    0.01 / tau (the self-lit rest)."""
+    tau, du = 10.0, 0.01
+    B, T = slab(backend, tau=tau, step=du, early_stop=0.01)
+    assert np.all((T < 0.01) & (T >= 0.01 * math.exp(-tau * du) * (1 - 1e-5)))
+    full, _T = slab(backend, tau=tau, step=du, early_stop=0.0)
+    assert np.all((full - B >= -1e-7) & (full - B <= 0.01 / tau))
+
+
+def test_turbulence_at_a_million_marches_alike():
+    g = BasicGas(origin=(1e6, -1e6, 1e6), frequency=3.0)
+    o, d = slab_rays(64)
+    kw = dict(bounds=UNIT, tau=2.0, step=0.02)
+    b_np, t_np = march(o, d, g, backend="numpy", **kw)
+    b_gpu, t_gpu = march(o, d, g, backend="gpu", **kw)
+    assert np.abs(b_gpu - b_np).max() <= LSB * b_np.max() and np.abs(t_gpu - t_np).max() <= LSB
+
+
+# --- the GPU against the float64 reference at equal settings -------------------------------------------------
+
+def scattered_rays(n, seed=1):
+    rng = np.random.default_rng(seed)
+    o = np.column_stack([rng.uniform(-1.2, 1.2, (n, 2)), np.full(n, -3.0)])
+    target = np.column_stack([rng.uniform(-1, 1, (n, 2)), np.zeros(n)])
+    return o, target - o
+
+
+CASES = {
+    "steam, rays, hg": dict(density=Steam(time=0.3), lights=[Light((0.3, 1, -0.5, 0), 2.0)], phase=("hg", 0.4),
+                            shadows="rays"),
+    "sphere, table, rayleigh": dict(density=SphericalGas(), lights=[Light((0, 1, 1, 0), 3.0), Light((2, 0, -2, 1), 1.0)],
+                                    phase="rayleigh", shadows="table"),
+    "basic, exact, jitter": dict(density=BasicGas(exponent=1.5), quadrature="exact", jitter=True),
+    "point light, isotropic, early stop": dict(density=SphericalGas(max_density=1.0), lights=[Light((0, 0, 0, 1), 5.0)],
+                                               phase="isotropic", early_stop=0.2, tau=8.0),
+}
+
+
+@pytest.mark.parametrize("case", list(CASES))
+def test_gpu_agrees_with_float64_within_one_lsb_of_the_brightness_range(case):
+    kw = dict(CASES[case])
+    density = kw.pop("density")
+    kw.setdefault("tau", 3.0)
+    o, d = scattered_rays(300)
+    b_np, t_np = march(o, d, density, bounds=((-1, -1, -1), (1, 1, 1)), step=0.04, backend="numpy", **kw)
+    b_gpu, t_gpu = march(o, d, density, bounds=((-1, -1, -1), (1, 1, 1)), step=0.04, backend="gpu", **kw)
+    assert b_np.max() > 0 and (t_np < 0.9).any()        # the rays see gas
+    assert np.abs(b_gpu - b_np).max() <= LSB * (b_np.max() - b_np.min())
+    assert np.abs(t_gpu - t_np).max() <= LSB
+
+
+def test_shadow_table_converges_to_shadow_rays():
+    """The table interpolates the shadow rays' attenuation; finer tables approach the rays."""
+    o, d = scattered_rays(200)
+    kw = dict(bounds=((-1, -1, -1), (1, 1, 1)), tau=3.0, step=0.04, lights=[Light((0, 1, 1, 0), 3.0)],
+              backend="numpy")
+    rays, _ = march(o, d, SphericalGas(), shadows="rays", **kw)
+    errors = [np.abs(march(o, d, SphericalGas(), shadows="table", table_size=n, **kw)[0] - rays).max()
+              for n in (8, 32)]
+    assert errors[1] < errors[0] / 2 and errors[1] < 0.02 * rays.max()
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    (dict(tau=-1.0), "tau"), (dict(step=0.0), "step"), (dict(step=1e-9), "more than"),
+    (dict(phase=("hg", 1.0)), "Henyey"), (dict(phase="mie"), "phase"), (dict(shadows="soft"), "shadows"),
+    (dict(quadrature="simpson"), "quadrature"), (dict(early_stop=1.0), "early_stop"),
+    (dict(backend="cuda"), "backend"), (dict(bounds=((0, 0, 0), (1, 0, 1))), "bounds"),
+    (dict(lights=["sun"]), "Light"), (dict(jitter=np.full(16, 1.5)), "jitter")])
+def test_bad_settings_are_value_errors(kwargs, match):
+    o, d = slab_rays()
+    args = dict(bounds=UNIT, tau=1.0, step=0.1, backend="numpy")
+    args.update(kwargs)
+    with pytest.raises(ValueError, match=match):
+        march(o, d, constant(1.0), **args)
+
+
+def test_bad_rays_and_lights_are_value_errors():
+    with pytest.raises(ValueError, match="direction 0 is zero"):
+        march([[0, 0, 0]], [[0, 0, 0]], constant(1.0), bounds=UNIT, tau=1.0, step=0.1, backend="numpy")
+    with pytest.raises(ValueError, match="zero direction"):
+        Light((0, 0, 0, 0))
+    with pytest.raises(ValueError, match="NaN"):
+        march([[np.nan, 0, 0]], [[0, 0, 1]], constant(1.0), bounds=UNIT, tau=1.0, step=0.1, backend="numpy")
