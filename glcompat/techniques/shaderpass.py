@@ -60,6 +60,15 @@ def set_uniforms(prog, uniforms):
             uniform.value = value[0] if isinstance(value, list) and uniform.array_length == 1 else value
 
 
+def bind_textures(p, prog, textures, first_unit=0):
+    """Bind (sampler uniform, glcompat texture name) pairs to units from ``first_unit`` on; returns
+    the next free unit."""
+    for unit, (uniform, name) in enumerate(textures, start=first_unit):
+        p.texture(name).use(unit)
+        set_uniforms(prog, {uniform: unit})
+    return first_unit + len(textures)
+
+
 def fullscreen(p, prog):
     """Draw one triangle over the whole bound framebuffer with ``prog``."""
     vbo = p.mgl.buffer(_FULLSCREEN_TRIANGLE.tobytes())
@@ -106,9 +115,7 @@ def evaluate(body, inputs, libraries=(), declarations="", uniforms=None, texture
             for unit, (name, tex) in enumerate(zip(inputs, owned)):
                 tex.use(unit)
                 set_uniforms(prog, {f"in_{name}": unit})
-            for unit, (uniform, name) in enumerate(textures, start=len(owned)):
-                p.texture(name).use(unit)
-                set_uniforms(prog, {uniform: unit})
+            bind_textures(p, prog, textures, len(owned))
             set_uniforms(prog, uniforms or {})
             fbo.use()
             p.mgl.disable(p.mgl.BLEND | p.mgl.DEPTH_TEST)

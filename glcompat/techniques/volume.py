@@ -287,6 +287,25 @@ def march_numpy(o, d, density, s, j, far=None, tables=None):
     return brightness, transmittance
 
 
+def pixel_rays(mvp, viewport):
+    """The float64 rays draw_volume marches: for each pixel centre of ``viewport`` (x, y, w, h),
+    rows bottom first as GL counts them, the point on the near plane and the unit direction through
+    the far plane's, in the coordinates ``mvp`` maps to clip space."""
+    x, y, w, h = (int(v) for v in viewport)
+    px, py = np.meshgrid(np.arange(w) + 0.5, np.arange(h) + 0.5)
+    ndc = np.stack([px.ravel() / w * 2 - 1, py.ravel() / h * 2 - 1], axis=1)
+    inverse = np.linalg.inv(np.asarray(mvp, np.float64))
+
+    def unproject(z):
+        clip_points = np.column_stack([ndc, np.full(len(ndc), z), np.ones(len(ndc))])
+        p = clip_points @ inverse.T
+        return p[:, :3] / p[:, 3:]
+
+    a = unproject(-1.0)
+    d = unproject(1.0) - a
+    return a, d / np.linalg.norm(d, axis=1)[:, None]
+
+
 def jitters(jitter, n):
     """One sample offset j in [0, 1) per ray: 1/2 without jitter; with ``jitter=True`` (or a seed)
     drawn by numpy's generator, so both backends march the same positions; or given as (N,)."""
@@ -320,6 +339,9 @@ def march(origins, directions, density, *, bounds, tau, step, lights=(), phase="
             raise ValueError(f"far is (N,) = ({len(o)},) distances, got shape {far.shape}")
     if backend == "numpy":
         return march_numpy(o, d, density, s, j, far)
-    from .volume_gpu import march_gpu
-
     return march_gpu(o, d, density, s, j, far)
+
+
+
+# The GPU half needs the definitions above; imported last so that both modules load either way.
+from .volume_gpu import draw_volume, march_gpu  # noqa: E402  (draw_volume: part of this module's API)

@@ -13,9 +13,10 @@ from collections import OrderedDict
 
 import numpy as np
 
-from .shaderpass import FULLSCREEN_VERTEX, evaluate, fullscreen, program, set_uniforms, shader_source
+from .density import as_density
+from .shaderpass import bind_textures, evaluate, fullscreen, program, set_uniforms, shader_source
 from .solid import SolidSpace
-from .volume import MAX_STEPS, SHADOWS, clip
+from .volume import MAX_STEPS, SHADOWS, clip, settings
 
 LLVMPIPE_LOOP_LIMIT = 65535                  # loop iterations llvmpipe lets one fragment program run, in all
 TABLES_KEPT = 8                              # shadow tables kept per context (least recently used go)
@@ -103,3 +104,34 @@ def march_gpu(o, d, density, s, j, far=None):
                    {"origin": o, "direction": d, "span": np.stack([near, end, j], axis=1)},
                    declarations=declarations, uniforms=values, textures=textures)
     return out[:, 0], out[:, 1]
+
+
+def draw_volume(density, *, bounds, tau, step, lights=(), phase="none", shadows="none", quadrature="riemann",
+                early_stop=0.01, ambient=None, table_size=32, color=(1.0, 1.0, 1.0)):
+    """Render ``density`` filling the box ``bounds`` (in the current modelview's object coordinates,
+    like geometry drawn now) into the current frame, after the fixed-function geometry: one ray per
+    pixel of the viewport, stopped at the depth buffer (geometry in front hides the gas, gas in
+    front tints the geometry), blended over the frame as B * color + T * what is there.  The
+    settings are march()'s; the lights are in the box's coordinates too."""
+    from glcompat.context import current
+
+    density = as_density(density)
+    s = settings(bounds, tau, step, lights, phase, shadows, quadrature, early_stop, ambient, table_size)
+    check_loop_limit(int(np.ceil(np.linalg.norm(np.subtract(s.hi, s.lo)) / s.step)), s)
+    declarations, values, textures = _parts(density, s)     # uploads happen before the pass
+    rgb = tuple(float(v) for v in color)
+    if len(rgb) != 3 or not all(np.isfinite(rgb)):
+        raise ValueError(f"color is (r, g, b), got {color!r}")
+    with current().custom_pass() as p:
+        prog = program(p, "#version 330\n" + declarations + shader_source("volume.frag"))
+        unit = bind_textures(p, prog, textures)
+        p.depth_texture().use(unit)
+        values.update(vol_scene_depth=unit, vol_viewport=tuple(float(v) for v in p.viewport),
+                      vol_depth_range=tuple(float(v) for v in p.depth_range), vol_color=rgb)
+        set_uniforms(prog, values)
+        prog["vol_inverse_mvp"].write(p.glsl(np.linalg.inv(p.mvp)))
+        p.mgl.disable(p.mgl.DEPTH_TEST)
+        p.mgl.enable(p.mgl.BLEND)
+        p.mgl.blend_func = p.mgl.ONE, p.mgl.ONE_MINUS_SRC_ALPHA
+        p.mgl.blend_equation = p.mgl.FUNC_ADD
+        fullscreen(p, prog)

@@ -1,0 +1,135 @@
+"""Volumes in the frame: draw_volume composited against the fixed-function depth buffer, and
+exercise 9.9's view-aligned texture slices, both against the float64 marcher."""
+import numpy as np
+import pytest
+
+import glcompat
+from glcompat import gl, glu
+from glcompat.techniques.gas import SphericalGas
+from glcompat.techniques.slices import draw_slices, slice_polygons
+from glcompat.techniques.volume import draw_volume, march, pixel_rays
+
+W, H = 48, 40
+BOX = ((-1.0, -1.0, -1.0), (1.0, 1.0, 1.0))
+GAS = SphericalGas(max_density=1.0)
+SETTINGS = dict(bounds=BOX, tau=3.0, step=0.04)
+GREEN, RED, BLUE = (0.0, 1.0, 0.0), (1.0, 0.0, 0.0), (0.0, 0.0, 0.5)
+
+
+def camera(ortho=False):
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    if ortho:
+        gl.glOrtho(-1.3, 1.3, -1.1, 1.1, 1, 10)
+    else:
+        glu.gluPerspective(45, W / H, 1, 10)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glTranslatef(0, 0, -4)
+
+
+def quad(x0, x1, z, color):
+    gl.glColor3f(*color)
+    gl.glBegin(gl.GL_QUADS)
+    for x, y in ((x0, -2), (x1, -2), (x1, 2), (x0, 2)):
+        gl.glVertex3f(x, y, z)
+    gl.glEnd()
+
+
+def scene():
+    """A red wall in front of the box (x < 0, z = 1.5) and a green one behind it (x > 0, z = -1.5)."""
+    gl.glClearColor(*BLUE, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    camera()
+    quad(-2, 0, 1.5, RED)
+    quad(0, 2, -1.5, GREEN)
+
+
+def frame_rays(ctx):
+    with ctx.custom_pass() as p:
+        return pixel_rays(p.mvp, p.viewport)
+
+
+def test_geometry_in_front_hides_the_gas_and_gas_in_front_tints_it():
+    with glcompat.create_context(W, H) as ctx:
+        scene()
+        before = ctx.read_pixels().astype(float) / 255
+        draw_volume(GAS, **SETTINGS)
+        after = ctx.read_pixels().astype(float) / 255
+        o, d = frame_rays(ctx)
+    # float64: where each pixel's ray meets a wall (the red one for x < 0 at z = 1.5, else the green)
+    def hits(z, x0, x1):
+        t = (z - o[:, 2]) / d[:, 2]
+        x, y = o[:, 0] + t * d[:, 0], o[:, 1] + t * d[:, 1]
+        return t, (x >= x0) & (x <= x1) & (np.abs(y) <= 2)
+
+    (t_red, red), (t_green, green) = hits(1.5, -2, 0), hits(-1.5, 0, 2)
+    far = np.where(red, t_red, np.where(green, t_green, np.inf))
+    B, T = march(o, d, GAS, backend="numpy", far=far, **SETTINGS)
+    wall = np.where(red[:, None], RED, np.where(green[:, None], GREEN, BLUE))
+    expected = np.flipud((B[:, None] + T[:, None] * wall).reshape(H, W, 3))
+    top_down_red = np.flipud(red.reshape(H, W))
+    # the red wall's pixels are untouched: the rays end before the box
+    assert np.array_equal(after[top_down_red], before[top_down_red])
+    # behind the gas the green wall is tinted: B + T green, within the frame's 8-bit rounding and
+    # the marcher's 1/255 (one pixel column at the walls' common edge is left out: rasterization)
+    inside = ~top_down_red & (np.abs(np.arange(W) - W / 2 + 0.5) > 1.5)[None, :]
+    assert np.abs(after[inside][:, :3] - expected[inside]).max() <= 2 / 255
+    tinted = inside & (np.abs(after[..., 1] - before[..., 1]) > 10 / 255)
+    assert tinted.sum() > 50                         # the gas shows over the green wall
+
+
+def test_draw_volume_with_shadows_and_a_light_matches_the_reference():
+    from glcompat.techniques.volume import Light
+
+    light = [Light((0.5, 1.0, 0.5, 0.0), 30.0)]
+    with glcompat.create_context(W, H) as ctx:
+        gl.glClearColor(0, 0, 0, 1)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        camera()
+        draw_volume(GAS, lights=light, phase=("hg", 0.2), shadows="table", color=(1, 0.5, 0.25), **SETTINGS)
+        got = ctx.read_pixels().astype(float) / 255
+        o, d = frame_rays(ctx)
+    B, _T = march(o, d, GAS, backend="numpy", lights=light, phase=("hg", 0.2), shadows="table", **SETTINGS)
+    expected = np.flipud(B.reshape(H, W))[..., None] * [1, 0.5, 0.25]
+    assert B.max() > 0.1
+    assert np.abs(got[..., :3] - np.clip(expected, 0, 1)).max() <= 2 / 255   # 8-bit frame + the marcher's 1/255
+
+
+def test_slice_polygons_cut_the_box():
+    """Cuts perpendicular to the z axis of the unit cube are unit squares, spacing 1 / count."""
+    polygons, spacing = slice_polygons((0, 0, 0), (1, 1, 1), np.array([0.0, 0.0, 1.0]), 4)
+    assert spacing == pytest.approx(0.25) and len(polygons) == 4
+    assert [p[0, 2] for p in polygons] == pytest.approx([0.875, 0.625, 0.375, 0.125])   # farthest first
+    axis = np.array([1.0, 1.0, 1.0]) / np.sqrt(3)
+    hexagon = slice_polygons((0, 0, 0), (1, 1, 1), axis, 1)[0][0]      # the middle cut of a cube
+    assert len(hexagon) == 6 and np.allclose(hexagon @ axis, np.sqrt(3) / 2)
+    edges = np.linalg.norm(np.roll(hexagon, 1, axis=0) - hexagon, axis=1)
+    assert np.allclose(edges, np.sqrt(2) / 2)                           # in order around it: a regular hexagon
+
+
+def test_slices_approximate_the_marcher():
+    """Orthographic view, 96 slices of a 64^3 texture: the slabs are the marcher's exact quadrature
+    at the slices' spacing, so the error is the texture's resampling of the gas (its finest octaves
+    are below a voxel) and each blend's 8-bit rounding (+-0.5/255, 96 times): a mean of about 1/255."""
+    with glcompat.create_context(W, H) as ctx:
+        gl.glClearColor(0, 0, 0, 1)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        camera(ortho=True)
+        gl.glRotatef(30, 1, 1, 0)
+        draw_slices(GAS, bounds=BOX, tau=3.0, count=96, size=64)
+        got = ctx.read_pixels()[..., 0].astype(float) / 255
+        o, d = frame_rays(ctx)
+    B, _T = march(o, d, GAS, bounds=BOX, tau=3.0, step=0.02, quadrature="exact", early_stop=0.0, backend="numpy")
+    error = np.abs(got - np.flipud(np.clip(B, 0, 1).reshape(H, W)))
+    assert B.max() > 0.2
+    assert error.mean() <= 1.5 / 255 and error.max() <= 16 / 255
+
+
+def test_slices_refuse_what_they_cannot_do():
+    with glcompat.create_context(8, 8):
+        with pytest.raises(ValueError, match="shadows"):
+            draw_slices(GAS, bounds=BOX, tau=1.0, shadows="rays")
+        with pytest.raises(ValueError, match="count"):
+            draw_slices(GAS, bounds=BOX, tau=1.0, count=0)
