@@ -178,7 +178,7 @@ def rays(origins, directions):
 
 def clip(o, d, lo, hi, far=None):
     """[near, far] of each ray inside the box (slab method, faces included: a ray along a face
-    grazes it and is traced), near >= 0; far <= near where a ray misses."""
+    grazes it and is traced), near >= 0; [0, 0] where a ray misses."""
     lo, hi = np.asarray(lo), np.asarray(hi)
     with np.errstate(divide="ignore", invalid="ignore"):
         t0, t1 = (lo - o) / d, (hi - o) / d
@@ -189,7 +189,8 @@ def clip(o, d, lo, hi, far=None):
     near, end = np.maximum(enter.max(axis=1), 0.0), leave.min(axis=1)
     if far is not None:
         end = np.minimum(end, far)
-    return near, end
+    miss = ~(end > near)
+    return np.where(miss, 0.0, near), np.where(miss, 0.0, end)    # a miss: the empty span [0, 0]
 
 
 def segments(near, far, step, j):
@@ -286,6 +287,25 @@ def march_numpy(o, d, density, s, j, far=None, tables=None):
     return brightness, transmittance
 
 
+def pixel_rays(mvp, viewport):
+    """The float64 rays draw_volume marches: for each pixel centre of ``viewport`` (x, y, w, h),
+    rows bottom first as GL counts them, the point on the near plane and the unit direction through
+    the far plane's, in the coordinates ``mvp`` maps to clip space."""
+    x, y, w, h = (int(v) for v in viewport)
+    px, py = np.meshgrid(np.arange(w) + 0.5, np.arange(h) + 0.5)
+    ndc = np.stack([px.ravel() / w * 2 - 1, py.ravel() / h * 2 - 1], axis=1)
+    inverse = np.linalg.inv(np.asarray(mvp, np.float64))
+
+    def unproject(z):
+        clip_points = np.column_stack([ndc, np.full(len(ndc), z), np.ones(len(ndc))])
+        p = clip_points @ inverse.T
+        return p[:, :3] / p[:, 3:]
+
+    a = unproject(-1.0)
+    d = unproject(1.0) - a
+    return a, d / np.linalg.norm(d, axis=1)[:, None]
+
+
 def jitters(jitter, n):
     """One sample offset j in [0, 1) per ray: 1/2 without jitter; with ``jitter=True`` (or a seed)
     drawn by numpy's generator, so both backends march the same positions; or given as (N,)."""
@@ -319,6 +339,9 @@ def march(origins, directions, density, *, bounds, tau, step, lights=(), phase="
             raise ValueError(f"far is (N,) = ({len(o)},) distances, got shape {far.shape}")
     if backend == "numpy":
         return march_numpy(o, d, density, s, j, far)
-    from .volume_gpu import march_gpu
-
     return march_gpu(o, d, density, s, j, far)
+
+
+
+# The GPU half needs the definitions above; imported last so that both modules load either way.
+from .volume_gpu import draw_volume, march_gpu  # noqa: E402  (draw_volume: part of this module's API)
