@@ -14,19 +14,13 @@ it was before.
 import math
 import weakref
 from contextlib import contextmanager
-from importlib import resources
 
 import numpy as np
 
 import glcompat
 from glcompat.shadergen import Snippet
 
-FULL_SCREEN = np.array([-1, -1, 3, -1, -1, 3], "f4")   # one triangle over the viewport
-
-
-def shader_source(name):
-    return resources.files("glcompat.shaders").joinpath(name).read_text()
-
+from .shaderpass import fullscreen, program, set_uniforms, shader_source
 
 LIBRARY = shader_source("soft_particles.glsl")
 HOOK = Snippet("color.a *= soft_fade();", LIBRARY, "soft particles")
@@ -48,7 +42,7 @@ def projection_uniforms(projection, viewport, depth_range):
 
 class _DepthPass:
     """Per context: the distance texture (a glcompat GL_LUMINANCE16 texture, so the hook can name
-    it), and the pass's program, framebuffer and vertex array, made at first use."""
+    it), and the framebuffer that writes it, made at first use."""
 
     def __init__(self, ctx):
         from glcompat import gl
@@ -61,22 +55,18 @@ class _DepthPass:
         for pname in (gl.GL_TEXTURE_MIN_FILTER, gl.GL_TEXTURE_MAG_FILTER):
             gl.glTexParameteri(gl.GL_TEXTURE_2D, pname, gl.GL_NEAREST)
         gl.glBindTexture(gl.GL_TEXTURE_2D, 0)
-        self.objects = None
+        self.framebuffer = None
 
     def release(self):
         from glcompat import gl
 
         gl.glDeleteTextures([self.texture])
 
-    def _made(self, p):
-        if self.objects is None:
-            mgl = p.mgl
-            program = mgl.program(vertex_shader=shader_source("fullscreen.vert"),
-                                  fragment_shader="#version 330\n" + LIBRARY + shader_source("soft_depth.frag"))
-            target = mgl.external_texture(p.texture(self.texture).glo, self.size, 1, 0, "nu2")
-            vao = mgl.vertex_array(program, [(mgl.buffer(FULL_SCREEN), "2f", "a_position")])
-            self.objects = program, mgl.framebuffer(color_attachments=[target]), vao
-        return self.objects
+    def _target(self, p):
+        if self.framebuffer is None:
+            target = p.mgl.external_texture(p.texture(self.texture).glo, self.size, 1, 0, "nu2")
+            self.framebuffer = p.mgl.framebuffer(color_attachments=[target])
+        return self.framebuffer
 
     def capture(self, ctx):
         """Write the scene's distances now; returns the hook's uniforms."""
@@ -85,16 +75,13 @@ class _DepthPass:
         with ctx.custom_pass() as p:
             uniforms = projection_uniforms(p.projection, p.viewport, p.depth_range)
             depth = p.depth_texture()
-            program, framebuffer, vao = self._made(p)
-            p.texture(self.texture)            # glcompat hands the texture over: its GL object is written
-            for name, value in uniforms.items():
-                program[name].value = value
-            program["soft_depth"].value = 0
+            prog = program(p, "#version 330\n" + LIBRARY + shader_source("soft_depth.frag"))
+            self._target(p).use()                # glcompat hands the texture over: its GL object is written
+            set_uniforms(prog, dict(uniforms, soft_depth=0))
             depth.use(0)
-            framebuffer.use()
             p.mgl.viewport = (0, 0, *self.size)
             p.mgl.disable(moderngl.DEPTH_TEST | moderngl.BLEND | moderngl.CULL_FACE)
-            vao.render(moderngl.TRIANGLES)
+            fullscreen(p, prog)
         return uniforms
 
 
