@@ -118,12 +118,25 @@ def _viewports(g, frame, repeat):
     return full, tiny
 
 
-def measure(count, repeat):
-    """Seconds per frame of each way of drawing, at the full size and at a 1 x 1 viewport."""
+def measure(count, repeat, rounds=3):
+    """Seconds per frame of each way of drawing, at the full size and at a 1 x 1 viewport: the best
+    over ``rounds`` rounds of both GLs, taken in alternating order so that a change in the shared
+    machine's load does not favour either."""
+    EGL, GL = import_pyopengl()
+    baseline = MesaBaseline(EGL, GL)
+    best = {}
+    for k in range(rounds):
+        sides = [lambda: _glcompat_times(count, repeat), lambda: _mesa_times(baseline, GL, count, repeat)]
+        for side in sides[::-1] if k % 2 else sides:
+            for key, value in side().items():
+                best[key] = tuple(min(a, b) for a, b in zip(best.get(key, value), value))
+    return best
+
+
+def _glcompat_times(count, repeat):
     import glcompat
     from glcompat import gl as cgl
 
-    EGL, GL = import_pyopengl()
     times = {}
     with glcompat.create_context(*SIZE):
         system, style, modelview = _setup(cgl, count)
@@ -134,16 +147,19 @@ def measure(count, repeat):
         times["soft"] = _viewports(cgl, lambda: library_frame(cgl, system, soft), repeat)
         times["simulate"] = (_best(lambda: (system.advance(system.time + 1 / 60), system.particles()), repeat),) * 2
         quads = immediate_quads(system, style, modelview)
-        times["immediate"] = _viewports(cgl, lambda: immediate_frame(cgl, quads, style), max(2, repeat // 2))
+        times["immediate"] = _viewports(cgl, lambda: immediate_frame(cgl, quads, style), max(2, repeat // 3))
         p = system.particles()
         puffs = [_Puff(*args) for args in zip(p.position, p.angle, 0.5 * p.size, p.opacity)]
         _state(cgl, style)
-        times["old demos"] = _viewports(cgl, lambda: old_demo_frame(cgl, puffs, style, modelview), 2)
-    with MesaBaseline(EGL, GL).session(*SIZE):
+        times["old demos"] = _viewports(cgl, lambda: old_demo_frame(cgl, puffs, style, modelview), 1)
+    return times
+
+
+def _mesa_times(baseline, GL, count, repeat):
+    with baseline.session(*SIZE):
         system, style, _ = _setup(GL, count)
         library_frame(GL, system, style)
-        times["mesa"] = _viewports(GL, lambda: library_frame(GL, system, style), repeat)
-    return times
+        return {"mesa": _viewports(GL, lambda: library_frame(GL, system, style), repeat)}
 
 
 def _state(g, style):
@@ -155,7 +171,7 @@ def _state(g, style):
     g.glDepthMask(g.GL_FALSE)
 
 
-WAYS = [("library", "glcompat, the billboard library (numpy quads, one glDrawArrays)"),
+WAYS = [("library", "glcompat, the billboard library (numpy quads, one glDrawElements)"),
         ("soft", "glcompat, the library with soft particles (depth copy, distance pass, fragment_color hook)"),
         ("old demos", "glcompat, today's demos' loop (a Python object per puff, numpy per quad, immediate mode)"),
         ("immediate", "glcompat, the bare immediate-mode calls from prepared lists (glColor4f, 4 x glTexCoord2f + "
@@ -176,7 +192,7 @@ def _against(key, t, k):
 
 def table(count, t):
     lines = [f"{count:,} live smoke billboards (textured, blended, sorted back to front), ms per frame (best of "
-             f"several; each frame ends with glFinish), at {SIZE[0]} x {SIZE[1]} and at a 1 x 1 viewport (the same "
+             f"several, over rounds that alternate the two GLs; each frame ends with glFinish), at {SIZE[0]} x {SIZE[1]} and at a 1 x 1 viewport (the same "
              "calls without the fill: what the CPU pays):", "",
              f"| drawing | {SIZE[0]} x {SIZE[1]} | against the library | 1 x 1 | against the library |",
              "|---|---:|---|---:|---|"]
@@ -202,8 +218,8 @@ def against_volume(quick):
 
 
 def run(out, quick=False):
-    count, repeat = (2_000, 3) if quick else (10_000, 15)   # the best of many: the machine is shared
-    times = measure(count, repeat)
+    count, repeat, rounds = (2_000, 3, 1) if quick else (10_000, 10, 3)   # the best of many: a shared machine
+    times = measure(count, repeat, rounds)
     rows, volume_text = against_volume(quick)
     text = table(count, times) + "\n\n" + volume_text
     print(text)

@@ -12,6 +12,7 @@ point; ``"cylindrical"`` ones turn about an axis (upright, like a column of smok
 plane) to face it as nearly as that allows.  Sorted back to front when blending is on.
 """
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -19,7 +20,7 @@ from .particles import ParticleSystem, Particles, finite
 
 MODES = ("spherical", "cylindrical")
 CORNERS = np.array([(-1, -1), (1, -1), (1, 1), (-1, 1)], np.float64)   # in (right, up), counter-clockwise
-TRIANGLES = np.array([0, 1, 2, 0, 2, 3])                                 # two triangles per quad
+TRIANGLES = np.array([0, 1, 2, 0, 2, 3], np.uint32)                      # two triangles per quad
 TEXCOORDS = (CORNERS + 1) / 2
 
 
@@ -132,8 +133,9 @@ def back_to_front(positions, modelview):
 
 
 def vertex_arrays(particles, modelview, color=(1, 1, 1, 1), mode="spherical", axis=(0, 1, 0), sort=False):
-    """float32 (vertices (6N, 3), texture coordinates (6N, 2), colours (6N, 4)) of the particles'
-    quads as triangles; each colour is ``color`` with its alpha times the particle's opacity."""
+    """float32 (vertices (4N, 3), texture coordinates (4N, 2), colours (4N, 4)) of the particles'
+    quads, corners counter-clockwise, and the uint32 indices (6N,) of their triangles; each colour
+    is ``color`` with its alpha times the particle's opacity."""
     rgba = finite(color, "color").ravel()
     if rgba.shape not in ((3,), (4,)):
         raise ValueError(f"color must be RGB or RGBA, got {rgba.tolist()}")
@@ -141,12 +143,21 @@ def vertex_arrays(particles, modelview, color=(1, 1, 1, 1), mode="spherical", ax
     if sort and len(particles):
         particles = particles.take(back_to_front(particles.position, modelview))
     n = len(particles)
-    vertices = _quad_points(particles, modelview, mode, axis, CORNERS[TRIANGLES], np.float32).reshape(-1, 3)
-    texcoords = np.tile(TEXCOORDS[TRIANGLES].astype(np.float32), (n, 1))
-    colors = np.empty((n, 6, 4), np.float32)
+    vertices = _quad_points(particles, modelview, mode, axis, CORNERS, np.float32).reshape(-1, 3)
+    texcoords = np.tile(TEXCOORDS.astype(np.float32), (n, 1))
+    colors = np.empty((n, 4, 4), np.float32)
     colors[:, :, :3] = rgba[:3]
     colors[:, :, 3] = (rgba[3] * particles.opacity)[:, None]
-    return vertices, texcoords, colors.reshape(-1, 4)
+    return vertices, texcoords, colors.reshape(-1, 4), quad_indices(n)
+
+
+@lru_cache(maxsize=8)
+def quad_indices(n):
+    """The triangles (0, 1, 2) (0, 2, 3) of each of n quads of 4 vertices, uint32 (6n,), read-only
+    (kept: a system draws the same count frame after frame)."""
+    indices = (np.arange(n, dtype=np.uint32)[:, None] * 4 + TRIANGLES).ravel()
+    indices.flags.writeable = False
+    return indices
 
 
 def _active(system):
@@ -168,7 +179,8 @@ _ARRAYS = ("GL_VERTEX_ARRAY", "GL_TEXTURE_COORD_ARRAY", "GL_COLOR_ARRAY")
 
 def draw_billboards(system, color=(1, 1, 1, 1), mode="spherical", axis=(0, 1, 0), sort=None, gl=None):
     """Draw a ParticleSystem's live particles (or a Particles) with the current GL state and
-    modelview: glVertexPointer, glTexCoordPointer, glColorPointer and one glDrawArrays(GL_TRIANGLES).
+    modelview: glVertexPointer, glTexCoordPointer, glColorPointer and one glDrawElements(GL_TRIANGLES)
+    (4 vertices a quad: GL gathers a third fewer than with glDrawArrays' 6).
     ``sort``: back to front; None sorts when GL_BLEND is enabled.  ``gl``: the GL namespace
     (glcompat.gl by default; any with the GL 1.1 calls, PyOpenGL's included).  The vertex, texture
     coordinate and colour arrays are left disabled.  Returns how many billboards were drawn."""
@@ -178,13 +190,13 @@ def draw_billboards(system, color=(1, 1, 1, 1), mode="spherical", axis=(0, 1, 0)
         return 0
     if sort is None:
         sort = bool(g.glIsEnabled(g.GL_BLEND))
-    vertices, texcoords, colors = vertex_arrays(particles, current_modelview(g), color, mode, axis, sort)
+    vertices, texcoords, colors, indices = vertex_arrays(particles, current_modelview(g), color, mode, axis, sort)
     for name in _ARRAYS:
         g.glEnableClientState(getattr(g, name))
     g.glVertexPointer(3, g.GL_FLOAT, 0, vertices)
     g.glTexCoordPointer(2, g.GL_FLOAT, 0, texcoords)
     g.glColorPointer(4, g.GL_FLOAT, 0, colors)
-    g.glDrawArrays(g.GL_TRIANGLES, 0, len(vertices))
+    g.glDrawElements(g.GL_TRIANGLES, len(indices), g.GL_UNSIGNED_INT, indices)
     for name in _ARRAYS:   # glcompat answers glIsEnabled for capabilities, not for client arrays
         g.glDisableClientState(getattr(g, name))
     return len(particles)
