@@ -22,6 +22,7 @@ def _trail(fps, seconds=2.0, **system):
     s.drift = lambda age: np.outer(age ** 2, [0, 0.1, 0])
     s.emit(path=helix, spacing=0.05, spread=0.1)
     s.emit(path=(0, 0, 0), rate=17, spread=0.2)
+    s.emit(path=helix, rate=11, velocity=(0, 0.3, 0))        # a rate along a moving path
     frames = round(seconds * fps)
     for k in range(1, frames + 1):
         s.advance(k / fps)
@@ -124,6 +125,14 @@ def test_time_functions_keyframes_callables_and_life_fractions():
     assert Keyframes([0, 1], [0, 1], over_life=True).over_life
 
 
+def test_advancing_to_the_same_time_changes_nothing():
+    """Demos draw one system in several panels of a frame: advance(t) twice is advance(t) once."""
+    once, twice = _trail(30), _trail(30)
+    twice.advance(2.0)
+    assert twice.emitted == once.emitted
+    np.testing.assert_array_equal(twice.particles().position, once.particles().position)
+
+
 def test_a_seed_gives_the_same_particles_and_another_seed_others():
     def positions(seed):
         s = ParticleSystem(100, 2.0, seed=seed)
@@ -194,6 +203,11 @@ def test_bad_arguments_say_what_was_expected():
         ParticleSystem(4, 1.0, wind=(1, 2))
     with pytest.raises(ValueError, match="increasing"):
         Keyframes([1, 0], [0, 1])
+    with pytest.raises(ValueError, match=r"size\(age\) must be >= 0"):
+        s = ParticleSystem(4, 1.0)
+        s.size = lambda age: age - 1.0
+        s.spawn([0.0], [(0, 0, 0)], [(0, 0, 0)])
+        s.particles()
     with pytest.raises(ValueError, match=r"size\(t\) must give an array of shape \(1,\)"):
         s = ParticleSystem(4, 1.0)
         s.size = lambda age: np.zeros(5)
