@@ -1,8 +1,9 @@
 """The demos' common frame: panels of a technique's options side by side, headless or in a window.
 
 Every demo runs interactively (mouse drag rotates, keys 1-9 show one option large and 0 all of them,
-space pauses, Esc quits; the title shows the frame time and the number of shader variants) and
-headless (``--out file.png --frames N``).  The gallery calls ``render``.
+space pauses, Esc quits, and a demo's own ``keys``; the title shows the frame time and the number of
+shader variants) and headless (``--out file.png --frames N``, with a progress bar when the frames
+take more than a second).  The gallery calls ``render``.
 """
 import argparse
 import math
@@ -12,12 +13,13 @@ from glcompat import gl, glu, glut
 
 
 class Demo:
-    def __init__(self, name, options, draw, setup=None, title=None):
+    def __init__(self, name, options, draw, setup=None, title=None, keys=None):
         self.name = name
         self.options = options          # the panels' labels
         self.draw_option = draw         # draw(option index, state) with the panel's viewport set
         self.setup = setup              # setup(state): textures and lists, once per context
         self.title = title or name
+        self.keys = keys or {}          # a key (bytes) -> change(state): the demo's own settings
         self.state = {}
 
     def _panels(self, width, height, focus):
@@ -58,7 +60,9 @@ class Demo:
             self.state = {"time": 0.0, "yaw": 25.0}
             if self.setup:
                 self.setup(self.state)
-            for _ in range(max(frames, 1)):
+            from tqdm import tqdm
+
+            for _ in tqdm(range(max(frames, 1)), desc=self.name, unit="frame", delay=1.0, leave=False):
                 self.frame(width, height)
                 self.state["time"] += 1 / 30
             image = ctx.read_pixels()
@@ -113,6 +117,8 @@ class Demo:
             elif key.isdigit():
                 n = int(key)
                 st["focus"] = n - 1 if 0 < n <= len(self.options) else None
+            elif key in self.keys:
+                self.keys[key](st)
 
         def mouse(button, state, x, y):
             st["drag"] = (x, y) if state == glut.GLUT_DOWN else None

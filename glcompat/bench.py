@@ -1,7 +1,7 @@
 """Benchmarks: glcompat against PyOpenGL on Mesa's compatibility profile, measured in the same run on
 the same machine and reported as ratios.
 
-    python -m glcompat.bench [all | textures | mapping] [--quick] [--out DIR]
+    python -m glcompat.bench [all | textures | mapping | volume] [--quick] [--out DIR]
 
 Needs the test extras (PyOpenGL as the baseline); writes DIR/benchmarks.md (DIR/textures.md for the
 texture uploads alone) and, with matplotlib, a plot beside it.
@@ -324,9 +324,9 @@ def plot(rows, path):
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("benchmark", nargs="?", choices=("all", "textures", "mapping"), default="all",
-                        help="all benchmarks against Mesa (the default), the texture uploads alone, or the "
-                             "texture-mapping methods' speed against error")
+    parser.add_argument("benchmark", nargs="?", choices=("all", "textures", "mapping", "volume"), default="all",
+                        help="all benchmarks against Mesa (the default), the texture uploads alone, the "
+                             "texture-mapping methods' or the volume renderer's speed against error")
     parser.add_argument("--quick", action="store_true", help="smaller workloads (a smoke run)")
     parser.add_argument("--out", default="out/bench")
     args = parser.parse_args(argv)
@@ -336,6 +336,11 @@ def main(argv=None):
         from . import bench_mapping
 
         bench_mapping.run(args.out, args.quick)
+        return
+    if args.benchmark == "volume":
+        from . import bench_volume
+
+        bench_volume.run(args.out, args.quick)
         return
 
     if args.benchmark == "textures":

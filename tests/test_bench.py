@@ -47,3 +47,15 @@ def test_bench_mapping_quick(tmp_path):
     for scene in ("receding plane", "quarter cylinder"):
         for method in ("point", "area", "forward", "gl nearest", "gl linear", "gl mipmap"):
             assert f"| {scene} | checkerboard | {method} |" in text and f"| {scene} | stripes | {method} |" in text
+
+
+def test_bench_volume_quick(tmp_path):
+    # every study of the volume renderer's sweep is in the table; nothing timed is asserted
+    proc = subprocess.run([sys.executable, "-m", "glcompat.bench", "volume", "--quick", "--out", str(tmp_path)],
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    text = (tmp_path / "volume.md").read_text()
+    for study in ("step, quadrature", "shadows", "early termination", "slices vs marching", "closed form: slab"):
+        assert f"| {study} |" in text
+    assert "shadow rays" in text and "table 32^3" in text and "Least cost at a max error of 1/255" in text
+    assert "numpy / GPU" in text

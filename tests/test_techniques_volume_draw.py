@@ -7,6 +7,7 @@ import glcompat
 from glcompat import gl, glu
 from glcompat.techniques.gas import SphericalGas
 from glcompat.techniques.slices import draw_slices, slice_polygons
+from glcompat.techniques.solid import SolidSpace
 from glcompat.techniques.volume import draw_volume, march, pixel_rays
 
 W, H = 48, 40
@@ -80,7 +81,15 @@ def test_geometry_in_front_hides_the_gas_and_gas_in_front_tints_it():
     assert tinted.sum() > 50                         # the gas shows over the green wall
 
 
-def test_draw_volume_with_shadows_and_a_light_matches_the_reference():
+def voxel_gas(size=16):
+    """The gas sampled on a size^3 grid: an array SolidSpace, a 3-D texture on the GPU."""
+    centres, _ = SolidSpace.from_array(np.zeros((1, 1, 1)), dims=3).texel_centres(size)
+    return SolidSpace.from_array(GAS(centres).reshape(size, size, size), dims=3, wrap="clamp")
+
+
+@pytest.mark.parametrize("density", [GAS, voxel_gas()], ids=["procedural", "voxels"])
+def test_draw_volume_with_shadows_and_a_light_matches_the_reference(density):
+    """A table and (voxels) a density texture, two 3-D textures in one pass."""
     from glcompat.techniques.volume import Light
 
     light = [Light((0.5, 1.0, 0.5, 0.0), 30.0)]
@@ -88,10 +97,10 @@ def test_draw_volume_with_shadows_and_a_light_matches_the_reference():
         gl.glClearColor(0, 0, 0, 1)
         gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
         camera()
-        draw_volume(GAS, lights=light, phase=("hg", 0.2), shadows="table", color=(1, 0.5, 0.25), **SETTINGS)
+        draw_volume(density, lights=light, phase=("hg", 0.2), shadows="table", color=(1, 0.5, 0.25), **SETTINGS)
         got = ctx.read_pixels().astype(float) / 255
         o, d = frame_rays(ctx)
-    B, _T = march(o, d, GAS, backend="numpy", lights=light, phase=("hg", 0.2), shadows="table", **SETTINGS)
+    B, _T = march(o, d, density, backend="numpy", lights=light, phase=("hg", 0.2), shadows="table", **SETTINGS)
     expected = np.flipud(B.reshape(H, W))[..., None] * [1, 0.5, 0.25]
     assert B.max() > 0.1
     assert np.abs(got[..., :3] - np.clip(expected, 0, 1)).max() <= 2 / 255   # 8-bit frame + the marcher's 1/255

@@ -62,9 +62,11 @@ def set_uniforms(prog, uniforms):
 
 def bind_textures(p, prog, textures, first_unit=0):
     """Bind (sampler uniform, glcompat texture name) pairs to units from ``first_unit`` on; returns
-    the next free unit."""
-    for unit, (uniform, name) in enumerate(textures, start=first_unit):
-        p.texture(name).use(unit)
+    the next free unit.  ``p.texture`` binds each texture to the active unit while it applies its
+    sampler state, so all of them are fetched before any is bound to its own unit."""
+    handed = [p.texture(name) for _uniform, name in textures]
+    for unit, ((uniform, _name), tex) in enumerate(zip(textures, handed), start=first_unit):
+        tex.use(unit)
         set_uniforms(prog, {uniform: unit})
     return first_unit + len(textures)
 

@@ -18,7 +18,7 @@ import numpy as np
 
 from .density import as_density
 from .solid import SolidSpace
-from .volume import illumination, settings, shadow_table
+from .volume import illumination, settings, shadow_tables
 
 
 def view_axis(modelview):
@@ -63,7 +63,7 @@ def slab_texels(density, s, axis, spacing, size, color):
     centres, _ = SolidSpace.from_array(np.zeros((1, 1, 1)), dims=3).texel_centres(size)
     world = np.array(s.lo) + centres * (np.array(s.hi) - np.array(s.lo))
     rho = np.maximum(density(centres), 0.0)
-    tables = [shadow_table(density, s, light) for light in s.lights] if s.shadows == "table" else None
+    tables = shadow_tables(density, s) if s.shadows == "table" else None
     lit = illumination(density, s, world, np.broadcast_to(axis, world.shape), tables)
     x = s.tau * rho * spacing
     opacity = -np.expm1(-x)
@@ -78,11 +78,12 @@ def slice_texture(density, s, axis, spacing, size, color):
 
 
 def draw_slices(density, *, bounds, tau, count=64, size=64, lights=(), phase="none", shadows="none", ambient=None,
-                table_size=32, color=(1.0, 1.0, 1.0)):
+                table_size=32, color=(1.0, 1.0, 1.0), texture=None):
     """Draw ``density`` filling the box ``bounds`` (current object coordinates) as ``count``
     view-aligned slices of a ``size``^3 texture through the GL layer, after the geometry: the depth
     test (as the scene set it) hides slices behind geometry, depth writes are off.  Shadow rays are
-    not offered (shadows "none" or "table"); returns the texture's name (deleted by the caller)."""
+    not offered (shadows "none" or "table").  Returns the texture's name (the caller deletes it);
+    ``texture``: one returned before for the same view and settings, drawn again without rebuilding."""
     from glcompat import gl
 
     if shadows == "rays":
@@ -96,7 +97,7 @@ def draw_slices(density, *, bounds, tau, count=64, size=64, lights=(), phase="no
     s = dataclasses.replace(s, step=float(np.linalg.norm(np.subtract(s.hi, s.lo))) / count)   # the table's rays
     axis, _eye = view_axis(gl.glGetDoublev(gl.GL_MODELVIEW_MATRIX).T)
     polygons, spacing = slice_polygons(s.lo, s.hi, axis, count)
-    name = slice_texture(density, s, axis, spacing, size, color)
+    name = slice_texture(density, s, axis, spacing, size, color) if texture is None else texture
     _draw(polygons, s, name)
     return name
 

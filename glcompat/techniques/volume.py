@@ -25,6 +25,7 @@ attenuation precomputed at the voxel centres of a ``table_size``^3 grid and inte
 exactly for a constant medium) and to 0 with them.
 """
 import math
+from collections import OrderedDict
 from dataclasses import dataclass
 
 import numpy as np
@@ -244,6 +245,28 @@ def shadow_table(density, s, light):
     return SolidSpace.from_array(table, dims=3, wrap="clamp")
 
 
+TABLES_KEPT = 8                   # shadow tables kept (per backend and context), least recently used go
+_NUMPY_TABLES = OrderedDict()
+
+
+def table_key(density, s):
+    """What a shadow table depends on: the density, the box, tau, the step of its rays, the lights
+    and its size (so it is computed again exactly when one of them changes)."""
+    return density, s.lo, s.hi, s.tau, s.step, s.lights, s.table_size
+
+
+def shadow_tables(density, s):
+    """The float64 shadow table of each light, computed once per table_key (kept: TABLES_KEPT)."""
+    key = table_key(density, s)
+    if key in _NUMPY_TABLES:
+        _NUMPY_TABLES.move_to_end(key)
+    else:
+        _NUMPY_TABLES[key] = [shadow_table(density, s, light) for light in s.lights]
+        if len(_NUMPY_TABLES) > TABLES_KEPT:
+            _NUMPY_TABLES.popitem(last=False)
+    return _NUMPY_TABLES[key]
+
+
 def illumination(density, s, x, d, tables):
     """I at world points x (..., 3) seen along unit directions d."""
     total = np.full(x.shape[:-1], s.ambient)
@@ -259,12 +282,11 @@ def illumination(density, s, x, d, tables):
     return total
 
 
-def march_numpy(o, d, density, s, j, far=None, tables=None):
+def march_numpy(o, d, density, s, j, far=None):
     """The float64 reference: (brightness, transmittance) per ray."""
     near, end = clip(o, d, s.lo, s.hi, far)
     brightness, transmittance = np.zeros(len(o)), np.ones(len(o))
-    if tables is None and s.shadows == "table":
-        tables = [shadow_table(density, s, light) for light in s.lights]
+    tables = shadow_tables(density, s) if s.shadows == "table" else None
     columns = int(np.ceil(np.max(end - near, initial=0) / s.step)) + 1
     for c in _chunks(len(o), columns):
         u, length = segments(near[c], end[c], s.step, j[c])

@@ -16,10 +16,9 @@ import numpy as np
 from .density import as_density
 from .shaderpass import bind_textures, evaluate, fullscreen, program, set_uniforms, shader_source
 from .solid import SolidSpace
-from .volume import MAX_STEPS, SHADOWS, clip, settings
+from .volume import MAX_STEPS, SHADOWS, TABLES_KEPT, clip, settings, table_key
 
 LLVMPIPE_LOOP_LIMIT = 65535                  # loop iterations llvmpipe lets one fragment program run, in all
-TABLES_KEPT = 8                              # shadow tables kept per context (least recently used go)
 _TABLES = weakref.WeakKeyDictionary()        # glcompat context -> OrderedDict((density, settings) -> name)
 
 
@@ -53,7 +52,7 @@ def shadow_table_gpu(density, s):
     from glcompat.context import current
 
     tables = _TABLES.setdefault(current(), OrderedDict())
-    key = (density, s.lo, s.hi, s.tau, s.step, s.lights, s.table_size)
+    key = table_key(density, s)
     if key in tables:
         tables.move_to_end(key)
         return tables[key]
