@@ -92,10 +92,14 @@ class BasicGas:
         p = np.asarray(points, np.float64)
         columns = p.shape[-1] if p.ndim == 2 else 3
         p = as_points(p, "gas points", columns if columns in (3, 4) else 3)
-        time = p[:, 3:4] if columns == 4 else self.time
-        q = p[:, :3] * self.frequency + self.offset(time)
+        shape = self.shape(p[:, :3])
+        inside = shape > 0          # the turbulence is computed only where the shape leaves gas
+        time = p[inside, 3:4] if columns == 4 else self.time
+        q = p[inside, :3] * self.frequency + self.offset(time)
         turb = turbulence(q, self.pixel_size, self.noise, printed=self.printed)
-        return power_density(turb * self.max_density, self.exponent) * self.shape(p[:, :3])
+        density = np.zeros(len(p))
+        density[inside] = power_density(turb * self.max_density, self.exponent) * shape[inside]
+        return density
 
     def shape(self, p):
         return np.ones(len(p))
@@ -109,7 +113,8 @@ class BasicGas:
 
         source = (shader_source("noise.glsl") + NOISE_UNIFORMS + turbulence_glsl(self.pixel_size, self.printed, self.noise) +
                   shader_source("gas.glsl") +
-                  f"float density(vec3 p) {{ return gas_basic(p) * ({self.shape_glsl}); }}\n")
+                  f"float density(vec3 p) {{ float shape = {self.shape_glsl}; "
+                  "return shape > 0.0 ? gas_basic(p) * shape : 0.0; }\n")
         return source, self.uniforms(), ()
 
     def uniforms(self):

@@ -29,6 +29,7 @@ from collections import OrderedDict
 from dataclasses import dataclass
 
 import numpy as np
+from tqdm import tqdm
 
 from .density import as_density
 from .noise import as_points
@@ -288,7 +289,8 @@ def march_numpy(o, d, density, s, j, far=None):
     brightness, transmittance = np.zeros(len(o)), np.ones(len(o))
     tables = shadow_tables(density, s) if s.shadows == "table" else None
     columns = int(np.ceil(np.max(end - near, initial=0) / s.step)) + 1
-    for c in _chunks(len(o), columns):
+    # a progress bar once a reference render has taken more than a second (on a terminal)
+    for c in tqdm(_chunks(len(o), columns), desc="march (numpy)", unit="chunk", delay=1.0, leave=False):
         u, length = segments(near[c], end[c], s.step, j[c])
         x = o[c, None, :] + u[..., None] * d[c, None, :]
         rho = _density_at(density, s, x, length)
