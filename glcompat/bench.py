@@ -305,12 +305,30 @@ def table(rows, info):
     return "\n".join(lines)
 
 
-def plot(rows, path):
+def pyplot():
+    """matplotlib's pyplot on the Agg backend, or None without the report extra."""
     try:
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
     except ImportError:
+        return None
+    return plt
+
+
+def write_report(out, stem, text, plot, rows):
+    """Print ``text``, write it to OUT/stem.md and, with matplotlib, plot(rows, OUT/stem.png)."""
+    print(text)
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / f"{stem}.md").write_text(text + "\n")
+    if plot(rows, out / f"{stem}.png"):
+        print(f"wrote {out / f'{stem}.md'} and {out / f'{stem}.png'}")
+
+
+def plot(rows, path):
+    plt = pyplot()
+    if plt is None:
         return False
     named = [(n, m, o) for n, m, o, _ in rows if not np.isnan(m)]
     fig, ax = plt.subplots(figsize=(8, 0.6 + 0.5 * len(named)))
@@ -350,13 +368,7 @@ def main(argv=None):
     else:
         (rows, info), stem = run(args.quick), "benchmarks"
     rows += bench_textures.run(args.quick)
-    text = table(rows, info)
-    print(text)
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
-    (out / f"{stem}.md").write_text(text + "\n")
-    if plot(rows, out / f"{stem}.png"):
-        print(f"wrote {out / f'{stem}.md'} and {out / f'{stem}.png'}")
+    write_report(args.out, stem, table(rows, info), plot, rows)
 
 
 if __name__ == "__main__":

@@ -1,9 +1,8 @@
 """``python -m glcompat.bench mapping``: speed against error for every texture-mapping method of the
 chapter (glcompat.techniques.aliasing), on the receding plane and the quarter cylinder with a
 checkerboard and stripes; writes mapping.md and, with matplotlib (the report extra), mapping.png."""
-from pathlib import Path
-
 import glcompat
+from .bench import pyplot, write_report
 from .techniques import aliasing
 
 
@@ -13,22 +12,14 @@ def run(out, quick=False):
         rows = aliasing.study(size, truth_samples=samples, forward_texels=texels)
     text = (f"Texture mapping at {size[0]} x {size[1]} pixels against an area-averaged truth of "
             f"{samples} x {samples} samples a pixel (errors in [0, 1] per pixel):\n\n" + aliasing.table(rows))
-    print(text)
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    (out / "mapping.md").write_text(text + "\n")
-    if plot(rows, out / "mapping.png"):
-        print(f"wrote {out / 'mapping.md'} and {out / 'mapping.png'}")
+    write_report(out, "mapping", text, plot, rows)
     return rows
 
 
 def plot(rows, path):
     """Time against mean error, one panel per scene, a marker per method and texture."""
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
+    plt = pyplot()
+    if plt is None:
         return False
     scenes = sorted({r["scene"] for r in rows})
     fig, axes = plt.subplots(1, len(scenes), figsize=(5 * len(scenes), 4), squeeze=False)

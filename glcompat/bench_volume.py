@@ -4,12 +4,12 @@ size, quadrature, shadow table against shadow rays, the early-termination thresh
 reference, and on a constant slab against its closed form; writes volume.md and volume.png."""
 import math
 import time
-from pathlib import Path
 
 import numpy as np
 
 import glcompat
 from glcompat import gl, glu
+from .bench import pyplot, write_report
 from .techniques.density import GLSLDensity
 from .techniques.gas import Steam
 from .techniques.slices import draw_slices
@@ -150,12 +150,7 @@ def run(out, quick=False):
         ratios = ratio_rows(rays, gas, repeat)
         renderer = ctx.mgl.info["GL_RENDERER"]
     text = report(rows, ratios, size, renderer, fine["reference_step"], reference_seconds)
-    print(text)
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    (out / "volume.md").write_text(text + "\n")
-    if plot(rows, out / "volume.png"):
-        print(f"wrote {out / 'volume.md'} and {out / 'volume.png'}")
+    write_report(out, "volume", text, plot, rows)
     return rows, ratios
 
 
@@ -184,11 +179,8 @@ def report(rows, ratios, size, renderer, reference_step, reference_seconds):
 
 def plot(rows, path):
     """Time per frame against the max error, a colour per study, the 1/255 goal as a line."""
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
+    plt = pyplot()
+    if plt is None:
         return False
     fig, ax = plt.subplots(figsize=(8, 5))
     for study in dict.fromkeys(r["study"] for r in rows):

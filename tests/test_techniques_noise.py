@@ -153,6 +153,6 @@ def test_glsl_point_forms_for_shaders_of_ones_own(gpu):
 
     p = RNG.uniform(-20, 20, (2000, 3)).astype(np.float32).astype(np.float64)   # exactly what the GPU gets
     got = evaluate("result.xy = vec2(lattice_noise(p.xyz, 4u, 16), perlin_noise(p.xyz));", {"p": p},
-                   libraries=("noise.glsl",))
+                   declarations=nz.glsl_library())
     np.testing.assert_allclose(got[:, 0], nz.lattice_noise(p, seed=4, size=16), atol=GPU_TOLERANCE)
     np.testing.assert_allclose(got[:, 1], nz.perlin_noise(p), atol=GPU_TOLERANCE)

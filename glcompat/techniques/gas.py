@@ -20,8 +20,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .noise import (NOISE_UNIFORMS, as_points, glsl_noise, lattice_noise, noise_uniforms, split, turbulence,
-                    turbulence_glsl)
+from .noise import (NOISE_UNIFORMS, as_points, glsl_library, glsl_noise, lattice_noise, noise_uniforms, split,
+                    turbulence, turbulence_glsl)
 
 
 def power_density(base, exponent):
@@ -111,7 +111,7 @@ class BasicGas:
         textures): noise.glsl, gas.glsl and this gas's shape."""
         from .shaderpass import shader_source
 
-        source = (shader_source("noise.glsl") + NOISE_UNIFORMS + turbulence_glsl(self.pixel_size, self.printed, self.noise) +
+        source = (glsl_library() + NOISE_UNIFORMS + turbulence_glsl(self.pixel_size, self.printed, self.noise) +
                   shader_source("gas.glsl") +
                   f"float density(vec3 p) {{ float shape = {self.shape_glsl}; "
                   "return shape > 0.0 ? gas_basic(p) * shape : 0.0; }\n")

@@ -202,6 +202,14 @@ def glsl_noise(noise):
     raise ValueError(f"the GPU twin knows lattice_noise (with seed / size) and perlin_noise, got {noise!r}")
 
 
+def glsl_library():
+    """noise.glsl, after Perlin's permutation written out from PERMUTATION as a GLSL const array."""
+    from .shaderpass import shader_source
+
+    table = ", ".join(str(int(v)) for v in PERMUTATION)
+    return f"const int PERLIN_PERMUTATION[256] = int[256]({table});\n" + shader_source("noise.glsl")
+
+
 def noise_uniforms(noise):
     """Values of the uniforms NOISE_UNIFORMS declares."""
     _kind, seed, size = glsl_noise(noise)
@@ -244,8 +252,8 @@ def _on_gpu(points, body, noise, declarations):
 
     _kind, _seed, period = glsl_noise(noise)
     cells, frac = split(points, period)
-    return evaluate(body, {"cell": cells, "frac": frac}, libraries=("noise.glsl",),
-                    declarations=NOISE_UNIFORMS + declarations, uniforms=noise_uniforms(noise))[:, 0]
+    return evaluate(body, {"cell": cells, "frac": frac}, declarations=glsl_library() + NOISE_UNIFORMS + declarations,
+                    uniforms=noise_uniforms(noise))[:, 0]
 
 
 def noise_gpu(points, noise=lattice_noise):

@@ -1,7 +1,7 @@
 """Running the techniques' GLSL twins over arrays: one item per pixel of an offscreen float target.
 
-    values = evaluate("result = vec4(lattice_noise_split(ivec3(a.xyz), b.xyz), 0, 0, 0);",
-                      {"a": cells, "b": fractions}, libraries=("noise.glsl",))
+    values = evaluate("result.x = lattice_noise(p.xyz, 0u, 64);", {"p": points},
+                      declarations=noise.glsl_library())
 
 Each input is an (N, k) array (k <= 4) uploaded as an RGBA32F texture; item i sits at pixel
 (i % width, i // width) of every input and of the output, so the fragment reads its inputs with
@@ -29,13 +29,12 @@ def shader_source(name):
     return resources.files("glcompat.shaders").joinpath(name).read_text()
 
 
-def program_source(body, inputs, libraries=(), declarations=""):
-    """The fragment shader that runs ``body`` for one item: the libraries, the declarations, one
-    ``vec4 <name>`` per input fetched at the item's pixel, and ``vec4 result`` written out."""
+def program_source(body, inputs, declarations=""):
+    """The fragment shader that runs ``body`` for one item: the declarations, one ``vec4 <name>``
+    per input fetched at the item's pixel, and ``vec4 result`` written out."""
     samplers = "".join(f"uniform sampler2D in_{n};\n" for n in inputs)
     fetches = "".join(f"    vec4 {n} = texelFetch(in_{n}, pixel, 0);\n" for n in inputs)
-    libs = "\n".join(shader_source(name) for name in libraries)
-    return (f"#version 330\n{libs}\n{declarations}\n{samplers}out vec4 frag_result;\n"
+    return (f"#version 330\n{declarations}\n{samplers}out vec4 frag_result;\n"
             f"void main() {{\n    ivec2 pixel = ivec2(gl_FragCoord.xy);\n{fetches}    vec4 result = vec4(0.0);\n"
             f"    {body}\n    frag_result = result;\n}}\n")
 
@@ -98,7 +97,7 @@ def _input_texture(mgl, array, width, height):
     return tex
 
 
-def evaluate(body, inputs, libraries=(), declarations="", uniforms=None, textures=(), channels=4):
+def evaluate(body, inputs, declarations="", uniforms=None, textures=(), channels=4):
     """Run ``body`` once per item of the equally long arrays ``inputs`` (name -> (N, k)) on the GPU of
     the current glcompat context; returns the (N, channels) float32 ``result`` values as float64.
     ``textures``: (uniform name, glcompat texture name) pairs of the context's own textures."""
@@ -109,7 +108,7 @@ def evaluate(body, inputs, libraries=(), declarations="", uniforms=None, texture
 
     width, height = _layout(n)
     with current().custom_pass() as p:
-        prog = program(p, program_source(body, inputs, libraries, declarations))
+        prog = program(p, program_source(body, inputs, declarations))
         owned = [_input_texture(p.mgl, a, width, height) for a in inputs.values()]
         target = p.mgl.texture((width, height), 4, dtype="f4")
         fbo = p.mgl.framebuffer(color_attachments=[target])
