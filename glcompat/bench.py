@@ -1,7 +1,7 @@
 """Benchmarks: glcompat against PyOpenGL on Mesa's compatibility profile, measured in the same run on
 the same machine and reported as ratios.
 
-    python -m glcompat.bench [all | textures | mapping | billboards] [--quick] [--out DIR]
+    python -m glcompat.bench [all | textures | mapping | volume | billboards] [--quick] [--out DIR]
 
 Needs the test extras (PyOpenGL as the baseline); writes DIR/benchmarks.md (DIR/textures.md for the
 texture uploads alone) and, with matplotlib, a plot beside it.
@@ -305,12 +305,30 @@ def table(rows, info):
     return "\n".join(lines)
 
 
-def plot(rows, path):
+def pyplot():
+    """matplotlib's pyplot on the Agg backend, or None without the report extra."""
     try:
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
     except ImportError:
+        return None
+    return plt
+
+
+def write_report(out, stem, text, plot, rows):
+    """Print ``text``, write it to OUT/stem.md and, with matplotlib, plot(rows, OUT/stem.png)."""
+    print(text)
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / f"{stem}.md").write_text(text + "\n")
+    if plot(rows, out / f"{stem}.png"):
+        print(f"wrote {out / f'{stem}.md'} and {out / f'{stem}.png'}")
+
+
+def plot(rows, path):
+    plt = pyplot()
+    if plt is None:
         return False
     named = [(n, m, o) for n, m, o, _ in rows if not np.isnan(m)]
     fig, ax = plt.subplots(figsize=(8, 0.6 + 0.5 * len(named)))
@@ -324,15 +342,16 @@ def plot(rows, path):
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("benchmark", nargs="?", choices=("all", "textures", "mapping", "billboards"),
+    parser.add_argument("benchmark", nargs="?", choices=("all", "textures", "mapping", "volume", "billboards"),
                         default="all", help="all benchmarks against Mesa (the default), the texture uploads alone, "
-                                            "the texture-mapping methods' speed against error, or smoke billboards")
+                                            "the texture-mapping methods' or the volume renderer's speed against "
+                                            "error, or smoke billboards")
     parser.add_argument("--quick", action="store_true", help="smaller workloads (a smoke run)")
     parser.add_argument("--out", default="out/bench")
     args = parser.parse_args(argv)
     from . import bench_textures
 
-    if args.benchmark in ("mapping", "billboards"):
+    if args.benchmark in ("mapping", "volume", "billboards"):
         import importlib
 
         importlib.import_module(f".bench_{args.benchmark}", __package__).run(args.out, args.quick)
@@ -345,13 +364,7 @@ def main(argv=None):
     else:
         (rows, info), stem = run(args.quick), "benchmarks"
     rows += bench_textures.run(args.quick)
-    text = table(rows, info)
-    print(text)
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
-    (out / f"{stem}.md").write_text(text + "\n")
-    if plot(rows, out / f"{stem}.png"):
-        print(f"wrote {out / f'{stem}.md'} and {out / f'{stem}.png'}")
+    write_report(args.out, stem, table(rows, info), plot, rows)
 
 
 if __name__ == "__main__":
