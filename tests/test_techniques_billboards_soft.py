@@ -19,23 +19,36 @@ def _billboard():
     return Particles(np.array([[0.0, 0.0, -5.0]]), np.array([3.0]), np.ones(1), np.zeros(1), np.zeros(1), np.ones(1))
 
 
-def _scene(soft):
+def _scene(soft, resized_from=None):
     """A wall through (x, z) = (-3, -3) and (3, -7), y in [-2, 2] (eye space: z = -5 - 2x/3), then
-    the billboard; returns the image and the projection GL used."""
-    with glcompat.create_context(W, H) as ctx:
-        gl.glMatrixMode(gl.GL_PROJECTION)
-        glu.gluPerspective(45, W / H, 1, 20)
-        projection = np.array(gl.glGetDoublev(gl.GL_PROJECTION_MATRIX), np.float64).reshape(4, 4).T
-        gl.glMatrixMode(gl.GL_MODELVIEW)
-        gl.glEnable(gl.GL_DEPTH_TEST)
-        gl.glColor3f(*WALL)
-        gl.glBegin(gl.GL_QUADS)
-        for x, y, z in ((-3, -2, -3), (3, -2, -7), (3, 2, -7), (-3, 2, -3)):
-            gl.glVertex3f(x, y, z)
-        gl.glEnd()
-        BillboardStyle(None, (1, 1, 1, 1), soft=soft).draw(_billboard())
+    the billboard; returns the image and the projection GL used.  ``resized_from``: first draw the
+    same at that size, then resize the context to W x H."""
+    with glcompat.create_context(*(resized_from or (W, H))) as ctx:
+        if resized_from:
+            _draw(soft)
+            ctx.resize(W, H)
+            gl.glViewport(0, 0, W, H)
+            gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        projection = _draw(soft)
         assert "fragment_color" not in ctx.hooks        # the hook is only there while the billboards draw
         return ctx.read_pixels(), projection
+
+
+def _draw(soft):
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    glu.gluPerspective(45, W / H, 1, 20)
+    projection = np.array(gl.glGetDoublev(gl.GL_PROJECTION_MATRIX), np.float64).reshape(4, 4).T
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glColor3f(*WALL)
+    gl.glBegin(gl.GL_QUADS)
+    for x, y, z in ((-3, -2, -3), (3, -2, -7), (3, 2, -7), (-3, 2, -3)):
+        gl.glVertex3f(x, y, z)
+    gl.glEnd()
+    BillboardStyle(None, (1, 1, 1, 1), soft=soft).draw(_billboard())
+    return projection
 
 
 def test_soft_billboard_fades_as_its_distance_in_front_of_the_wall():
@@ -54,6 +67,12 @@ def test_soft_billboard_fades_as_its_distance_in_front_of_the_wall():
     print(f"soft particles: {inside.sum()} pixels, max error {error.max():.2f}/255, mean {error.mean():.3f}/255")
     assert inside.sum() > 1500 and error.max() <= 2.0
     assert (alpha[inside] > 0.05).any() and (alpha[inside] < 0.95).any()   # the fade itself is in view
+
+
+def test_a_resized_context_gets_a_distance_texture_of_its_new_size():
+    fresh, _ = _scene(FADE)
+    resized, _ = _scene(FADE, resized_from=(40, 30))
+    np.testing.assert_array_equal(resized, fresh)
 
 
 def test_without_soft_the_billboard_cuts_the_wall_hard():

@@ -60,6 +60,8 @@ class _DepthPass:
     def release(self):
         from glcompat import gl
 
+        if self.framebuffer is not None:
+            self.framebuffer.release()
         gl.glDeleteTextures([self.texture])
 
     def _target(self, p):
