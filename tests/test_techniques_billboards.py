@@ -74,6 +74,13 @@ def test_degenerate_directions_stay_finite():
         billboard_axes([(0, 0, 0)], VIEW, "round")
 
 
+def test_what_is_at_the_eye_is_judged_per_billboard():
+    """A far billboard in the same batch does not make a near one count as being at the eye."""
+    right, up = billboard_axes([(3, 0, -4), (0, 0, -1e10)], np.eye(4))
+    normal = np.cross(right[0], up[0])
+    np.testing.assert_allclose(normal, [-0.6, 0, 0.8], atol=1e-12)      # towards the eye, not the screen's +z
+
+
 def test_back_to_front_draws_the_farthest_first():
     positions = np.array([(0, 0, 0), (0, 0, 3), (0, 0, -4), (1, 0, 0)], float)
     order = back_to_front(positions, VIEW)

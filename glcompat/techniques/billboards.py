@@ -16,7 +16,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from .particles import ParticleSystem, Particles, finite
+from .particles import ParticleSystem, Particles, finite, vector3
 
 MODES = ("spherical", "cylindrical")
 CORNERS = np.array([(-1, -1), (1, -1), (1, 1), (-1, 1)], np.float64)   # in (right, up), counter-clockwise
@@ -63,11 +63,12 @@ def _project_out(v, axis):
     return v - _dot(v, axis)[:, None] * axis
 
 
-def _normalize_or(v, fallback):
-    """Rows of ``v`` made unit; rows too short to have a direction become those of ``fallback`` (a
+def _normalize_or(v, fallback, scale=1.0):
+    """Rows of ``v`` made unit; rows too short to have a direction -- 1e-9 of ``scale`` (a number,
+    or one per row: the size of the coordinates they came from) -- become those of ``fallback`` (a
     vector, rows, or a callable giving them, called only when some row needs it)."""
     n = np.sqrt(_dot(v, v))
-    short = n <= 1e-9 * max(1.0, float(np.max(n, initial=0.0)))
+    short = n <= 1e-9 * np.asarray(scale)
     out = v / np.where(short, 1.0, n)[:, None]
     if short.any():
         fallback = fallback() if callable(fallback) else fallback
@@ -85,26 +86,20 @@ def billboard_axes(positions, modelview, mode="spherical", axis=(0, 1, 0)):
     eye, right_cam, up_cam, back_cam = camera(modelview)
     positions = finite(positions, "billboard positions").reshape(-1, 3)
     to_eye = eye - positions
+    scale = np.maximum(max(1.0, float(np.linalg.norm(eye))), np.sqrt(_dot(positions, positions)))
     if mode == "spherical":
-        normal = _normalize_or(to_eye, back_cam)
+        normal = _normalize_or(to_eye, back_cam, scale)
         right = _normalize_or(_cross(up_cam, normal),      # straight above or below the eye: the camera's right
                               lambda: _normalize_or(_project_out(np.broadcast_to(right_cam, normal.shape), normal),
                                                     up_cam))
         return right, _cross(normal, right)
     if mode == "cylindrical":
-        up = _unit(_vector3(axis), "the cylindrical billboards' axis")
+        up = _unit(vector3(axis, "axis"), "the cylindrical billboards' axis")
         facing = _project_out(to_eye, up)
         sideways = _normalize_or(_project_out(right_cam[None], up), _cross(up[None], back_cam))[0]
-        right = _normalize_or(_cross(up, facing), sideways)
+        right = _normalize_or(_cross(up, facing), sideways, scale)
         return right, np.broadcast_to(up, right.shape)
     raise ValueError(f"billboard mode must be one of {', '.join(MODES)}, got {mode!r}")
-
-
-def _vector3(v):
-    a = finite(v, "axis")
-    if a.shape != (3,):
-        raise ValueError(f"axis must be 3 numbers, got shape {a.shape}")
-    return a
 
 
 def billboard_corners(particles, modelview, mode="spherical", axis=(0, 1, 0)):

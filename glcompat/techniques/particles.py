@@ -33,7 +33,8 @@ def finite(values, what):
     return a
 
 
-def _vector(values, what):
+def vector3(values, what):
+    """``values`` as a float64 3-vector; a ValueError naming ``what`` otherwise."""
     a = finite(values, what)
     if a.shape != (3,):
         raise ValueError(f"{what} must be 3 numbers (x, y, z), got shape {a.shape}")
@@ -170,7 +171,7 @@ class ParticleSystem:
         self._spin = np.zeros(n)
         self._alive = np.zeros(n, bool)
         self._head = 0                     # the slot the next particle goes to: the oldest one
-        self._wind, self._acceleration = _vector(wind, "wind"), _vector(acceleration, "acceleration")
+        self._wind, self._acceleration = vector3(wind, "wind"), vector3(acceleration, "acceleration")
         self._drag = self._checked_drag(drag)
         self.time = 0.0
         self.emitted = 0
@@ -200,7 +201,7 @@ class ParticleSystem:
     @wind.setter
     def wind(self, value):
         self._rebase()
-        self._wind = _vector(value, "wind")
+        self._wind = vector3(value, "wind")
 
     @property
     def drag(self):
@@ -218,7 +219,7 @@ class ParticleSystem:
     @acceleration.setter
     def acceleration(self, value):
         self._rebase()
-        self._acceleration = _vector(value, "acceleration")
+        self._acceleration = vector3(value, "acceleration")
 
     def _rebase(self):
         """New forces from now on: the live particles' motion restarts from where they are."""
@@ -359,7 +360,7 @@ class Emitter:
         self.spacing = None if spacing is None else float(finite(spacing, "spacing"))
         if (self.rate is not None and self.rate <= 0) or (self.spacing is not None and self.spacing <= 0):
             raise ValueError(f"rate and spacing must be > 0, got rate={rate!r}, spacing={spacing!r}")
-        self.velocity = _vector(velocity, "velocity")
+        self.velocity = vector3(velocity, "velocity")
         self.spread = float(finite(spread, "spread"))
         self.start = float(finite(start, "start"))
         self.resolution = float(finite(resolution, "resolution"))
@@ -416,5 +417,5 @@ def path_function(path):
             raise ValueError(f"sampled path: increasing times (N,) and points (N, 3), got {times.shape} and "
                              f"{points.shape}")
         return lambda t: np.stack([np.interp(t, times, points[:, k]) for k in range(3)], axis=1).reshape(-1, 3)
-    point = _vector(path, "path (a point, a callable or (times, points))")
+    point = vector3(path, "path (a point, a callable or (times, points))")
     return lambda t: np.broadcast_to(point, (len(t), 3)).copy()
