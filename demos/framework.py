@@ -1,8 +1,9 @@
 """The demos' common frame: panels of a technique's options side by side, headless or in a window.
 
 Every demo runs interactively (mouse drag rotates, keys 1-9 show one option large and 0 all of them,
-space pauses, Esc quits; the title shows the frame time and the number of shader variants) and
-headless (``--out file.png --frames N``).  The gallery calls ``render``.
+space pauses, Esc quits, and a demo's own ``keys``; the title shows the frame time and the number of
+shader variants) and headless (``--out file.png --frames N``, with a progress bar when the frames
+take more than a second).  The gallery calls ``render``.
 """
 import argparse
 import math
@@ -20,12 +21,13 @@ def z_up(st):
 
 
 class Demo:
-    def __init__(self, name, options, draw, setup=None, title=None):
+    def __init__(self, name, options, draw, setup=None, title=None, keys=None):
         self.name = name
         self.options = options          # the panels' labels
         self.draw_option = draw         # draw(option index, state) with the panel's viewport set
         self.setup = setup              # setup(state): textures and lists, once per context
         self.title = title or name
+        self.keys = keys or {}          # a key (bytes) -> change(state): the demo's own settings
         self.state = {}
 
     def _panels(self, width, height, focus):
@@ -61,17 +63,29 @@ class Demo:
 
     def render(self, size=(480, 320), frames=1):
         """Headless: ``frames`` frames (animations advance 1/30 s each), the last as an image."""
+        (image,) = self.frames(size, max(frames, 1), every=False, progress=True)
+        return image
+
+    def frames(self, size=(480, 320), count=1, dt=1 / 30, every=True, progress=False):
+        """Headless: draw ``count`` frames ``dt`` seconds apart (frame k at time k dt) and yield each
+        one's image, or with ``every=False`` only the last one's; ``progress``: a progress bar."""
         width, height = size
         with glcompat.create_context(width, height) as ctx:
             self.state = {"time": 0.0, "yaw": 25.0}
             if self.setup:
                 self.setup(self.state)
-            for _ in range(max(frames, 1)):
+            steps = range(count)
+            if progress:   # a bar when the frames take more than a second
+                from tqdm import tqdm
+
+                steps = tqdm(steps, desc=self.name, unit="frame", delay=1.0, leave=False)
+            for k in steps:
+                self.state["time"] = k * dt
                 self.frame(width, height)
-                self.state["time"] += 1 / 30
-            image = ctx.read_pixels()
-            self.stats = dict(ctx.stats)
-        return image
+                if every or k == count - 1:
+                    image = ctx.read_pixels()
+                    self.stats = dict(ctx.stats)
+                    yield image
 
     def run(self, argv=None):
         parser = argparse.ArgumentParser(description=self.title)
@@ -121,6 +135,8 @@ class Demo:
             elif key.isdigit():
                 n = int(key)
                 st["focus"] = n - 1 if 0 < n <= len(self.options) else None
+            elif key in self.keys:
+                self.keys[key](st)
 
         def mouse(button, state, x, y):
             st["drag"] = (x, y) if state == glut.GLUT_DOWN else None

@@ -12,7 +12,7 @@ import time
 import numpy as np
 
 import glcompat
-from .bench import write_report
+from .bench import pyplot, write_report
 from glcompat import gl, glu
 from .techniques import bump_render as br
 from .techniques.bump import BumpFunction, HeightMap, ParametricSurface
@@ -151,8 +151,11 @@ def run(out, quick=False):
     return rows
 
 
-def plot(plt, rows):
+def plot(rows, path):
     """Time per frame against mean error, a colour per method."""
+    plt = pyplot()
+    if plt is None:
+        return False
     bumps = list(dict.fromkeys(r["bump"] for r in rows))
     fig, axes = plt.subplots(1, len(bumps), figsize=(6 * len(bumps), 4.5), squeeze=False)
     for ax, bump in zip(axes[0], bumps):
@@ -167,4 +170,6 @@ def plot(plt, rows):
         ax.set_yscale("log")
         ax.set_title(bump)
         ax.legend(fontsize=8)
-    return fig
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    return True

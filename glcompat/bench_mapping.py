@@ -4,7 +4,7 @@ checkerboard and stripes, for pre- against post-filtering (Exercise 9.7), and fo
 surface and strategy of two-part mapping (glcompat.techniques.twopart_study); writes mapping.md and,
 with matplotlib (the report extra), mapping.png."""
 import glcompat
-from .bench import write_report
+from .bench import pyplot, write_report
 from .techniques import aliasing, twopart_study
 
 
@@ -31,9 +31,12 @@ def filtering_table(rows):
     return "\n".join(lines)
 
 
-def plot(plt, reports):
+def plot(reports, path):
     """Time against mean error: one panel per aliasing scene (a marker per method and texture) and
     one for two-part mapping (a line per surface and strategy through the mesh subdivisions)."""
+    plt = pyplot()
+    if plt is None:
+        return False
     rows, strategies = reports
     scenes = sorted({r["scene"] for r in rows})
     fig, axes = plt.subplots(1, len(scenes) + 1, figsize=(5 * (len(scenes) + 1), 4), squeeze=False)
@@ -57,4 +60,6 @@ def plot(plt, reports):
     ax.set_ylabel("mean error, texels")
     ax.set_title("two-part mapping (icosphere subdivisions 1..)")
     ax.legend(fontsize=6)
-    return fig
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    return True

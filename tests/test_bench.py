@@ -62,3 +62,30 @@ def test_bench_bump_quick(tmp_path):
     for method in ("unbumped", "per vertex", "per fragment", "DOT3"):
         assert f"| {method} |" in text
     assert "analytic derivatives" in text and "numeric derivatives" in text and "height map" in text
+
+
+def test_bench_billboards_quick(tmp_path):
+    # every way of drawing the billboards has its row, at both viewports; nothing timed is asserted
+    proc = subprocess.run([sys.executable, "-m", "glcompat.bench", "billboards", "--quick", "--out", str(tmp_path)],
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    text = (tmp_path / "billboards.md").read_text()
+    for row in ("the billboard library", "with soft particles", "today's demos' loop", "bare immediate-mode calls",
+                "PyOpenGL on Mesa", "advancing the system"):
+        assert row in text
+    assert "goal: >= 20x" in text and "glcompat / Mesa = " in text and "| 1 x 1 |" in text
+    for row in ("| volume | step 0.2 |", "| volume | step 0.05 |", "| billboards | 6^3 grid |", "| billboards | 12^3 grid |"):
+        assert row in text
+    assert (tmp_path / "billboards_volume.png").exists()
+
+
+def test_bench_volume_quick(tmp_path):
+    # every study of the volume renderer's sweep is in the table; nothing timed is asserted
+    proc = subprocess.run([sys.executable, "-m", "glcompat.bench", "volume", "--quick", "--out", str(tmp_path)],
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    text = (tmp_path / "volume.md").read_text()
+    for study in ("step, quadrature", "shadows", "early termination", "slices vs marching", "closed form: slab"):
+        assert f"| {study} |" in text
+    assert "shadow rays" in text and "table 32^3" in text and "Least cost at a max error of 1/255" in text
+    assert "numpy / GPU" in text
