@@ -14,13 +14,12 @@
    I = ambient + a light's intensity x Henyey-Greenstein phase x its attenuation from a 32^3 solid
    shadow table; tracing stops when the transparency falls below 0.01; the result is blended over
    the frame, stopped at the depth buffer.  Keys: t / T optical depth, s / S step size, h shadows."""
-import numpy as np
-
 from glcompat import gl
 from glcompat.demos.framework import Demo
 from glcompat.demos.gases import KEYS, defaults, draw_gas
 from glcompat.techniques.gas import SphericalGas
 from glcompat.techniques.solid import SolidSpace
+from glcompat.techniques.volume import voxel_centres
 
 BOX = ((-1.0, -1.0, -1.0), (1.0, 1.0, 1.0))
 GAS = SphericalGas(max_density=0.9, exponent=2.0, pixel_size=1 / 64, frequency=4.0, radius=0.48)
@@ -28,9 +27,7 @@ GAS = SphericalGas(max_density=0.9, exponent=2.0, pixel_size=1 / 64, frequency=4
 
 def generate_solid_space(size=48):
     """The gas evaluated at the centres of a size^3 grid: a SolidSpace made from the array."""
-    grid = SolidSpace.from_array(np.zeros((1, 1, 1)), dims=3)
-    centres, _ = grid.texel_centres(size)
-    voxels = GAS(centres).reshape(size, size, size)        # (depth, height, width), as glTexImage3D
+    voxels = GAS(voxel_centres(size)).reshape(size, size, size)   # (depth, height, width), as glTexImage3D
     return SolidSpace.from_array(voxels, dims=3, wrap="clamp")
 
 

@@ -8,7 +8,7 @@ from glcompat import gl, glu
 from glcompat.techniques.gas import SphericalGas
 from glcompat.techniques.slices import draw_slices, slice_polygons
 from glcompat.techniques.solid import SolidSpace
-from glcompat.techniques.volume import draw_volume, march, pixel_rays
+from glcompat.techniques.volume import draw_volume, march, pixel_rays, voxel_centres
 
 W, H = 48, 40
 BOX = ((-1.0, -1.0, -1.0), (1.0, 1.0, 1.0))
@@ -83,8 +83,7 @@ def test_geometry_in_front_hides_the_gas_and_gas_in_front_tints_it():
 
 def voxel_gas(size=16):
     """The gas sampled on a size^3 grid: an array SolidSpace, a 3-D texture on the GPU."""
-    centres, _ = SolidSpace.from_array(np.zeros((1, 1, 1)), dims=3).texel_centres(size)
-    return SolidSpace.from_array(GAS(centres).reshape(size, size, size), dims=3, wrap="clamp")
+    return SolidSpace.from_array(GAS(voxel_centres(size)).reshape(size, size, size), dims=3, wrap="clamp")
 
 
 @pytest.mark.parametrize("density", [GAS, voxel_gas()], ids=["procedural", "voxels"])
@@ -142,3 +141,16 @@ def test_slices_refuse_what_they_cannot_do():
             draw_slices(GAS, bounds=BOX, tau=1.0, shadows="rays")
         with pytest.raises(ValueError, match="count"):
             draw_slices(GAS, bounds=BOX, tau=1.0, count=0)
+
+
+def test_the_volume_demos_keys_change_tau_step_and_shadows():
+    from glcompat.demos.gases import KEYS, defaults
+
+    st = {}
+    defaults(st, tau=4.0, step=0.04, shadows="none")
+    for key in (b"t", b"s", b"h", b"h"):
+        KEYS[key](st)
+    assert st["tau"] == pytest.approx(6.0) and st["step"] == pytest.approx(0.04 / 1.5) and st["shadows"] == "rays"
+    KEYS[b"T"](st)
+    KEYS[b"S"](st)
+    assert st["tau"] == pytest.approx(4.0) and st["step"] == pytest.approx(0.04)

@@ -78,10 +78,16 @@ class SpaceDensity:
         return max(float(values.max()), 1e-30)
 
 
+_SPACE_DENSITIES = weakref.WeakKeyDictionary()   # SolidSpace -> its SpaceDensity (and so its textures)
+
+
 def as_density(density):
-    """What the renderer takes: a density (an object with ``glsl``), or a SolidSpace."""
+    """What the renderer takes: a density (an object with ``glsl``), or a SolidSpace (the same
+    SpaceDensity each time, so that its texture and shadow tables are made once)."""
     if isinstance(density, SolidSpace):
-        return SpaceDensity(density)
+        if density not in _SPACE_DENSITIES:
+            _SPACE_DENSITIES[density] = SpaceDensity(density)
+        return _SPACE_DENSITIES[density]
     if callable(density) and hasattr(density, "glsl"):
         return density
     raise ValueError("density must be a gas (glcompat.techniques.gas), a 3-D SolidSpace, a SpaceDensity or a "

@@ -18,7 +18,7 @@ import numpy as np
 
 from .density import as_density
 from .solid import SolidSpace
-from .volume import illumination, settings, shadow_tables
+from .volume import illumination, settings, shadow_tables, voxel_centres
 
 
 def view_axis(modelview):
@@ -60,8 +60,8 @@ def _ordered(points, axis):
 def slab_texels(density, s, axis, spacing, size, color):
     """(size^3, 4) premultiplied RGBA of the slabs: colour x I (1 - e^{-tau rho spacing}) / tau and
     opacity 1 - e^{-tau rho spacing}, at the voxel centres (rows in glTexImage3D's order)."""
-    centres, _ = SolidSpace.from_array(np.zeros((1, 1, 1)), dims=3).texel_centres(size)
-    world = np.array(s.lo) + centres * (np.array(s.hi) - np.array(s.lo))
+    centres = voxel_centres(size)
+    world = voxel_centres(size, s.lo, s.hi)
     rho = np.maximum(density(centres), 0.0)
     tables = shadow_tables(density, s) if s.shadows == "table" else None
     lit = illumination(density, s, world, np.broadcast_to(axis, world.shape), tables)

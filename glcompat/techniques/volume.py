@@ -121,6 +121,11 @@ class Settings:
     ambient: float
     table_size: int
 
+    @property
+    def diagonal_steps(self):
+        """Steps of du across the box's diagonal: the most any ray inside it takes."""
+        return int(np.ceil(np.linalg.norm(np.subtract(self.hi, self.lo)) / self.step))
+
     def unit(self, x):
         """World points -> the density's unit cube."""
         return (x - np.array(self.lo)) / (np.array(self.hi) - np.array(self.lo))
@@ -237,11 +242,17 @@ def light_attenuation(density, s, light, x):
     return np.exp(-s.tau * optical_depth(density, s, x, light.toward(x), light.reach(x)))
 
 
+def voxel_centres(size, lo=(0.0, 0.0, 0.0), hi=(1.0, 1.0, 1.0)):
+    """The centres of a size^3 voxel grid over the box [lo, hi], (size^3, 3) in the order of
+    glTexImage3D's texels (x fastest), as a 3-D SolidSpace's texels are laid out."""
+    centres, _ = SolidSpace.from_array(np.zeros((1, 1, 1)), dims=3).texel_centres(size)
+    return np.asarray(lo) + centres * (np.asarray(hi) - np.asarray(lo))
+
+
 def shadow_table(density, s, light):
     """Ebert's solid shadow table: the attenuation toward ``light`` at the voxel centres of a
     table_size^3 grid over the box, as a SolidSpace that GL-samples it (trilinear, clamped)."""
-    centres, _ = SolidSpace.from_array(np.zeros((1, 1, 1)), dims=3).texel_centres(s.table_size)
-    world = np.array(s.lo) + centres * (np.array(s.hi) - np.array(s.lo))
+    world = voxel_centres(s.table_size, s.lo, s.hi)
     table = light_attenuation(density, s, light, world).reshape((s.table_size,) * 3)
     return SolidSpace.from_array(table, dims=3, wrap="clamp")
 

@@ -16,7 +16,7 @@ import numpy as np
 from .density import as_density
 from .shaderpass import bind_textures, evaluate, fullscreen, program, set_uniforms, shader_source
 from .solid import SolidSpace
-from .volume import MAX_STEPS, SHADOWS, TABLES_KEPT, clip, settings, table_key
+from .volume import MAX_STEPS, SHADOWS, TABLES_KEPT, clip, settings, table_key, voxel_centres
 
 LLVMPIPE_LOOP_LIMIT = 65535                  # loop iterations llvmpipe lets one fragment program run, in all
 _TABLES = weakref.WeakKeyDictionary()        # glcompat context -> OrderedDict((density, settings) -> name)
@@ -56,8 +56,7 @@ def shadow_table_gpu(density, s):
     if key in tables:
         tables.move_to_end(key)
         return tables[key]
-    centres, _ = SolidSpace.from_array(np.zeros((1, 1, 1)), dims=3).texel_centres(s.table_size)
-    world = np.array(s.lo) + centres * (np.array(s.hi) - np.array(s.lo))
+    world = voxel_centres(s.table_size, s.lo, s.hi)
     check_loop_limit(1, s, shadow_rays=True)
     declarations, values, textures = _parts(density, s, shadows="none")
     attenuation = evaluate("result = vol_shadow_rays(x.xyz);", {"x": world}, declarations=declarations,
@@ -76,8 +75,7 @@ def loop_iterations(view_steps, s, shadow_rays=None):
     shadow_rays = s.shadows == "rays" if shadow_rays is None else shadow_rays
     shadow = 0
     if shadow_rays:
-        shadow_steps = int(np.ceil(np.linalg.norm(np.subtract(s.hi, s.lo)) / s.step))
-        shadow = len(s.lights) * (shadow_steps + -(-shadow_steps // 64))
+        shadow = len(s.lights) * (s.diagonal_steps + -(-s.diagonal_steps // 64))
     return -(-view_steps // 2) + -(-view_steps // 64) + view_steps * shadow
 
 
@@ -116,7 +114,7 @@ def draw_volume(density, *, bounds, tau, step, lights=(), phase="none", shadows=
 
     density = as_density(density)
     s = settings(bounds, tau, step, lights, phase, shadows, quadrature, early_stop, ambient, table_size)
-    check_loop_limit(int(np.ceil(np.linalg.norm(np.subtract(s.hi, s.lo)) / s.step)), s)
+    check_loop_limit(s.diagonal_steps, s)
     declarations, values, textures = _parts(density, s)     # uploads happen before the pass
     rgb = tuple(float(v) for v in color)
     if len(rgb) != 3 or not all(np.isfinite(rgb)):
