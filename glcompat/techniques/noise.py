@@ -12,6 +12,12 @@ float32.  Coordinates are reduced modulo the period in float64 before the lattic
 so 1e6 or -1e6 lose nothing; on the GPU a point travels split as an integer cell and a fraction
 (``split``), and each octave doubles both exactly (ivec3 and a float scaled by 2), never forming a
 large float32.
+
+The GLSL side for shaders of one's own: ``glsl_library()`` (noise.glsl with Perlin's table),
+``NOISE_UNIFORMS`` and ``noise_uniforms(noise)`` (seed and lattice size), ``noise_glsl(noise)``
+(``float noise_split(ivec3 cell, vec3 f)``) and ``turbulence_glsl(pixel_size, printed, noise)``
+(``float turbulence_octaves(ivec3 cell, vec3 f)``, written out without a loop); ``noise_gpu`` and
+``turbulence_gpu`` run them over arrays.
 """
 import warnings
 
