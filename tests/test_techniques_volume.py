@@ -303,3 +303,18 @@ def test_bad_rays_and_lights_are_value_errors():
         Light((0, 0, 0, 0))
     with pytest.raises(ValueError, match="NaN"):
         march([[np.nan, 0, 0]], [[0, 0, 1]], constant(1.0), bounds=UNIT, tau=1.0, step=0.1, backend="numpy")
+
+
+def test_settings_past_llvmpipes_loop_limit_are_refused_there(gpu):
+    """llvmpipe stops a fragment program's loops after 65535 iterations in all, silently: shadow rays
+    at du 0.003 through a unit box need up to 334 steps x 588 shadow steps (the box's diagonal) a
+    ray, so the GPU backend refuses them there and says what to use; a GPU without the limit
+    marches them."""
+    o, d = slab_rays()
+    kw = dict(bounds=UNIT, tau=1.0, step=0.003, lights=[Light((0, 0, -1, 0))], shadows="rays", backend="gpu")
+    if "llvmpipe" not in gpu.mgl.info["GL_RENDERER"]:
+        pytest.skip("the limit is llvmpipe's")
+    with pytest.raises(ValueError, match="65535 loop iterations.*shadows='table'"):
+        march(o, d, constant(1.0), **kw)
+    B, _T = march(o, d, constant(1.0), **dict(kw, shadows="table"))     # the table's rays are one a voxel
+    assert np.isfinite(B).all()

@@ -374,9 +374,17 @@ def march(origins, directions, density, *, bounds, tau, step, lights=(), phase="
             raise ValueError(f"far is (N,) = ({len(o)},) distances, got shape {far.shape}")
     if backend == "numpy":
         return march_numpy(o, d, density, s, j, far)
+    from .volume_gpu import march_gpu
+
     return march_gpu(o, d, density, s, j, far)
 
 
 
-# The GPU half needs the definitions above; imported last so that both modules load either way.
-from .volume_gpu import draw_volume, march_gpu  # noqa: E402  (draw_volume: part of this module's API)
+def __getattr__(name):
+    """``draw_volume`` lives with the GPU half (volume_gpu, which imports this module) and is part
+    of this module's API: looked up when asked for, so either module can be imported first."""
+    if name == "draw_volume":
+        from .volume_gpu import draw_volume
+
+        return draw_volume
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
