@@ -282,6 +282,15 @@ def test_shadow_table_converges_to_shadow_rays():
     assert errors[1] < errors[0] / 2 and errors[1] < 0.02 * rays.max()
 
 
+@pytest.mark.parametrize("backend", BACKENDS)
+@pytest.mark.parametrize("shadows", ["rays", "table"])
+def test_shadows_without_lights_change_nothing(backend, shadows):
+    """Nothing to shadow: the table is not computed (nor its program, which has no light to trace)."""
+    B, T = slab(backend, tau=2.0, step=0.1, shadows=shadows)
+    expected_B, expected_T = slab(backend, tau=2.0, step=0.1)
+    assert np.array_equal(B, expected_B) and np.array_equal(T, expected_T)
+
+
 @pytest.mark.parametrize("kwargs, match", [
     (dict(tau=-1.0), "tau"), (dict(step=0.0), "step"), (dict(step=1e-9), "more than"),
     (dict(phase=("hg", 1.0)), "Henyey"), (dict(phase="mie"), "phase"), (dict(shadows="soft"), "shadows"),
@@ -303,6 +312,9 @@ def test_bad_rays_and_lights_are_value_errors():
         Light((0, 0, 0, 0))
     with pytest.raises(ValueError, match="NaN"):
         march([[np.nan, 0, 0]], [[0, 0, 1]], constant(1.0), bounds=UNIT, tau=1.0, step=0.1, backend="numpy")
+    broken = GLSLDensity("float density(vec3 p) { return 1.0; }", numpy=lambda p: np.full(len(p), np.nan))
+    with pytest.raises(ValueError, match="density gave NaN"):
+        march(*slab_rays(), broken, bounds=UNIT, tau=1.0, step=0.1, backend="numpy")
 
 
 def test_settings_past_llvmpipes_loop_limit_are_refused_there(gpu):

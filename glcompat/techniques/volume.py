@@ -155,6 +155,7 @@ def settings(bounds, tau, step, lights, phase, shadows, quadrature, early_stop, 
         raise ValueError(f"ambient is finite and >= 0, got {ambient!r}")
     if not (isinstance(table_size, (int, np.integer)) and 2 <= table_size <= 256):
         raise ValueError(f"table_size is an int in [2, 256], got {table_size!r}")
+    shadows = shadows if lights else "none"      # nothing to shadow: no table to compute
     return Settings(tuple(lo), tuple(hi), float(tau), float(step), lights, phase_function(phase), shadows,
                     quadrature, float(early_stop), ambient, int(table_size))
 
@@ -233,7 +234,10 @@ def _density_at(density, s, points, length):
     rho = np.zeros(length.shape)
     live = length > 0
     if live.any():
-        rho[live] = np.maximum(density(s.unit(points[live])), 0.0)
+        values = np.asarray(density(s.unit(points[live])), np.float64)
+        if not np.isfinite(values).all():
+            raise ValueError("the density gave NaN or infinite values inside the box: a density is finite")
+        rho[live] = np.maximum(values, 0.0)
     return rho
 
 
