@@ -8,6 +8,7 @@ uniform vec4 vol_viewport;
 uniform vec2 vol_depth_range;
 uniform sampler2D vol_scene_depth;
 uniform vec3 vol_color;
+uniform sampler2D vol_jitter;     // the sample offset j of each pixel of the viewport (1/2: none)
 out vec4 frag_color;
 
 vec3 vol_unproject(vec2 ndc, float z) {
@@ -25,6 +26,7 @@ void main() {
     if (z < 1.0 && range != 0.0)       // something was drawn here: the ray ends at its surface
         far = dot(vol_unproject(ndc, (2.0 * z - vol_depth_range.x - vol_depth_range.y) / range) - a, d);
     vec2 span = vol_clip(a, d, far);
-    vec2 bt = vol_march(a, d, span.x, span.y, 0.5);
+    float j = texelFetch(vol_jitter, ivec2(gl_FragCoord.xy - vol_viewport.xy), 0).r;
+    vec2 bt = vol_march(a, d, span.x, span.y, j);
     frag_color = vec4(vol_color * bt.x, 1.0 - bt.y);
 }

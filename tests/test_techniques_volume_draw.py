@@ -86,9 +86,12 @@ def voxel_gas(size=16):
     return SolidSpace.from_array(GAS(voxel_centres(size)).reshape(size, size, size), dims=3, wrap="clamp")
 
 
-@pytest.mark.parametrize("density", [GAS, voxel_gas()], ids=["procedural", "voxels"])
-def test_draw_volume_with_shadows_and_a_light_matches_the_reference(density):
-    """A table and (voxels) a density texture, two 3-D textures in one pass."""
+@pytest.mark.parametrize("density, jitter, step", [(GAS, False, 0.04), (voxel_gas(), False, 0.04), (GAS, True, 0.25)],
+                         ids=["procedural", "voxels", "jittered"])
+def test_draw_volume_with_shadows_and_a_light_matches_the_reference(density, jitter, step):
+    """A table and (voxels) a density texture, two 3-D textures in one pass; jittered, the pixels
+    take the offsets march gives the same rays (at du 0.25 the jitter moves B by up to 12/255, so
+    other offsets would fail the 2/255 below)."""
     from glcompat.techniques.volume import Light
 
     light = [Light((0.5, 1.0, 0.5, 0.0), 30.0)]
@@ -96,10 +99,12 @@ def test_draw_volume_with_shadows_and_a_light_matches_the_reference(density):
         gl.glClearColor(0, 0, 0, 1)
         gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
         camera()
-        draw_volume(density, lights=light, phase=("hg", 0.2), shadows="table", color=(1, 0.5, 0.25), **SETTINGS)
+        draw_volume(density, lights=light, phase=("hg", 0.2), shadows="table", color=(1, 0.5, 0.25), jitter=jitter,
+                    **dict(SETTINGS, step=step))
         got = ctx.read_pixels().astype(float) / 255
         o, d = frame_rays(ctx)
-    B, _T = march(o, d, density, backend="numpy", lights=light, phase=("hg", 0.2), shadows="table", **SETTINGS)
+    B, _T = march(o, d, density, backend="numpy", lights=light, phase=("hg", 0.2), shadows="table", jitter=jitter,
+                  **dict(SETTINGS, step=step))
     expected = np.flipud(B.reshape(H, W))[..., None] * [1, 0.5, 0.25]
     assert B.max() > 0.1
     assert np.abs(got[..., :3] - np.clip(expected, 0, 1)).max() <= 2 / 255   # 8-bit frame + the marcher's 1/255

@@ -16,7 +16,7 @@ import numpy as np
 from .density import as_density
 from .shaderpass import bind_textures, evaluate, fullscreen, program, set_uniforms, shader_source
 from .solid import SolidSpace
-from .volume import MAX_STEPS, SHADOWS, TABLES_KEPT, clip, settings, table_key, voxel_centres
+from .volume import MAX_STEPS, SHADOWS, TABLES_KEPT, clip, jitters, settings, table_key, voxel_centres
 
 LLVMPIPE_LOOP_LIMIT = 65535                  # loop iterations llvmpipe lets one fragment program run, in all
 _TABLES = weakref.WeakKeyDictionary()        # glcompat context -> OrderedDict((density, settings) -> name)
@@ -104,12 +104,13 @@ def march_gpu(o, d, density, s, j, far=None):
 
 
 def draw_volume(density, *, bounds, tau, step, lights=(), phase="none", shadows="none", quadrature="riemann",
-                early_stop=0.01, ambient=None, table_size=32, color=(1.0, 1.0, 1.0)):
+                early_stop=0.01, jitter=False, ambient=None, table_size=32, color=(1.0, 1.0, 1.0)):
     """Render ``density`` filling the box ``bounds`` (in the current modelview's object coordinates,
     like geometry drawn now) into the current frame, after the fixed-function geometry: one ray per
     pixel of the viewport, stopped at the depth buffer (geometry in front hides the gas, gas in
     front tints the geometry), blended over the frame as B * color + T * what is there.  The
-    settings are march()'s; the lights are in the box's coordinates too."""
+    settings are march()'s; the lights are in the box's coordinates too; ``jitter`` gives the
+    pixels, in pixel_rays' order, the offsets march gives its rays."""
     from glcompat.context import current
 
     density = as_density(density)
@@ -123,7 +124,11 @@ def draw_volume(density, *, bounds, tau, step, lights=(), phase="none", shadows=
         prog = program(p, "#version 330\n" + declarations + shader_source("volume.frag"))
         unit = bind_textures(p, prog, textures)
         p.depth_texture().use(unit)
-        values.update(vol_scene_depth=unit, vol_viewport=tuple(float(v) for v in p.viewport),
+        width, height = (int(v) for v in p.viewport[2:])
+        offsets = jitters(jitter, width * height).astype("f4")
+        jitter_texture = p.mgl.texture((width, height), 1, offsets.tobytes(), dtype="f4")
+        jitter_texture.use(unit + 1)
+        values.update(vol_scene_depth=unit, vol_jitter=unit + 1, vol_viewport=tuple(float(v) for v in p.viewport),
                       vol_depth_range=tuple(float(v) for v in p.depth_range), vol_color=rgb)
         set_uniforms(prog, values)
         prog["vol_inverse_mvp"].write(p.glsl(np.linalg.inv(p.mvp)))
@@ -132,3 +137,4 @@ def draw_volume(density, *, bounds, tau, step, lights=(), phase="none", shadows=
         p.mgl.blend_func = p.mgl.ONE, p.mgl.ONE_MINUS_SRC_ALPHA
         p.mgl.blend_equation = p.mgl.FUNC_ADD
         fullscreen(p, prog)
+        jitter_texture.release()
