@@ -282,6 +282,15 @@ def test_shadow_table_converges_to_shadow_rays():
     assert errors[1] < errors[0] / 2 and errors[1] < 0.02 * rays.max()
 
 
+@pytest.mark.parametrize("backend", BACKENDS)
+@pytest.mark.parametrize("shadows", ["rays", "table"])
+def test_shadows_without_lights_change_nothing(backend, shadows):
+    """Nothing to shadow: the table is not computed (nor its program, which has no light to trace)."""
+    B, T = slab(backend, tau=2.0, step=0.1, shadows=shadows)
+    expected_B, expected_T = slab(backend, tau=2.0, step=0.1)
+    assert np.array_equal(B, expected_B) and np.array_equal(T, expected_T)
+
+
 @pytest.mark.parametrize("kwargs, match", [
     (dict(tau=-1.0), "tau"), (dict(step=0.0), "step"), (dict(step=1e-9), "more than"),
     (dict(phase=("hg", 1.0)), "Henyey"), (dict(phase="mie"), "phase"), (dict(shadows="soft"), "shadows"),
@@ -303,3 +312,21 @@ def test_bad_rays_and_lights_are_value_errors():
         Light((0, 0, 0, 0))
     with pytest.raises(ValueError, match="NaN"):
         march([[np.nan, 0, 0]], [[0, 0, 1]], constant(1.0), bounds=UNIT, tau=1.0, step=0.1, backend="numpy")
+    broken = GLSLDensity("float density(vec3 p) { return 1.0; }", numpy=lambda p: np.full(len(p), np.nan))
+    with pytest.raises(ValueError, match="density gave NaN"):
+        march(*slab_rays(), broken, bounds=UNIT, tau=1.0, step=0.1, backend="numpy")
+
+
+def test_settings_past_llvmpipes_loop_limit_are_refused_there(gpu):
+    """llvmpipe stops a fragment program's loops after 65535 iterations in all, silently: shadow rays
+    at du 0.003 through a unit box need up to 334 steps x 588 shadow steps (the box's diagonal) a
+    ray, so the GPU backend refuses them there and says what to use; a GPU without the limit
+    marches them."""
+    o, d = slab_rays()
+    kw = dict(bounds=UNIT, tau=1.0, step=0.003, lights=[Light((0, 0, -1, 0))], shadows="rays", backend="gpu")
+    if "llvmpipe" not in gpu.mgl.info["GL_RENDERER"]:
+        pytest.skip("the limit is llvmpipe's")
+    with pytest.raises(ValueError, match="65535 loop iterations.*shadows='table'"):
+        march(o, d, constant(1.0), **kw)
+    B, _T = march(o, d, constant(1.0), **dict(kw, shadows="table"))     # the table's rays are one a voxel
+    assert np.isfinite(B).all()

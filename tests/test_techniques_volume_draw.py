@@ -8,7 +8,7 @@ from glcompat import gl, glu
 from glcompat.techniques.gas import SphericalGas
 from glcompat.techniques.slices import draw_slices, slice_polygons
 from glcompat.techniques.solid import SolidSpace
-from glcompat.techniques.volume import draw_volume, march, pixel_rays
+from glcompat.techniques.volume import draw_volume, march, pixel_rays, voxel_centres
 
 W, H = 48, 40
 BOX = ((-1.0, -1.0, -1.0), (1.0, 1.0, 1.0))
@@ -83,13 +83,15 @@ def test_geometry_in_front_hides_the_gas_and_gas_in_front_tints_it():
 
 def voxel_gas(size=16):
     """The gas sampled on a size^3 grid: an array SolidSpace, a 3-D texture on the GPU."""
-    centres, _ = SolidSpace.from_array(np.zeros((1, 1, 1)), dims=3).texel_centres(size)
-    return SolidSpace.from_array(GAS(centres).reshape(size, size, size), dims=3, wrap="clamp")
+    return SolidSpace.from_array(GAS(voxel_centres(size)).reshape(size, size, size), dims=3, wrap="clamp")
 
 
-@pytest.mark.parametrize("density", [GAS, voxel_gas()], ids=["procedural", "voxels"])
-def test_draw_volume_with_shadows_and_a_light_matches_the_reference(density):
-    """A table and (voxels) a density texture, two 3-D textures in one pass."""
+@pytest.mark.parametrize("density, jitter, step", [(GAS, False, 0.04), (voxel_gas(), False, 0.04), (GAS, True, 0.25)],
+                         ids=["procedural", "voxels", "jittered"])
+def test_draw_volume_with_shadows_and_a_light_matches_the_reference(density, jitter, step):
+    """A table and (voxels) a density texture, two 3-D textures in one pass; jittered, the pixels
+    take the offsets march gives the same rays (at du 0.25 the jitter moves B by up to 12/255, so
+    other offsets would fail the 2/255 below)."""
     from glcompat.techniques.volume import Light
 
     light = [Light((0.5, 1.0, 0.5, 0.0), 30.0)]
@@ -97,10 +99,12 @@ def test_draw_volume_with_shadows_and_a_light_matches_the_reference(density):
         gl.glClearColor(0, 0, 0, 1)
         gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
         camera()
-        draw_volume(density, lights=light, phase=("hg", 0.2), shadows="table", color=(1, 0.5, 0.25), **SETTINGS)
+        draw_volume(density, lights=light, phase=("hg", 0.2), shadows="table", color=(1, 0.5, 0.25), jitter=jitter,
+                    **dict(SETTINGS, step=step))
         got = ctx.read_pixels().astype(float) / 255
         o, d = frame_rays(ctx)
-    B, _T = march(o, d, density, backend="numpy", lights=light, phase=("hg", 0.2), shadows="table", **SETTINGS)
+    B, _T = march(o, d, density, backend="numpy", lights=light, phase=("hg", 0.2), shadows="table", jitter=jitter,
+                  **dict(SETTINGS, step=step))
     expected = np.flipud(B.reshape(H, W))[..., None] * [1, 0.5, 0.25]
     assert B.max() > 0.1
     assert np.abs(got[..., :3] - np.clip(expected, 0, 1)).max() <= 2 / 255   # 8-bit frame + the marcher's 1/255
@@ -142,3 +146,16 @@ def test_slices_refuse_what_they_cannot_do():
             draw_slices(GAS, bounds=BOX, tau=1.0, shadows="rays")
         with pytest.raises(ValueError, match="count"):
             draw_slices(GAS, bounds=BOX, tau=1.0, count=0)
+
+
+def test_the_volume_demos_keys_change_tau_step_and_shadows():
+    from glcompat.demos.gases import KEYS, defaults
+
+    st = {}
+    defaults(st, tau=4.0, step=0.04, shadows="none")
+    for key in (b"t", b"s", b"h", b"h"):
+        KEYS[key](st)
+    assert st["tau"] == pytest.approx(6.0) and st["step"] == pytest.approx(0.04 / 1.5) and st["shadows"] == "rays"
+    KEYS[b"T"](st)
+    KEYS[b"S"](st)
+    assert st["tau"] == pytest.approx(4.0) and st["step"] == pytest.approx(0.04)

@@ -121,6 +121,11 @@ class Settings:
     ambient: float
     table_size: int
 
+    @property
+    def diagonal_steps(self):
+        """Steps of du across the box's diagonal: the most any ray inside it takes."""
+        return int(np.ceil(np.linalg.norm(np.subtract(self.hi, self.lo)) / self.step))
+
     def unit(self, x):
         """World points -> the density's unit cube."""
         return (x - np.array(self.lo)) / (np.array(self.hi) - np.array(self.lo))
@@ -150,6 +155,7 @@ def settings(bounds, tau, step, lights, phase, shadows, quadrature, early_stop, 
         raise ValueError(f"ambient is finite and >= 0, got {ambient!r}")
     if not (isinstance(table_size, (int, np.integer)) and 2 <= table_size <= 256):
         raise ValueError(f"table_size is an int in [2, 256], got {table_size!r}")
+    shadows = shadows if lights else "none"      # nothing to shadow: no table to compute
     return Settings(tuple(lo), tuple(hi), float(tau), float(step), lights, phase_function(phase), shadows,
                     quadrature, float(early_stop), ambient, int(table_size))
 
@@ -228,7 +234,10 @@ def _density_at(density, s, points, length):
     rho = np.zeros(length.shape)
     live = length > 0
     if live.any():
-        rho[live] = np.maximum(density(s.unit(points[live])), 0.0)
+        values = np.asarray(density(s.unit(points[live])), np.float64)
+        if not np.isfinite(values).all():
+            raise ValueError("the density gave NaN or infinite values inside the box: a density is finite")
+        rho[live] = np.maximum(values, 0.0)
     return rho
 
 
@@ -237,11 +246,17 @@ def light_attenuation(density, s, light, x):
     return np.exp(-s.tau * optical_depth(density, s, x, light.toward(x), light.reach(x)))
 
 
+def voxel_centres(size, lo=(0.0, 0.0, 0.0), hi=(1.0, 1.0, 1.0)):
+    """The centres of a size^3 voxel grid over the box [lo, hi], (size^3, 3) in the order of
+    glTexImage3D's texels (x fastest), as a 3-D SolidSpace's texels are laid out."""
+    centres, _ = SolidSpace.from_array(np.zeros((1, 1, 1)), dims=3).texel_centres(size)
+    return np.asarray(lo) + centres * (np.asarray(hi) - np.asarray(lo))
+
+
 def shadow_table(density, s, light):
     """Ebert's solid shadow table: the attenuation toward ``light`` at the voxel centres of a
     table_size^3 grid over the box, as a SolidSpace that GL-samples it (trilinear, clamped)."""
-    centres, _ = SolidSpace.from_array(np.zeros((1, 1, 1)), dims=3).texel_centres(s.table_size)
-    world = np.array(s.lo) + centres * (np.array(s.hi) - np.array(s.lo))
+    world = voxel_centres(s.table_size, s.lo, s.hi)
     table = light_attenuation(density, s, light, world).reshape((s.table_size,) * 3)
     return SolidSpace.from_array(table, dims=3, wrap="clamp")
 
@@ -363,9 +378,17 @@ def march(origins, directions, density, *, bounds, tau, step, lights=(), phase="
             raise ValueError(f"far is (N,) = ({len(o)},) distances, got shape {far.shape}")
     if backend == "numpy":
         return march_numpy(o, d, density, s, j, far)
+    from .volume_gpu import march_gpu
+
     return march_gpu(o, d, density, s, j, far)
 
 
 
-# The GPU half needs the definitions above; imported last so that both modules load either way.
-from .volume_gpu import draw_volume, march_gpu  # noqa: E402  (draw_volume: part of this module's API)
+def __getattr__(name):
+    """``draw_volume`` lives with the GPU half (volume_gpu, which imports this module) and is part
+    of this module's API: looked up when asked for, so either module can be imported first."""
+    if name == "draw_volume":
+        from .volume_gpu import draw_volume
+
+        return draw_volume
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -16,7 +16,7 @@ import numpy as np
 from .density import as_density
 from .shaderpass import bind_textures, evaluate, fullscreen, program, set_uniforms, shader_source
 from .solid import SolidSpace
-from .volume import MAX_STEPS, SHADOWS, TABLES_KEPT, clip, settings, table_key
+from .volume import MAX_STEPS, SHADOWS, TABLES_KEPT, clip, jitters, settings, table_key, voxel_centres
 
 LLVMPIPE_LOOP_LIMIT = 65535                  # loop iterations llvmpipe lets one fragment program run, in all
 _TABLES = weakref.WeakKeyDictionary()        # glcompat context -> OrderedDict((density, settings) -> name)
@@ -56,8 +56,7 @@ def shadow_table_gpu(density, s):
     if key in tables:
         tables.move_to_end(key)
         return tables[key]
-    centres, _ = SolidSpace.from_array(np.zeros((1, 1, 1)), dims=3).texel_centres(s.table_size)
-    world = np.array(s.lo) + centres * (np.array(s.hi) - np.array(s.lo))
+    world = voxel_centres(s.table_size, s.lo, s.hi)
     check_loop_limit(1, s, shadow_rays=True)
     declarations, values, textures = _parts(density, s, shadows="none")
     attenuation = evaluate("result = vol_shadow_rays(x.xyz);", {"x": world}, declarations=declarations,
@@ -76,8 +75,7 @@ def loop_iterations(view_steps, s, shadow_rays=None):
     shadow_rays = s.shadows == "rays" if shadow_rays is None else shadow_rays
     shadow = 0
     if shadow_rays:
-        shadow_steps = int(np.ceil(np.linalg.norm(np.subtract(s.hi, s.lo)) / s.step))
-        shadow = len(s.lights) * (shadow_steps + -(-shadow_steps // 64))
+        shadow = len(s.lights) * (s.diagonal_steps + -(-s.diagonal_steps // 64))
     return -(-view_steps // 2) + -(-view_steps // 64) + view_steps * shadow
 
 
@@ -106,17 +104,18 @@ def march_gpu(o, d, density, s, j, far=None):
 
 
 def draw_volume(density, *, bounds, tau, step, lights=(), phase="none", shadows="none", quadrature="riemann",
-                early_stop=0.01, ambient=None, table_size=32, color=(1.0, 1.0, 1.0)):
+                early_stop=0.01, jitter=False, ambient=None, table_size=32, color=(1.0, 1.0, 1.0)):
     """Render ``density`` filling the box ``bounds`` (in the current modelview's object coordinates,
     like geometry drawn now) into the current frame, after the fixed-function geometry: one ray per
     pixel of the viewport, stopped at the depth buffer (geometry in front hides the gas, gas in
     front tints the geometry), blended over the frame as B * color + T * what is there.  The
-    settings are march()'s; the lights are in the box's coordinates too."""
+    settings are march()'s; the lights are in the box's coordinates too; ``jitter`` gives the
+    pixels, in pixel_rays' order, the offsets march gives its rays."""
     from glcompat.context import current
 
     density = as_density(density)
     s = settings(bounds, tau, step, lights, phase, shadows, quadrature, early_stop, ambient, table_size)
-    check_loop_limit(int(np.ceil(np.linalg.norm(np.subtract(s.hi, s.lo)) / s.step)), s)
+    check_loop_limit(s.diagonal_steps, s)
     declarations, values, textures = _parts(density, s)     # uploads happen before the pass
     rgb = tuple(float(v) for v in color)
     if len(rgb) != 3 or not all(np.isfinite(rgb)):
@@ -125,7 +124,11 @@ def draw_volume(density, *, bounds, tau, step, lights=(), phase="none", shadows=
         prog = program(p, "#version 330\n" + declarations + shader_source("volume.frag"))
         unit = bind_textures(p, prog, textures)
         p.depth_texture().use(unit)
-        values.update(vol_scene_depth=unit, vol_viewport=tuple(float(v) for v in p.viewport),
+        width, height = (int(v) for v in p.viewport[2:])
+        offsets = jitters(jitter, width * height).astype("f4")
+        jitter_texture = p.mgl.texture((width, height), 1, offsets.tobytes(), dtype="f4")
+        jitter_texture.use(unit + 1)
+        values.update(vol_scene_depth=unit, vol_jitter=unit + 1, vol_viewport=tuple(float(v) for v in p.viewport),
                       vol_depth_range=tuple(float(v) for v in p.depth_range), vol_color=rgb)
         set_uniforms(prog, values)
         prog["vol_inverse_mvp"].write(p.glsl(np.linalg.inv(p.mvp)))
@@ -134,3 +137,4 @@ def draw_volume(density, *, bounds, tau, step, lights=(), phase="none", shadows=
         p.mgl.blend_func = p.mgl.ONE, p.mgl.ONE_MINUS_SRC_ALPHA
         p.mgl.blend_equation = p.mgl.FUNC_ADD
         fullscreen(p, prog)
+        jitter_texture.release()
