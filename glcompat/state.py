@@ -159,6 +159,12 @@ TEXGEN_HINT = 0x7F0002
 
 
 @dataclass
+class EvalState:  # GL_EVAL_BIT, besides the map enables: the grids of glMapGrid, (n, u1, u2) per axis
+    grid1: tuple = ((1, 0.0, 1.0),)
+    grid2: tuple = ((1, 0.0, 1.0), (1, 0.0, 1.0))
+
+
+@dataclass
 class HintState:  # GL_HINT_BIT
     hints: dict = field(default_factory=lambda: {
         c.GL_PERSPECTIVE_CORRECTION_HINT: c.GL_DONT_CARE, c.GL_POINT_SMOOTH_HINT: c.GL_DONT_CARE,
@@ -228,7 +234,11 @@ CAPS = (c.GL_DEPTH_TEST, c.GL_CULL_FACE, c.GL_SCISSOR_TEST, c.GL_LINE_STIPPLE, c
 # Multisampling's capabilities: state only, as GL says they are when the framebuffer has no sample
 # buffers (GL_SAMPLE_BUFFERS is 0 in glcompat's).
 MULTISAMPLE_CAPS = (c.GL_MULTISAMPLE, c.GL_SAMPLE_ALPHA_TO_COVERAGE, c.GL_SAMPLE_ALPHA_TO_ONE, c.GL_SAMPLE_COVERAGE)
-CAPS += MULTISAMPLE_CAPS
+# The evaluators' maps and GL_AUTO_NORMAL.
+EVAL_CAPS = tuple(getattr(c, f"GL_MAP{d}_{kind}") for d in (1, 2) for kind in (
+    "VERTEX_3", "VERTEX_4", "INDEX", "COLOR_4", "NORMAL", "TEXTURE_COORD_1", "TEXTURE_COORD_2", "TEXTURE_COORD_3",
+    "TEXTURE_COORD_4")) + (c.GL_AUTO_NORMAL,)
+CAPS += MULTISAMPLE_CAPS + EVAL_CAPS
 
 # Caps that default to on.
 _DEFAULT_ON = {c.GL_DITHER, c.GL_MULTISAMPLE}
@@ -257,6 +267,7 @@ class State:
     texture_enables: TextureEnables = field(default_factory=TextureEnables)
     transform: TransformState = field(default_factory=TransformState)
     hint: HintState = field(default_factory=HintState)
+    eval: EvalState = field(default_factory=EvalState)
     enable: EnableState = field(default_factory=EnableState)
 
     def enabled(self, cap):
@@ -279,6 +290,7 @@ ATTRIB_GROUPS = {
     c.GL_LIGHTING_BIT: (("lighting",), (c.GL_LIGHTING, c.GL_COLOR_MATERIAL) + LIGHT_CAPS),
     c.GL_TRANSFORM_BIT: (("transform",), (c.GL_NORMALIZE, c.GL_RESCALE_NORMAL) + CLIP_CAPS),
     c.GL_HINT_BIT: (("hint",), ()),
+    c.GL_EVAL_BIT: (("eval",), EVAL_CAPS),
     c.GL_ENABLE_BIT: (("enable", "texture_enables"), ()),
     c.GL_FOG_BIT: (("fog",), (c.GL_FOG,)),
     c.GL_TEXTURE_BIT: (("texture", "texture_enables"), ()),

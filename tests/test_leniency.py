@@ -93,7 +93,7 @@ def test_one_warning_a_line_of_the_program():
     assert "glLightfv(GL_AMBIENT" in str(short[0].message) and "taken as 1.0" in str(short[0].message)
 
 
-UNKEPT_CAPS = ["GL_AUTO_NORMAL", "GL_MAP2_VERTEX_3", "GL_MAP1_COLOR_4", "GL_POINT_SPRITE",
+UNKEPT_CAPS = ["GL_POINT_SPRITE", "GL_VERTEX_PROGRAM_TWO_SIDE",
                "GL_COLOR_SUM", "GL_INDEX_LOGIC_OP", "GL_PROGRAM_POINT_SIZE"]
 
 
@@ -111,7 +111,7 @@ def test_a_gl_capability_glcompat_does_not_emulate_is_named_never_an_invalid_enu
         assert gl.glGetError() == gl.GL_NO_ERROR
 
 
-@pytest.mark.parametrize("pname", ["GL_MAP2_GRID_SEGMENTS", "GL_CURRENT_RASTER_POSITION", "GL_NAME_STACK_DEPTH",
+@pytest.mark.parametrize("pname", ["GL_CURRENT_RASTER_POSITION", "GL_NAME_STACK_DEPTH",
                                    "GL_ACCUM_CLEAR_VALUE", "GL_CURRENT_SECONDARY_COLOR"])
 def test_a_query_of_state_glcompat_does_not_keep_names_its_feature(pname):
     with glcompat.create_context(4, 4), pytest.raises(NotImplementedError, match=rf"{pname} .*not emulated yet"):

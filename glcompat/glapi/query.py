@@ -69,6 +69,11 @@ def _table():
         c.GL_ACCUM_RED_BITS: (lambda ctx: [0], None), c.GL_ACCUM_GREEN_BITS: (lambda ctx: [0], None),
         c.GL_ACCUM_BLUE_BITS: (lambda ctx: [0], None), c.GL_ACCUM_ALPHA_BITS: (lambda ctx: [0], None),
         c.GL_RENDER_MODE: (lambda ctx: [c.GL_RENDER], None),
+        c.GL_MAX_EVAL_ORDER: (lambda ctx: [30], None),
+        c.GL_MAP1_GRID_SEGMENTS: (s(lambda st: [st.eval.grid1[0][0]]), None),
+        c.GL_MAP1_GRID_DOMAIN: (s(lambda st: list(st.eval.grid1[0][1:])), None),
+        c.GL_MAP2_GRID_SEGMENTS: (s(lambda st: [g[0] for g in st.eval.grid2]), None),
+        c.GL_MAP2_GRID_DOMAIN: (s(lambda st: [x for g in st.eval.grid2 for x in g[1:]]), None),
         c.GL_LIST_MODE: (lambda ctx: [ctx.compile_mode if ctx.compiling is not None else 0], None),
         c.GL_LIST_INDEX: (lambda ctx: [ctx.compile_name if ctx.compiling is not None else 0], None),
     }
@@ -159,7 +164,6 @@ _GETTERS = _table()
 
 # GL 1.x-2.1 state of features glcompat does not emulate yet, by name prefix: a query of one says so.
 _UNKEPT_PNAMES = {
-    "evaluators": "GL_MAP1_ GL_MAP2_ GL_MAX_EVAL_ORDER GL_AUTO_NORMAL",
     "raster positions and pixel transfers": "GL_CURRENT_RASTER_ GL_ZOOM_ GL_PIXEL_MAP_ GL_MAX_PIXEL_MAP_TABLE "
                                             "GL_RED_SCALE GL_RED_BIAS GL_GREEN_SCALE GL_GREEN_BIAS GL_BLUE_SCALE "
                                             "GL_BLUE_BIAS GL_ALPHA_SCALE GL_ALPHA_BIAS GL_DEPTH_SCALE GL_DEPTH_BIAS "

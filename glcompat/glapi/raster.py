@@ -18,9 +18,6 @@ NOT_EMULATED_CAPS = {
 # NotImplementedError naming the feature (never an invalid enum: they are GL's), glDisable leaves
 # them as they are (off) and glIsEnabled says they are off.
 _UNKEPT_FEATURES = {
-    "evaluators": "GL_AUTO_NORMAL " + " ".join(f"GL_MAP{d}_{t}" for d in (1, 2) for t in (
-        "COLOR_4 INDEX NORMAL TEXTURE_COORD_1 TEXTURE_COORD_2 TEXTURE_COORD_3 TEXTURE_COORD_4 VERTEX_3 "
-        "VERTEX_4").split()),
     "colour-index mode": "GL_INDEX_LOGIC_OP",
     "GLSL programs (GL 2.0)": "GL_VERTEX_PROGRAM_POINT_SIZE GL_VERTEX_PROGRAM_TWO_SIDE",
     "point sprites": "GL_POINT_SPRITE",
@@ -60,7 +57,7 @@ def glDisable(cap):
 # Caps applied with glEnable itself, which no shader key or uniform depends on.
 RASTER_CAPS = frozenset((c.GL_BLEND, c.GL_DEPTH_TEST, c.GL_STENCIL_TEST, c.GL_SCISSOR_TEST, c.GL_CULL_FACE,
                          c.GL_POLYGON_OFFSET_FILL, c.GL_POLYGON_OFFSET_LINE, c.GL_POLYGON_OFFSET_POINT,
-                         c.GL_COLOR_LOGIC_OP, c.GL_DITHER) + st.MULTISAMPLE_CAPS)
+                         c.GL_COLOR_LOGIC_OP, c.GL_DITHER) + st.MULTISAMPLE_CAPS + st.EVAL_CAPS)
 
 
 def _set_cap(ctx, cap, on):
