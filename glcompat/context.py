@@ -146,6 +146,7 @@ class Context:
         self.in_begin = False
         self.begin_batch = None
         self.compiling = None      # the DisplayList being compiled by glNewList, if any
+        self.render_mode = c.GL_RENDER   # glRenderMode: GL_SELECT draws hits instead of pixels
         self.lists = {}            # display list name -> DisplayList
         self.list_base = 0
         self.list_depth = 0

@@ -28,6 +28,16 @@ def gluPerspective(fovy, aspect, zNear, zFar):
 
 
 @compilable
+def gluPickMatrix(x, y, delX, delY, viewport):
+    """Restrict drawing to a delX x delY region about window point (x, y): libGLU's translation and
+    scale, in float as it issues them (a non-positive size does nothing)."""
+    if delX <= 0 or delY <= 0:
+        return
+    vx, vy, vw, vh = (int(v) for v in viewport)
+    _t.glTranslatef((vw - 2 * (x - vx)) / delX, (vh - 2 * (y - vy)) / delY, 0)
+    _t.glScalef(vw / delX, vh / delY, 1.0)
+
+
 def gluLookAt(eyeX, eyeY, eyeZ, centerX, centerY, centerZ, upX, upY, upZ):
     ctx = changing("gluLookAt")
     if ctx:
@@ -84,7 +94,6 @@ NOT_EMULATED = """
 gluNewNurbsRenderer gluDeleteNurbsRenderer gluBeginSurface gluEndSurface gluNurbsSurface gluBeginCurve
 gluEndCurve gluNurbsCurve gluNurbsProperty gluNewTess gluDeleteTess gluTessBeginPolygon
 gluTessEndPolygon gluTessBeginContour gluTessEndContour gluTessVertex gluTessCallback gluTessProperty
-gluPickMatrix
 """.split()
 for _name in NOT_EMULATED:
     globals()[_name] = unsupported(_name)

@@ -128,6 +128,10 @@ class Renderer:
         self._draw(vertices, runs(ranges), geometry)
 
     def _draw(self, vertices, groups, geometry=None):
+        if self.ctx.render_mode != c.GL_RENDER:   # selection: hit records instead of pixels
+            from .glapi.selection import select_primitives
+
+            return select_primitives(self.ctx, vertices, groups)
         state = self.ctx.state
         self.stats["flushes"] += 1
         self.stats["vertices"] += len(vertices)

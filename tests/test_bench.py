@@ -1,5 +1,6 @@
 """The benchmark command runs end to end (a smoke run: timings are read from its output, never
 asserted here, since these machines are noisy)."""
+import importlib.util
 import subprocess
 import sys
 
@@ -76,7 +77,8 @@ def test_bench_billboards_quick(tmp_path):
     assert "goal: >= 20x" in text and "glcompat / Mesa = " in text and "| 1 x 1 |" in text
     for row in ("| volume | step 0.2 |", "| volume | step 0.05 |", "| billboards | 6^3 grid |", "| billboards | 12^3 grid |"):
         assert row in text
-    assert (tmp_path / "billboards_volume.png").exists()
+    if importlib.util.find_spec("matplotlib"):   # the plot needs the report extra, CI installs the test one
+        assert (tmp_path / "billboards_volume.png").exists()
 
 
 def test_bench_volume_quick(tmp_path):

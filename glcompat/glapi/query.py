@@ -68,7 +68,11 @@ def _table():
         c.GL_SAMPLE_BUFFERS: (lambda ctx: [0], None), c.GL_SAMPLES: (lambda ctx: [0], None),
         c.GL_ACCUM_RED_BITS: (lambda ctx: [0], None), c.GL_ACCUM_GREEN_BITS: (lambda ctx: [0], None),
         c.GL_ACCUM_BLUE_BITS: (lambda ctx: [0], None), c.GL_ACCUM_ALPHA_BITS: (lambda ctx: [0], None),
-        c.GL_RENDER_MODE: (lambda ctx: [c.GL_RENDER], None),
+        c.GL_RENDER_MODE: (lambda ctx: [ctx.render_mode], None),
+        c.GL_NAME_STACK_DEPTH: (lambda ctx: [len(ctx.select.names) if hasattr(ctx, "select") else 0], None),
+        c.GL_MAX_NAME_STACK_DEPTH: (lambda ctx: [64], None),
+        c.GL_SELECTION_BUFFER_SIZE: (lambda ctx: [len(ctx.select.buffer) if getattr(ctx, "select", None) is not None
+                                                  and ctx.select.buffer is not None else 0], None),
         c.GL_MAX_EVAL_ORDER: (lambda ctx: [30], None),
         c.GL_MAP1_GRID_SEGMENTS: (s(lambda st: [st.eval.grid1[0][0]]), None),
         c.GL_MAP1_GRID_DOMAIN: (s(lambda st: list(st.eval.grid1[0][1:])), None),
@@ -168,7 +172,7 @@ _UNKEPT_PNAMES = {
                                             "GL_RED_SCALE GL_RED_BIAS GL_GREEN_SCALE GL_GREEN_BIAS GL_BLUE_SCALE "
                                             "GL_BLUE_BIAS GL_ALPHA_SCALE GL_ALPHA_BIAS GL_DEPTH_SCALE GL_DEPTH_BIAS "
                                             "GL_INDEX_SHIFT GL_INDEX_OFFSET GL_MAP_COLOR GL_MAP_STENCIL",
-    "selection and feedback": "GL_SELECTION_BUFFER_ GL_FEEDBACK_BUFFER_ GL_NAME_STACK_DEPTH GL_MAX_NAME_STACK_DEPTH",
+    "feedback": "GL_FEEDBACK_BUFFER_",
     "the accumulation buffer": "GL_ACCUM_CLEAR_VALUE",
     "colour-index mode": "GL_INDEX_CLEAR_VALUE GL_INDEX_WRITEMASK GL_INDEX_LOGIC_OP GL_CURRENT_INDEX GL_INDEX_ARRAY",
     "edge flags": "GL_EDGE_FLAG",

@@ -100,6 +100,8 @@ def glClear(mask):
     if mask & ~_CLEAR_BITS:
         return record(ctx, c.GL_INVALID_VALUE, "glClear",
                       f"mask may hold only COLOR, DEPTH, STENCIL and ACCUM buffer bits; got 0x{mask:X}")
+    if ctx.render_mode != c.GL_RENDER:
+        return   # selection draws nothing, and clears nothing (as Mesa)
     s, raw = ctx.state, ctx.raw
     ctx.activate()
     ctx.renderer.applier.apply_clear_state()
