@@ -373,6 +373,23 @@ class Context:
         self.raw.glReadPixels(x, y, w, h, fmt, gl_type, out.ctypes.data)
         return out
 
+    def write_raw(self, region, rgba):
+        """Put (h, w, 4) uint8 pixels, rows bottom first, into the framebuffer at region (x, y, w, h),
+        as they are: no per-fragment operation, the scissor box and the colour mask not applied
+        (the caller has)."""
+        x, y, w, h = region
+        with self.custom_pass() as p:
+            tex = p.mgl.texture((w, h), 4, np.ascontiguousarray(rgba).tobytes())
+            source = p.mgl.framebuffer(color_attachments=[tex])
+            raw = self.raw
+            raw.glBindFramebuffer(c.GL_READ_FRAMEBUFFER, source.glo)
+            raw.glBindFramebuffer(c.GL_DRAW_FRAMEBUFFER, self._fbo)
+            raw.glDisable(c.GL_SCISSOR_TEST)
+            raw.glBlitFramebuffer(0, 0, w, h, x, y, x + w, y + h, c.GL_COLOR_BUFFER_BIT, c.GL_NEAREST)
+            self.bind_framebuffer()
+            source.release()
+            tex.release()
+
     def present(self):
         """Copy the framebuffer to the window's own (its back buffer), for a swap to show."""
         self._check_open("present")

@@ -39,6 +39,11 @@ class ColorBufferState:  # GL_COLOR_BUFFER_BIT
 
 
 @dataclass
+class AccumState:  # GL_ACCUM_BUFFER_BIT
+    clear: tuple = (0.0, 0.0, 0.0, 0.0)
+
+
+@dataclass
 class StencilState:  # GL_STENCIL_BUFFER_BIT
     clear: int = 0
     writemask: int = 0xFF
@@ -268,6 +273,7 @@ class State:
     transform: TransformState = field(default_factory=TransformState)
     hint: HintState = field(default_factory=HintState)
     eval: EvalState = field(default_factory=EvalState)
+    accum: AccumState = field(default_factory=AccumState)
     enable: EnableState = field(default_factory=EnableState)
 
     def enabled(self, cap):
@@ -291,6 +297,7 @@ ATTRIB_GROUPS = {
     c.GL_TRANSFORM_BIT: (("transform",), (c.GL_NORMALIZE, c.GL_RESCALE_NORMAL) + CLIP_CAPS),
     c.GL_HINT_BIT: (("hint",), ()),
     c.GL_EVAL_BIT: (("eval",), EVAL_CAPS),
+    c.GL_ACCUM_BUFFER_BIT: (("accum",), ()),
     c.GL_ENABLE_BIT: (("enable", "texture_enables"), ()),
     c.GL_FOG_BIT: (("fog",), (c.GL_FOG,)),
     c.GL_TEXTURE_BIT: (("texture", "texture_enables"), ()),

@@ -144,7 +144,7 @@ def test_failed_call_changes_nothing(ctx):
 
 
 @pytest.mark.parametrize("name", ["glSecondaryColor3f", "glPolygonStipple", "glPassThrough", "glFeedbackBuffer",
-                                  "glAccum", "glIndexi", "glRasterPos2f", "glDrawPixels", "glBitmap"])
+                                  "glIndexi", "glRasterPos2f", "glDrawPixels", "glBitmap"])
 def test_not_emulated_raise_not_implemented(ctx, name):
     with pytest.raises(NotImplementedError, match=name):
         getattr(gl, name)(1, 2, 3)
@@ -153,8 +153,6 @@ def test_not_emulated_raise_not_implemented(ctx, name):
 def test_not_emulated_caps_and_buffers(ctx):
     with pytest.raises(NotImplementedError, match="GL_POLYGON_STIPPLE"):
         gl.glEnable(c.GL_POLYGON_STIPPLE)
-    with pytest.raises(NotImplementedError, match="accumulation"):
-        gl.glClear(c.GL_ACCUM_BUFFER_BIT)
     with pytest.raises(NotImplementedError, match="gluNurbsCurve"):
         glu.gluNurbsCurve()
     gl.glDisable(c.GL_POLYGON_STIPPLE)  # disabling what is not emulated is harmless

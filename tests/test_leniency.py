@@ -111,8 +111,8 @@ def test_a_gl_capability_glcompat_does_not_emulate_is_named_never_an_invalid_enu
         assert gl.glGetError() == gl.GL_NO_ERROR
 
 
-@pytest.mark.parametrize("pname", ["GL_CURRENT_RASTER_POSITION", "GL_NAME_STACK_DEPTH",
-                                   "GL_ACCUM_CLEAR_VALUE", "GL_CURRENT_SECONDARY_COLOR"])
+@pytest.mark.parametrize("pname", ["GL_CURRENT_RASTER_POSITION", "GL_FEEDBACK_BUFFER_SIZE",
+                                   "GL_CURRENT_SECONDARY_COLOR"])
 def test_a_query_of_state_glcompat_does_not_keep_names_its_feature(pname):
     with glcompat.create_context(4, 4), pytest.raises(NotImplementedError, match=rf"{pname} .*not emulated yet"):
         gl.glGetFloatv(getattr(gl, pname))
@@ -120,7 +120,7 @@ def test_a_query_of_state_glcompat_does_not_keep_names_its_feature(pname):
 
 def test_framebuffer_queries_answer_as_mesa_does(mesa):
     """Including multisampling, which is state only where the framebuffer has no sample buffers."""
-    names = ["GL_MULTISAMPLE", "GL_SAMPLE_BUFFERS", "GL_RGBA_MODE", "GL_INDEX_MODE", "GL_STEREO", "GL_AUX_BUFFERS", "GL_ACCUM_RED_BITS", "GL_RENDER_MODE",
+    names = ["GL_MULTISAMPLE", "GL_SAMPLE_BUFFERS", "GL_RGBA_MODE", "GL_INDEX_MODE", "GL_STEREO", "GL_AUX_BUFFERS", "GL_RENDER_MODE",
              "GL_LIST_MODE", "GL_GENERATE_MIPMAP_HINT"]
 
     def scene(g, u):

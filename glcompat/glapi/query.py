@@ -62,12 +62,14 @@ def _table():
         c.GL_DOUBLEBUFFER: (lambda ctx: [0], None),
         c.GL_MAX_TEXTURE_SIZE: (lambda ctx: [16384], None),
         c.GL_MAX_TEXTURE_MAX_ANISOTROPY: (lambda ctx: [float(ctx.mgl.max_anisotropy)], None),
-        # the framebuffer: RGBA, single, no accumulation, auxiliary or multisample buffers, not stereo
+        # the framebuffer: RGBA, single, no auxiliary or multisample buffers, not stereo
         c.GL_RGBA_MODE: (lambda ctx: [1], None), c.GL_INDEX_MODE: (lambda ctx: [0], None),
         c.GL_STEREO: (lambda ctx: [0], None), c.GL_AUX_BUFFERS: (lambda ctx: [0], None),
         c.GL_SAMPLE_BUFFERS: (lambda ctx: [0], None), c.GL_SAMPLES: (lambda ctx: [0], None),
-        c.GL_ACCUM_RED_BITS: (lambda ctx: [0], None), c.GL_ACCUM_GREEN_BITS: (lambda ctx: [0], None),
-        c.GL_ACCUM_BLUE_BITS: (lambda ctx: [0], None), c.GL_ACCUM_ALPHA_BITS: (lambda ctx: [0], None),
+        # a window's accumulation buffer as Mesa keeps it: 16 bits a component
+        c.GL_ACCUM_RED_BITS: (lambda ctx: [16], None), c.GL_ACCUM_GREEN_BITS: (lambda ctx: [16], None),
+        c.GL_ACCUM_BLUE_BITS: (lambda ctx: [16], None), c.GL_ACCUM_ALPHA_BITS: (lambda ctx: [16], None),
+        c.GL_ACCUM_CLEAR_VALUE: (s(lambda st: list(st.accum.clear)), None),
         c.GL_RENDER_MODE: (lambda ctx: [ctx.render_mode], None),
         c.GL_NAME_STACK_DEPTH: (lambda ctx: [len(ctx.select.names) if hasattr(ctx, "select") else 0], None),
         c.GL_MAX_NAME_STACK_DEPTH: (lambda ctx: [64], None),
@@ -173,7 +175,6 @@ _UNKEPT_PNAMES = {
                                             "GL_BLUE_BIAS GL_ALPHA_SCALE GL_ALPHA_BIAS GL_DEPTH_SCALE GL_DEPTH_BIAS "
                                             "GL_INDEX_SHIFT GL_INDEX_OFFSET GL_MAP_COLOR GL_MAP_STENCIL",
     "feedback": "GL_FEEDBACK_BUFFER_",
-    "the accumulation buffer": "GL_ACCUM_CLEAR_VALUE",
     "colour-index mode": "GL_INDEX_CLEAR_VALUE GL_INDEX_WRITEMASK GL_INDEX_LOGIC_OP GL_CURRENT_INDEX GL_INDEX_ARRAY",
     "edge flags": "GL_EDGE_FLAG",
     "secondary colours": "GL_CURRENT_SECONDARY_COLOR GL_COLOR_SUM GL_SECONDARY_COLOR_ARRAY",

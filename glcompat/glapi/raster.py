@@ -87,7 +87,7 @@ def is_enabled(ctx, cap):
     return ctx.state.enable.caps[cap]
 
 
-_CLEAR_BITS = c.GL_COLOR_BUFFER_BIT | c.GL_DEPTH_BUFFER_BIT | c.GL_STENCIL_BUFFER_BIT
+_CLEAR_BITS = c.GL_COLOR_BUFFER_BIT | c.GL_DEPTH_BUFFER_BIT | c.GL_STENCIL_BUFFER_BIT | c.GL_ACCUM_BUFFER_BIT
 
 
 def glClear(mask):
@@ -95,13 +95,18 @@ def glClear(mask):
     if not ctx:
         return
     mask = int(mask)
-    if mask & c.GL_ACCUM_BUFFER_BIT:
-        raise NotImplementedError("glClear(GL_ACCUM_BUFFER_BIT): the accumulation buffer is not emulated")
     if mask & ~_CLEAR_BITS:
         return record(ctx, c.GL_INVALID_VALUE, "glClear",
                       f"mask may hold only COLOR, DEPTH, STENCIL and ACCUM buffer bits; got 0x{mask:X}")
     if ctx.render_mode != c.GL_RENDER:
         return   # selection draws nothing, and clears nothing (as Mesa)
+    if mask & c.GL_ACCUM_BUFFER_BIT:
+        from .accum import clear_accum
+
+        clear_accum(ctx)
+        mask &= ~c.GL_ACCUM_BUFFER_BIT
+        if not mask:
+            return
     s, raw = ctx.state, ctx.raw
     ctx.activate()
     ctx.renderer.applier.apply_clear_state()
