@@ -7,15 +7,13 @@ variables GLCOMPAT_FRAMES / GLCOMPAT_OUT), saving each as a PNG when asked, on a
 GLCOMPAT_WINDOW=1) windows are real, through glfw: a core-profile context glcompat draws into,
 double buffered, with keyboard, mouse and resize events delivered to the callbacks.
 """
-import math
 import os
 import time
 from pathlib import Path
 
-import numpy as np
-
-from . import gl, glu
+from . import gl
 from .glut_constants import *  # noqa: F401,F403
+from .glut_shapes import *  # noqa: F401,F403
 from .glut_constants import (GLUT_DOUBLE, GLUT_DOWN, GLUT_ELAPSED_TIME, GLUT_INIT_WINDOW_HEIGHT, GLUT_INIT_WINDOW_WIDTH,
                              GLUT_INIT_WINDOW_X, GLUT_INIT_WINDOW_Y, GLUT_SCREEN_HEIGHT, GLUT_SCREEN_WIDTH,
                              GLUT_UP, GLUT_VISIBLE, GLUT_WINDOW_HEIGHT, GLUT_WINDOW_WIDTH, GLUT_WINDOW_X,
@@ -438,86 +436,3 @@ def _wire_events(win):
     glfw.set_mouse_button_callback(win.handle, on_mouse)
     glfw.set_cursor_pos_callback(win.handle, on_motion)
     glfw.set_framebuffer_size_callback(win.handle, on_resize)
-
-
-# --- the shapes -------------------------------------------------------------------------------------
-
-def _quadric(style):
-    q = glu.gluNewQuadric()
-    glu.gluQuadricDrawStyle(q, style)
-    glu.gluQuadricNormals(q, glu.GLU_SMOOTH)
-    return q
-
-
-def glutSolidSphere(radius, slices, stacks):
-    glu.gluSphere(_quadric(glu.GLU_FILL), radius, slices, stacks)
-
-
-def glutWireSphere(radius, slices, stacks):
-    glu.gluSphere(_quadric(glu.GLU_LINE), radius, slices, stacks)
-
-
-def glutSolidCone(base, height, slices, stacks):
-    q = _quadric(glu.GLU_FILL)
-    glu.gluCylinder(q, base, 0.0, height, slices, stacks)
-    glu.gluQuadricOrientation(q, glu.GLU_INSIDE)
-    glu.gluDisk(q, 0.0, base, slices, 1)
-
-
-def glutWireCone(base, height, slices, stacks):
-    glu.gluCylinder(_quadric(glu.GLU_LINE), base, 0.0, height, slices, stacks)
-
-
-_CUBE_FACES = (((-1, 0, 0), (0, 1, 2, 3)), ((0, 1, 0), (3, 2, 6, 7)), ((1, 0, 0), (7, 6, 5, 4)),
-               ((0, -1, 0), (4, 5, 1, 0)), ((0, 0, 1), (5, 6, 2, 1)), ((0, 0, -1), (7, 4, 0, 3)))
-_CUBE_CORNERS = [(-1, -1, -1), (-1, -1, 1), (-1, 1, 1), (-1, 1, -1), (1, -1, -1), (1, -1, 1), (1, 1, 1), (1, 1, -1)]
-
-
-def _cube(size, mode):
-    h = size / 2.0
-    for normal, corners in _CUBE_FACES:
-        gl.glBegin(mode)
-        gl.glNormal3f(*normal)
-        for i in corners:
-            gl.glVertex3f(*(h * v for v in _CUBE_CORNERS[i]))
-        gl.glEnd()
-
-
-def glutSolidCube(size):
-    _cube(size, gl.GL_QUADS)
-
-
-def glutWireCube(size):
-    _cube(size, gl.GL_LINE_LOOP)
-
-
-def _torus(inner, outer, sides, rings, mode):
-    for i in range(rings):
-        theta, theta1 = 2 * math.pi * i / rings, 2 * math.pi * (i + 1) / rings
-        gl.glBegin(mode)
-        for j in range(sides + 1):
-            phi = 2 * math.pi * j / sides
-            for t in (theta1, theta):
-                dist = outer + inner * math.cos(phi)
-                gl.glNormal3f(math.cos(t) * math.cos(phi), -math.sin(t) * math.cos(phi), math.sin(phi))
-                gl.glVertex3f(math.cos(t) * dist, -math.sin(t) * dist, inner * math.sin(phi))
-        gl.glEnd()
-
-
-def glutSolidTorus(innerRadius, outerRadius, nsides, rings):
-    _torus(innerRadius, outerRadius, nsides, rings, gl.GL_QUAD_STRIP)
-
-
-def glutWireTorus(innerRadius, outerRadius, nsides, rings):
-    gl.glPushAttrib(gl.GL_POLYGON_BIT)
-    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
-    _torus(innerRadius, outerRadius, nsides, rings, gl.GL_QUAD_STRIP)
-    gl.glPopAttrib()
-
-
-def _teapot(*args):
-    raise NotImplementedError("glutSolidTeapot/glutWireTeapot: the teapot is not emulated")
-
-
-glutSolidTeapot = glutWireTeapot = _teapot
-del np

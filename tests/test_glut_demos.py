@@ -85,8 +85,6 @@ def test_headless_loop_timers_and_callbacks(headless_glut):
     assert events[:3] == [("reshape", 32, 24), ("visible", g.GLUT_VISIBLE), ("display", 0)]
     assert ("timer", 7) in events and events[-1][0] == "display" and events[-1][1] >= 40
     assert g.glutGet(g.GLUT_WINDOW_WIDTH) == 32
-    with pytest.raises(NotImplementedError, match="teapot"):
-        g.glutSolidTeapot(1.0)
 
 
 def test_leave_main_loop_and_shapes(headless_glut, tmp_path):
