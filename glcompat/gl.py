@@ -11,13 +11,13 @@ import sys
 from .constants import *  # noqa: F401,F403  (every GL enumerant, as in PyOpenGL)
 from .errors import GLError  # noqa: F401
 from . import registry as _registry
-from .glapi import arrays, fragment, lighting, lists, query, raster, texenv, texture, transform, vertex
+from .glapi import arrays, bitmap, fragment, lighting, lists, query, raster, texenv, texture, transform, vertex
 
 
 def _implementations():
     """name -> function of every GL entry point the glapi modules define."""
     out = {}
-    for module in (arrays, fragment, lists, lighting, query, raster, texenv, texture, transform, vertex):
+    for module in (arrays, bitmap, fragment, lists, lighting, query, raster, texenv, texture, transform, vertex):
         for name in module.__all__:
             out[name] = getattr(module, name)
     return out
@@ -25,7 +25,7 @@ def _implementations():
 
 #: Every entry point's status, display-list behaviour, attribute group and glGet names.
 REGISTRY = _registry.install(globals(), _implementations())
-del arrays, fragment, lighting, lists, query, raster, texenv, texture, transform, vertex
+del arrays, bitmap, fragment, lighting, lists, query, raster, texenv, texture, transform, vertex
 
 # The C type names, as PyOpenGL exports them.
 GLbyte, GLubyte, GLshort, GLushort = ctypes.c_byte, ctypes.c_ubyte, ctypes.c_short, ctypes.c_ushort

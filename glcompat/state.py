@@ -17,6 +17,10 @@ class CurrentState:  # GL_CURRENT_BIT (the current vertex values live in the imm
     texcoord: tuple = (0.0, 0.0, 0.0, 1.0)
     fog_coord: float = 0.0
     multi_texcoords: tuple = ((0.0, 0.0, 0.0, 1.0),) * 7   # units 1..7
+    raster_position: tuple = (0.0, 0.0, 0.0, 1.0)         # window coordinates (glRasterPos, glWindowPos)
+    raster_valid: bool = True
+    raster_color: tuple = (1.0, 1.0, 1.0, 1.0)
+    raster_distance: float = 0.0
 
 
 @dataclass

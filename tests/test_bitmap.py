@@ -1,0 +1,135 @@
+"""glRasterPos, glWindowPos and glBitmap against Mesa: where the raster position lands (Mesa's float
+transform and its 0.0001 rounding epsilon), the bitmap's unpacking, and its fragments through the
+depth test and blending."""
+import numpy as np
+import pytest
+
+import glcompat
+from glcompat import gl
+
+# The Red Book's letter F (bitmap.c): 10 x 12 bits, two bytes a row, bottom row first.
+LETTER_F = bytes([0xC0, 0x00, 0xC0, 0x00, 0xC0, 0x00, 0xC0, 0x00, 0xC0, 0x00, 0xFF, 0x00, 0xFF, 0x00,
+                  0xC0, 0x00, 0xC0, 0x00, 0xC0, 0x00, 0xFF, 0xC0, 0xFF, 0xC0])
+
+
+def _ortho(g, width=64, height=64):
+    g.glMatrixMode(g.GL_PROJECTION)
+    g.glLoadIdentity()
+    g.glOrtho(0, width, 0, height, -1, 1)
+    g.glMatrixMode(g.GL_MODELVIEW)
+    g.glLoadIdentity()
+    g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 1)
+
+
+def letters(g, glu):
+    """The Red Book's bitmap.c: letters advancing the raster position, in a viewport smaller than
+    the window (bitmaps are not clipped to it), at positions that are not whole pixels."""
+    _ortho(g)
+    g.glViewport(8, 8, 40, 40)
+    g.glColor3f(1.0, 0.8, 0.2)
+    g.glRasterPos2f(3.3, 7.7)
+    for _ in range(5):
+        g.glBitmap(10, 12, 0.0, 0.0, 11.0, 1.5, LETTER_F)
+    g.glColor3f(0.2, 0.6, 1.0)
+    g.glRasterPos2i(1, 40)
+    g.glBitmap(10, 12, -2.0, 3.0, 12.0, 0.0, LETTER_F)
+    g.glBitmap(10, 12, 0.0, 0.0, 0.0, 0.0, LETTER_F)
+
+
+def depth_and_blend(g, glu):
+    """A bitmap behind and in front of a quad (the raster depth and the depth test), blended."""
+    g.glMatrixMode(g.GL_PROJECTION)
+    g.glLoadIdentity()
+    glu.gluPerspective(50.0, 1.0, 1.0, 10.0)
+    g.glMatrixMode(g.GL_MODELVIEW)
+    g.glLoadIdentity()
+    g.glTranslatef(0.0, 0.0, -4.0)
+    g.glEnable(g.GL_DEPTH_TEST)
+    g.glColor3f(0.3, 0.3, 0.3)
+    g.glBegin(g.GL_QUADS)
+    for x, y in ((-1, -1), (0.2, -1), (0.2, 1), (-1, 1)):
+        g.glVertex3f(x, y, 0.0)
+    g.glEnd()
+    g.glEnable(g.GL_BLEND)
+    g.glBlendFunc(g.GL_SRC_ALPHA, g.GL_ONE_MINUS_SRC_ALPHA)
+    g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 1)
+    for z, color in ((-0.5, (1.0, 0.2, 0.2, 0.6)), (0.5, (0.2, 1.0, 0.2, 0.8))):
+        g.glColor4f(*color)
+        g.glRasterPos3f(-0.9, -0.3 + z, z)
+        for _ in range(4):
+            g.glBitmap(10, 12, 0.0, 0.0, 10.0, 0.0, LETTER_F)
+
+
+def unpacking(g, glu):
+    """GL_UNPACK_LSB_FIRST, _ROW_LENGTH, _SKIP_ROWS, _SKIP_PIXELS and a 4-byte alignment, and
+    glWindowPos."""
+    _ortho(g)
+    rng = np.random.default_rng(3)
+    data = rng.integers(0, 256, 4 * 20, dtype=np.uint8).tobytes()
+    g.glColor3f(0.9, 0.9, 0.9)
+    g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 4)
+    g.glWindowPos2i(2, 2)
+    g.glBitmap(27, 20, 0, 0, 0, 0, data)
+    g.glPixelStorei(g.GL_UNPACK_LSB_FIRST, 1)
+    g.glPixelStorei(g.GL_UNPACK_ROW_LENGTH, 30)
+    g.glPixelStorei(g.GL_UNPACK_SKIP_ROWS, 2)
+    g.glPixelStorei(g.GL_UNPACK_SKIP_PIXELS, 5)
+    g.glWindowPos2f(33.6, 30.2)
+    g.glBitmap(19, 15, 0.5, -0.5, 0, 0, data)
+
+
+@pytest.mark.parametrize("scene", [letters, depth_and_blend, unpacking])
+def test_bitmaps_match_mesa(differential, scene):
+    got, expected, share, worst, _ = differential(scene)
+    assert (got[..., :3] != got[0, 0, :3]).any(axis=2).sum() > 100, "the scene draws too few bitmap pixels"
+
+
+def test_raster_position_matches_mesa(mesa):
+    """Position, validity and colour as Mesa computes them, a point clipped away included."""
+    def scene(g, glu):
+        _ortho(g)
+        g.glRotatef(20.0, 0, 0, 1)
+        out = []
+        for x, y in ((10.5, 20.25), (63.0, 1.0), (100.0, 5.0)):
+            g.glColor4f(0.25, 0.5, 0.75, 1.0)
+            g.glRasterPos2f(x, y)
+            out.append((list(g.glGetFloatv(g.GL_CURRENT_RASTER_POSITION)),
+                        bool(g.glGetBooleanv(g.GL_CURRENT_RASTER_POSITION_VALID)),
+                        list(g.glGetFloatv(g.GL_CURRENT_RASTER_COLOR))))
+        return out
+    _, expected = mesa.render(scene, 64, 64)
+    with glcompat.create_context(64, 64):
+        got = scene(gl, None)
+    for (pos, valid, color), (mpos, mvalid, mcolor) in zip(got, expected):
+        assert valid == mvalid
+        if valid:
+            assert np.allclose(pos, mpos, atol=1e-5) and np.allclose(color, mcolor)
+    assert [v for _, v, _ in got] == [True, True, False]
+
+
+def test_an_invalid_raster_position_draws_and_moves_nothing(ctx):
+    _ortho(gl)
+    gl.glRasterPos2f(-5.0, 10.0)
+    gl.glBitmap(10, 12, 0, 0, 20.0, 0.0, LETTER_F)
+    assert not ctx.read_pixels()[..., :3].any()
+    assert not gl.glGetBooleanv(gl.GL_CURRENT_RASTER_POSITION_VALID)
+
+
+def test_bitmaps_in_a_display_list_and_errors(ctx):
+    _ortho(gl)
+    gl.glNewList(1, gl.GL_COMPILE)
+    gl.glBitmap(10, 12, 0, 0, 11, 0, LETTER_F)
+    gl.glEndList()
+    assert not ctx.read_pixels()[..., :3].any()
+    gl.glRasterPos2i(2, 2)
+    gl.glCallList(1)
+    gl.glCallList(1)
+    assert ctx.read_pixels()[..., :3].any(axis=2).sum() == 2 * 52   # the F has 52 set bits
+    assert list(gl.glGetFloatv(gl.GL_CURRENT_RASTER_POSITION))[:2] == [24.0, 2.0]
+    with pytest.raises(glcompat.GLError, match="width and height must be >= 0"):
+        gl.glBitmap(-1, 2, 0, 0, 0, 0, b"")
+    with pytest.raises(ValueError, match="needs 24 bytes"):
+        gl.glBitmap(10, 12, 0, 0, 0, 0, LETTER_F[:20])
+    gl.glEnable(gl.GL_LIGHTING)
+    with pytest.raises(NotImplementedError, match="GL_LIGHTING"):
+        gl.glRasterPos2i(0, 0)
