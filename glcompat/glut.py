@@ -13,6 +13,7 @@ from pathlib import Path
 
 from . import gl
 from .glut_constants import *  # noqa: F401,F403
+from .glut_fonts import *  # noqa: F401,F403
 from .glut_shapes import *  # noqa: F401,F403
 from .glut_constants import (GLUT_DOUBLE, GLUT_DOWN, GLUT_ELAPSED_TIME, GLUT_INIT_WINDOW_HEIGHT, GLUT_INIT_WINDOW_WIDTH,
                              GLUT_INIT_WINDOW_X, GLUT_INIT_WINDOW_Y, GLUT_SCREEN_HEIGHT, GLUT_SCREEN_WIDTH,
