@@ -13,12 +13,12 @@ from pathlib import Path
 
 from . import gl
 from .glut_constants import *  # noqa: F401,F403
+from . import glut_menus
 from .glut_fonts import *  # noqa: F401,F403
+from .glut_menus import *  # noqa: F401,F403
 from .glut_shapes import *  # noqa: F401,F403
-from .glut_constants import (GLUT_DOUBLE, GLUT_DOWN, GLUT_ELAPSED_TIME, GLUT_INIT_WINDOW_HEIGHT, GLUT_INIT_WINDOW_WIDTH,
-                             GLUT_INIT_WINDOW_X, GLUT_INIT_WINDOW_Y, GLUT_SCREEN_HEIGHT, GLUT_SCREEN_WIDTH,
-                             GLUT_UP, GLUT_VISIBLE, GLUT_WINDOW_HEIGHT, GLUT_WINDOW_WIDTH, GLUT_WINDOW_X,
-                             GLUT_WINDOW_Y)
+from .glut_constants import GLUT_DOUBLE, GLUT_DOWN, GLUT_UP, GLUT_VISIBLE
+from .glut_queries import device_value, state_value
 
 
 class _Options:
@@ -58,6 +58,10 @@ class Window:
         self.frame_ms = 0.0
         self.double = bool(_state["mode"] & GLUT_DOUBLE)
         self.frames = 0                  # frames shown: swaps, or single-buffered display callbacks
+        self.mode = _state["mode"]
+        self.menus = {}                  # mouse button -> the menu attached to it
+        self.open_menu = None            # a glut_menus.OpenMenu while one is up (real windows)
+        self.full_screen = False
         if options.window:
             self.handle = _glfw_window(title, size, position)
             self.context = glcompat.create_context(self.width, self.height, backend="window",
@@ -70,6 +74,8 @@ class Window:
     def present(self):
         """glutSwapBuffers: the frame to the window (or saved, headless)."""
         if self.handle is not None:
+            if self.open_menu is not None:
+                self.open_menu.draw(self.width, self.height, MENU_FONT)
             self.context.present()
             import glfw
             glfw.swap_buffers(self.handle)
@@ -86,6 +92,7 @@ class Window:
 
 _state = {"mode": 0, "size": (300, 300), "position": (-1, -1), "windows": {}, "current": None,
           "leave": False, "timers": [], "idle": None, "start": None, "clock": 0.0, "next_id": 1}
+MENU_FONT = GLUT_BITMAP_HELVETICA_18  # noqa: F405 (freeglut's menu font)
 
 
 def _current():
@@ -98,7 +105,7 @@ def _current():
 # --- initialisation and windows -------------------------------------------------------------------
 
 def glutInit(*args):
-    _state["start"] = time.perf_counter()
+    _state["start"] = _state["start"] or time.perf_counter()
     return list(args[0]) if args and isinstance(args[0], (list, tuple)) else list(args)
 
 
@@ -133,12 +140,14 @@ def glutDestroyWindow(window):
             import glfw
             glfw.destroy_window(win.handle)
     if _state["current"] == int(window):
-        _state["current"] = next(iter(_state["windows"]), None)
+        _state["current"] = None         # as in freeglut: no current window until glutSetWindow
 
 
 def glutSetWindow(window):
     import glcompat
 
+    if window not in _state["windows"]:
+        raise ValueError(f"glutSetWindow: no window {window!r}: the windows are {sorted(_state['windows']) or 'none'}")
     _state["current"] = int(window)
     glcompat.make_current(_current().context)
 
@@ -170,6 +179,7 @@ def glutFullScreen():
         monitor = glfw.get_primary_monitor()
         mode = glfw.get_video_mode(monitor)
         glfw.set_window_monitor(win.handle, monitor, 0, 0, mode.size.width, mode.size.height, mode.refresh_rate)
+        win.full_screen = True
     else:  # headless: the "screen" is the window's own size
         pass
 
@@ -240,18 +250,58 @@ def _now():
 
 
 def glutGet(what):
-    win = _state["windows"].get(_state["current"])
-    values = {
-        GLUT_ELAPSED_TIME: int(_now() * 1000),
-        GLUT_WINDOW_WIDTH: win.width if win else 0, GLUT_WINDOW_HEIGHT: win.height if win else 0,
-        GLUT_WINDOW_X: win.x if win else 0, GLUT_WINDOW_Y: win.y if win else 0,
-        GLUT_SCREEN_WIDTH: 1920, GLUT_SCREEN_HEIGHT: 1080,
-        GLUT_INIT_WINDOW_WIDTH: _state["size"][0], GLUT_INIT_WINDOW_HEIGHT: _state["size"][1],
-        GLUT_INIT_WINDOW_X: _state["position"][0], GLUT_INIT_WINDOW_Y: _state["position"][1],
-    }
-    if what not in values:
-        raise NotImplementedError(f"glutGet({what}) is not emulated")
-    return values[what]
+    """GLUT's state: the current window's, the initial settings, the current menu's entries, the
+    time (see glut_queries for the values and where they differ from a desktop's)."""
+    return state_value(what, _state, _state["windows"].get(_state["current"]), _now())
+
+
+def glutDeviceGet(what):
+    return device_value(what)
+
+
+def glutCreateMenu(callback):
+    """A new menu (current from now on); as in freeglut, a menu takes a window id for its own window."""
+    ident = glut_menus.glutCreateMenu(callback)
+    _state["next_id"] += 1
+    return ident
+
+
+def _button(name, button):
+    if button not in (GLUT_LEFT_BUTTON, GLUT_MIDDLE_BUTTON, GLUT_RIGHT_BUTTON):  # noqa: F405
+        raise ValueError(f"{name}: button must be GLUT_LEFT_BUTTON, GLUT_MIDDLE_BUTTON or GLUT_RIGHT_BUTTON, "
+                         f"got {button!r}")
+    return button
+
+
+def glutAttachMenu(button):
+    _current().menus[_button("glutAttachMenu", button)] = glut_menus.current().id
+
+
+def glutDetachMenu(button):
+    _current().menus.pop(_button("glutDetachMenu", button), None)
+
+
+def menu_mouse(win, button, down, x, y):
+    """A mouse button in a real window: it opens the menu attached to it (the press goes to no mouse
+    callback, as in GLUT), and its release picks the entry under the pointer, calling the menu's
+    callback with the window and the menu current.  True when the menu took the event."""
+    if down and win.open_menu is None and win.menus.get(button) in glut_menus._state["menus"]:
+        from .glut_fonts import glutBitmapLength
+
+        top = glut_menus.menu(win.menus[button])
+        win.open_menu = glut_menus.OpenMenu(top, x, y, lambda text: glutBitmapLength(MENU_FONT, text))
+        win.redisplay = True
+        return True
+    if down or win.open_menu is None:
+        return False
+    picked, win.open_menu = win.open_menu.release(x, y), None
+    win.redisplay = True
+    if picked is not None:
+        menu, value = picked
+        glutSetWindow(win.id)
+        glut_menus.glutSetMenu(menu.id)
+        menu.callback(value)
+    return True
 
 
 # --- the main loop -----------------------------------------------------------------------------------
@@ -336,7 +386,8 @@ def reset():
     for ident in list(_state["windows"]):
         glutDestroyWindow(ident)
     _state.update({"mode": 0, "size": (300, 300), "position": (-1, -1), "current": None, "leave": False,
-                   "timers": [], "idle": None, "start": None, "clock": 0.0})
+                   "timers": [], "idle": None, "start": None, "clock": 0.0, "next_id": 1})
+    glut_menus.reset()
 
 
 # --- real windows (glfw) ---------------------------------------------------------------------------
@@ -417,12 +468,18 @@ def _wire_events(win):
             win.callbacks["keyboard"](chr(codepoint).encode("utf-8", "replace"), x, y)
 
     def on_mouse(handle, button, action, mods):
+        x, y = (int(v) for v in glfw.get_cursor_pos(handle))
+        glut_button = {glfw.MOUSE_BUTTON_LEFT: 0, glfw.MOUSE_BUTTON_MIDDLE: 1, glfw.MOUSE_BUTTON_RIGHT: 2}.get(button, button)
+        if menu_mouse(win, glut_button, action == glfw.PRESS, x, y):
+            return
         if "mouse" in win.callbacks:
-            x, y = (int(v) for v in glfw.get_cursor_pos(handle))
-            glut_button = {glfw.MOUSE_BUTTON_LEFT: 0, glfw.MOUSE_BUTTON_MIDDLE: 1, glfw.MOUSE_BUTTON_RIGHT: 2}.get(button, button)
             win.callbacks["mouse"](glut_button, GLUT_DOWN if action == glfw.PRESS else GLUT_UP, x, y)
 
     def on_motion(handle, x, y):
+        if win.open_menu is not None:
+            win.open_menu.motion(int(x), int(y))
+            win.redisplay = True
+            return
         pressed = any(glfw.get_mouse_button(handle, b) == glfw.PRESS for b in range(3))
         func = win.callbacks.get("motion" if pressed else "passiveMotion")
         if func is not None:
