@@ -54,8 +54,8 @@ def _library():
                        f"install {PACKAGE} (apt-get install {PACKAGE})")
 
 
-class BitmapFont:
-    """A GLUT bitmap font handle (GLUT_BITMAP_8_BY_13 ...): glyphs loaded from freeglut on first use."""
+class _FontHandle:
+    """A GLUT font handle: its glyphs are read from freeglut's library on first use."""
 
     def __init__(self, handle, symbol):
         self.handle, self.symbol, self._glyphs = handle, symbol, None
@@ -64,34 +64,31 @@ class BitmapFont:
         return self.handle
 
     def load(self):
-        """(height, xorig, yorig, glyphs): glyphs[c] = (width, bytes of height rows, bottom row first)."""
         if self._glyphs is None:
-            font = _Font.in_dll(_library(), self.symbol)
-            glyphs = []
-            for code in range(font.quantity):
-                face = font.characters[code]
-                width = face[0]
-                glyphs.append((width, bytes(face[1:1 + font.height * -(-width // 8)])))
-            self._glyphs = (font.height, font.xorig, font.yorig, glyphs)
+            self._glyphs = self._read(_library())
         return self._glyphs
 
 
-class StrokeFont:
-    """A GLUT stroke font handle (GLUT_STROKE_ROMAN, GLUT_STROKE_MONO_ROMAN)."""
+class BitmapFont(_FontHandle):
+    """GLUT_BITMAP_8_BY_13 ...: (height, xorig, yorig, glyphs), glyphs[c] = (width, bytes of height
+    rows, bottom row first)."""
 
-    def __init__(self, handle, symbol):
-        self.handle, self.symbol, self._glyphs = handle, symbol, None
+    def _read(self, library):
+        font = _Font.in_dll(library, self.symbol)
+        glyphs = []
+        for code in range(font.quantity):
+            face = font.characters[code]
+            glyphs.append((face[0], bytes(face[1:1 + font.height * -(-face[0] // 8)])))
+        return font.height, font.xorig, font.yorig, glyphs
 
-    def __repr__(self):
-        return self.handle
 
-    def load(self):
-        """(height, glyphs): glyphs[c] = (width, strokes as lists of (x, y)) or None."""
-        if self._glyphs is None:
-            font = _StrokeFont.in_dll(_library(), self.symbol)
-            glyphs = [_stroke_char(font.characters[code]) for code in range(font.quantity)]
-            self._glyphs = (font.height, glyphs)
-        return self._glyphs
+class StrokeFont(_FontHandle):
+    """GLUT_STROKE_ROMAN, GLUT_STROKE_MONO_ROMAN: (height, glyphs), glyphs[c] = (width, strokes as
+    lists of (x, y)) or None."""
+
+    def _read(self, library):
+        font = _StrokeFont.in_dll(library, self.symbol)
+        return font.height, [_stroke_char(font.characters[code]) for code in range(font.quantity)]
 
 
 def _stroke_char(pointer):

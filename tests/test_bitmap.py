@@ -6,18 +6,15 @@ import pytest
 
 import glcompat
 from glcompat import gl
+from scenes import ortho
 
 # The Red Book's letter F (bitmap.c): 10 x 12 bits, two bytes a row, bottom row first.
 LETTER_F = bytes([0xC0, 0x00, 0xC0, 0x00, 0xC0, 0x00, 0xC0, 0x00, 0xC0, 0x00, 0xFF, 0x00, 0xFF, 0x00,
                   0xC0, 0x00, 0xC0, 0x00, 0xC0, 0x00, 0xFF, 0xC0, 0xFF, 0xC0])
 
 
-def _ortho(g, width=64, height=64):
-    g.glMatrixMode(g.GL_PROJECTION)
-    g.glLoadIdentity()
-    g.glOrtho(0, width, 0, height, -1, 1)
-    g.glMatrixMode(g.GL_MODELVIEW)
-    g.glLoadIdentity()
+def _ortho(g):
+    ortho(g)
     g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 1)
 
 

@@ -1,5 +1,6 @@
 """GLUT's shapes: argument checking and the client state they leave.  That they draw what freeglut
-draws is test_classic_programs' comparison of tests/programs/glut_shapes_*.py with freeglut itself."""
+draws is test_classic_programs' comparison of tests/programs/glut_shapes.py and glut_shapes_teapot.py
+with freeglut itself."""
 import numpy as np
 import pytest
 

@@ -1,9 +1,11 @@
-# GLUT's polyhedra in the style of the classic shape demos: the cube, tetrahedron, octahedron,
-# dodecahedron, icosahedron, rhombic dodecahedron and a Sierpinski sponge, solid on the top row and
-# wire below, turning; frames alternate between lit (GL_NORMALIZE for the scaled ones) and unlit.
-# The wire rows are drawn without the depth test: each edge is drawn twice, once for each face, with
-# that face's normal, and with the depth test the colour an edge's pixel keeps depends on rounding
-# in the last bit of its depth (a z-fight of two coincident lines); without it, the later face's wins.
+# Every GLUT shape in the style of the classic shape demos: sphere, cone, cylinder, torus, cube,
+# tetrahedron, octahedron, dodecahedron, icosahedron, rhombic dodecahedron and a Sierpinski sponge,
+# solid on the top row and wire below, turning; frames alternate between lit (one light with a
+# specular highlight, colour material, GL_NORMALIZE for the scaled ones) and unlit.
+# The wire row is drawn without the depth test: a polyhedron's edges are drawn twice, once for each
+# face, with that face's normal, and with the depth test the colour an edge pixel keeps depends on
+# rounding in the last bit of its depth (a z-fight of two coincident lines); without it the later
+# face's colour wins.
 import sys
 
 from OpenGL.GL import *
@@ -11,6 +13,10 @@ from OpenGL.GLUT import *
 
 frame = 0
 SHAPES = (
+    (glutSolidSphere, glutWireSphere, (0.8, 16, 12), 1.0),
+    (glutSolidCone, glutWireCone, (0.7, 1.4, 12, 4), 1.0),
+    (glutSolidCylinder, glutWireCylinder, (0.6, 1.2, 12, 3), 1.0),
+    (glutSolidTorus, glutWireTorus, (0.25, 0.6, 10, 16), 1.0),
     (glutSolidCube, glutWireCube, (1.1,), 1.0),
     (glutSolidTetrahedron, glutWireTetrahedron, (), 0.8),
     (glutSolidOctahedron, glutWireOctahedron, (), 0.8),
@@ -22,8 +28,7 @@ SHAPES = (
 
 
 def init():
-    glClearColor(0.15, 0.1, 0.1, 1.0)
-    glEnable(GL_DEPTH_TEST)
+    glClearColor(0.12, 0.1, 0.15, 1.0)
     glEnable(GL_NORMALIZE)
     glLightfv(GL_LIGHT0, GL_POSITION, (-1.0, 2.0, 3.0, 0.0))
     glLightfv(GL_LIGHT0, GL_DIFFUSE, (0.9, 0.9, 0.8, 1.0))
@@ -37,25 +42,22 @@ def reshape(w, h):
     glViewport(0, 0, w, h)
     glMatrixMode(GL_PROJECTION)
     glLoadIdentity()
-    glOrtho(-7.0, 7.0, -2.0, 2.0, -10.0, 10.0)
+    glOrtho(-11.0, 11.0, -2.0, 2.0, -10.0, 10.0)
     glMatrixMode(GL_MODELVIEW)
 
 
 def display():
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
-    if frame % 2 == 0:
-        glEnable(GL_LIGHTING)
-    else:
-        glDisable(GL_LIGHTING)
+    (glEnable if frame % 2 == 0 else glDisable)(GL_LIGHTING)
     for i, (solid, wire, args, scale) in enumerate(SHAPES):
         for row, draw in ((1.0, solid), (-1.0, wire)):
             (glEnable if draw is solid else glDisable)(GL_DEPTH_TEST)
             glLoadIdentity()
-            glTranslatef(-6.0 + 2.0 * i, row, 0.0)
+            glTranslatef(-10.0 + 2.0 * i, row, 0.0)
             glRotatef(15.0 + 20.0 * frame, 1.0, 0.0, 0.0)
             glRotatef(25.0 * i + 15.0 * frame, 0.0, 1.0, 0.0)
             glScalef(scale, scale, scale)
-            glColor3f(0.9 - 0.1 * i, 0.4 + 0.08 * i, 0.3)
+            glColor3f(0.9 - 0.06 * i, 0.4 + 0.05 * i, 0.3 + 0.03 * i)
             draw(*args)
     glutSwapBuffers()
 
@@ -68,8 +70,8 @@ def idle():
 
 glutInit(sys.argv)
 glutInitDisplayMode(GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH)
-glutInitWindowSize(350, 100)
-glutCreateWindow(b"polyhedra")
+glutInitWindowSize(550, 100)
+glutCreateWindow(b"shapes")
 init()
 glutDisplayFunc(display)
 glutReshapeFunc(reshape)
