@@ -75,7 +75,47 @@ def unpacking(g, glu):
     g.glBitmap(19, 15, 0.5, -0.5, 0, 0, data)
 
 
-@pytest.mark.parametrize("scene", [letters, depth_and_blend, unpacking])
+def lit_labels(g, glu):
+    """Labels drawn with lighting on: the raster colour is the lit colour of the current normal and
+    material -- a directional light, a positional spot with attenuation, colour material, a local
+    viewer, a scaled modelview with GL_NORMALIZE, a normal facing away."""
+    g.glMatrixMode(g.GL_PROJECTION)
+    g.glLoadIdentity()
+    glu.gluPerspective(50.0, 1.0, 1.0, 10.0)
+    g.glMatrixMode(g.GL_MODELVIEW)
+    g.glLoadIdentity()
+    g.glEnable(g.GL_LIGHTING)
+    g.glLightfv(g.GL_LIGHT0, g.GL_POSITION, (1.0, 1.0, 2.0, 0.0))
+    g.glLightfv(g.GL_LIGHT1, g.GL_POSITION, (0.0, 0.5, -2.0, 1.0))
+    g.glLightfv(g.GL_LIGHT1, g.GL_DIFFUSE, (0.2, 0.9, 0.4, 1.0))
+    g.glLightfv(g.GL_LIGHT1, g.GL_SPECULAR, (1.0, 1.0, 1.0, 1.0))
+    g.glLightfv(g.GL_LIGHT1, g.GL_SPOT_DIRECTION, (0.0, -0.3, -1.0))
+    g.glLightf(g.GL_LIGHT1, g.GL_SPOT_CUTOFF, 60.0)
+    g.glLightf(g.GL_LIGHT1, g.GL_SPOT_EXPONENT, 4.0)
+    g.glLightf(g.GL_LIGHT1, g.GL_LINEAR_ATTENUATION, 0.3)
+    g.glEnable(g.GL_LIGHT0)
+    g.glEnable(g.GL_LIGHT1)
+    g.glMaterialfv(g.GL_FRONT, g.GL_SPECULAR, (0.8, 0.8, 0.8, 1.0))
+    g.glMaterialf(g.GL_FRONT, g.GL_SHININESS, 20.0)
+    g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 1)
+    settings = ((g.GL_COLOR_MATERIAL, (0.9, 0.3, 0.2), (0.0, 0.0, 1.0)), (g.GL_NORMALIZE, (1, 1, 1), (0.3, 0.8, 0.6)),
+                (None, (1, 1, 1), (0.0, -0.2, -1.0)), (g.GL_LIGHT_MODEL_LOCAL_VIEWER, (1, 1, 1), (0.5, 0.0, 1.0)))
+    for row, (setting, color, normal) in enumerate(settings):
+        if setting == g.GL_LIGHT_MODEL_LOCAL_VIEWER:
+            g.glLightModeli(setting, 1)
+        elif setting is not None:
+            g.glEnable(setting)
+        g.glColor3f(*color)
+        g.glNormal3f(*normal)
+        g.glPushMatrix()
+        g.glScalef(1.5, 1.5, 1.5) if setting == g.GL_NORMALIZE else None
+        g.glRasterPos3f(-1.0, 0.9 - 0.55 * row, -3.0)
+        g.glPopMatrix()
+        for _ in range(5):
+            g.glBitmap(10, 12, 0.0, 0.0, 11.0, 0.0, LETTER_F)
+
+
+@pytest.mark.parametrize("scene", [letters, depth_and_blend, unpacking, lit_labels])
 def test_bitmaps_match_mesa(differential, scene):
     got, expected, share, worst, _ = differential(scene)
     assert (got[..., :3] != got[0, 0, :3]).any(axis=2).sum() > 100, "the scene draws too few bitmap pixels"
@@ -127,6 +167,7 @@ def test_bitmaps_in_a_display_list_and_errors(ctx):
         gl.glBitmap(-1, 2, 0, 0, 0, 0, b"")
     with pytest.raises(ValueError, match="needs 24 bytes"):
         gl.glBitmap(10, 12, 0, 0, 0, 0, LETTER_F[:20])
-    gl.glEnable(gl.GL_LIGHTING)
-    with pytest.raises(NotImplementedError, match="GL_LIGHTING"):
-        gl.glRasterPos2i(0, 0)
+    gl.glEnable(gl.GL_FOG)
+    gl.glRasterPos2i(2, 30)
+    with pytest.raises(NotImplementedError, match="fog or texturing"):
+        gl.glBitmap(10, 12, 0, 0, 0, 0, LETTER_F)

@@ -13,7 +13,7 @@ import glcompat
 from glcompat import gl, glut
 from test_classic_programs import display  # noqa: F401  (the Xvfb fixture)
 
-PROGRAM = Path(__file__).parent / "programs" / "state_queries.py"
+PROGRAM = Path(__file__).parent / "programs" / "startup" / "state_queries.py"   # not a frame program
 
 
 def _stdout(command, env=None):

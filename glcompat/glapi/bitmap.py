@@ -2,15 +2,15 @@
 
 glRasterPos transforms its point as Mesa's _mesa_RasterPos does, in float: eye = MV * v, clip =
 P * eye, the view-volume and user clip-plane tests, the divide and the viewport; the raster colour
-is the current colour.  glBitmap puts a fragment at (floor(x_r + 0.0001 - x_orig) + i, floor(y_r +
-0.0001 - y_orig) + j) for each set bit, as Mesa rounds (its "matches SGI's OpenGL" epsilon), in the
+is the current colour, or with GL_LIGHTING on the lit colour (rasterlight).  glBitmap puts a
+fragment at (floor(x_r + 0.0001 - x_orig) + i, floor(y_r + 0.0001 - y_orig) + j) for each set bit,
+as Mesa rounds (its "matches SGI's OpenGL" epsilon), in the
 raster colour at the raster depth, through the per-fragment operations (scissor, alpha, stencil and
 depth tests, blending, logic op, masks): glcompat draws them as points at the pixel centres with
 identity matrices and a viewport over the whole framebuffer.
 
-Not emulated yet (NotImplementedError names them): a raster position lit by GL_LIGHTING, and
-bitmaps drawn with texturing or fog enabled (GL textures and fogs bitmap fragments with the raster
-position's values).
+Not emulated yet (NotImplementedError names it): bitmaps drawn with texturing or fog enabled (GL
+textures and fogs bitmap fragments with the raster position's values).
 """
 from contextlib import contextmanager
 
@@ -21,6 +21,7 @@ from .. import state as st
 from ..errors import record
 from ..matrix import MatrixStack
 from .common import SHADER, changing, commit
+from .rasterlight import lit_color
 from .vertex import BASE_FLOATS, save_current
 
 F32 = np.float32
@@ -44,22 +45,31 @@ def _inside(ctx, eye, clip):
                for i, cap in enumerate(st.CLIP_CAPS) if ctx.state.enable.caps[cap])
 
 
-def _set_raster(ctx, position, valid, distance=0.0):
+def _set_raster(ctx, position, valid, distance=0.0, color=None):
     cur = ctx.state.current
     cur.raster_valid = valid
     if valid:
         cur.raster_position = tuple(float(v) for v in position)
-        cur.raster_color = tuple(float(v) for v in save_current()[0])
+        cur.raster_color = tuple(float(v) for v in (save_current()[0] if color is None else color))
         cur.raster_distance = float(distance)
+
+
+def _lit(ctx, vertex):
+    """The raster colour with GL_LIGHTING on, as Mesa's _mesa_RasterPos lights it: the current normal
+    in eye space (the modelview's inverse transpose, not normalized whatever GL_NORMALIZE says) and,
+    for the vertex, the object coordinates glRasterPos was given (Mesa's shade_rastpos takes them;
+    they are the eye coordinates under the usual identity or rigid modelview of a label)."""
+    from .lighting import sync_color_material
+
+    sync_color_material(ctx)
+    normal = np.linalg.inv(ctx.stacks[c.GL_MODELVIEW].top[:3, :3]).T @ np.asarray(save_current()[1], np.float64)
+    return lit_color(ctx, np.asarray(vertex, np.float64), normal)
 
 
 def _raster_pos(x, y, z, w):
     ctx = changing("glRasterPos", None)
     if not ctx:
         return
-    if ctx.state.enable.caps[c.GL_LIGHTING]:
-        raise NotImplementedError("glRasterPos with GL_LIGHTING enabled: the lit raster colour is not emulated "
-                                  "yet (disable lighting around glRasterPos)")
     v = [F32(x), F32(y), F32(z), F32(w)]
     eye = _transform(ctx.stacks[c.GL_MODELVIEW].top, v)
     clip = _transform(ctx.stacks[c.GL_PROJECTION].top, eye)
@@ -71,7 +81,7 @@ def _raster_pos(x, y, z, w):
     translate = (F32(vw / 2.0 + vx), F32(vh / 2.0 + vy), F32(0.5 * (far + near)))
     window = [F32(F32(clip[i] * d) * scale[i]) + translate[i] for i in range(3)] + [clip[3]]
     distance = np.sqrt(F32(F32(eye[0] * eye[0]) + F32(eye[1] * eye[1])) + F32(eye[2] * eye[2]))
-    _set_raster(ctx, window, True, distance)
+    _set_raster(ctx, window, True, distance, _lit(ctx, v) if ctx.state.enable.caps[c.GL_LIGHTING] else None)
 
 
 def _window_pos(x, y, z):
