@@ -1,7 +1,8 @@
 """The colour of a lit raster position: GL's lighting equation for the one vertex glRasterPos
 makes, as Mesa's shade_rastpos evaluates it on the CPU (front material only; with
-GL_SEPARATE_SPECULAR_COLOR the specular part goes to the secondary colour, which bitmaps do not
-use).  Computed in float64: Mesa's float32 agrees to about 1e-7, far below 1/255."""
+GL_SEPARATE_SPECULAR_COLOR the specular part would be the raster's secondary colour, which glcompat
+does not keep, so it is left out -- not compared with Mesa).  Computed in float64: Mesa's float32
+agrees to about 1e-7, far below 1/255."""
 import numpy as np
 
 from .. import constants as c
