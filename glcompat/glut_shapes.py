@@ -1,12 +1,14 @@
-"""GLUT's shapes as freeglut 3.x builds and draws them (its fg_geometry.c): the same float32
-vertices and normals, computed in the same order of float operations, drawn through client arrays
-with the same glDrawArrays / glDrawElements calls, so that the rasterizer sees the same primitives.
+"""GLUT's shapes as freeglut 3.x builds and draws them (its fg_geometry.c, fg_teapot.c): the same
+float32 vertices and normals, computed in the same order of float operations, and the same primitives
+in the same order through client arrays, so that the rasterizer sees what it sees under freeglut.
 
 Polyhedra: solids with triangular faces are one glDrawArrays(GL_TRIANGLES); square and pentagonal
 faces are split into triangles and drawn with one glDrawElements; wire polyhedra are a GL_LINE_LOOP
 per face.  Round shapes (sphere, cone, cylinder, torus): solids are a GL_TRIANGLE_STRIP per stack
 (per side for the torus); wires are line strips or lines along one axis and line loops along the
-other.  Like freeglut, the shapes leave the vertex and normal arrays disabled.
+other.  Where freeglut makes a draw call per strip or loop, glcompat gives GL the same triangles and
+segments in one call (see draw_solid, draw_wire): the same pixels, some fifty times faster for a wire
+teapot.  Like freeglut, the shapes leave the vertex and normal arrays disabled.
 """
 import numpy as np
 
@@ -42,29 +44,55 @@ def _elements(mode, parts):
 
 def draw_solid(vertices, normals, indices=None, strips=False, texcoords=None):
     """Triangles from the arrays (``indices`` None), one indexed triangle list, or ``indices`` as
-    rows of triangle strips (``strips``)."""
+    rows of triangle strips (``strips``).  The strips go to GL as one list of their triangles, each
+    with its vertices in the order GL takes them from a strip (GL 2.1, 2.6.1: triangle k is k, k+1,
+    k+2, its first two swapped for odd k), so the same triangles with the same winding and the same
+    provoking vertex are drawn in the same order."""
     _arrays(vertices, normals, texcoords)
     if indices is None:
         gl.glDrawArrays(gl.GL_TRIANGLES, 0, len(vertices))
-    elif strips:
-        _elements(gl.GL_TRIANGLE_STRIP, indices)
     else:
-        gl.glDrawElements(gl.GL_TRIANGLES, indices.size, gl.GL_UNSIGNED_SHORT, indices)
+        triangles = np.concatenate([_strip_triangles(strip) for strip in indices]) if strips else indices
+        gl.glDrawElements(gl.GL_TRIANGLES, triangles.size, gl.GL_UNSIGNED_SHORT, triangles)
     _done(texcoords)
+
+
+def _strip_triangles(strip):
+    k = np.arange(len(strip) - 2)
+    odd = k % 2
+    return np.stack([strip[k + odd], strip[k + 1 - odd], strip[k + 2]], axis=1).ravel()
 
 
 def draw_wire(vertices, normals, mode, parts, loops=None):
     """``parts``: an int (that many vertices a face, drawn with glDrawArrays) or rows of indices,
-    each drawn in ``mode``; then ``loops``, rows of indices drawn as GL_LINE_LOOPs."""
+    each drawn in ``mode``; then ``loops``, rows of indices drawn as GL_LINE_LOOPs.  Without line
+    stipple the same segments go to GL as one GL_LINES draw: a strip's or loop's segments rasterize
+    as the same lines one by one (each leaves out its last pixel either way), in the same order; only
+    the stipple pattern runs on along a strip, so with GL_LINE_STIPPLE on each part is its own call."""
     _arrays(vertices, normals)
-    if isinstance(parts, int):
-        for first in range(0, len(vertices), parts):
-            gl.glDrawArrays(mode, first, parts)
+    rows = np.arange(len(vertices)).reshape(-1, parts) if isinstance(parts, int) else np.asarray(parts)
+    if gl.glIsEnabled(gl.GL_LINE_STIPPLE):
+        if isinstance(parts, int):
+            for first in range(0, len(vertices), parts):
+                gl.glDrawArrays(mode, first, parts)
+        else:
+            _elements(mode, parts)
+        if loops is not None:
+            _elements(gl.GL_LINE_LOOP, loops)
     else:
-        _elements(mode, parts)
-    if loops is not None:
-        _elements(gl.GL_LINE_LOOP, loops)
+        pairs = [_segments(mode, rows)] + ([] if loops is None else [_segments(gl.GL_LINE_LOOP, np.asarray(loops))])
+        segments = np.concatenate(pairs).astype(np.uint16)
+        gl.glDrawElements(gl.GL_LINES, len(segments), gl.GL_UNSIGNED_SHORT, segments)
     _done()
+
+
+def _segments(mode, rows):
+    """The (start, end) index pairs, flattened, of the lines, strips or loops in ``rows``."""
+    if mode == gl.GL_LINES:
+        return rows.ravel()
+    ends = np.roll(rows, -1, axis=1) if mode == gl.GL_LINE_LOOP else rows[:, 1:]
+    starts = rows if mode == gl.GL_LINE_LOOP else rows[:, :-1]
+    return np.stack([starts, ends], axis=-1).ravel()
 
 
 # --- the polyhedra -------------------------------------------------------------------------------------

@@ -1,7 +1,9 @@
 # Every GLUT shape in the style of the classic shape demos: sphere, cone, cylinder, torus, cube,
 # tetrahedron, octahedron, dodecahedron, icosahedron, rhombic dodecahedron and a Sierpinski sponge,
 # solid on the top row and wire below, turning; frames alternate between lit (one light with a
-# specular highlight, colour material, GL_NORMALIZE for the scaled ones) and unlit.
+# specular highlight, colour material, GL_NORMALIZE for the scaled ones) and unlit, and every third
+# frame is flat shaded (the colour of each triangle's provoking vertex) with the front faces culled
+# (the insides show: a triangle wound the wrong way would show its lit outside instead).
 # The wire row is drawn without the depth test: a polyhedron's edges are drawn twice, once for each
 # face, with that face's normal, and with the depth test the colour an edge pixel keeps depends on
 # rounding in the last bit of its depth (a z-fight of two coincident lines); without it the later
@@ -49,6 +51,9 @@ def reshape(w, h):
 def display():
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
     (glEnable if frame % 2 == 0 else glDisable)(GL_LIGHTING)
+    glShadeModel(GL_FLAT if frame % 3 == 2 else GL_SMOOTH)
+    (glEnable if frame % 3 == 2 else glDisable)(GL_CULL_FACE)
+    glCullFace(GL_FRONT)
     for i, (solid, wire, args, scale) in enumerate(SHAPES):
         for row, draw in ((1.0, solid), (-1.0, wire)):
             (glEnable if draw is solid else glDisable)(GL_DEPTH_TEST)

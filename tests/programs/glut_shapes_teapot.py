@@ -1,6 +1,6 @@
 # The Red Book's teapot scene, in miniature: a solid teapot, lit with a specular highlight and a
 # checker texture on its patches (freeglut gives the solid teapot texture coordinates), beside a
-# wire teapot drawn unlit, both turning.
+# wire teapot drawn unlit (stippled every other frame), both turning.
 import sys
 
 from OpenGL.GL import *
@@ -60,7 +60,11 @@ def display():
     glTranslatef(1.3, 0.0, 0.0)
     glRotatef(-angle, 0.0, 1.0, 0.0)
     glColor3f(0.4, 0.9, 0.6)
+    if int(angle / 35.0) % 2:
+        glEnable(GL_LINE_STIPPLE)
+        glLineStipple(1, 0xE4E4)
     glutWireTeapot(0.8)
+    glDisable(GL_LINE_STIPPLE)
     glPopMatrix()
     glutSwapBuffers()
 
