@@ -163,18 +163,28 @@ def glutBitmapCharacter(font, character):
             _glyph(height, xorig, yorig, glyphs[code])
 
 
+def _line_bitmap(height, glyphs, codes):
+    """(width, bytes): one bitmap of a line's glyphs side by side.  freeglut's glyphs are exactly as
+    wide as they advance, so this one glBitmap draws the pixels the glyph-by-glyph calls draw."""
+    drawn = [glyphs[code] for code in codes if glyphs[code][0]]
+    if not drawn:
+        return 0, b""
+    bits = np.concatenate([np.unpackbits(np.frombuffer(rows, np.uint8).reshape(height, -1), axis=1)[:, :width]
+                           for width, rows in drawn], axis=1)
+    return bits.shape[1], np.packbits(bits, axis=1).tobytes()
+
+
 def glutBitmapString(font, string):
+    """freeglut's loop: each glyph with glBitmap, a newline back to the line's start and one line
+    down; a line's glyphs are one glBitmap here (see _line_bitmap)."""
     height, xorig, yorig, glyphs = _font("glutBitmapString", font, BitmapFont)
-    text = _text("glutBitmapString", string)
-    x = 0.0
+    lines = _text("glutBitmapString", string).split(b"\n")
     with _BytePacked():
-        for code in text:
-            if code == 0x0A:                  # a newline: back to the line's start, one line down
-                gl.glBitmap(0, 0, 0.0, 0.0, -x, -float(height), b"")
-                x = 0.0
-            else:
-                _glyph(height, xorig, yorig, glyphs[code])
-                x += glyphs[code][0]
+        for i, line in enumerate(lines):
+            width, rows = _line_bitmap(height, glyphs, line)
+            gl.glBitmap(width, height, xorig, yorig, float(width), 0.0, rows)
+            if i < len(lines) - 1:
+                gl.glBitmap(0, 0, 0.0, 0.0, -float(width), -float(height), b"")
 
 
 def glutBitmapWidth(font, character):
