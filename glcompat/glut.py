@@ -91,7 +91,8 @@ class Window:
 
 
 _state = {"mode": 0, "size": (300, 300), "position": (-1, -1), "windows": {}, "current": None,
-          "leave": False, "timers": [], "idle": None, "start": None, "clock": 0.0, "next_id": 1}
+          "leave": False, "timers": [], "idle": None, "start": None, "clock": 0.0, "next_id": 1,
+          "menu_status": None}
 MENU_FONT = GLUT_BITMAP_HELVETICA_18  # noqa: F405 (freeglut's menu font)
 
 
@@ -233,6 +234,22 @@ def glutPostRedisplay():
     _current().redisplay = True
 
 
+def glutPostWindowRedisplay(window):
+    if window not in _state["windows"]:
+        raise ValueError(f"glutPostWindowRedisplay: no window {window!r}: the windows are {sorted(_state['windows'])}")
+    _state["windows"][window].redisplay = True
+
+
+def glutMenuStatusFunc(func):
+    """func(status, x, y) when a menu opens (GLUT_MENU_IN_USE) and closes (GLUT_MENU_NOT_IN_USE)."""
+    _state["menu_status"] = func
+
+
+def glutMenuStateFunc(func):
+    """GLUT 2's form of glutMenuStatusFunc: func(state) without the pointer position."""
+    _state["menu_status"] = None if func is None else (lambda status, x, y: func(status))
+
+
 def glutSwapBuffers():
     gl.glFlush()
     _current().present()
@@ -273,6 +290,11 @@ def _button(name, button):
     return button
 
 
+def _menu_status(status, x, y):
+    if _state["menu_status"] is not None:
+        _state["menu_status"](status, x, y)
+
+
 def glutAttachMenu(button):
     _current().menus[_button("glutAttachMenu", button)] = glut_menus.current().id
 
@@ -291,11 +313,13 @@ def menu_mouse(win, button, down, x, y):
         top = glut_menus.menu(win.menus[button])
         win.open_menu = glut_menus.OpenMenu(top, x, y, lambda text: glutBitmapLength(MENU_FONT, text))
         win.redisplay = True
+        _menu_status(GLUT_MENU_IN_USE, x, y)  # noqa: F405
         return True
     if down or win.open_menu is None:
         return False
     picked, win.open_menu = win.open_menu.release(x, y), None
     win.redisplay = True
+    _menu_status(GLUT_MENU_NOT_IN_USE, x, y)  # noqa: F405
     if picked is not None:
         menu, value = picked
         glutSetWindow(win.id)
@@ -386,7 +410,7 @@ def reset():
     for ident in list(_state["windows"]):
         glutDestroyWindow(ident)
     _state.update({"mode": 0, "size": (300, 300), "position": (-1, -1), "current": None, "leave": False,
-                   "timers": [], "idle": None, "start": None, "clock": 0.0, "next_id": 1})
+                   "timers": [], "idle": None, "start": None, "clock": 0.0, "next_id": 1, "menu_status": None})
     glut_menus.reset()
 
 

@@ -78,6 +78,7 @@ def test_menu_state(headless):
     (lambda g: g.glutCreateMenu(5), ValueError, "callback must be callable"),
     (lambda g: (g.glutCreateMenu(print), g.glutAttachMenu(7)), ValueError, "button must be GLUT_LEFT_BUTTON"),
     (lambda g: g.glutSetWindow(9), ValueError, r"no window 9: the windows are \[1\]"),
+    (lambda g: g.glutPostWindowRedisplay(9), ValueError, r"no window 9"),
     (lambda g: g.glutGet(12345), ValueError, "12345 is not a state glutGet answers"),
     (lambda g: g.glutDeviceGet(12345), ValueError, "12345 is not a device query"),
 ])
@@ -91,7 +92,8 @@ def test_an_open_menu_picks_entries_and_submenus(headless):
     """What the glfw mouse callbacks feed a real window's menu: the attached button opens it, the
     release over an entry calls its menu's callback with that window and menu current."""
     g = headless
-    picked = []
+    picked, status = [], []
+    g.glutMenuStatusFunc(lambda s, x, y: status.append((s, x, y)))
     g.glutCreateWindow(b"one")
     window = g.glutCreateWindow(b"two")
     top, sub = _menus(g, picked)
@@ -102,6 +104,7 @@ def test_an_open_menu_picks_entries_and_submenus(headless):
     assert glut.menu_mouse(win, g.GLUT_RIGHT_BUTTON, True, 10, 10)
     assert glut.menu_mouse(win, g.GLUT_RIGHT_BUTTON, False, 20, 10 + 22 + 5)  # the second entry
     assert picked == [("top", 2, window, top)] and win.open_menu is None
+    assert status == [(g.GLUT_MENU_IN_USE, 10, 10), (g.GLUT_MENU_NOT_IN_USE, 20, 37)]
     glut.menu_mouse(win, g.GLUT_RIGHT_BUTTON, True, 10, 10)
     opened = win.open_menu
     opened.motion(20, 10 + 2 * 22 + 5)                                         # over "size": the submenu
@@ -128,3 +131,13 @@ def test_menu_overlay_draws_and_leaves_the_state(headless):
     assert (image[5:60, 5:40, :3] > 100).any() and not image[80:, 80:, :3].any()
     assert gl.glIsEnabled(gl.GL_DEPTH_TEST) and gl.glGetIntegerv(gl.GL_MATRIX_MODE) == gl.GL_TEXTURE
     assert np.allclose(gl.glGetFloatv(gl.GL_PROJECTION_MATRIX), np.eye(4))
+
+
+def test_post_window_redisplay_marks_that_window(headless):
+    g = headless
+    first, second = g.glutCreateWindow(b"a"), g.glutCreateWindow(b"b")
+    for win in glut._state["windows"].values():
+        win.redisplay = False
+    g.glutPostWindowRedisplay(first)
+    assert [w.redisplay for w in glut._state["windows"].values()] == [True, False]
+    assert g.glutGetWindow() == second
