@@ -59,7 +59,7 @@ def depth_and_blend(g, glu):
 
 def unpacking(g, glu):
     """GL_UNPACK_LSB_FIRST, _ROW_LENGTH, _SKIP_ROWS, _SKIP_PIXELS and a 4-byte alignment, and
-    glWindowPos."""
+    glWindowPos, at a position that Mesa's rounding epsilon moves to the next pixel."""
     _ortho(g)
     rng = np.random.default_rng(3)
     data = rng.integers(0, 256, 4 * 20, dtype=np.uint8).tobytes()
@@ -73,6 +73,8 @@ def unpacking(g, glu):
     g.glPixelStorei(g.GL_UNPACK_SKIP_PIXELS, 5)
     g.glWindowPos2f(33.6, 30.2)
     g.glBitmap(19, 15, 0.5, -0.5, 0, 0, data)
+    g.glWindowPos2f(3.99995, 45.99995)     # a hair below whole pixels: Mesa's 0.0001 rounds them up
+    g.glBitmap(19, 15, 0.0, 0.0, 0, 0, data)
 
 
 def lit_labels(g, glu):
