@@ -7,19 +7,18 @@ variables GLCOMPAT_FRAMES / GLCOMPAT_OUT), saving each as a PNG when asked, on a
 GLCOMPAT_WINDOW=1) windows are real, through glfw: a core-profile context glcompat draws into,
 double buffered, with keyboard, mouse and resize events delivered to the callbacks.
 """
-import math
 import os
 import time
 from pathlib import Path
 
-import numpy as np
-
-from . import gl, glu
+from . import gl
 from .glut_constants import *  # noqa: F401,F403
-from .glut_constants import (GLUT_DOUBLE, GLUT_DOWN, GLUT_ELAPSED_TIME, GLUT_INIT_WINDOW_HEIGHT, GLUT_INIT_WINDOW_WIDTH,
-                             GLUT_INIT_WINDOW_X, GLUT_INIT_WINDOW_Y, GLUT_SCREEN_HEIGHT, GLUT_SCREEN_WIDTH,
-                             GLUT_UP, GLUT_VISIBLE, GLUT_WINDOW_HEIGHT, GLUT_WINDOW_WIDTH, GLUT_WINDOW_X,
-                             GLUT_WINDOW_Y)
+from . import glut_menus
+from .glut_fonts import *  # noqa: F401,F403
+from .glut_menus import *  # noqa: F401,F403
+from .glut_shapes import *  # noqa: F401,F403
+from .glut_constants import GLUT_DOUBLE, GLUT_DOWN, GLUT_UP, GLUT_VISIBLE
+from .glut_queries import device_value, state_value
 
 
 class _Options:
@@ -59,6 +58,10 @@ class Window:
         self.frame_ms = 0.0
         self.double = bool(_state["mode"] & GLUT_DOUBLE)
         self.frames = 0                  # frames shown: swaps, or single-buffered display callbacks
+        self.mode = _state["mode"]
+        self.menus = {}                  # mouse button -> the menu attached to it
+        self.open_menu = None            # a glut_menus.OpenMenu while one is up (real windows)
+        self.full_screen = False
         if options.window:
             self.handle = _glfw_window(title, size, position)
             self.context = glcompat.create_context(self.width, self.height, backend="window",
@@ -71,6 +74,8 @@ class Window:
     def present(self):
         """glutSwapBuffers: the frame to the window (or saved, headless)."""
         if self.handle is not None:
+            if self.open_menu is not None:
+                self.open_menu.draw(self.width, self.height, MENU_FONT)
             self.context.present()
             import glfw
             glfw.swap_buffers(self.handle)
@@ -86,7 +91,9 @@ class Window:
 
 
 _state = {"mode": 0, "size": (300, 300), "position": (-1, -1), "windows": {}, "current": None,
-          "leave": False, "timers": [], "idle": None, "start": None, "clock": 0.0, "next_id": 1}
+          "leave": False, "timers": [], "idle": None, "start": None, "clock": 0.0, "next_id": 1,
+          "menu_status": None}
+MENU_FONT = GLUT_BITMAP_HELVETICA_18  # noqa: F405 (freeglut's menu font)
 
 
 def _current():
@@ -99,7 +106,7 @@ def _current():
 # --- initialisation and windows -------------------------------------------------------------------
 
 def glutInit(*args):
-    _state["start"] = time.perf_counter()
+    _state["start"] = _state["start"] or time.perf_counter()
     return list(args[0]) if args and isinstance(args[0], (list, tuple)) else list(args)
 
 
@@ -134,12 +141,14 @@ def glutDestroyWindow(window):
             import glfw
             glfw.destroy_window(win.handle)
     if _state["current"] == int(window):
-        _state["current"] = next(iter(_state["windows"]), None)
+        _state["current"] = None         # as in freeglut: no current window until glutSetWindow
 
 
 def glutSetWindow(window):
     import glcompat
 
+    if window not in _state["windows"]:
+        raise ValueError(f"glutSetWindow: no window {window!r}: the windows are {sorted(_state['windows']) or 'none'}")
     _state["current"] = int(window)
     glcompat.make_current(_current().context)
 
@@ -171,6 +180,7 @@ def glutFullScreen():
         monitor = glfw.get_primary_monitor()
         mode = glfw.get_video_mode(monitor)
         glfw.set_window_monitor(win.handle, monitor, 0, 0, mode.size.width, mode.size.height, mode.refresh_rate)
+        win.full_screen = True
     else:  # headless: the "screen" is the window's own size
         pass
 
@@ -224,6 +234,22 @@ def glutPostRedisplay():
     _current().redisplay = True
 
 
+def glutPostWindowRedisplay(window):
+    if window not in _state["windows"]:
+        raise ValueError(f"glutPostWindowRedisplay: no window {window!r}: the windows are {sorted(_state['windows'])}")
+    _state["windows"][window].redisplay = True
+
+
+def glutMenuStatusFunc(func):
+    """func(status, x, y) when a menu opens (GLUT_MENU_IN_USE) and closes (GLUT_MENU_NOT_IN_USE)."""
+    _state["menu_status"] = func
+
+
+def glutMenuStateFunc(func):
+    """GLUT 2's form of glutMenuStatusFunc: func(state) without the pointer position."""
+    _state["menu_status"] = None if func is None else (lambda status, x, y: func(status))
+
+
 def glutSwapBuffers():
     gl.glFlush()
     _current().present()
@@ -241,18 +267,65 @@ def _now():
 
 
 def glutGet(what):
-    win = _state["windows"].get(_state["current"])
-    values = {
-        GLUT_ELAPSED_TIME: int(_now() * 1000),
-        GLUT_WINDOW_WIDTH: win.width if win else 0, GLUT_WINDOW_HEIGHT: win.height if win else 0,
-        GLUT_WINDOW_X: win.x if win else 0, GLUT_WINDOW_Y: win.y if win else 0,
-        GLUT_SCREEN_WIDTH: 1920, GLUT_SCREEN_HEIGHT: 1080,
-        GLUT_INIT_WINDOW_WIDTH: _state["size"][0], GLUT_INIT_WINDOW_HEIGHT: _state["size"][1],
-        GLUT_INIT_WINDOW_X: _state["position"][0], GLUT_INIT_WINDOW_Y: _state["position"][1],
-    }
-    if what not in values:
-        raise NotImplementedError(f"glutGet({what}) is not emulated")
-    return values[what]
+    """GLUT's state: the current window's, the initial settings, the current menu's entries, the
+    time (see glut_queries for the values and where they differ from a desktop's)."""
+    return state_value(what, _state, _state["windows"].get(_state["current"]), _now())
+
+
+def glutDeviceGet(what):
+    return device_value(what)
+
+
+def glutCreateMenu(callback):
+    """A new menu (current from now on); as in freeglut, a menu takes a window id for its own window."""
+    ident = glut_menus.glutCreateMenu(callback)
+    _state["next_id"] += 1
+    return ident
+
+
+def _button(name, button):
+    if button not in (GLUT_LEFT_BUTTON, GLUT_MIDDLE_BUTTON, GLUT_RIGHT_BUTTON):  # noqa: F405
+        raise ValueError(f"{name}: button must be GLUT_LEFT_BUTTON, GLUT_MIDDLE_BUTTON or GLUT_RIGHT_BUTTON, "
+                         f"got {button!r}")
+    return button
+
+
+def _menu_status(status, x, y):
+    if _state["menu_status"] is not None:
+        _state["menu_status"](status, x, y)
+
+
+def glutAttachMenu(button):
+    _current().menus[_button("glutAttachMenu", button)] = glut_menus.current().id
+
+
+def glutDetachMenu(button):
+    _current().menus.pop(_button("glutDetachMenu", button), None)
+
+
+def menu_mouse(win, button, down, x, y):
+    """A mouse button in a real window: it opens the menu attached to it (the press goes to no mouse
+    callback, as in GLUT), and its release picks the entry under the pointer, calling the menu's
+    callback with the window and the menu current.  True when the menu took the event."""
+    if down and win.open_menu is None and win.menus.get(button) in glut_menus._state["menus"]:
+        from .glut_fonts import glutBitmapLength
+
+        top = glut_menus.menu(win.menus[button])
+        win.open_menu = glut_menus.OpenMenu(top, x, y, lambda text: glutBitmapLength(MENU_FONT, text))
+        win.redisplay = True
+        _menu_status(GLUT_MENU_IN_USE, x, y)  # noqa: F405
+        return True
+    if down or win.open_menu is None:
+        return False
+    picked, win.open_menu = win.open_menu.release(x, y), None
+    win.redisplay = True
+    _menu_status(GLUT_MENU_NOT_IN_USE, x, y)  # noqa: F405
+    if picked is not None:
+        menu, value = picked
+        glutSetWindow(win.id)
+        glut_menus.glutSetMenu(menu.id)
+        menu.callback(value)
+    return True
 
 
 # --- the main loop -----------------------------------------------------------------------------------
@@ -337,7 +410,8 @@ def reset():
     for ident in list(_state["windows"]):
         glutDestroyWindow(ident)
     _state.update({"mode": 0, "size": (300, 300), "position": (-1, -1), "current": None, "leave": False,
-                   "timers": [], "idle": None, "start": None, "clock": 0.0})
+                   "timers": [], "idle": None, "start": None, "clock": 0.0, "next_id": 1, "menu_status": None})
+    glut_menus.reset()
 
 
 # --- real windows (glfw) ---------------------------------------------------------------------------
@@ -418,12 +492,18 @@ def _wire_events(win):
             win.callbacks["keyboard"](chr(codepoint).encode("utf-8", "replace"), x, y)
 
     def on_mouse(handle, button, action, mods):
+        x, y = (int(v) for v in glfw.get_cursor_pos(handle))
+        glut_button = {glfw.MOUSE_BUTTON_LEFT: 0, glfw.MOUSE_BUTTON_MIDDLE: 1, glfw.MOUSE_BUTTON_RIGHT: 2}.get(button, button)
+        if menu_mouse(win, glut_button, action == glfw.PRESS, x, y):
+            return
         if "mouse" in win.callbacks:
-            x, y = (int(v) for v in glfw.get_cursor_pos(handle))
-            glut_button = {glfw.MOUSE_BUTTON_LEFT: 0, glfw.MOUSE_BUTTON_MIDDLE: 1, glfw.MOUSE_BUTTON_RIGHT: 2}.get(button, button)
             win.callbacks["mouse"](glut_button, GLUT_DOWN if action == glfw.PRESS else GLUT_UP, x, y)
 
     def on_motion(handle, x, y):
+        if win.open_menu is not None:
+            win.open_menu.motion(int(x), int(y))
+            win.redisplay = True
+            return
         pressed = any(glfw.get_mouse_button(handle, b) == glfw.PRESS for b in range(3))
         func = win.callbacks.get("motion" if pressed else "passiveMotion")
         if func is not None:
@@ -438,86 +518,3 @@ def _wire_events(win):
     glfw.set_mouse_button_callback(win.handle, on_mouse)
     glfw.set_cursor_pos_callback(win.handle, on_motion)
     glfw.set_framebuffer_size_callback(win.handle, on_resize)
-
-
-# --- the shapes -------------------------------------------------------------------------------------
-
-def _quadric(style):
-    q = glu.gluNewQuadric()
-    glu.gluQuadricDrawStyle(q, style)
-    glu.gluQuadricNormals(q, glu.GLU_SMOOTH)
-    return q
-
-
-def glutSolidSphere(radius, slices, stacks):
-    glu.gluSphere(_quadric(glu.GLU_FILL), radius, slices, stacks)
-
-
-def glutWireSphere(radius, slices, stacks):
-    glu.gluSphere(_quadric(glu.GLU_LINE), radius, slices, stacks)
-
-
-def glutSolidCone(base, height, slices, stacks):
-    q = _quadric(glu.GLU_FILL)
-    glu.gluCylinder(q, base, 0.0, height, slices, stacks)
-    glu.gluQuadricOrientation(q, glu.GLU_INSIDE)
-    glu.gluDisk(q, 0.0, base, slices, 1)
-
-
-def glutWireCone(base, height, slices, stacks):
-    glu.gluCylinder(_quadric(glu.GLU_LINE), base, 0.0, height, slices, stacks)
-
-
-_CUBE_FACES = (((-1, 0, 0), (0, 1, 2, 3)), ((0, 1, 0), (3, 2, 6, 7)), ((1, 0, 0), (7, 6, 5, 4)),
-               ((0, -1, 0), (4, 5, 1, 0)), ((0, 0, 1), (5, 6, 2, 1)), ((0, 0, -1), (7, 4, 0, 3)))
-_CUBE_CORNERS = [(-1, -1, -1), (-1, -1, 1), (-1, 1, 1), (-1, 1, -1), (1, -1, -1), (1, -1, 1), (1, 1, 1), (1, 1, -1)]
-
-
-def _cube(size, mode):
-    h = size / 2.0
-    for normal, corners in _CUBE_FACES:
-        gl.glBegin(mode)
-        gl.glNormal3f(*normal)
-        for i in corners:
-            gl.glVertex3f(*(h * v for v in _CUBE_CORNERS[i]))
-        gl.glEnd()
-
-
-def glutSolidCube(size):
-    _cube(size, gl.GL_QUADS)
-
-
-def glutWireCube(size):
-    _cube(size, gl.GL_LINE_LOOP)
-
-
-def _torus(inner, outer, sides, rings, mode):
-    for i in range(rings):
-        theta, theta1 = 2 * math.pi * i / rings, 2 * math.pi * (i + 1) / rings
-        gl.glBegin(mode)
-        for j in range(sides + 1):
-            phi = 2 * math.pi * j / sides
-            for t in (theta1, theta):
-                dist = outer + inner * math.cos(phi)
-                gl.glNormal3f(math.cos(t) * math.cos(phi), -math.sin(t) * math.cos(phi), math.sin(phi))
-                gl.glVertex3f(math.cos(t) * dist, -math.sin(t) * dist, inner * math.sin(phi))
-        gl.glEnd()
-
-
-def glutSolidTorus(innerRadius, outerRadius, nsides, rings):
-    _torus(innerRadius, outerRadius, nsides, rings, gl.GL_QUAD_STRIP)
-
-
-def glutWireTorus(innerRadius, outerRadius, nsides, rings):
-    gl.glPushAttrib(gl.GL_POLYGON_BIT)
-    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
-    _torus(innerRadius, outerRadius, nsides, rings, gl.GL_QUAD_STRIP)
-    gl.glPopAttrib()
-
-
-def _teapot(*args):
-    raise NotImplementedError("glutSolidTeapot/glutWireTeapot: the teapot is not emulated")
-
-
-glutSolidTeapot = glutWireTeapot = _teapot
-del np
