@@ -174,7 +174,7 @@ _GETTERS = _table()
 
 # GL 1.x-2.1 state of features glcompat does not emulate yet, by name prefix: a query of one says so.
 _UNKEPT_PNAMES = {
-    "raster positions and pixel transfers": "GL_CURRENT_RASTER_ GL_ZOOM_ GL_PIXEL_MAP_ GL_MAX_PIXEL_MAP_TABLE "
+    "pixel rectangles and pixel transfers": "GL_ZOOM_ GL_PIXEL_MAP_ GL_MAX_PIXEL_MAP_TABLE "
                                             "GL_RED_SCALE GL_RED_BIAS GL_GREEN_SCALE GL_GREEN_BIAS GL_BLUE_SCALE "
                                             "GL_BLUE_BIAS GL_ALPHA_SCALE GL_ALPHA_BIAS GL_DEPTH_SCALE GL_DEPTH_BIAS "
                                             "GL_INDEX_SHIFT GL_INDEX_OFFSET GL_MAP_COLOR GL_MAP_STENCIL",
