@@ -131,10 +131,7 @@ _GET_PREFIXES = sorted(_GETS.items(), key=lambda kv: -len(kv[0]))
 
 # What the calls glcompat does not emulate belong to, for their NotImplementedError.
 _FEATURES = {
-    "evaluators": "glMap1 glMap2 glMapGrid glEvalCoord glEvalMesh glEvalPoint glGetMap",
-    "selection and feedback": "glSelectBuffer glRenderMode glInitNames glLoadName glPushName glPopName "
-                              "glFeedbackBuffer glPassThrough",
-    "the accumulation buffer": "glAccum glClearAccum",
+    "feedback": "glFeedbackBuffer glPassThrough",
     "colour-index mode": "glIndex glClearIndex glIndexMask glIndexPointer",
     "raster positions and pixel rectangles": "glRasterPos glWindowPos glBitmap glDrawPixels glCopyPixels "
                                              "glPixelZoom glPixelTransfer glPixelMap glGetPixelMap",
@@ -159,7 +156,7 @@ _FEATURES = {
 _FEATURE_PREFIXES = sorted(((p, f) for f, words in _FEATURES.items() for p in words.split()),
                            key=lambda pf: -len(pf[0]))
 # Parts of GL 1.x that later glcompat features cover: they say "not emulated yet".
-_PLANNED = ("evaluators", "selection and feedback", "the accumulation buffer",
+_PLANNED = ("feedback",
             "raster positions and pixel rectangles", "polygon stipple", "client attribute stacks",
             "secondary colours", "buffer mapping", "GLSL programs (GL 2.0)")
 

@@ -421,3 +421,17 @@ def test_non_planar_quads_in_a_list_split_as_mesa_stores_them(differential, mode
         g.glEndList()
         g.glCallList(n)
     differential(scene, 48, 48)
+
+
+def test_is_enabled_takes_the_vertex_arrays(mesa):
+    def scene(g, u):
+        g.glEnableClientState(g.GL_VERTEX_ARRAY)
+        g.glEnableClientState(g.GL_TEXTURE_COORD_ARRAY)
+        g.glClientActiveTexture(g.GL_TEXTURE1)
+        first = [g.glIsEnabled(a) for a in (g.GL_VERTEX_ARRAY, g.GL_COLOR_ARRAY, g.GL_TEXTURE_COORD_ARRAY,
+                                            g.GL_NORMAL_ARRAY, g.GL_EDGE_FLAG_ARRAY, g.GL_INDEX_ARRAY)]
+        g.glClientActiveTexture(g.GL_TEXTURE0)
+        return [int(v) for v in first] + [int(g.glIsEnabled(g.GL_TEXTURE_COORD_ARRAY))]
+    _, theirs = mesa.render(scene, 4, 4)
+    with glcompat.create_context(4, 4):
+        assert scene(glcompat.gl, glcompat.glu) == theirs == [1, 0, 0, 0, 0, 0, 1]

@@ -9,9 +9,10 @@ import pytest
 import glcompat
 import glcompat.shim
 
-# PyOpenGL's internal modules and tables, which glcompat's OpenGL.GL does not imitate
+# PyOpenGL's internal modules and tables, which glcompat's OpenGL.GL does not imitate (selection and
+# feedback appear once PyOpenGL's glRenderMode has imported them)
 PYOPENGL_INTERNALS = {"ARRAY_TYPE_TO_CONSTANT", "contextdata", "converters", "exceptional", "glget", "images",
-                      "imaging", "platform", "pointers", "vboimplementation", "wrapper"}
+                      "imaging", "platform", "pointers", "vboimplementation", "wrapper", "selection", "feedback"}
 
 
 @pytest.fixture
@@ -33,7 +34,7 @@ def test_star_import_of_opengl_gl_gives_pyopengls_names():
         ours = set(sys.modules["OpenGL.GL"].__all__)
     finally:
         glcompat.shim.uninstall()
-    assert real - ours == PYOPENGL_INTERNALS
+    assert real - ours <= PYOPENGL_INTERNALS and len(real - ours) >= 11
     assert importlib.import_module("OpenGL.GL").glBegin.__module__.startswith("OpenGL")   # PyOpenGL is back
 
 

@@ -82,6 +82,16 @@ glEnableClientState = _client_state("glEnableClientState", True)
 glDisableClientState = _client_state("glDisableClientState", False)
 
 
+def client_array_enabled(ctx, array):
+    """glIsEnabled of a vertex array (GL 1.1 takes them): the enable of the client-active unit's,
+    False for the kinds glcompat does not emulate; None for an enum that is no vertex array."""
+    if array in _NOT_EMULATED_ARRAYS:
+        return False
+    if array not in _CAPS:
+        return None
+    return _client(ctx).pointer(_CAPS[array], ctx.state.texture.client_active).enabled
+
+
 def _set_pointer(ctx, name, kind, size, gl_type, stride, pointer):
     sizes, types, _ = _KINDS[kind]
     if size not in sizes:

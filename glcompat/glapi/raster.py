@@ -76,7 +76,14 @@ def _set_cap(ctx, cap, on):
 
 def glIsEnabled(cap):
     ctx = changing("glIsEnabled", NOTHING)
-    if ctx and _cap(ctx, "glIsEnabled", cap):
+    if not ctx:
+        return 0
+    from .arrays import client_array_enabled
+
+    array = client_array_enabled(ctx, cap)
+    if array is not None:
+        return int(array)
+    if _cap(ctx, "glIsEnabled", cap):
         return int(is_enabled(ctx, cap))
     return 0
 
