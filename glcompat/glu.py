@@ -13,6 +13,9 @@ from .glapi import transform as _t
 from .glapi.common import changing, finite_numbers
 from .glapi.query import glGetDoublev, glGetIntegerv
 from .glu_constants import *  # noqa: F401,F403
+from .glu_tess import (gluBeginPolygon, gluDeleteTess, gluEndPolygon, gluGetTessProperty,  # noqa: F401
+                       gluNewTess, gluNextContour, gluTessBeginContour, gluTessBeginPolygon, gluTessCallback,
+                       gluTessEndContour, gluTessEndPolygon, gluTessNormal, gluTessProperty, gluTessVertex)
 
 
 from .glapi.lists import compilable  # noqa: E402
@@ -92,8 +95,7 @@ def gluGetString(name):
 
 NOT_EMULATED = """
 gluNewNurbsRenderer gluDeleteNurbsRenderer gluBeginSurface gluEndSurface gluNurbsSurface gluBeginCurve
-gluEndCurve gluNurbsCurve gluNurbsProperty gluNewTess gluDeleteTess gluTessBeginPolygon
-gluTessEndPolygon gluTessBeginContour gluTessEndContour gluTessVertex gluTessCallback gluTessProperty
+gluEndCurve gluNurbsCurve gluNurbsProperty
 """.split()
 for _name in NOT_EMULATED:
     globals()[_name] = unsupported(_name)
