@@ -43,6 +43,11 @@ class ColorBufferState:  # GL_COLOR_BUFFER_BIT
 
 
 @dataclass
+class PixelModeState:  # GL_PIXEL_MODE_BIT (the zoom; pixel transfer is not emulated)
+    zoom: tuple = (1.0, 1.0)
+
+
+@dataclass
 class AccumState:  # GL_ACCUM_BUFFER_BIT
     clear: tuple = (0.0, 0.0, 0.0, 0.0)
 
@@ -278,6 +283,7 @@ class State:
     hint: HintState = field(default_factory=HintState)
     eval: EvalState = field(default_factory=EvalState)
     accum: AccumState = field(default_factory=AccumState)
+    pixel_mode: PixelModeState = field(default_factory=PixelModeState)
     enable: EnableState = field(default_factory=EnableState)
 
     def enabled(self, cap):
@@ -302,6 +308,7 @@ ATTRIB_GROUPS = {
     c.GL_HINT_BIT: (("hint",), ()),
     c.GL_EVAL_BIT: (("eval",), EVAL_CAPS),
     c.GL_ACCUM_BUFFER_BIT: (("accum",), ()),
+    c.GL_PIXEL_MODE_BIT: (("pixel_mode",), ()),
     c.GL_ENABLE_BIT: (("enable", "texture_enables"), ()),
     c.GL_FOG_BIT: (("fog",), (c.GL_FOG,)),
     c.GL_TEXTURE_BIT: (("texture", "texture_enables"), ()),

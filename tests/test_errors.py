@@ -144,7 +144,7 @@ def test_failed_call_changes_nothing(ctx):
 
 
 @pytest.mark.parametrize("name", ["glSecondaryColor3f", "glPolygonStipple", "glPassThrough", "glFeedbackBuffer",
-                                  "glIndexi", "glDrawPixels", "glCopyPixels"])
+                                  "glIndexi", "glPixelMapfv", "glPixelTransferf"])
 def test_not_emulated_raise_not_implemented(ctx, name):
     with pytest.raises(NotImplementedError, match=name):
         getattr(gl, name)(1, 2, 3)

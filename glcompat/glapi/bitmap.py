@@ -161,25 +161,31 @@ def _window_space(ctx):
         ctx.renderer.dirty(SHADER)
 
 
-def _draw_bits(ctx, bits, x0, y0):
+def window_fragments(ctx, xs, ys, colors, name):
+    """Fragments at window pixels (xs, ys) in ``colors`` (one per fragment, or one for all) at the
+    raster depth, through the per-fragment operations: points at the pixel centres."""
     unit_caps = st.TEXTURE_TARGET_CAPS + st.TEXGEN_CAPS
     if ctx.state.enable.caps[c.GL_FOG] or any(u[t] for u in ctx.state.texture_enables.units for t in unit_caps):
-        raise NotImplementedError("glBitmap with fog or texturing enabled is not emulated yet")
-    rows, cols = np.nonzero(bits)
-    if not len(rows):
+        raise NotImplementedError(f"{name} with fog or texturing enabled is not emulated yet")
+    if not len(xs):
         return
     cur = ctx.state.current
     units = ctx.renderer.texture_units()
-    vertices = np.zeros((len(rows), BASE_FLOATS + 4 * units), F32)
-    vertices[:, 0] = (x0 + cols + 0.5) * 2.0 / ctx.width - 1.0
-    vertices[:, 1] = (y0 + rows + 0.5) * 2.0 / ctx.height - 1.0
+    vertices = np.zeros((len(xs), BASE_FLOATS + 4 * units), F32)
+    vertices[:, 0] = (np.asarray(xs) + 0.5) * 2.0 / ctx.width - 1.0
+    vertices[:, 1] = (np.asarray(ys) + 0.5) * 2.0 / ctx.height - 1.0
     vertices[:, 2] = 2.0 * cur.raster_position[2] - 1.0
     vertices[:, 3] = 1.0
-    vertices[:, 4:8] = cur.raster_color
+    vertices[:, 4:8] = colors
     vertices[:, 10] = 1.0                              # the normal (0, 0, 1), unused
     vertices[:, BASE_FLOATS + 3::4] = 1.0
     with _window_space(ctx):
         ctx.renderer.draw(vertices, [[c.GL_POINTS, 0, len(vertices)]])
+
+
+def _draw_bits(ctx, bits, x0, y0):
+    rows, cols = np.nonzero(bits)
+    window_fragments(ctx, x0 + cols, y0 + rows, ctx.state.current.raster_color, "glBitmap")
 
 
 def glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap):

@@ -80,6 +80,8 @@ def _table():
         c.GL_SELECTION_BUFFER_SIZE: (lambda ctx: [len(ctx.select.buffer) if getattr(ctx, "select", None) is not None
                                                   and ctx.select.buffer is not None else 0], None),
         c.GL_MAX_EVAL_ORDER: (lambda ctx: [30], None),
+        c.GL_ZOOM_X: (s(lambda st: [st.pixel_mode.zoom[0]]), None),
+        c.GL_ZOOM_Y: (s(lambda st: [st.pixel_mode.zoom[1]]), None),
         c.GL_MAP1_GRID_SEGMENTS: (s(lambda st: [st.eval.grid1[0][0]]), None),
         c.GL_MAP1_GRID_DOMAIN: (s(lambda st: list(st.eval.grid1[0][1:])), None),
         c.GL_MAP2_GRID_SEGMENTS: (s(lambda st: [g[0] for g in st.eval.grid2]), None),
@@ -174,7 +176,7 @@ _GETTERS = _table()
 
 # GL 1.x-2.1 state of features glcompat does not emulate yet, by name prefix: a query of one says so.
 _UNKEPT_PNAMES = {
-    "pixel rectangles and pixel transfers": "GL_ZOOM_ GL_PIXEL_MAP_ GL_MAX_PIXEL_MAP_TABLE "
+    "pixel transfers": "GL_PIXEL_MAP_ GL_MAX_PIXEL_MAP_TABLE "
                                             "GL_RED_SCALE GL_RED_BIAS GL_GREEN_SCALE GL_GREEN_BIAS GL_BLUE_SCALE "
                                             "GL_BLUE_BIAS GL_ALPHA_SCALE GL_ALPHA_BIAS GL_DEPTH_SCALE GL_DEPTH_BIAS "
                                             "GL_INDEX_SHIFT GL_INDEX_OFFSET GL_MAP_COLOR GL_MAP_STENCIL",

@@ -1,0 +1,126 @@
+"""Pixel rectangles (GL 2.1, 3.6 and 4.3.3): glDrawPixels and glCopyPixels of colour, and glPixelZoom.
+
+A pixel (i, j) of the rectangle covers the window region from (x_r + zoom_x i, y_r + zoom_y j) to
+(x_r + zoom_x (i + 1), y_r + zoom_y (j + 1)) about the raster position; each window pixel whose
+centre lies in it gets a fragment of the pixel's colour at the raster depth, through the
+per-fragment operations (bitmap.window_fragments).  The client's pixels are unpacked as a texture
+image's are (every format and type of the texture path, glPixelStore's unpacking); colour index,
+depth and stencil rectangles, pixel transfer other than the identity, and fog or texturing of the
+fragments are not emulated yet and say so.
+"""
+import numpy as np
+
+from .. import constants as c
+from .. import pixels as px
+from ..errors import record
+from .bitmap import window_fragments
+from .common import NOTHING, changing, enum_name, finite_numbers
+
+_NOT_COLOUR = {c.GL_COLOR_INDEX: "colour-index", c.GL_DEPTH_COMPONENT: "depth", c.GL_STENCIL_INDEX: "stencil",
+               c.GL_DEPTH_STENCIL: "depth-stencil"}
+
+
+def glPixelZoom(xfactor, yfactor):
+    ctx = changing("glPixelZoom", NOTHING)
+    if ctx:
+        ctx.state.pixel_mode.zoom = tuple(float(v) for v in finite_numbers(ctx, "glPixelZoom", [xfactor, yfactor]))
+
+
+def _rgba(components, fmt, gl_type):
+    """Client components (height, width, n) as RGBA floats, GL's missing components 0 and alpha 1."""
+    values = px.to_float(components, gl_type)
+    _, layout = px.FORMAT_LAYOUT[fmt]
+    out = np.empty(values.shape[:2] + (4,), np.float32)
+    for k, source in enumerate(layout):
+        out[..., k] = float(source) if isinstance(source, str) else values[..., source]
+    return np.clip(out, 0.0, 1.0)
+
+
+def _zoomed(ctx, width, height):
+    """(window xs, window ys, pixel columns, pixel rows) of the fragments of a width x height rectangle."""
+    zx, zy = ctx.state.pixel_mode.zoom
+    x_r, y_r = ctx.state.current.raster_position[:2]
+
+    def axis(origin, zoom, count, limit):
+        ends = sorted((origin, origin + zoom * count))
+        window = np.arange(max(int(np.floor(ends[0])) - 1, 0), min(int(np.ceil(ends[1])) + 1, limit))
+        if not zoom:
+            return window[:0], window[:0]
+        where = (window + 0.5 - origin) / zoom
+        # a centre on a boundary goes to the pixel it starts (zoom > 0) or ends (zoom < 0), as Mesa
+        index = (np.floor(where) if zoom > 0 else np.ceil(where) - 1).astype(int)
+        keep = (index >= 0) & (index < count)
+        return window[keep], index[keep]
+    wx, cols = axis(x_r, zx, width, ctx.width)
+    wy, rows = axis(y_r, zy, height, ctx.height)
+    gx, gy = np.meshgrid(wx, wy)
+    gc, gr = np.meshgrid(cols, rows)
+    return gx.ravel(), gy.ravel(), gc.ravel(), gr.ravel()
+
+
+def _draw_rectangle(ctx, name, rgba):
+    if not ctx.state.current.raster_valid:
+        return
+    if ctx.state.pixel_mode.zoom == (0.0, 0.0):
+        return
+    xs, ys, cols, rows = _zoomed(ctx, rgba.shape[1], rgba.shape[0])
+    window_fragments(ctx, xs, ys, rgba[rows, cols], name)
+
+
+def glDrawPixels(width, height, format, type, pixels):
+    from .texture import _client_elements
+
+    ctx = changing("glDrawPixels", None)
+    if not ctx:
+        return
+    width, height = int(width), int(height)
+    if width < 0 or height < 0:
+        return record(ctx, c.GL_INVALID_VALUE, "glDrawPixels", f"width and height must be >= 0, got {width}x{height}")
+    if format in _NOT_COLOUR:
+        raise NotImplementedError(f"glDrawPixels({enum_name(format)}): {_NOT_COLOUR[format]} rectangles are not "
+                                  f"emulated yet")
+    if format not in px.FORMAT_LAYOUT:
+        return record(ctx, c.GL_INVALID_ENUM, "glDrawPixels", f"format {enum_name(format)} is not a pixel format")
+    if type not in px.TYPE_DTYPES and type not in px.PACKED_TYPES:
+        return record(ctx, c.GL_INVALID_ENUM, "glDrawPixels", f"type {enum_name(type)} is not a pixel type")
+    mismatch = px.packed_format_mismatch(format, type)
+    if mismatch:
+        return record(ctx, c.GL_INVALID_OPERATION, "glDrawPixels", mismatch)
+    if width == 0 or height == 0 or pixels is None:
+        return
+    elements = _client_elements(ctx, "glDrawPixels", pixels, width, height, 1, format, type)
+    if elements is None:
+        return
+    _draw_rectangle(ctx, "glDrawPixels", _rgba(px.components(np.ascontiguousarray(elements[0]), type), format, type))
+
+
+def glCopyPixels(x, y, width, height, type):
+    ctx = changing("glCopyPixels", None)
+    if not ctx:
+        return
+    width, height = int(width), int(height)
+    if width < 0 or height < 0:
+        return record(ctx, c.GL_INVALID_VALUE, "glCopyPixels", f"width and height must be >= 0, got {width}x{height}")
+    if type in (c.GL_DEPTH, c.GL_STENCIL):
+        raise NotImplementedError(f"glCopyPixels({enum_name(type)}): depth and stencil copies are not emulated yet")
+    if type != c.GL_COLOR:
+        return record(ctx, c.GL_INVALID_ENUM, "glCopyPixels", f"type must be GL_COLOR, GL_DEPTH or GL_STENCIL, "
+                                                              f"got {enum_name(type)}")
+    if width == 0 or height == 0:
+        return
+    ctx.renderer.flush()
+    rgba = _read_clipped(ctx, int(x), int(y), width, height)
+    _draw_rectangle(ctx, "glCopyPixels", rgba)
+
+
+def _read_clipped(ctx, x, y, width, height):
+    """The framebuffer's colour in the rectangle as floats; outside the framebuffer undefined (0 here)."""
+    out = np.zeros((height, width, 4), np.float32)
+    x0, y0 = max(x, 0), max(y, 0)
+    x1, y1 = min(x + width, ctx.width), min(y + height, ctx.height)
+    if x1 > x0 and y1 > y0:
+        out[y0 - y:y1 - y, x0 - x:x1 - x] = ctx.read_raw(x0, y0, x1 - x0, y1 - y0).astype(np.float32) / 255.0
+    return out
+
+
+__all__ = [n for n in globals() if n.startswith("gl")]
