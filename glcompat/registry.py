@@ -133,15 +133,13 @@ _GET_PREFIXES = sorted(_GETS.items(), key=lambda kv: -len(kv[0]))
 _FEATURES = {
     "feedback": "glFeedbackBuffer glPassThrough",
     "colour-index mode": "glIndex glClearIndex glIndexMask glIndexPointer",
-    "raster positions and pixel rectangles": "glRasterPos glWindowPos glBitmap glDrawPixels glCopyPixels "
-                                             "glPixelZoom glPixelTransfer glPixelMap glGetPixelMap",
+    "pixel rectangles": "glPixelTransfer glPixelMap glGetPixelMap",
     "edge flags": "glEdgeFlag",
     "polygon stipple": "glPolygonStipple glGetPolygonStipple",
     "the imaging subset": "glColorTable glColorSubTable glCopyColorTable glGetColorTable glConvolution "
                           "glCopyConvolution glGetConvolution glSeparableFilter glGetSeparableFilter "
                           "glHistogram glGetHistogram glResetHistogram glMinmax glGetMinmax glResetMinmax",
     "buffers other than the framebuffer's colour buffer": "glReadBuffer glDrawBuffer",
-    "client attribute stacks": "glPushClientAttrib glPopClientAttrib",
     "secondary colours": "glSecondaryColor",
     "buffer mapping": "glMapBuffer glUnmapBuffer glGetBufferPointerv",
     "occlusion queries": "glGenQueries glDeleteQueries glIsQuery glBeginQuery glEndQuery glGetQuery",
@@ -157,7 +155,7 @@ _FEATURE_PREFIXES = sorted(((p, f) for f, words in _FEATURES.items() for p in wo
                            key=lambda pf: -len(pf[0]))
 # Parts of GL 1.x that later glcompat features cover: they say "not emulated yet".
 _PLANNED = ("feedback",
-            "raster positions and pixel rectangles", "polygon stipple", "client attribute stacks",
+            "pixel rectangles", "polygon stipple",
             "secondary colours", "buffer mapping", "GLSL programs (GL 2.0)")
 
 

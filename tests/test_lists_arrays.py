@@ -435,3 +435,23 @@ def test_is_enabled_takes_the_vertex_arrays(mesa):
     _, theirs = mesa.render(scene, 4, 4)
     with glcompat.create_context(4, 4):
         assert scene(glcompat.gl, glcompat.glu) == theirs == [1, 0, 0, 0, 0, 0, 1]
+
+
+def test_push_client_attrib_restores_arrays_and_pixel_store(differential):
+    """Arrays set up, pushed, changed, popped: the draw uses the restored pointers and enables, and
+    the unpack alignment comes back, as on Mesa."""
+    def scene(g, u):
+        g.glEnableClientState(g.GL_VERTEX_ARRAY)
+        g.glEnableClientState(g.GL_COLOR_ARRAY)
+        g.glVertexPointer(2, g.GL_FLOAT, 0, np.array([[-0.9, -0.9], [0.8, -0.6], [0.0, 0.9]], np.float32))
+        g.glColorPointer(3, g.GL_FLOAT, 0, np.array([[1, 0, 0], [0, 1, 0], [0, 0, 1]], np.float32))
+        g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 2)
+        g.glPushClientAttrib(g.GL_CLIENT_ALL_ATTRIB_BITS)
+        g.glDisableClientState(g.GL_COLOR_ARRAY)
+        g.glVertexPointer(2, g.GL_FLOAT, 0, np.array([[0.0, 0.0], [0.1, 0.0], [0.0, 0.1]], np.float32))
+        g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 8)
+        assert g.glGetIntegerv(g.GL_CLIENT_ATTRIB_STACK_DEPTH) == 1
+        g.glPopClientAttrib()
+        assert g.glGetIntegerv(g.GL_UNPACK_ALIGNMENT) == 2 and g.glIsEnabled(g.GL_COLOR_ARRAY)
+        g.glDrawArrays(g.GL_TRIANGLES, 0, 3)
+    differential(scene)

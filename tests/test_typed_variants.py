@@ -83,11 +83,11 @@ def test_typed_reads_are_pyopengls(mesa, suffix):
 
 
 def test_stubs_are_false_and_name_their_feature():
-    assert not gl.glBindFramebuffer and not gl.glSecondaryColor3f and not gl.glDrawPixelsub and gl.glBegin and gl.glTexImage2Dub
+    assert not gl.glBindFramebuffer and not gl.glSecondaryColor3f and not gl.glGetPolygonStippleub and gl.glBegin and gl.glTexImage2Dub
     with pytest.raises(NotImplementedError, match=r"glBindFramebuffer is not emulated by glcompat \(GL 3.0 core"):
         gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, 0)
-    with pytest.raises(glcompat.errors.NullFunctionError, match=r"glDrawPixelsub is not emulated yet .*pixel rectangles"):
-        gl.glDrawPixelsub(gl.GL_RGB, np.zeros((2, 2, 3), np.uint8))
+    with pytest.raises(glcompat.errors.NullFunctionError, match=r"glGetPolygonStippleub is not emulated yet .*stipple"):
+        gl.glGetPolygonStippleub()
 
 
 def test_a_call_without_a_context_raises_no_context():

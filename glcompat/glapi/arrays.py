@@ -516,4 +516,54 @@ def glIsBuffer(buffer):
     return int(bool(ctx) and int(buffer) in _client(ctx).buffers)
 
 
+# --- the client attribute stack ---------------------------------------------------------------------
+
+MAX_CLIENT_ATTRIB_STACK_DEPTH = 16   # Mesa's
+
+
+def _copy_pointer(p):
+    q = ArrayPointer(p.size)
+    for name in ArrayPointer.__slots__:
+        setattr(q, name, getattr(p, name))
+    return q
+
+
+def glPushClientAttrib(mask):
+    """Save the pixel-store state (GL_CLIENT_PIXEL_STORE_BIT) and the vertex arrays
+    (GL_CLIENT_VERTEX_ARRAY_BIT: pointers, enables, the client-active unit, the array buffer)."""
+    import copy
+
+    ctx = changing("glPushClientAttrib", NOTHING)
+    if not ctx:
+        return
+    stack = ctx.__dict__.setdefault("client_attrib_stack", [])
+    if len(stack) >= MAX_CLIENT_ATTRIB_STACK_DEPTH:
+        return record(ctx, c.GL_STACK_OVERFLOW, "glPushClientAttrib",
+                      f"the client attribute stack holds {MAX_CLIENT_ATTRIB_STACK_DEPTH} entries")
+    mask, saved = int(mask), {}
+    if mask & c.GL_CLIENT_PIXEL_STORE_BIT:
+        saved["pixel"] = (copy.copy(ctx.unpack), copy.copy(ctx.pack))
+    if mask & c.GL_CLIENT_VERTEX_ARRAY_BIT:
+        client = _client(ctx)
+        saved["arrays"] = ({k: _copy_pointer(p) for k, p in client.arrays.items()},
+                           [_copy_pointer(p) for p in client.texcoords], ctx.state.texture.client_active,
+                           client.array_buffer)
+    stack.append(saved)
+
+
+def glPopClientAttrib():
+    ctx = changing("glPopClientAttrib", NOTHING)
+    if not ctx:
+        return
+    stack = ctx.__dict__.setdefault("client_attrib_stack", [])
+    if not stack:
+        return record(ctx, c.GL_STACK_UNDERFLOW, "glPopClientAttrib", "the client attribute stack is empty")
+    saved = stack.pop()
+    if "pixel" in saved:
+        ctx.unpack, ctx.pack = saved["pixel"]
+    if "arrays" in saved:
+        client = _client(ctx)
+        client.arrays, client.texcoords, ctx.state.texture.client_active, client.array_buffer = saved["arrays"]
+
+
 __all__ = [n for n in globals() if n.startswith("gl")]

@@ -80,6 +80,8 @@ def _table():
         c.GL_SELECTION_BUFFER_SIZE: (lambda ctx: [len(ctx.select.buffer) if getattr(ctx, "select", None) is not None
                                                   and ctx.select.buffer is not None else 0], None),
         c.GL_MAX_EVAL_ORDER: (lambda ctx: [30], None),
+        c.GL_CLIENT_ATTRIB_STACK_DEPTH: (lambda ctx: [len(ctx.__dict__.get("client_attrib_stack", ()))], None),
+        c.GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: (lambda ctx: [16], None),
         c.GL_ZOOM_X: (s(lambda st: [st.pixel_mode.zoom[0]]), None),
         c.GL_ZOOM_Y: (s(lambda st: [st.pixel_mode.zoom[1]]), None),
         c.GL_MAP1_GRID_SEGMENTS: (s(lambda st: [st.eval.grid1[0][0]]), None),
