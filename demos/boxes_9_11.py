@@ -4,8 +4,7 @@ texel size (Box(scale="world"), glcompat.techniques.twopart), so every face of e
 squares of one size."""
 import trimesh
 
-from glcompat.demos.framework import Demo, checker, upload
-from glcompat import gl
+from glcompat.demos.framework import Demo, checker, lit_and_textured, upload
 from glcompat.techniques.twopart import Box, draw, two_part_uv
 
 BOXES = [((-1.1, 0.0, 0.0), (0.4, 1.2, 0.6)), ((0.0, -0.3, 0.2), (1.2, 0.5, 0.5)),
@@ -29,14 +28,7 @@ def setup(st):
 
 
 def draw_panel(option, st):
-    gl.glEnable(gl.GL_DEPTH_TEST)
-    gl.glEnable(gl.GL_LIGHTING)
-    gl.glEnable(gl.GL_LIGHT0)
-    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.5, 0.9, 1.0, 0.0))
-    gl.glEnable(gl.GL_COLOR_MATERIAL)
-    gl.glColor3f(1, 1, 1)
-    gl.glBindTexture(gl.GL_TEXTURE_2D, st["texture"])
-    gl.glEnable(gl.GL_TEXTURE_2D)
+    lit_and_textured(st["texture"], (0.5, 0.9, 1.0, 0.0))
     for mapped in st["mapped"][option]:
         draw(mapped)
 

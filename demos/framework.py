@@ -205,3 +205,16 @@ def pixel_ortho():
     gl.glMatrixMode(gl.GL_MODELVIEW)
     gl.glLoadIdentity()
     return w, h
+
+
+def lit_and_textured(texture, light=(0.4, 0.8, 1.0, 0.0)):
+    """Depth test, one directional light with colour material in white, and ``texture`` bound and on:
+    the state the two-part mapping demos draw their meshes in."""
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, light)
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+    gl.glColor3f(1, 1, 1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, texture)
+    gl.glEnable(gl.GL_TEXTURE_2D)

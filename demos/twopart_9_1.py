@@ -4,7 +4,7 @@ Each panel names the object, the intermediate surface and the strategy; the seam
 triangle smears the whole texture across the wrap."""
 import trimesh
 
-from glcompat.demos.framework import Demo, checker, upload
+from glcompat.demos.framework import Demo, checker, lit_and_textured, upload
 from glcompat import gl
 from glcompat.techniques.twopart import Box, Cylinder, Sphere, draw, two_part_uv
 
@@ -29,14 +29,7 @@ def setup(st):
 
 
 def draw_panel(option, st):
-    gl.glEnable(gl.GL_DEPTH_TEST)
-    gl.glEnable(gl.GL_LIGHTING)
-    gl.glEnable(gl.GL_LIGHT0)
-    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.4, 0.8, 1.0, 0.0))
-    gl.glEnable(gl.GL_COLOR_MATERIAL)
-    gl.glColor3f(1, 1, 1)
-    gl.glBindTexture(gl.GL_TEXTURE_2D, st["texture"])
-    gl.glEnable(gl.GL_TEXTURE_2D)
+    lit_and_textured(st["texture"], (0.4, 0.8, 1.0, 0.0))
     gl.glRotatef(-90 + 10 * st["time"], 1, 0, 0)      # the surfaces' axis (z) upright
     draw(st["mapped"][option])
 

@@ -78,3 +78,17 @@ def agreement(a, b, tol=1):
     """(fraction of pixels whose every channel is within ``tol``, largest channel difference)."""
     diff = np.abs(a.astype(np.int16) - b.astype(np.int16)).max(axis=2)
     return float((diff <= tol).mean()), int(diff.max())
+
+
+def mesa_error(mesa, call):
+    """The GL error code ``call(GL)`` leaves on Mesa (PyOpenGL raises it as a GLError, or it stays
+    for glGetError)."""
+    import OpenGL.error
+
+    def scene(g, u):
+        try:
+            call(g)
+        except OpenGL.error.GLError as error:
+            return error.err
+        return g.glGetError()
+    return mesa.render(scene, 8, 8)[1]

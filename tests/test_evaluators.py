@@ -5,7 +5,7 @@ import pytest
 
 import glcompat
 from glcompat import gl
-from scenes import ortho
+from oracle import mesa_error
 
 CURVE = [[-4.0, -4.0, 0.0], [-2.0, 4.0, 0.0], [2.0, -4.0, 0.0], [4.0, 4.0, 0.0]]
 
@@ -182,15 +182,7 @@ ERRORS = [   # PyOpenGL's forms: the orders and the stride are the array's shape
 @pytest.mark.parametrize("name,call", ERRORS, ids=[e[0] for e in ERRORS])
 def test_errors_are_mesas(mesa, name, call):
     """Each bad call sets the error Mesa sets (PyOpenGL raises it as a GLError; so does glcompat)."""
-    import OpenGL.error
-
-    def mesa_scene(g, u):
-        try:
-            call(g)
-        except OpenGL.error.GLError as error:
-            return error.err
-        return g.glGetError()
-    _, expected = mesa.render(mesa_scene, 8, 8)
+    expected = mesa_error(mesa, call)
     assert expected != 0
     with glcompat.create_context(8, 8), pytest.raises(glcompat.GLError) as info:
         call(gl)

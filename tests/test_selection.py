@@ -5,6 +5,7 @@ import pytest
 
 import glcompat
 from glcompat import gl, glu
+from oracle import mesa_error
 
 
 def _records(result):
@@ -130,15 +131,7 @@ ERRORS = [
 
 @pytest.mark.parametrize("name,call,error", ERRORS, ids=[e[0] for e in ERRORS])
 def test_errors_are_mesas(mesa, name, call, error):
-    import OpenGL.error
-
-    def scene(g, u):
-        try:
-            call(g)
-        except OpenGL.error.GLError as e:
-            return e.err
-        return g.glGetError()
-    _, expected = mesa.render(scene, 8, 8)
+    expected = mesa_error(mesa, call)
     assert expected == getattr(gl, error)
     with glcompat.create_context(8, 8), pytest.raises(glcompat.GLError) as info:
         call(gl)
