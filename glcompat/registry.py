@@ -131,7 +131,6 @@ _GET_PREFIXES = sorted(_GETS.items(), key=lambda kv: -len(kv[0]))
 
 # What the calls glcompat does not emulate belong to, for their NotImplementedError.
 _FEATURES = {
-    "feedback": "glFeedbackBuffer glPassThrough",
     "colour-index mode": "glIndex glClearIndex glIndexMask glIndexPointer",
     "pixel rectangles": "glPixelTransfer glPixelMap glGetPixelMap",
     "edge flags": "glEdgeFlag",
@@ -154,8 +153,7 @@ _FEATURES = {
 _FEATURE_PREFIXES = sorted(((p, f) for f, words in _FEATURES.items() for p in words.split()),
                            key=lambda pf: -len(pf[0]))
 # Parts of GL 1.x that later glcompat features cover: they say "not emulated yet".
-_PLANNED = ("feedback",
-            "pixel rectangles", "polygon stipple",
+_PLANNED = ("pixel rectangles", "polygon stipple",
             "secondary colours", "buffer mapping", "GLSL programs (GL 2.0)")
 
 

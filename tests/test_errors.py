@@ -143,7 +143,7 @@ def test_failed_call_changes_nothing(ctx):
     assert list(gl.glGetIntegerv(c.GL_VIEWPORT)) == [1, 2, 30, 40]
 
 
-@pytest.mark.parametrize("name", ["glSecondaryColor3f", "glPolygonStipple", "glPassThrough", "glFeedbackBuffer",
+@pytest.mark.parametrize("name", ["glSecondaryColor3f", "glPolygonStipple", "glGetPixelMapfv", "glColorTable",
                                   "glIndexi", "glPixelMapfv", "glPixelTransferf"])
 def test_not_emulated_raise_not_implemented(ctx, name):
     with pytest.raises(NotImplementedError, match=name):

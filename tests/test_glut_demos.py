@@ -53,12 +53,12 @@ def test_glut_program_runs_unchanged_and_matches_mesa(mesa, tmp_path, program, f
 
 
 def test_unsupported_call_stops_the_program_naming_it(tmp_path):
-    prog = tmp_path / "feedback.py"
+    prog = tmp_path / "stipple.py"
     prog.write_text("from OpenGL.GL import *\nfrom OpenGL.GLUT import *\nglutInit()\nglutCreateWindow(b'x')\n"
-                    "glRenderMode(GL_FEEDBACK)\n")
+                    "glPolygonStipple(bytes(128))\n")
     proc = _run_cli("run", str(prog))
     assert proc.returncode == 2
-    assert "glRenderMode" in proc.stderr and "not emulated" in proc.stderr
+    assert "glPolygonStipple" in proc.stderr and "not emulated" in proc.stderr
 
 
 @pytest.fixture

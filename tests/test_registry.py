@@ -117,7 +117,7 @@ def test_every_get_name_the_registry_lists_answers_as_mesa_does(ctx, mesa):
 
 
 def test_stubs_name_their_feature():
-    with pytest.raises(NotImplementedError, match=r"glPassThrough is not emulated yet by glcompat \(feedback\)"):
-        gl.glPassThrough(1.0)
+    with pytest.raises(NotImplementedError, match=r"glSecondaryColor3f is not emulated yet by glcompat \(secondary colours\)"):
+        gl.glSecondaryColor3f(1.0, 0.0, 0.0)
     with pytest.raises(NotImplementedError, match=r"glColorTable is not emulated by glcompat \(the imaging subset\)"):
         gl.glColorTable(0, 0, 0, 0, 0, None)

@@ -77,6 +77,9 @@ def _table():
         c.GL_RENDER_MODE: (lambda ctx: [ctx.render_mode], None),
         c.GL_NAME_STACK_DEPTH: (lambda ctx: [len(ctx.select.names) if hasattr(ctx, "select") else 0], None),
         c.GL_MAX_NAME_STACK_DEPTH: (lambda ctx: [64], None),
+        c.GL_FEEDBACK_BUFFER_SIZE: (lambda ctx: [len(ctx.feedback.buffer) if getattr(ctx, "feedback", None) is not None
+                                                 and ctx.feedback.buffer is not None else 0], None),
+        c.GL_FEEDBACK_BUFFER_TYPE: (lambda ctx: [ctx.feedback.type if hasattr(ctx, "feedback") else c.GL_3D], None),
         c.GL_SELECTION_BUFFER_SIZE: (lambda ctx: [len(ctx.select.buffer) if getattr(ctx, "select", None) is not None
                                                   and ctx.select.buffer is not None else 0], None),
         c.GL_MAX_EVAL_ORDER: (lambda ctx: [30], None),
@@ -182,7 +185,6 @@ _UNKEPT_PNAMES = {
                                             "GL_RED_SCALE GL_RED_BIAS GL_GREEN_SCALE GL_GREEN_BIAS GL_BLUE_SCALE "
                                             "GL_BLUE_BIAS GL_ALPHA_SCALE GL_ALPHA_BIAS GL_DEPTH_SCALE GL_DEPTH_BIAS "
                                             "GL_INDEX_SHIFT GL_INDEX_OFFSET GL_MAP_COLOR GL_MAP_STENCIL",
-    "feedback": "GL_FEEDBACK_BUFFER_",
     "colour-index mode": "GL_INDEX_CLEAR_VALUE GL_INDEX_WRITEMASK GL_INDEX_LOGIC_OP GL_CURRENT_INDEX GL_INDEX_ARRAY",
     "edge flags": "GL_EDGE_FLAG",
     "secondary colours": "GL_CURRENT_SECONDARY_COLOR GL_COLOR_SUM GL_SECONDARY_COLOR_ARRAY",

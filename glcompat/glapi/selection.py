@@ -1,5 +1,5 @@
-"""Selection (GL 1.5, section 5.2): glSelectBuffer, glRenderMode, the name stack and gluPickMatrix's
-use of them.
+"""Selection (GL 1.5, section 5.2): glSelectBuffer, glRenderMode (feedback's records: feedback.py), the
+name stack and gluPickMatrix's use of them.
 
 In GL_SELECT mode nothing is drawn: each primitive the renderer would draw is transformed, clipped
 against the view volume and the enabled clip planes, and culled as Mesa's draw module does it
@@ -103,10 +103,12 @@ def glRenderMode(mode):
     if mode not in (c.GL_RENDER, c.GL_SELECT, c.GL_FEEDBACK):
         return record(ctx, c.GL_INVALID_ENUM, "glRenderMode", f"mode must be GL_RENDER, GL_SELECT or GL_FEEDBACK, "
                                                               f"got {enum_name(mode)}")
-    if mode == c.GL_FEEDBACK:
-        raise NotImplementedError("glRenderMode(GL_FEEDBACK): feedback is not emulated yet by glcompat")
+    from . import feedback
+
     ctx.renderer.flush()
     result = 0
+    if ctx.render_mode == c.GL_FEEDBACK:
+        result = feedback.finish(ctx)
     if ctx.render_mode == c.GL_SELECT:
         if sel.hit:
             _write_hit(sel)
@@ -119,6 +121,8 @@ def glRenderMode(mode):
         if sel.buffer is None:
             return record(ctx, c.GL_INVALID_OPERATION, "glRenderMode", "GL_SELECT needs glSelectBuffer first")
         sel.names, sel.hit, sel.zmin, sel.zmax, sel.count, sel.hits, sel.records = [], False, 1.0, -1.0, 0, 0, []
+    if mode == c.GL_FEEDBACK and not feedback.start(ctx):
+        return result
     ctx.render_mode = int(mode)
     return result
 
@@ -240,7 +244,11 @@ def _hit(ctx, zs):
 
 
 def select_primitives(ctx, vertices, groups):
-    """The renderer's draw in GL_SELECT mode: hits instead of pixels."""
+    """The renderer's draw in GL_SELECT mode: hits instead of pixels (in GL_FEEDBACK, records)."""
+    if ctx.render_mode == c.GL_FEEDBACK:
+        from .feedback import feedback_primitives
+
+        return feedback_primitives(ctx, vertices, groups)
     clip, eye = _clip_space(ctx, np.asarray(vertices)[:, :4])
     dist = _planes(ctx, clip, eye)
     z = _window_z(ctx, clip)

@@ -1,0 +1,199 @@
+"""Feedback (GL 1.5, section 5.3): glFeedbackBuffer, glRenderMode(GL_FEEDBACK), glPassThrough.
+
+In GL_FEEDBACK mode nothing is drawn: each primitive is transformed, clipped and culled as for
+selection (selection.py: Mesa's draw module's order, float32), and written as Mesa's feedback stage
+writes it -- a GL_POINT_TOKEN and one vertex, a GL_LINE_TOKEN (with line stipple on,
+GL_LINE_RESET_TOKEN where the stipple restarts) and two, a GL_POLYGON_TOKEN, 3 and three for each
+triangle (of a clipped polygon: a fan with its first vertex last) -- each vertex its
+window x, y, z (and w for GL_4D_COLOR_TEXTURE), its colour and its texture coordinate as the buffer
+type asks (times the texture matrix where unit 0 samples a texture, as Mesa's vertex program has it),
+attributes of clipped vertices interpolated.  glRenderMode(GL_RENDER) returns PyOpenGL's
+parsed records.  The colour is the vertex's own: feedback with lighting or texture-coordinate
+generation on is not emulated yet.
+"""
+from dataclasses import dataclass
+
+import numpy as np
+
+from .. import constants as c
+from .. import state as st
+from ..assembly import LINE_CLASS, PRIMITIVE_CLASS, TRIANGLE_CLASS, range_indices
+from ..errors import record
+from .common import checked, enum_name
+from .selection import _clip_polygon, _clip_space, _culled, _planes, _window_z
+from .vertex import BASE_FLOATS
+
+# buffer type -> (position values, colour, texture coordinate)
+TYPES = {c.GL_2D: (2, False, False), c.GL_3D: (3, False, False), c.GL_3D_COLOR: (3, True, False),
+         c.GL_3D_COLOR_TEXTURE: (3, True, True), c.GL_4D_COLOR_TEXTURE: (4, True, True)}
+
+
+@dataclass
+class FeedbackState:
+    buffer: np.ndarray = None
+    type: int = c.GL_3D
+    values: list = None
+
+
+class Vertex:
+    """A vertex of a feedback record, as PyOpenGL's: ``vertex``, ``color``, ``texture``."""
+    __slots__ = ("vertex", "color", "texture")
+
+    def __init__(self, vertex, color=None, texture=None):
+        self.vertex, self.color, self.texture = vertex, color, texture
+
+    def __repr__(self):
+        return f"Vertex({self.vertex!r}, {self.color!r}, {self.texture!r})"
+
+
+def _state(ctx):
+    if not hasattr(ctx, "feedback"):
+        ctx.feedback = FeedbackState()
+    return ctx.feedback
+
+
+def glFeedbackBuffer(size, type, buffer=None):
+    """As PyOpenGL: the buffer (float32, made when not given) is returned."""
+    ctx = checked("glFeedbackBuffer")
+    if not ctx:
+        return None
+    fb = _state(ctx)
+    if ctx.render_mode == c.GL_FEEDBACK:
+        return record(ctx, c.GL_INVALID_OPERATION, "glFeedbackBuffer", "glFeedbackBuffer while in GL_FEEDBACK mode")
+    if type not in TYPES:
+        return record(ctx, c.GL_INVALID_ENUM, "glFeedbackBuffer", f"type must be GL_2D, GL_3D, GL_3D_COLOR, "
+                                                                  f"GL_3D_COLOR_TEXTURE or GL_4D_COLOR_TEXTURE, got {enum_name(type)}")
+    if int(size) < 0:
+        return record(ctx, c.GL_INVALID_VALUE, "glFeedbackBuffer", f"size must be >= 0, got {size}")
+    fb.buffer = np.zeros(int(size), np.float32) if buffer is None else buffer
+    fb.type = int(type)
+    return fb.buffer
+
+
+def start(ctx):
+    """Entering GL_FEEDBACK: False (after GL's error) without a buffer."""
+    fb = _state(ctx)
+    if fb.buffer is None:
+        record(ctx, c.GL_INVALID_OPERATION, "glRenderMode", "GL_FEEDBACK needs glFeedbackBuffer first")
+        return False
+    fb.values = []
+    return True
+
+
+def finish(ctx):
+    """Leaving GL_FEEDBACK: the values into the buffer, and PyOpenGL's records of them."""
+    fb = ctx.feedback
+    values = fb.values or []
+    n = min(len(values), len(fb.buffer))
+    np.asarray(fb.buffer).reshape(-1)[:n] = np.asarray(values[:n], np.float32)
+    if len(values) > len(fb.buffer):
+        record(ctx, c.GL_STACK_OVERFLOW, "glRenderMode",
+               f"the feedback buffer of {len(fb.buffer)} values is too small for {len(values)}")
+    return _parse(np.asarray(values, np.float32), fb.type)
+
+
+def _parse(values, kind):
+    size, color, texture = TYPES[kind]
+    per_vertex = size + 4 * color + 4 * texture
+    out, i = [], 0
+
+    def vertex(k):
+        v = values[k:k + per_vertex]
+        return Vertex(v[:size], v[size:size + 4] if color else None, v[size + 4 * color:] if texture else None)
+    while i < len(values):
+        token = int(values[i])
+        if token in (c.GL_POINT_TOKEN, c.GL_BITMAP_TOKEN, c.GL_DRAW_PIXEL_TOKEN, c.GL_COPY_PIXEL_TOKEN):
+            out.append((token, vertex(i + 1)))
+            i += 1 + per_vertex
+        elif token in (c.GL_LINE_TOKEN, c.GL_LINE_RESET_TOKEN):
+            out.append((token, vertex(i + 1), vertex(i + 1 + per_vertex)))
+            i += 1 + 2 * per_vertex
+        elif token == c.GL_POLYGON_TOKEN:
+            count = int(values[i + 1])
+            out.append((token,) + tuple(vertex(i + 2 + k * per_vertex) for k in range(count)))
+            i += 2 + count * per_vertex
+        else:   # GL_PASS_THROUGH_TOKEN
+            out.append((token, values[i + 1]))
+            i += 2
+    return out
+
+
+def glPassThrough(token):
+    ctx = checked("glPassThrough")
+    if ctx and ctx.render_mode == c.GL_FEEDBACK:
+        ctx.renderer.flush()
+        ctx.feedback.values += [float(c.GL_PASS_THROUGH_TOKEN), float(token)]
+
+
+def _attributes(ctx, vertices):
+    """(N, 8) colour and texture coordinate of each vertex as feedback reports them."""
+    s = ctx.state
+    if s.enable.caps[c.GL_LIGHTING]:
+        raise NotImplementedError("feedback with GL_LIGHTING on is not emulated yet")
+    if any(s.texture_enables.units[0][cap] for cap in st.TEXGEN_CAPS):
+        raise NotImplementedError("feedback with texture-coordinate generation on is not emulated yet")
+    tex = vertices[:, BASE_FLOATS:BASE_FLOATS + 4].astype(np.float64)
+    if ctx.renderer.unit_texture(0) is not None:   # Mesa's vertex program transforms only a sampling unit's
+        tex = tex @ ctx.texture_stacks[0].top.T
+    return np.concatenate([np.clip(vertices[:, 4:8], 0.0, 1.0), tex], axis=1).astype(np.float64)
+
+
+def feedback_primitives(ctx, vertices, groups):
+    """The renderer's draw in GL_FEEDBACK mode: records instead of pixels."""
+    vertices = np.asarray(vertices)
+    clip, eye = _clip_space(ctx, vertices[:, :4])
+    dist = _planes(ctx, clip, eye)
+    attrs = _attributes(ctx, vertices)
+    for _, ranges in groups:
+        for rng in ranges:
+            size = {TRIANGLE_CLASS: 3, LINE_CLASS: 2}.get(PRIMITIVE_CLASS[rng[0]], 1)
+            # Mesa's feedback stage says GL_LINE_RESET_TOKEN only where the stipple counter restarts
+            reset = ctx.state.enable.caps[c.GL_LINE_STIPPLE]
+            for prim in range_indices(rng, flat=True, clipped=True).reshape(-1, size):
+                d = dist[prim]
+                if (d < 0).all(axis=0).any():
+                    continue
+                points = np.concatenate([clip[prim].astype(np.float64), attrs[prim]], axis=1)
+                clipped = not (d >= 0).all()
+                if clipped:
+                    points = _clip_polygon(points, d)
+                if len(points) < size or (size == 3 and _culled(ctx, points[:3, :4])):
+                    continue
+                if size == 3 and not clipped:
+                    _write(ctx, [float(c.GL_POLYGON_TOKEN), 3.0], points)
+                elif size == 3:     # Mesa's clipper: a fan about the first vertex, put last (the provoking one)
+                    for k in range(1, len(points) - 1):
+                        _write(ctx, [float(c.GL_POLYGON_TOKEN), 3.0], points[[k, k + 1, 0]])
+                elif size == 2:
+                    _write(ctx, [float(c.GL_LINE_RESET_TOKEN if reset else c.GL_LINE_TOKEN)], points[:2])
+                    reset = reset and rng[0] == c.GL_LINES
+                else:
+                    _write(ctx, [float(c.GL_POINT_TOKEN)], points[:1])
+
+
+def _write(ctx, head, points):
+    size, color, texture = TYPES[ctx.feedback.type]
+    clip = points[:, :4].astype(np.float32)
+    z = _window_z(ctx, clip)
+    x, y = _window_xy(ctx, clip)
+    out = list(head)
+    for k in range(len(points)):
+        out += [float(x[k]), float(y[k])][:size] + ([float(z[k])] if size >= 3 else []) + \
+               ([float(clip[k, 3])] if size == 4 else [])
+        if color:
+            out += [float(v) for v in points[k, 4:8]]
+        if texture:
+            out += [float(v) for v in points[k, 8:12]]
+    ctx.feedback.values += out
+
+
+def _window_xy(ctx, clip):
+    """Window x and y as the draw module's viewport transform computes them, in float32."""
+    vx, vy, vw, vh = (np.float32(v) for v in ctx.state.viewport.viewport)
+    inv_w = np.float32(1.0) / clip[:, 3]
+    x = clip[:, 0] * inv_w * (vw * np.float32(0.5)) + (vx + vw * np.float32(0.5))
+    y = clip[:, 1] * inv_w * (vh * np.float32(0.5)) + (vy + vh * np.float32(0.5))
+    return x, y
+
+
+__all__ = [n for n in globals() if n.startswith("gl")]

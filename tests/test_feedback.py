@@ -1,0 +1,97 @@
+"""Feedback (glFeedbackBuffer, glRenderMode(GL_FEEDBACK), glPassThrough) against Mesa's records, in
+the style of the Red Book's feedback.c."""
+import numpy as np
+import pytest
+
+import glcompat
+from glcompat import gl, glu
+
+
+def _records(result):
+    """Both sides' glRenderMode(GL_RENDER) result as plain lists of token and float values."""
+    out = []
+    for rec in result:
+        row = [int(rec[0])]
+        for item in rec[1:]:
+            if hasattr(item, "vertex"):
+                row.append([np.asarray(part, np.float32).tolist() for part in (item.vertex, item.color, item.texture)
+                            if part is not None])
+            else:
+                row.append(float(item))
+        out.append(row)
+    return out
+
+
+def scene(g, u, kind="GL_3D_COLOR", textured=True):
+    g.glFeedbackBuffer(1024, getattr(g, kind))
+    g.glRenderMode(g.GL_FEEDBACK)
+    g.glMatrixMode(g.GL_PROJECTION)
+    g.glLoadIdentity()
+    g.glOrtho(0.0, 100.0, 0.0, 100.0, 0.0, 1.0)
+    g.glMatrixMode(g.GL_TEXTURE)
+    g.glLoadIdentity()
+    g.glScalef(2.0, 0.5, 1.0)
+    g.glMatrixMode(g.GL_MODELVIEW)
+    g.glLoadIdentity()
+    if kind.endswith("TEXTURE") and textured:   # the texture matrix applies where unit 0 samples a texture
+        g.glBindTexture(g.GL_TEXTURE_2D, g.glGenTextures(1))
+        g.glTexImage2D(g.GL_TEXTURE_2D, 0, g.GL_RGB, 1, 1, 0, g.GL_RGB, g.GL_UNSIGNED_BYTE, b"\xff\xff\xff")
+        g.glTexParameteri(g.GL_TEXTURE_2D, g.GL_TEXTURE_MIN_FILTER, g.GL_NEAREST)
+        g.glEnable(g.GL_TEXTURE_2D)
+    g.glBegin(g.GL_LINE_STRIP)                 # the Red Book's drawGeometry
+    for i in range(3):
+        g.glColor3f(0.1 * i, 0.5, 1.0 - 0.3 * i)
+        g.glTexCoord2f(0.2 * i, 0.7)
+        g.glVertex3f(30.0 + 20.0 * i, 30.0 + 20.0 * (i % 2), 0.0)
+    g.glEnd()
+    g.glPassThrough(1.0)
+    g.glBegin(g.GL_POINTS)
+    g.glVertex3f(-100.0, -100.0, -1.0)         # clipped away: nothing
+    g.glVertex3f(50.0, 50.0, -0.25)
+    g.glEnd()
+    g.glBegin(g.GL_LINES)
+    g.glVertex3f(10.0, 10.0, 0.0)
+    g.glVertex3f(20.0, 90.0, -0.5)
+    g.glVertex3f(60.0, 10.0, 0.0)
+    g.glVertex3f(70.0, 80.0, -0.5)
+    g.glEnd()
+    g.glColor4f(0.9, 0.2, 0.3, 0.5)
+    g.glBegin(g.GL_QUADS)                      # one corner outside the view: clipped
+    g.glVertex3f(70.0, 70.0, -0.25)
+    g.glVertex3f(130.0, 70.0, -0.25)
+    g.glVertex3f(130.0, 95.0, -0.75)
+    g.glVertex3f(70.0, 95.0, -0.75)
+    g.glEnd()
+    g.glPassThrough(2.0)
+    return _records(g.glRenderMode(g.GL_RENDER))
+
+
+@pytest.mark.parametrize("kind,textured", [("GL_2D", False), ("GL_3D", False), ("GL_3D_COLOR", False),
+                                           ("GL_3D_COLOR_TEXTURE", True), ("GL_4D_COLOR_TEXTURE", True),
+                                           ("GL_4D_COLOR_TEXTURE", False)])
+def test_feedback_records_are_mesas(mesa, kind, textured):
+    """Equal to Mesa's, vertex for vertex (float32: within 1e-5 of the window's 100 units, the
+    clipper's interpolation), the texture coordinates through the texture matrix where unit 0
+    samples a texture and as given where it does not."""
+    _, theirs = mesa.render(lambda g, u: scene(g, u, kind, textured), 100, 100)
+    with glcompat.create_context(100, 100):
+        ours = scene(gl, glu, kind, textured)
+    assert [r[0] for r in ours] == [r[0] for r in theirs]
+    assert len(ours) == len(theirs) and any(r[0] == gl.GL_POLYGON_TOKEN for r in ours)
+    for a, b in zip(ours, theirs):
+        np.testing.assert_allclose(_flat(a), _flat(b), atol=1e-5 * 100, rtol=1e-6)
+
+
+def _flat(row):
+    return np.array([v for item in row for v in (np.hstack([np.ravel(p) for p in item]) if isinstance(item, list)
+                                                 else [item])], np.float64)
+
+
+def test_feedback_with_lighting_says_it_is_not_emulated():
+    with glcompat.create_context(8, 8):
+        gl.glFeedbackBuffer(64, gl.GL_3D_COLOR)
+        gl.glRenderMode(gl.GL_FEEDBACK)
+        gl.glEnable(gl.GL_LIGHTING)
+        with pytest.raises(NotImplementedError, match="GL_LIGHTING"):
+            gl.glRectf(0, 0, 1, 1)
+            gl.glFlush()
