@@ -90,6 +90,35 @@ def test_compile_and_execute_nesting_and_call_lists(differential):
     differential(scene)
 
 
+def test_current_values_around_a_nested_call(differential):
+    """A colour set in a list before it calls another list is the one the called list draws with,
+    a primitive after the call inherits what the called list left current, and a nested call in a
+    GL_COMPILE_AND_EXECUTE list runs once, after the calls recorded before it."""
+    def scene(g, u):
+        ortho(g)
+        quad = g.glGenLists(3)
+        g.glNewList(quad, g.GL_COMPILE)
+        g.glScalef(6.3, 5.2, 1)
+        _unit_quad(g)
+        g.glEndList()
+        g.glNewList(quad + 1, g.GL_COMPILE)
+        g.glColor3f(0.9, 0.3, 0.1)
+        g.glPushMatrix(); g.glCallList(quad); g.glPopMatrix()
+        g.glColor3f(0.2, 0.8, 0.4)
+        g.glTranslatef(8.1, 0, 0)
+        g.glEndList()
+        g.glNewList(quad + 2, g.GL_COMPILE_AND_EXECUTE)
+        g.glTranslatef(2.2, 3.4, 0)
+        g.glCallList(quad + 1)
+        g.glCallList(quad + 1)
+        g.glRectf(0.3, 8.2, 6.1, 14.3)                  # green: what quad + 1 left current
+        g.glEndList()
+        g.glColor3f(0.1, 0.2, 0.9)
+        g.glTranslatef(0, 20, 0)
+        g.glCallList(quad + 2)
+    differential(scene)
+
+
 def _list_names(g, u):
     """glIsList over a list's life: generated, compiled (asked inside and after), deleted."""
     n = g.glGenLists(2)

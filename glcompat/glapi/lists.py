@@ -54,6 +54,20 @@ class DisplayList:
         self.close_batch()
         self.ops.append(("call", fn, args))
 
+    def record_current(self):
+        """Keep the current values the list has set so far: the next op must see them."""
+        current = vertex.save_current()
+        if any(not _unset(v) for v in current):
+            self.ops.append(("current", current))
+
+    def call_nested(self, name):
+        """A glCallList inside the list: it sees the current values set before it, and what it
+        leaves current is known only at the call, so later primitives inherit it there."""
+        self.close_batch()
+        self.record_current()
+        self.ops.append(("list", name))
+        vertex.restore_current(_MARKERS)
+
     def release(self, renderer):
         for op in self.ops:
             if op[0] == "geometry":
@@ -144,9 +158,7 @@ def glEndList():
     try:   # a bad vertex raises here; the list is ended and defined all the same
         dl.close_batch()
     finally:
-        final = vertex.save_current()
-        if any(not _unset(v) for v in final):
-            dl.ops.append(("current", final))
+        dl.record_current()
         _define(ctx, dl)
     if ctx.compile_mode == c.GL_COMPILE_AND_EXECUTE:
         _execute(ctx, dl)
@@ -200,11 +212,8 @@ def call_list(ctx, name):
 def glCallList(list):
     ctx = _context.current()
     if ctx.compiling is not None:
-        ctx.compiling.close_batch()
-        ctx.compiling.ops.append(("list", int(list)))
-        if ctx.compile_mode == c.GL_COMPILE:
-            return
-    if ctx.in_begin and ctx.compiling is None:
+        return ctx.compiling.call_nested(int(list))   # GL_COMPILE_AND_EXECUTE runs it at glEndList
+    if ctx.in_begin:
         return record(ctx, c.GL_INVALID_OPERATION, "glCallList", "glCallList between glBegin and glEnd")
     call_list(ctx, list)
 
