@@ -52,11 +52,11 @@ class Renderer:
             units = self.keys["units"] = self._texture_units()
         return units
 
-    def key(self, cls, facing):
-        k = (cls, facing)
+    def key(self, cls, facing, constant_color):
+        k = (cls, facing, constant_color)
         key = self.keys.get(k)
         if key is None:
-            key = self.keys[k] = key_for(self.ctx, cls, facing)
+            key = self.keys[k] = key_for(self.ctx, cls, facing, constant_color)
             self.stats["keys_computed"] += 1
         return key
 
@@ -116,18 +116,19 @@ class Renderer:
         try:
             vertices = as_vertices(batch.data, BASE_FLOATS + 4 * batch.units)
             vertices = self.passes.reduce_texcoords(batch, vertices)
-            self._draw(vertices, runs(batch.ranges))
+            self._draw(vertices, runs(batch.ranges), constant_color=batch.fmt[1] == 0)
         finally:
             batch.clear()
 
-    def draw(self, vertices, ranges, geometry=None):
+    def draw(self, vertices, ranges, geometry=None, constant_color=False):
         """Draw ``vertices`` (float32, one row per vertex in the batch layout) as ``ranges`` now:
-        vertex arrays and display lists come here.  ``geometry`` keeps the buffers on the GPU."""
+        vertex arrays and display lists come here.  ``geometry`` keeps the buffers on the GPU;
+        ``constant_color``: no vertex has a colour of its own, all have the current one."""
         self.flush()
         self.ctx.activate()
-        self._draw(vertices, runs(ranges), geometry)
+        self._draw(vertices, runs(ranges), geometry, constant_color)
 
-    def _draw(self, vertices, groups, geometry=None):
+    def _draw(self, vertices, groups, geometry=None, constant_color=False):
         state = self.ctx.state
         self.stats["flushes"] += 1
         self.stats["vertices"] += len(vertices)
@@ -159,7 +160,7 @@ class Renderer:
         self.passes.stipple_carry = 0.0  # the stipple counter runs on across the pieces of one flush
         dbo = self._dbo = self._upload(self._dbo, depth_shift) if depth_shift is not None else None
         for (cls, idx, restart, cpu_culled, facing, shifted), offset in zip(pieces, offsets):
-            key = self.key(cls, facing)
+            key = self.key(cls, facing, constant_color)
             piece_vbo, piece_ibo, sbo, piece_dbo = vbo, ibo, None, dbo if shifted else None
             if key.line_stipple:  # its own vertices and indices
                 segment_vertices, counters = self.passes.stipple_counters(drawn, idx.reshape(-1, 2), restart)

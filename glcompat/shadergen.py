@@ -71,6 +71,9 @@ HOOKS = {
 class ShaderKey:
     prim: int = TRIANGLE_CLASS    # which primitive class is drawn
     shade_flat: bool = False      # GL_FLAT: colour of the provoking vertex (not for points)
+    # Unlit, and no vertex has a colour of its own: Mesa's fixed-function fragment program reads the
+    # current colour as a constant, so the colour is not interpolated (flat), bit for bit.
+    constant_color: bool = False
     line_stipple: bool = False    # GL_LINE_STIPPLE, only for lines
     lighting: bool = False
     lights: tuple = ()            # per enabled light, in order: (positional, spot, attenuated)
@@ -109,10 +112,11 @@ def texture_units(ctx):
     return tuple(units)
 
 
-def key_for(ctx, prim, facing=None):
+def key_for(ctx, prim, facing=None, constant_color=False):
     """The key for drawing primitives of class ``prim`` with the state of ``ctx``, with irrelevant
     fields zeroed.  ``facing`` (True front, False back) marks the outlines and vertices of unfilled
-    polygons, whose face was decided on the CPU."""
+    polygons, whose face was decided on the CPU; ``constant_color``: every vertex has the current
+    colour (Mesa's vertex format has no colour)."""
     state = ctx.state
     caps = state.enable.caps
     lm = state.lighting
@@ -146,9 +150,11 @@ def key_for(ctx, prim, facing=None):
     fields["hooks"] = _hooks(ctx, lighting and lm.shade_model != c.GL_FLAT, lighting or tx.needs_normal(units))
     if any(point == "fragment_normal" for point, _ in fields["hooks"]):
         fields["per_fragment_lighting"] = True
+    shade_flat = state.lighting.shade_model == c.GL_FLAT and prim != POINT_CLASS
     return ShaderKey(
         prim=prim,
-        shade_flat=state.lighting.shade_model == c.GL_FLAT and prim != POINT_CLASS,
+        shade_flat=shade_flat,
+        constant_color=constant_color and not lighting and not shade_flat,
         line_stipple=prim == LINE_CLASS and caps[c.GL_LINE_STIPPLE],
         **fields,
     )

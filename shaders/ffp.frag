@@ -2,7 +2,7 @@
 // glcompat fixed-function fragment stage.  The generator puts one #define per key field here:
 //@DEFINES
 
-#if SHADE_FLAT
+#if SHADE_FLAT || CONSTANT_COLOR
 #define VARYING flat in
 #else
 #define VARYING in

@@ -14,7 +14,7 @@ uniform mat4 u_mvp;
 uniform mat4 u_modelview;
 #endif
 
-#if SHADE_FLAT
+#if SHADE_FLAT || CONSTANT_COLOR
 #define VARYING flat out
 #else
 #define VARYING out

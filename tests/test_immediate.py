@@ -240,3 +240,55 @@ def test_quad_strip_goes_on_after_its_vertex_format_grows(differential, after):
         gl.glVertex2f(0.3, 0.3); gl.glVertex2f(0.9, 0.35); gl.glVertex2f(0.6, 0.95)
         gl.glEnd()
     differential(scene, 48, 48)
+
+
+_FLOOR = ((-2, 0, 2), (2, 0, 2), (2, 0, -2), (-2, 0, -2))
+
+
+def _tilted_floor_view(g, u):
+    """A floor seen at a slant through a perspective: its depth, and so 1/w, changes across it."""
+    g.glClearColor(207 / 255, 92 / 255, 46 / 255, 1)
+    g.glClear(g.GL_COLOR_BUFFER_BIT)
+    g.glMatrixMode(g.GL_PROJECTION)
+    u.gluPerspective(45, 1.33, 0.1, 100)
+    g.glMatrixMode(g.GL_MODELVIEW)
+    g.glTranslatef(0, -0.8, -6)
+    g.glRotatef(25, 1, 0, 0)
+    g.glEnable(g.GL_BLEND)
+    g.glBlendFunc(g.GL_SRC_ALPHA, g.GL_ONE_MINUS_SRC_ALPHA)
+
+
+def _floor_immediate(g):
+    g.glBegin(g.GL_QUADS)
+    for v in _FLOOR:
+        g.glVertex3f(*v)
+    g.glEnd()
+
+
+def _floor_array(g):
+    g.glEnableClientState(g.GL_VERTEX_ARRAY)
+    g.glVertexPointer(3, g.GL_FLOAT, 0, np.array(_FLOOR, np.float32))
+    g.glDrawArrays(g.GL_QUADS, 0, 4)
+    g.glDisableClientState(g.GL_VERTEX_ARRAY)
+
+
+def _floor_list(g):
+    floor = g.glGenLists(1)
+    g.glNewList(floor, g.GL_COMPILE)
+    _floor_immediate(g)
+    g.glEndList()
+    g.glCallList(floor)
+
+
+@pytest.mark.parametrize("draw", [_floor_immediate, _floor_array, _floor_list], ids=["immediate", "array", "list"])
+def test_a_constant_colour_is_not_interpolated(differential, draw):
+    """A colour no vertex sets (glColor before glBegin, no colour array, a list that leaves it to the
+    call) is the same in every fragment in Mesa: its fixed-function fragment program reads the
+    current colour as a constant.  Interpolated with perspective it would wobble in the last bit,
+    and alpha 0.7 (178.5/255) sits on a rounding edge, so the blend would differ by 2 in a few
+    percent of the pixels."""
+    def scene(g, u):
+        _tilted_floor_view(g, u)
+        g.glColor4f(0.6, 0.6, 0.7, 0.7)
+        draw(g)
+    differential(scene, 160, 120)

@@ -275,7 +275,7 @@ def _draw(ctx, name, mode, rows, ranges):
         ctx.compiling.close_batch()
         ctx.compiling.add_geometry(vertices, ranges)
         return None
-    ctx.renderer.draw(vertices, ranges)
+    ctx.renderer.draw(vertices, ranges, constant_color=not _client(ctx).arrays["color"].enabled)
 
 
 _MODES = tuple(range(10))

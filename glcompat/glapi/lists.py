@@ -85,6 +85,7 @@ class ListGeometry:
         # column blocks: colour 4:8, normal 8:11, fog 11, then 4 per texture unit
         blocks = [(4, 8), (8, 11), (11, 12)] + [(12 + 4 * i, 16 + 4 * i) for i in range((vertices.shape[1] - 12) // 4)]
         self.inherited = [(a, b) for a, b in blocks if nan[:, a].any()]
+        self.constant_color = bool(nan[:, 4].all())   # every vertex takes the colour current at the call
         self.geometry = Geometry(vertices, ranges)
         self._last = None  # (current values, filled-in geometry)
 
@@ -92,7 +93,7 @@ class ListGeometry:
         units = renderer.texture_units()
         width = vertex.BASE_FLOATS + 4 * units
         if not self.inherited and self.vertices.shape[1] >= width:
-            return renderer.draw(self.vertices, self.ranges, self.geometry)
+            return renderer.draw(self.vertices, self.ranges, self.geometry, self.constant_color)
         color, normal, tex0, fog, others = vertex.save_current()
         current = np.array(tuple(color) + tuple(normal) + (fog,) + tuple(tex0)
                            + tuple(x for t in others for x in t), dtype=np.float32)[: max(width, self.vertices.shape[1]) - 4]
@@ -111,7 +112,7 @@ class ListGeometry:
                 self._last[1].release(renderer)
             self._last = (key, Geometry(v, self.ranges))
         geometry = self._last[1]
-        renderer.draw(geometry.vertices, self.ranges, geometry)
+        renderer.draw(geometry.vertices, self.ranges, geometry, self.constant_color)
 
     def release(self, renderer):
         self.geometry.release(renderer)

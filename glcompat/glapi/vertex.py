@@ -206,6 +206,8 @@ def _grow(im, attr, size):
     fmt = im.fmt = batch.fmt
     if fmt[attr] >= size:
         return
+    if not batch.data and not ctx.in_begin:
+        return   # with no vertices pending, Mesa only sets the current value
     fmt[attr] = size
     if not batch.data:
         return
