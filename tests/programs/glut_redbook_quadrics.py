@@ -1,0 +1,91 @@
+# The Red Book's quadric.c: four display lists made of GLU quadrics -- a smooth-shaded lit sphere,
+# a flat-shaded cylinder, a wireframe disk (GLU_LINE) and a silhouette partial disk -- single
+# buffered, drawn once.
+from OpenGL.GL import *
+from OpenGL.GLU import *
+from OpenGL.GLUT import *
+
+startList = 0
+
+
+def init():
+    global startList
+    glClearColor(0.0, 0.0, 0.0, 0.0)
+    glMaterialfv(GL_FRONT, GL_AMBIENT, (0.5, 0.5, 0.5, 1.0))
+    glMaterialfv(GL_FRONT, GL_SPECULAR, (1.0, 1.0, 1.0, 1.0))
+    glMaterialfv(GL_FRONT, GL_SHININESS, (50.0,))
+    glLightfv(GL_LIGHT0, GL_POSITION, (1.0, 1.0, 1.0, 0.0))
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, (0.5, 0.5, 0.5, 1.0))
+    glEnable(GL_LIGHTING)
+    glEnable(GL_LIGHT0)
+    glEnable(GL_DEPTH_TEST)
+    startList = glGenLists(4)
+    qobj = gluNewQuadric()
+    gluQuadricDrawStyle(qobj, GLU_FILL)
+    gluQuadricNormals(qobj, GLU_SMOOTH)
+    glNewList(startList, GL_COMPILE)
+    gluSphere(qobj, 0.75, 15, 10)
+    glEndList()
+    gluQuadricDrawStyle(qobj, GLU_FILL)
+    gluQuadricNormals(qobj, GLU_FLAT)
+    glNewList(startList + 1, GL_COMPILE)
+    gluCylinder(qobj, 0.5, 0.3, 1.0, 15, 5)
+    glEndList()
+    gluQuadricDrawStyle(qobj, GLU_LINE)
+    gluQuadricNormals(qobj, GLU_NONE)
+    glNewList(startList + 2, GL_COMPILE)
+    gluDisk(qobj, 0.25, 1.0, 20, 4)
+    glEndList()
+    gluQuadricOrientation(qobj, GLU_INSIDE)
+    gluQuadricDrawStyle(qobj, GLU_SILHOUETTE)
+    glNewList(startList + 3, GL_COMPILE)
+    gluPartialDisk(qobj, 0.0, 1.0, 20, 4, 0.0, 225.0)
+    glEndList()
+    gluDeleteQuadric(qobj)
+
+
+def display():
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
+    glPushMatrix()
+    glEnable(GL_LIGHTING)
+    glShadeModel(GL_SMOOTH)
+    glTranslatef(-1.0, -1.0, 0.0)
+    glCallList(startList)
+    glShadeModel(GL_FLAT)
+    glTranslatef(0.0, 2.0, 0.0)
+    glPushMatrix()
+    glRotatef(300.0, 1.0, 0.0, 0.0)
+    glCallList(startList + 1)
+    glPopMatrix()
+    glDisable(GL_LIGHTING)
+    glColor3f(0.0, 1.0, 1.0)
+    glTranslatef(2.0, -2.0, 0.0)
+    glCallList(startList + 2)
+    glColor3f(1.0, 1.0, 0.0)
+    glTranslatef(0.0, 2.0, 0.0)
+    glCallList(startList + 3)
+    glPopMatrix()
+    glFlush()
+
+
+def reshape(w, h):
+    glViewport(0, 0, w, h)
+    glMatrixMode(GL_PROJECTION)
+    glLoadIdentity()
+    if w <= h:
+        glOrtho(-2.5, 2.5, -2.5 * h / w, 2.5 * h / w, -10.0, 10.0)
+    else:
+        glOrtho(-2.5 * w / h, 2.5 * w / h, -2.5, 2.5, -10.0, 10.0)
+    glMatrixMode(GL_MODELVIEW)
+    glLoadIdentity()
+
+
+glutInit()
+glutInitDisplayMode(GLUT_SINGLE | GLUT_RGB | GLUT_DEPTH)
+glutInitWindowSize(160, 120)
+glutInitWindowPosition(100, 100)
+glutCreateWindow(b"quadric")
+init()
+glutDisplayFunc(display)
+glutReshapeFunc(reshape)
+glutMainLoop()
