@@ -102,7 +102,7 @@ def timer(value):
     global angle
     angle += 25.0
     glutPostRedisplay()
-    glutTimerFunc(15, timer, value + 1)
+    glutTimerFunc(100, timer, value + 1)
 
 
 glutInit(sys.argv)
@@ -112,5 +112,5 @@ glutCreateWindow(b"vbo")
 init()
 glutDisplayFunc(display)
 glutReshapeFunc(reshape)
-glutTimerFunc(15, timer, 0)
+glutTimerFunc(100, timer, 0)
 glutMainLoop()

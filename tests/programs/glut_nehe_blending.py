@@ -79,7 +79,7 @@ def timer(value):
     xrot += 6.0
     yrot += 9.0
     glutPostRedisplay()
-    glutTimerFunc(20, timer, value + 1)
+    glutTimerFunc(100, timer, value + 1)
 
 
 glutInit(sys.argv)
@@ -89,5 +89,5 @@ glutCreateWindow(b"NeHe lesson 8: blending")
 init()
 glutDisplayFunc(display)
 glutReshapeFunc(reshape)
-glutTimerFunc(20, timer, 0)
+glutTimerFunc(100, timer, 0)
 glutMainLoop()

@@ -65,7 +65,7 @@ def timer(value):
     polyfactor += 0.5
     polyunits += 1.0
     glutPostRedisplay()
-    glutTimerFunc(20, timer, value + 1)
+    glutTimerFunc(100, timer, value + 1)
 
 
 glutInit(sys.argv)
@@ -75,5 +75,5 @@ glutCreateWindow(b"polyoff")
 init()
 glutReshapeFunc(reshape)
 glutDisplayFunc(display)
-glutTimerFunc(20, timer, 0)
+glutTimerFunc(100, timer, 0)
 glutMainLoop()

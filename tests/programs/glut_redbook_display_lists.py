@@ -78,7 +78,7 @@ def timer(value):
     global angle
     angle = (angle + 30.0) % 360
     glutPostRedisplay()
-    glutTimerFunc(25, timer, value)
+    glutTimerFunc(100, timer, value)
 
 
 glutInit(sys.argv)
@@ -88,5 +88,5 @@ glutCreateWindow(b"display lists")
 init()
 glutReshapeFunc(reshape)
 glutDisplayFunc(display)
-glutTimerFunc(25, timer, 0)
+glutTimerFunc(100, timer, 0)
 glutMainLoop()

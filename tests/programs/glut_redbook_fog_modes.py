@@ -73,7 +73,7 @@ def keyboard(key, x, y):
 
 def tick(value):
     keyboard(b"f", 0, 0)
-    glutTimerFunc(10, tick, value + 1)
+    glutTimerFunc(100, tick, value + 1)
 
 
 glutInit(sys.argv)
@@ -84,5 +84,5 @@ init()
 glutReshapeFunc(reshape)
 glutKeyboardFunc(keyboard)
 glutDisplayFunc(display)
-glutTimerFunc(10, tick, 0)
+glutTimerFunc(100, tick, 0)
 glutMainLoop()

@@ -91,7 +91,7 @@ def timer(value):
     global tick
     tick += 1
     keyboard((b"s", b"e", b"o")[value % 3], 0, 0)
-    glutTimerFunc(10, timer, value + 1)
+    glutTimerFunc(100, timer, value + 1)
 
 
 glutInit(sys.argv)
@@ -102,5 +102,5 @@ init()
 glutDisplayFunc(display)
 glutReshapeFunc(reshape)
 glutKeyboardFunc(keyboard)
-glutTimerFunc(10, timer, 0)
+glutTimerFunc(100, timer, 0)
 glutMainLoop()

@@ -61,7 +61,7 @@ def timer(value):
     global spin
     spin = (spin + 15) % 360
     glutPostRedisplay()
-    glutTimerFunc(30, timer, 0)
+    glutTimerFunc(100, timer, 0)
 
 
 glutInit(sys.argv)
@@ -71,5 +71,5 @@ glutCreateWindow(b"two-sided lighting")
 init()
 glutDisplayFunc(display)
 glutReshapeFunc(reshape)
-glutTimerFunc(30, timer, 0)
+glutTimerFunc(100, timer, 0)
 glutMainLoop()
