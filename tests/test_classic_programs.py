@@ -2,8 +2,9 @@
 same program on the real PyOpenGL + freeglut + Mesa's GLX in an Xvfb display (freeglut_reference.py).
 Frame i is the image at the i-th glutSwapBuffers (the end of the i-th display callback for a
 GLUT_SINGLE window) on both sides, so an animated program must be at the same step in every frame.
-The programs' timers wait 100 ms or more: freeglut runs a timer that is due before the window's first
-display, so a shorter one can win that race on a loaded machine and put the reference a step ahead."""
+A program's timer should wait 100 ms or more: freeglut runs a timer that is due before the window's
+first display, so a shorter one can win that race on a loaded machine and put the reference a step
+ahead (glut_textured_quads keeps 16 ms: test_glut_demos steps it at 60 frames a second)."""
 import os
 import subprocess
 import sys

@@ -51,7 +51,7 @@ def timer(value):
     global offset
     offset += 0.05
     glutPostRedisplay()
-    glutTimerFunc(100, timer, value + 1)
+    glutTimerFunc(16, timer, value + 1)
 
 
 def special(key, x, y):
@@ -67,6 +67,6 @@ if __name__ == "__main__":
     glutCreateWindow(b"textured quads")
     make_texture()
     glutDisplayFunc(display)
-    glutTimerFunc(100, timer, 0)
+    glutTimerFunc(16, timer, 0)
     glutSpecialFunc(special)
     glutMainLoop()
