@@ -119,3 +119,44 @@ def test_matrix_mode_selects_stack(ctx):
     gl.glMatrixMode(c.GL_MODELVIEW)
     assert np.array_equal(gl.glGetFloatv(c.GL_MODELVIEW_MATRIX), np.eye(4, dtype=np.float32))
     assert list(gl.glGetFloatv(c.GL_PROJECTION_MATRIX)[3]) == [1, 2, 3, 1]
+
+
+_SLANTED_FLOOR = ((-2, 0, 2), (2, 0, 2), (2, 0, -2))
+
+
+def _blended_per_vertex_colour(place, vertices):
+    """One triangle whose vertices all carry colour (0.6, 0.6, 0.7, 0.7), blended over orange: every
+    fragment's colour is the same up to the last bits of its perspective interpolation, and alpha
+    0.7 (178.5/255) sits on a rounding edge, so those last bits show in the blend."""
+    def scene(g, u):
+        g.glClearColor(207 / 255, 92 / 255, 46 / 255, 1)
+        g.glClear(g.GL_COLOR_BUFFER_BIT)
+        g.glEnable(g.GL_BLEND)
+        g.glBlendFunc(g.GL_SRC_ALPHA, g.GL_ONE_MINUS_SRC_ALPHA)
+        place(g, u)
+        g.glBegin(g.GL_TRIANGLES)
+        for v in vertices:
+            g.glColor4f(0.6, 0.6, 0.7, 0.7)
+            g.glVertex4f(*v)
+        g.glEnd()
+    return scene
+
+
+def test_interpolation_matches_mesa_from_clip_coordinates(differential):
+    """With identity matrices the clip coordinates are the vertices' own on both sides, and the
+    interpolated colours agree with Mesa to the last bit."""
+    clip = ((-1.2, -0.9, 0.5, 1.5), (1.3, -1.0, 0.6, 1.6), (0.9, 3.0, 5.0, 6.1))
+    differential(_blended_per_vertex_colour(lambda g, u: None, clip), 160, 120, bar=1.0, tol=0)
+
+
+@pytest.mark.xfail(strict=True, reason="0.9137 of pixels within 1/255 (max diff 2): Mesa multiplies its matrix "
+                                       "stacks in float32, glcompat in float64, so the clip coordinates differ "
+                                       "in their last bits and so does the perspective interpolation")
+def test_interpolation_matches_mesa_through_the_matrix_stacks(differential):
+    def place(g, u):
+        g.glMatrixMode(g.GL_PROJECTION)
+        u.gluPerspective(45, 1.33, 0.1, 100)
+        g.glMatrixMode(g.GL_MODELVIEW)
+        g.glTranslatef(0, -0.8, -6)
+        g.glRotatef(25, 1, 0, 0)
+    differential(_blended_per_vertex_colour(place, [v + (1,) for v in _SLANTED_FLOOR]), 160, 120)
