@@ -50,3 +50,25 @@ def make(frames, size_hint):
             st["clock"] += 1.0 / 60.0
     m.glutMainLoop = main_loop
     return m
+
+
+def render_on(mesa, program, frames, size):
+    """The image Mesa draws into the oracle's framebuffer object after ``frames`` frames of the
+    unchanged ``program`` run on this GLUT (top row first)."""
+    import runpy
+    import sys
+
+    saved = sys.modules.get("OpenGL.GLUT")
+    sys.modules["OpenGL.GLUT"] = make(frames, size)
+    try:
+        def scene(g, u):
+            try:
+                runpy.run_path(str(program), run_name="__main__")
+            except SystemExit:
+                pass
+        return mesa.render(scene, *size)[0]
+    finally:
+        if saved is None:
+            sys.modules.pop("OpenGL.GLUT", None)
+        else:
+            sys.modules["OpenGL.GLUT"] = saved

@@ -1,7 +1,6 @@
 """GLUT, `python -m glcompat run`, real windows under Xvfb, the demos and the gallery."""
 import inspect
 import os
-import runpy
 import subprocess
 import sys
 from pathlib import Path
@@ -31,22 +30,7 @@ def test_glut_program_runs_unchanged_and_matches_mesa(mesa, tmp_path, program, f
     proc = _run_cli("run", str(PROGRAMS / program), "--frames", str(frames), "--out", str(tmp_path))
     assert proc.returncode == 0, proc.stderr
     got = np.asarray(Image.open(tmp_path / f"frame_{frames - 1:04d}.png"))
-
-    saved = {k: sys.modules.get(k) for k in ("OpenGL.GLUT",)}
-    sys.modules["OpenGL.GLUT"] = glut_stub.make(frames, (120, 90))
-    try:
-        def scene(g, u):
-            try:
-                runpy.run_path(str(PROGRAMS / program), run_name="__main__")
-            except SystemExit:
-                pass
-        expected, _ = mesa.render(scene, 120, 90)
-    finally:
-        for k, v in saved.items():
-            if v is None:
-                sys.modules.pop(k, None)
-            else:
-                sys.modules[k] = v
+    expected = glut_stub.render_on(mesa, PROGRAMS / program, frames, (120, 90))
     share, worst = agreement(got, expected)
     print(f"{program}: {share:.5f} of pixels within 1/255 of Mesa, max diff {worst}")
     assert share >= BAR
