@@ -280,10 +280,24 @@ def _floor_list(g):
     g.glCallList(floor)
 
 
-@pytest.mark.parametrize("draw", [_floor_immediate, _floor_array, _floor_list], ids=["immediate", "array", "list"])
+def _floor_list_setting_its_colour(g):
+    floor = g.glGenLists(1)
+    g.glNewList(floor, g.GL_COMPILE)
+    g.glBegin(g.GL_POINTS)
+    g.glVertex3f(0, 50, 0)       # off screen: a primitive before the colour does not change it
+    g.glEnd()
+    g.glColor4f(0.6, 0.6, 0.7, 0.7)
+    _floor_immediate(g)
+    g.glEndList()
+    g.glColor3f(1, 1, 1)
+    g.glCallList(floor)
+
+
+@pytest.mark.parametrize("draw", [_floor_immediate, _floor_array, _floor_list, _floor_list_setting_its_colour],
+                         ids=["immediate", "array", "list", "list-own-colour"])
 def test_a_constant_colour_is_not_interpolated(differential, draw):
     """A colour no vertex sets (glColor before glBegin, no colour array, a list that leaves it to the
-    call) is the same in every fragment in Mesa: its fixed-function fragment program reads the
+    call or sets it outside glBegin/glEnd) is the same in every fragment in Mesa: its fixed-function fragment program reads the
     current colour as a constant.  Interpolated with perspective it would wobble in the last bit,
     and alpha 0.7 (178.5/255) sits on a rounding edge, so the blend would differ by 2 in a few
     percent of the pixels."""

@@ -271,11 +271,12 @@ def _draw(ctx, name, mode, rows, ranges):
     vertices = gather(ctx, name, rows)
     if vertices is None:
         return None
+    constant_color = not _client(ctx).arrays["color"].enabled
     if ctx.compiling is not None:  # a vertex-array draw in a display list: the list keeps the data
         ctx.compiling.close_batch()
-        ctx.compiling.add_geometry(vertices, ranges)
+        ctx.compiling.add_geometry(vertices, ranges, constant_color)
         return None
-    ctx.renderer.draw(vertices, ranges, constant_color=not _client(ctx).arrays["color"].enabled)
+    ctx.renderer.draw(vertices, ranges, constant_color=constant_color)
 
 
 _MODES = tuple(range(10))

@@ -29,6 +29,7 @@ class DisplayList:
     def __init__(self):
         self.ops = []
         self.batch = Batch()
+        self.colour_per_vertex = False   # a primitive of the pending batch set its colour
 
     # compiling
     def begin_batch(self, units):
@@ -43,12 +44,14 @@ class DisplayList:
         b = self.batch
         try:
             if b.ranges:
-                self.add_geometry(as_vertices(b.data, vertex.BASE_FLOATS + 4 * b.units), [list(r) for r in b.ranges])
+                self.add_geometry(as_vertices(b.data, vertex.BASE_FLOATS + 4 * b.units), [list(r) for r in b.ranges],
+                                  not self.colour_per_vertex)
         finally:
             b.clear()
+            self.colour_per_vertex = False
 
-    def add_geometry(self, vertices, ranges):
-        self.ops.append(("geometry", ListGeometry(vertices, ranges)))
+    def add_geometry(self, vertices, ranges, constant_color):
+        self.ops.append(("geometry", ListGeometry(vertices, ranges, constant_color)))
 
     def record(self, fn, args):
         self.close_batch()
@@ -76,16 +79,18 @@ class DisplayList:
 
 
 class ListGeometry:
-    """A display list's vertices, with the columns it leaves to the current values at the call."""
+    """A display list's vertices, with the columns it leaves to the current values at the call.
+    ``constant_color``: no vertex has a colour of its own (Mesa's list keeps the colours set outside
+    glBegin/glEnd, and a colour array left disabled, as current values), so each primitive has one."""
 
-    def __init__(self, vertices, ranges):
+    def __init__(self, vertices, ranges, constant_color):
         self.vertices = vertices
         self.ranges = ranges
+        self.constant_color = constant_color
         nan = np.isnan(vertices)
         # column blocks: colour 4:8, normal 8:11, fog 11, then 4 per texture unit
         blocks = [(4, 8), (8, 11), (11, 12)] + [(12 + 4 * i, 16 + 4 * i) for i in range((vertices.shape[1] - 12) // 4)]
         self.inherited = [(a, b) for a, b in blocks if nan[:, a].any()]
-        self.constant_color = bool(nan[:, 4].all())   # every vertex takes the colour current at the call
         self.geometry = Geometry(vertices, ranges)
         self._last = None  # (current values, filled-in geometry)
 

@@ -29,6 +29,7 @@ BASE_FLOATS = 12          # position, colour, normal and fog coordinate
 _DEFAULT_TEX = (0.0, 0.0, 0.0, 1.0)
 FORMAT_ATTRIBUTES = ("position", "colour", "normal", "texcoord 0", "fog coordinate", "texcoord 1..")
 _NO_FORMAT = (4,) * len(FORMAT_ATTRIBUTES)   # while a display list is compiled: nothing to track
+_LIST_PRIMITIVE = (4, 0, 4, 4, 4, 4)            # ... but whether a primitive in it sets its colour
 
 
 class Immediate:
@@ -148,7 +149,7 @@ def glBegin(mode):
     ctx.begin_mode = mode
     ctx.begin_start = len(batch.data)
     im.ext = batch.data.extend
-    im.fmt = _NO_FORMAT if ctx.compiling else batch.fmt
+    im.fmt = _LIST_PRIMITIVE if ctx.compiling else batch.fmt
 
 
 def glEnd():
@@ -199,7 +200,8 @@ def _grow(im, attr, size):
     if im is _NONE:
         raise NoContext(_context.no_context_message())
     ctx = im.ctx
-    if ctx.compiling:
+    if ctx.compiling:   # Mesa's list keeps a colour set outside glBegin/glEnd as a current value
+        ctx.compiling.colour_per_vertex |= ctx.in_begin and attr == 1
         im.fmt = _NO_FORMAT
         return
     batch = ctx.renderer.batch
