@@ -1,7 +1,10 @@
 """Classic PyOpenGL + GLUT programs, unchanged, frame by frame: ``python -m glcompat run`` against the
 same program on the real PyOpenGL + freeglut + Mesa's GLX in an Xvfb display (freeglut_reference.py).
 Frame i is the image at the i-th glutSwapBuffers (the end of the i-th display callback for a
-GLUT_SINGLE window) on both sides, so an animated program must be at the same step in every frame."""
+GLUT_SINGLE window) on both sides, so an animated program must be at the same step in every frame.
+A program's timer should wait 100 ms or more: freeglut runs a timer that is due before the window's
+first display, so a shorter one can win that race on a loaded machine and put the reference a step
+ahead (glut_textured_quads keeps 16 ms: test_glut_demos steps it at 60 frames a second)."""
 import os
 import subprocess
 import sys
@@ -11,6 +14,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
+import glut_stub
 from conftest import BAR
 from oracle import agreement
 from xvfb import start as start_xvfb, stop as stop_xvfb
@@ -18,6 +22,15 @@ from xvfb import start as start_xvfb, stop as stop_xvfb
 TESTS = Path(__file__).parent
 PROGRAMS = sorted((TESTS / "programs").glob("glut_*.py"))
 FRAMES = 3
+# Programs whose frames are known to differ from freeglut's, with the measured agreement and the cause
+# (test_a_divergent_program_matches_mesa_in_a_framebuffer_object checks that cause).
+DIVERGENT = {
+    "glut_redbook_texture_env": "0.9825, 0.9861, 0.9861 of pixels within 1/255 in frames 0-2: freeglut's window "
+                                "is a window-system framebuffer, which Mesa rasterizes upside down (its FlipY), "
+                                "glcompat draws into a framebuffer object; nearest-filtered texel edges that fall "
+                                "on pixel centres (s, t = 0.25, 0.75 across a 70 x 50 pixel quad) round to the "
+                                "other texel",
+}
 
 
 @pytest.fixture(scope="module")
@@ -51,7 +64,12 @@ def glcompat_frames(program, frames, out):
     return _frames(out)
 
 
-@pytest.mark.parametrize("program", PROGRAMS, ids=[p.stem for p in PROGRAMS])
+def _case(program):
+    reason = DIVERGENT.get(program.stem)
+    return pytest.param(program, id=program.stem, marks=[pytest.mark.xfail(strict=True, reason=reason)] if reason else [])
+
+
+@pytest.mark.parametrize("program", [_case(p) for p in PROGRAMS])
 def test_frames_match_freeglut(display, program, tmp_path):
     expected = reference_frames(program, FRAMES, tmp_path / "freeglut", display)
     got = glcompat_frames(program, FRAMES, tmp_path / "glcompat")
@@ -61,6 +79,17 @@ def test_frames_match_freeglut(display, program, tmp_path):
         share, worst = agreement(got[name], expected[name])
         print(f"{program.stem} {name}: {share:.5f} of pixels within 1/255, max diff {worst}")
         assert share >= BAR, (name, share, worst)
+
+
+@pytest.mark.parametrize("name", sorted(DIVERGENT))
+def test_a_divergent_program_matches_mesa_in_a_framebuffer_object(mesa, name, tmp_path):
+    """What DIVERGENT says of the window: the first frame of each program listed there is Mesa's own,
+    pixel for pixel, where Mesa draws it into a framebuffer object as glcompat does (through the
+    GLUT of glut_stub)."""
+    program = TESTS / "programs" / f"{name}.py"
+    got = glcompat_frames(program, 1, tmp_path)["frame_0000.png"]
+    expected = glut_stub.render_on(mesa, program, 1, got.shape[1::-1])[..., :3]
+    assert agreement(got, expected) == (1.0, 0)
 
 
 def test_an_animated_program_differs_from_frame_to_frame(display, tmp_path):

@@ -29,6 +29,7 @@ class DisplayList:
     def __init__(self):
         self.ops = []
         self.batch = Batch()
+        self.colour_per_vertex = False   # a primitive of the pending batch set its colour
 
     # compiling
     def begin_batch(self, units):
@@ -43,16 +44,32 @@ class DisplayList:
         b = self.batch
         try:
             if b.ranges:
-                self.add_geometry(as_vertices(b.data, vertex.BASE_FLOATS + 4 * b.units), [list(r) for r in b.ranges])
+                self.add_geometry(as_vertices(b.data, vertex.BASE_FLOATS + 4 * b.units), [list(r) for r in b.ranges],
+                                  not self.colour_per_vertex)
         finally:
             b.clear()
+            self.colour_per_vertex = False
 
-    def add_geometry(self, vertices, ranges):
-        self.ops.append(("geometry", ListGeometry(vertices, ranges)))
+    def add_geometry(self, vertices, ranges, constant_color):
+        self.ops.append(("geometry", ListGeometry(vertices, ranges, constant_color)))
 
     def record(self, fn, args):
         self.close_batch()
         self.ops.append(("call", fn, args))
+
+    def record_current(self):
+        """Keep the current values the list has set so far: the next op must see them."""
+        current = vertex.save_current()
+        if any(not _unset(v) for v in current):
+            self.ops.append(("current", current))
+
+    def call_nested(self, name):
+        """A glCallList inside the list: it sees the current values set before it, and what it
+        leaves current is known only at the call, so later primitives inherit it there."""
+        self.close_batch()
+        self.record_current()
+        self.ops.append(("list", name))
+        vertex.restore_current(_MARKERS)
 
     def release(self, renderer):
         for op in self.ops:
@@ -62,11 +79,14 @@ class DisplayList:
 
 
 class ListGeometry:
-    """A display list's vertices, with the columns it leaves to the current values at the call."""
+    """A display list's vertices, with the columns it leaves to the current values at the call.
+    ``constant_color``: no vertex has a colour of its own (Mesa's list keeps the colours set outside
+    glBegin/glEnd, and a colour array left disabled, as current values), so each primitive has one."""
 
-    def __init__(self, vertices, ranges):
+    def __init__(self, vertices, ranges, constant_color):
         self.vertices = vertices
         self.ranges = ranges
+        self.constant_color = constant_color
         nan = np.isnan(vertices)
         # column blocks: colour 4:8, normal 8:11, fog 11, then 4 per texture unit
         blocks = [(4, 8), (8, 11), (11, 12)] + [(12 + 4 * i, 16 + 4 * i) for i in range((vertices.shape[1] - 12) // 4)]
@@ -78,7 +98,7 @@ class ListGeometry:
         units = renderer.texture_units()
         width = vertex.BASE_FLOATS + 4 * units
         if not self.inherited and self.vertices.shape[1] >= width:
-            return renderer.draw(self.vertices, self.ranges, self.geometry)
+            return renderer.draw(self.vertices, self.ranges, self.geometry, self.constant_color)
         color, normal, tex0, fog, others = vertex.save_current()
         current = np.array(tuple(color) + tuple(normal) + (fog,) + tuple(tex0)
                            + tuple(x for t in others for x in t), dtype=np.float32)[: max(width, self.vertices.shape[1]) - 4]
@@ -97,7 +117,7 @@ class ListGeometry:
                 self._last[1].release(renderer)
             self._last = (key, Geometry(v, self.ranges))
         geometry = self._last[1]
-        renderer.draw(geometry.vertices, self.ranges, geometry)
+        renderer.draw(geometry.vertices, self.ranges, geometry, self.constant_color)
 
     def release(self, renderer):
         self.geometry.release(renderer)
@@ -144,9 +164,7 @@ def glEndList():
     try:   # a bad vertex raises here; the list is ended and defined all the same
         dl.close_batch()
     finally:
-        final = vertex.save_current()
-        if any(not _unset(v) for v in final):
-            dl.ops.append(("current", final))
+        dl.record_current()
         _define(ctx, dl)
     if ctx.compile_mode == c.GL_COMPILE_AND_EXECUTE:
         _execute(ctx, dl)
@@ -200,11 +218,8 @@ def call_list(ctx, name):
 def glCallList(list):
     ctx = _context.current()
     if ctx.compiling is not None:
-        ctx.compiling.close_batch()
-        ctx.compiling.ops.append(("list", int(list)))
-        if ctx.compile_mode == c.GL_COMPILE:
-            return
-    if ctx.in_begin and ctx.compiling is None:
+        return ctx.compiling.call_nested(int(list))   # GL_COMPILE_AND_EXECUTE runs it at glEndList
+    if ctx.in_begin:
         return record(ctx, c.GL_INVALID_OPERATION, "glCallList", "glCallList between glBegin and glEnd")
     call_list(ctx, list)
 
