@@ -11,7 +11,8 @@ or, with GLU_TESS_BOUNDARY_ONLY, the loops as GL_LINE_LOOPs.
 
 libGLU's sweep produces other triangles (fans and strips, other diagonals): the region drawn is the
 same, so filled polygons of one colour come out pixel for pixel as libGLU's; where vertex colours
-differ, the shading inside follows the diagonals chosen.
+differ, the shading inside follows the diagonals chosen.  The algorithm is quadratic in the vertices
+(cubic at worst in the ear clipping), in Python: a few hundred vertices take a fraction of a second.
 """
 import math
 
@@ -20,6 +21,7 @@ import numpy as np
 from . import constants as c
 from . import glu_constants as g
 
+MAX_COORD = 1e150   # libGLU's GLU_TESS_MAX_COORD
 RULES = {g.GLU_TESS_WINDING_ODD: lambda w: w % 2 == 1, g.GLU_TESS_WINDING_NONZERO: lambda w: w != 0,
          g.GLU_TESS_WINDING_POSITIVE: lambda w: w > 0, g.GLU_TESS_WINDING_NEGATIVE: lambda w: w < 0,
          g.GLU_TESS_WINDING_ABS_GEQ_TWO: lambda w: abs(w) >= 2}
@@ -116,8 +118,11 @@ def gluTessVertex(tess, location, data=None):
     if tess.contour is None:
         return tess.error(g.GLU_TESS_MISSING_BEGIN_CONTOUR)
     coords = np.asarray(location, np.float64).ravel()[:3]
-    if coords.size < 3 or not np.isfinite(coords).all() or np.abs(coords).max() > 1e150:
-        return tess.error(g.GLU_TESS_COORD_TOO_LARGE)
+    if coords.size < 3 or np.isnan(coords).any():
+        raise ValueError(f"gluTessVertex: the location must be 3 numbers, got {location!r}")
+    if np.abs(coords).max() > MAX_COORD:      # libGLU clamps it, says so, and goes on
+        tess.error(g.GLU_TESS_COORD_TOO_LARGE)
+        coords = np.clip(coords, -MAX_COORD, MAX_COORD)
     tess.contour.append((coords.copy(), location if data is None else data))
 
 
@@ -161,13 +166,14 @@ def gluEndPolygon(tess):
 def _frame(tess, points):
     """A right-handed (s, t) basis of the contours' plane about the normal (given, or Newell's)."""
     n = np.array(tess.normal, np.float64)
+    scale = max(float(np.abs(points).max(initial=0.0)), 1e-300)   # Newell's sums of squares overflow at 1e154
     if not n.any():
         n = np.zeros(3)
         for contour in tess.contours:
-            p = np.array([c for c, _ in contour])
+            p = np.array([c for c, _ in contour]) / scale
             n += np.cross(p, np.roll(p, -1, axis=0)).sum(axis=0)
-    if np.linalg.norm(n) <= 1e-12 * max(np.abs(points).max(initial=0.0), 1.0) ** 2:
-        n = _plane_normal(np.array([c for contour in tess.contours for c, _ in contour]))
+    if np.linalg.norm(n) <= 1e-12:
+        n = _plane_normal(np.array([c for contour in tess.contours for c, _ in contour]) / scale)
     length = np.linalg.norm(n)
     if length == 0:
         return None
@@ -349,14 +355,48 @@ def _segments_cross(p, q, r, s):
 
 
 def _bridge(outer, hole, uv, blockers):
-    """The outer loop with the hole spliced in through a bridge that crosses no edge."""
-    for m in sorted(hole, key=lambda i: -uv[i][0]):
-        for p in sorted(outer, key=lambda i: float(np.sum((uv[i] - uv[m]) ** 2))):
-            if not any(_segments_cross(uv[m], uv[p], uv[a], uv[b]) for loop in blockers
-                       for a, b in zip(loop, loop[1:] + loop[:1]) if m not in (a, b) and p not in (a, b)):
-                i, j = outer.index(p), hole.index(m)
+    """The outer loop (holes already bridged in, so vertices can repeat) with the hole spliced in
+    through a bridge from one of the hole's vertices to a position of the loop that crosses no edge."""
+    edges = [(a, b) for loop in blockers for a, b in zip(loop, loop[1:] + loop[:1])]
+    vertices = {v for loop in blockers for v in loop}
+    for j in sorted(range(len(hole)), key=lambda j: -uv[hole[j]][0]):
+        m = hole[j]
+        for i in sorted(range(len(outer)), key=lambda i: float(np.sum((uv[outer[i]] - uv[m]) ** 2))):
+            p = outer[i]
+            if _in_wedge(uv, outer, i, m) and _clear(uv, m, p, edges, vertices, outer, blockers[1:]):
                 return outer[:i + 1] + hole[j:] + hole[:j + 1] + outer[i:]
     return outer
+
+
+def _in_wedge(uv, loop, i, m):
+    """Whether the direction from loop[i] to m lies inside the loop's interior angle at position i
+    (a vertex a bridge already touches appears several times, with one wedge each)."""
+    p = uv[loop[i]]
+
+    def angle(q):
+        return math.atan2(q[1] - p[1], q[0] - p[0])
+    out, back = angle(uv[loop[(i + 1) % len(loop)]]), angle(uv[loop[i - 1]])
+    turn = (back - out) % (2 * math.pi) or 2 * math.pi
+    return 0 < (angle(uv[m]) - out) % (2 * math.pi) < turn
+
+
+def _clear(uv, m, p, edges, vertices, outer, holes):
+    """Whether the bridge m-p runs inside the region: it crosses no edge, passes through no other
+    vertex (a bridge along an edge is no bridge), and its middle is inside the loop and no hole."""
+    a, b = uv[m], uv[p]
+    d = b - a
+    length2 = float(d @ d)
+    if length2 == 0:
+        return False
+    if any(_segments_cross(a, b, uv[u], uv[v]) for u, v in edges if m not in (u, v) and p not in (u, v)):
+        return False
+    for v in vertices - {m, p}:
+        t = float((uv[v] - a) @ d) / length2
+        offset = uv[v] - a - t * d
+        if 0 < t < 1 and float(offset @ offset) <= 1e-18 * length2:
+            return False
+    mid = (a + b) / 2
+    return _inside_polygon(mid, outer, uv) and not any(_inside_polygon(mid, h, uv) for h in holes)
 
 
 def _ears(polygon, uv):
@@ -371,9 +411,13 @@ def _ears(polygon, uv):
             a, b, c = poly[k - 1], poly[k], poly[(k + 1) % n]
             pa, pb, pc = uv[a], uv[b], uv[c]
             cross = (pb[0] - pa[0]) * (pc[1] - pa[1]) - (pb[1] - pa[1]) * (pc[0] - pa[0])
+            if cross == 0 and (pb - pa) @ (pc - pb) <= 0:
+                del poly[k]      # a spike (a bridge's doubling back) or a repeated point: no area, no triangle
+                break
             if cross <= 0:
                 continue
-            if any(_in_triangle(uv[v], pa, pb, pc) for v in poly if v not in (a, b, c)):
+            if any(_in_triangle(uv[v], pa, pb, pc) for v in poly
+                   if v not in (a, b, c) and not any((uv[v] == q).all() for q in (pa, pb, pc))):
                 continue
             triangles.append((a, b, c))
             del poly[k]
@@ -387,9 +431,11 @@ def _ears(polygon, uv):
 
 
 def _in_triangle(p, a, b, c):
+    """Inside the triangle or on its boundary (a vertex on the diagonal a-c, where a bridge doubles
+    back, makes the ear no ear)."""
     def side(u, v, w):
         return (v[0] - u[0]) * (w[1] - u[1]) - (v[1] - u[1]) * (w[0] - u[0])
-    return side(a, b, p) > 0 and side(b, c, p) > 0 and side(c, a, p) > 0
+    return side(a, b, p) >= 0 and side(b, c, p) >= 0 and side(c, a, p) >= 0
 
 
 def _tessellate(tess):
@@ -415,8 +461,8 @@ def _tessellate(tess):
         mine = [h for h in holes if _inside_polygon(uv[h[0]] * (1 - 1e-9) + uv[h[1]] * 1e-9, outer, uv)]
         holes = [h for h in holes if h not in mine]
         polygon = outer
-        for hole in mine:
-            polygon = _bridge(polygon, hole, uv, [outer] + mine)
+        for k, hole in enumerate(mine):   # a bridge crosses neither the holes nor the bridges made before it
+            polygon = _bridge(polygon, hole, uv, [polygon] + mine[k:])
         triangles += _ears(polygon, uv)
     boundary = {frozenset(e) for l in loops for e in zip(l, l[1:] + l[:1])}
     _emit_triangles(tess, triangles, verts, boundary)

@@ -99,6 +99,15 @@ class VBO:
     def __len__(self):
         return len(self.data)
 
+    def __int__(self):
+        """The buffer object's name (made on first use), as PyOpenGL's VBO gives it."""
+        return self.create_buffers()
+
+    def __setitem__(self, index, value):
+        """Change part of the data; the buffer takes it at the next bind()."""
+        self.data[index] = value
+        self.dirty = True
+
     def create_buffers(self):
         from . import gl
 

@@ -130,3 +130,62 @@ def test_errors_go_to_the_error_callback():
         glu.gluTessEndPolygon(tess)                               # the contour left open
     assert errors == [glu.GLU_TESS_MISSING_BEGIN_CONTOUR, glu.GLU_TESS_MISSING_BEGIN_POLYGON, glu.GLU_INVALID_VALUE,
                       glu.GLU_TESS_MISSING_END_CONTOUR, glu.GLU_TESS_NEED_COMBINE_CALLBACK]
+
+
+def test_several_holes_stay_empty(differential):
+    """Two and three holes in one region: each bridge to a hole must cross none made before it (a
+    finer image than above, so that a sliver of error shows)."""
+    contours = [[(20, 20), (460, 20), (460, 380), (20, 380)],
+                [(60, 60), (60, 160), (160, 160), (160, 60)], [(220, 60), (220, 160), (320, 160), (320, 60)],
+                [(140, 220), (140, 340), (380, 340), (380, 220)]]
+
+    def scene(g, u):
+        g.glEnable(g.GL_BLEND)
+        g.glBlendFunc(g.GL_ONE, g.GL_ONE)            # an area drawn twice shows brighter
+        _draw(g, u, contours)
+    got, *_ = differential(scene, 240, 200)
+    hole = got[200 - 1 - 110 // 2, 110 // 2, :3]     # the middle of the first hole, in a 240 x 200 image
+    assert not hole.any()
+
+
+def test_huge_coordinates_are_clamped_and_tessellated():
+    """libGLU clamps a coordinate beyond 1e150, reports GLU_TESS_COORD_TOO_LARGE and goes on; far
+    smaller ones (1e80) need no clamping, only a normal that does not overflow."""
+    for size, expected_errors in ((1e80, []), (1e200, [glu.GLU_TESS_COORD_TOO_LARGE] * 3)):
+        triangles, errors = [], []
+        with glcompat.create_context(8, 8):
+            tess = glu.gluNewTess()
+            glu.gluTessCallback(tess, glu.GLU_TESS_VERTEX, triangles.append)
+            glu.gluTessCallback(tess, glu.GLU_TESS_ERROR, errors.append)
+            glu.gluTessBeginPolygon(tess, None)
+            glu.gluTessBeginContour(tess)
+            for p in ((0, 0, 0), (size, 0, 0), (size, size, 0), (0, size, 0)):
+                glu.gluTessVertex(tess, p, p)
+            glu.gluTessEndContour(tess)
+            glu.gluTessEndPolygon(tess)
+        assert len(triangles) == 6 and errors == expected_errors, (size, errors)
+
+
+@pytest.mark.parametrize("nx,ny", [(1, 3), (3, 3), (6, 6)])
+def test_a_grid_of_holes_leaves_exactly_the_region(nx, ny):
+    """A (2nx+1) x (2ny+1) square with nx * ny unit holes: the triangles cover the region's area,
+    (2nx+1)(2ny+1) - nx ny, exactly once (every triangle counter-clockwise, none overlapping a hole)."""
+    w, h = 2 * nx + 1, 2 * ny + 1
+    contours = [[(0, 0), (w, 0), (w, h), (0, h)]] + [
+        [(1 + 2 * i, 1 + 2 * j), (1 + 2 * i, 2 + 2 * j), (2 + 2 * i, 2 + 2 * j), (2 + 2 * i, 1 + 2 * j)]
+        for i in range(nx) for j in range(ny)]
+    points = []
+    with glcompat.create_context(4, 4):
+        tess = glu.gluNewTess()
+        glu.gluTessCallback(tess, glu.GLU_TESS_VERTEX, points.append)
+        glu.gluTessBeginPolygon(tess, None)
+        for contour in contours:
+            glu.gluTessBeginContour(tess)
+            for x, y in contour:
+                glu.gluTessVertex(tess, (x, y, 0.0))
+            glu.gluTessEndContour(tess)
+        glu.gluTessEndPolygon(tess)
+    t = np.array(points, float).reshape(-1, 3, 3)[:, :, :2]
+    signed = 0.5 * ((t[:, 1, 0] - t[:, 0, 0]) * (t[:, 2, 1] - t[:, 0, 1]) - (t[:, 1, 1] - t[:, 0, 1]) * (t[:, 2, 0] - t[:, 0, 0]))
+    assert (signed >= 0).all()
+    assert signed.sum() == pytest.approx(w * h - nx * ny)

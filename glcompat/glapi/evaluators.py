@@ -81,7 +81,7 @@ def _define(name, target, domain, orders, strides, points):
             return record(ctx, c.GL_INVALID_VALUE, name, f"the domain's ends must differ, got {lo} and {hi}")
     if any(not 1 <= o <= MAX_EVAL_ORDER for o in orders):
         return record(ctx, c.GL_INVALID_VALUE, name, f"orders must be in 1..{MAX_EVAL_ORDER}, got {orders}")
-    if any(s < k for s in strides[-1:]) or any(s < 1 for s in strides):
+    if any(s < k for s in strides):
         return record(ctx, c.GL_INVALID_VALUE, name, f"strides {strides} are less than the {k} values of a point")
     _maps(ctx)[target] = EvalMap(tuple(int(o) for o in orders), tuple(float(np.float32(d)) for d in domain),
                                  _control_points(name, points, orders, strides, k))
@@ -229,6 +229,10 @@ def _emit(ctx, dims, u, v=None):
     """Emit the vertices at the parameters through the immediate-mode path; the current values are
     left as they were."""
     from glcompat import gl
+
+    if ctx.compiling is not None:
+        raise NotImplementedError("glEvalCoord and glEvalPoint in a display list are not emulated yet (GL evaluates "
+                                  "them when the list is called); glEvalMesh in a list is")
 
     found = _attributes(ctx, dims, u, v)
     if found is None:

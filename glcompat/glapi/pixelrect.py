@@ -1,7 +1,8 @@
 """Pixel rectangles (GL 2.1, 3.6 and 4.3.3): glDrawPixels and glCopyPixels of colour, and glPixelZoom.
 
 A pixel (i, j) of the rectangle covers the window region from (x_r + zoom_x i, y_r + zoom_y j) to
-(x_r + zoom_x (i + 1), y_r + zoom_y (j + 1)) about the raster position; each window pixel whose
+(x_r + zoom_x (i + 1), y_r + zoom_y (j + 1)) about the raster position (rounded to the nearest
+pixel corner first, as Mesa does); each window pixel whose
 centre lies in it gets a fragment of the pixel's colour at the raster depth, through the
 per-fragment operations (bitmap.window_fragments).  The client's pixels are unpacked as a texture
 image's are (every format and type of the texture path, glPixelStore's unpacking); colour index,
@@ -39,7 +40,8 @@ def _rgba(components, fmt, gl_type):
 def _zoomed(ctx, width, height):
     """(window xs, window ys, pixel columns, pixel rows) of the fragments of a width x height rectangle."""
     zx, zy = ctx.state.pixel_mode.zoom
-    x_r, y_r = ctx.state.current.raster_position[:2]
+    # Mesa rounds the raster position to the nearest pixel corner (halves up) before zooming
+    x_r, y_r = (float(np.floor(v + 0.5)) for v in ctx.state.current.raster_position[:2])
 
     def axis(origin, zoom, count, limit):
         ends = sorted((origin, origin + zoom * count))

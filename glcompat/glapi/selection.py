@@ -83,10 +83,16 @@ def _write(sel, value):
     sel.count += 1
 
 
+def _scaled(z):
+    """A depth as the hit record holds it: clamped to [0, 1] (a clipped vertex can come out a float32
+    step outside), times 2^32 - 1 in float32, as Mesa scales it -- and as Mesa's conversion to a
+    32-bit integer wraps it, a depth of exactly 1 (2^32 in float32) is 0."""
+    return int(np.float32(_DEPTH_SCALE * np.float32(min(max(z, 0.0), 1.0)))) % 2 ** 32
+
+
 def _write_hit(sel):
     """The pending hit's record, as Mesa writes it; the hit flag and depths reset."""
-    zmin = int(np.float32(_DEPTH_SCALE * np.float32(sel.zmin))) & 0xFFFFFFFF
-    zmax = int(np.float32(_DEPTH_SCALE * np.float32(sel.zmax))) & 0xFFFFFFFF
+    zmin, zmax = _scaled(sel.zmin), _scaled(sel.zmax)
     for value in (len(sel.names), zmin, zmax, *sel.names):
         _write(sel, value)
     if sel.count <= len(sel.buffer):
@@ -260,7 +266,15 @@ def select_primitives(ctx, vertices, groups):
                 _primitive(ctx, prim, clip, dist, z)
 
 
+def raster_hit(ctx, z):
+    """A valid raster position in GL_SELECT mode is a hit at its depth (GL 1.5, 5.2)."""
+    if ctx.render_mode == c.GL_SELECT:
+        _hit(ctx, np.array([z]))
+
+
 def _primitive(ctx, prim, clip, dist, z):
+    if not np.isfinite(clip[prim]).all():
+        return                                  # a non-finite vertex: Mesa draws nothing of it
     d = dist[prim]
     if (d < 0).all(axis=0).any():
         return                                  # outside one plane: nothing of it is left
