@@ -203,3 +203,32 @@ def test_the_c_forms_define_the_same_maps():
         assert gl.glGetMapfv(gl.GL_MAP1_NORMAL, gl.GL_COEFF).tolist() == [0, 1, 2, 4, 5, 6, 8, 9, 10]
         with pytest.raises(ValueError, match="need 11 values, got 10"):
             gl.glMap1f(gl.GL_MAP1_NORMAL, 0, 1, 4, 3, np.arange(10.0))
+
+
+def test_evalmesh_in_a_display_list_evaluates_when_the_list_is_called(differential):
+    """GL evaluates a list's glEvalMesh at glCallList, with the maps and grid of then."""
+    def scene(g, u):
+        _curve_view(g)
+        g.glMap1f(g.GL_MAP1_VERTEX_3, 0.0, 1.0, CURVE)
+        g.glEnable(g.GL_MAP1_VERTEX_3)
+        g.glMapGrid1f(10, 0.0, 1.0)
+        lst = g.glGenLists(1)
+        g.glNewList(lst, g.GL_COMPILE)
+        g.glEvalMesh1(g.GL_LINE, 0, 10)
+        g.glEndList()
+        g.glMap1f(g.GL_MAP1_VERTEX_3, 0.0, 1.0, [[x, -y, z] for x, y, z in CURVE])
+        g.glMapGrid1f(20, 0.0, 1.0)
+        g.glCallList(lst)
+    differential(scene)
+
+
+def test_evalcoord_in_a_display_list_says_it_is_not_emulated():
+    with glcompat.create_context(8, 8):
+        gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0.0, 1.0, CURVE)
+        gl.glEnable(gl.GL_MAP1_VERTEX_3)
+        gl.glNewList(1, gl.GL_COMPILE)
+        gl.glBegin(gl.GL_POINTS)
+        with pytest.raises(NotImplementedError, match="glEvalCoord and glEvalPoint in a display list"):
+            gl.glEvalCoord1f(0.5)
+        gl.glEnd()
+        gl.glEndList()

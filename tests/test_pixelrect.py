@@ -100,3 +100,18 @@ def test_zoom_state_and_errors(mesa):
         assert scene(gl, glcompat.glu) == theirs
     with glcompat.create_context(8, 8), pytest.raises(NotImplementedError, match="depth rectangles"):
         gl.glDrawPixels(1, 1, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT, np.zeros(1, np.float32))
+
+
+@pytest.mark.parametrize("position,zoom", [((2.5, 3.7), (2.0, -3.0)), ((10.3, 20.5), (0.3, 0.2)),
+                                           ((7.5, 8.5), (1.0, 1.0))])
+def test_a_fractional_raster_position_is_rounded_first(differential, position, zoom):
+    """Mesa rounds the raster position to the nearest pixel corner (halves up), then zooms.  (Where
+    a zoomed pixel's edge falls exactly on a pixel centre, as with a zoom of 1.5, Mesa's texture
+    coordinate there decides, and about 1% of such pixels go the other way: not compared.)"""
+    def scene(g, u):
+        _ortho(g)
+        g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 1)
+        g.glPixelZoom(*zoom)
+        g.glRasterPos2f(*position)
+        g.glDrawPixels(9, 7, g.GL_RGBA, g.GL_UNSIGNED_BYTE, IMAGE)
+    differential(scene)

@@ -159,3 +159,42 @@ def test_a_buffer_too_small_reports_the_overflow_as_pyopengl_does(mesa):
     with glcompat.create_context(8, 8), pytest.raises(glcompat.GLError, match="too small") as info:
         scene(gl, glu)
     assert info.value.err == theirs
+
+
+def test_raster_positions_and_non_finite_vertices_as_mesa(mesa):
+    """A valid raster position is a hit at its depth; a triangle with a NaN vertex is none."""
+    def scene(g, u):
+        g.glSelectBuffer(32)
+        g.glRenderMode(g.GL_SELECT)
+        g.glInitNames()
+        g.glPushName(5)
+        g.glRasterPos3f(0.2, 0.1, -0.3)
+        g.glLoadName(6)
+        g.glBegin(g.GL_TRIANGLES)
+        g.glVertex3f(0.0, 0.0, 0.0)
+        g.glVertex3f(float("nan"), 0.5, 0.0)
+        g.glVertex3f(0.5, 0.5, 0.0)
+        g.glEnd()
+        return _records(g.glRenderMode(g.GL_RENDER))
+    _, theirs = mesa.render(scene, 8, 8)
+    with glcompat.create_context(8, 8):
+        assert scene(gl, glu) == theirs
+    assert [r[3] for r in theirs] == [[5]]
+
+
+def test_depths_of_a_polygon_crossing_the_near_plane_stay_in_range():
+    """Clipped at the near plane, a vertex's depth can come out a float32 step below 0: the record
+    holds 0, never a value wrapped to 2^32 (zmin <= zmax)."""
+    with glcompat.create_context(8, 8):
+        gl.glSelectBuffer(32)
+        gl.glRenderMode(gl.GL_SELECT)
+        gl.glInitNames()
+        gl.glPushName(1)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glFrustum(-1, 1, -1, 1, 1, 10)
+        gl.glBegin(gl.GL_POLYGON)
+        for a in np.linspace(0, 2 * np.pi, 7)[:-1]:
+            gl.glVertex3f(np.cos(a), np.sin(a), -2.0 - 3.0 * np.cos(a))
+        gl.glEnd()
+        (hit,) = gl.glRenderMode(gl.GL_RENDER)
+    assert 0.0 <= hit.near <= hit.far <= 1.0 and hit.near == 0.0

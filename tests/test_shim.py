@@ -47,9 +47,11 @@ IMPORTS = ["OpenGL.GL", "OpenGL.GLU", "OpenGL.GLUT", "OpenGL.GLUT.freeglut", "Op
 
 @pytest.mark.parametrize("name", IMPORTS)
 def test_every_import_that_works_with_pyopengl_works(shim, name):
+    """Each import gives the shim's module (glcompat's own, or one the shim made: never a PyOpenGL file)."""
     module = importlib.import_module(name)
-    assert module is sys.modules[name]
-    assert not getattr(module, "__file__", "").startswith(str(sys.prefix)) or "glcompat" in module.__file__
+    origin = getattr(module, "__file__", None) or ""
+    assert origin == "" or "glcompat" in origin, origin
+    assert "site-packages/OpenGL" not in origin
 
 
 @pytest.mark.parametrize("name", ["OpenGL.GL.ARB.multitexture", "OpenGL.GL.ARB.vertex_buffer_object",
