@@ -8,11 +8,14 @@ from . import glu_mipmap as mip
 from . import glu_quadrics as quad
 from . import matrix as m
 from . import pixels as px
-from .errors import DESCRIPTIONS, unsupported
+from .errors import DESCRIPTIONS
 from .glapi import transform as _t
 from .glapi.common import changing, finite_numbers
 from .glapi.query import glGetDoublev, glGetIntegerv
 from .glu_constants import *  # noqa: F401,F403
+from .glu_nurbs import (gluBeginCurve, gluBeginSurface, gluBeginTrim, gluDeleteNurbsRenderer,  # noqa: F401
+                        gluEndCurve, gluEndSurface, gluEndTrim, gluGetNurbsProperty, gluNewNurbsRenderer,
+                        gluNurbsCallback, gluNurbsCurve, gluNurbsProperty, gluNurbsSurface, gluPwlCurve)
 from .glu_tess import (gluBeginPolygon, gluDeleteTess, gluEndPolygon, gluGetTessProperty,  # noqa: F401
                        gluNewTess, gluNextContour, gluTessBeginContour, gluTessBeginPolygon, gluTessCallback,
                        gluTessEndContour, gluTessEndPolygon, gluTessNormal, gluTessProperty, gluTessVertex)
@@ -93,13 +96,6 @@ def gluGetString(name):
     return {100800: b"1.3", 100801: b"GLU_EXT_nurbs_tessellator GLU_EXT_object_space_tess"}.get(name)
 
 
-NOT_EMULATED = """
-gluNewNurbsRenderer gluDeleteNurbsRenderer gluBeginSurface gluEndSurface gluNurbsSurface gluBeginCurve
-gluEndCurve gluNurbsCurve gluNurbsProperty
-""".split()
-for _name in NOT_EMULATED:
-    globals()[_name] = unsupported(_name)
-del _name
 
 
 # --- mipmaps and scaling (SGI's algorithms, see glu_mipmap) ------------------------------------------------

@@ -153,8 +153,8 @@ def test_not_emulated_raise_not_implemented(ctx, name):
 def test_not_emulated_caps_and_buffers(ctx):
     with pytest.raises(NotImplementedError, match="GL_POLYGON_STIPPLE"):
         gl.glEnable(c.GL_POLYGON_STIPPLE)
-    with pytest.raises(NotImplementedError, match="gluNurbsCurve"):
-        glu.gluNurbsCurve()
+    with pytest.raises(NotImplementedError, match="gluPwlCurve: trimming"):
+        glu.gluPwlCurve()
     gl.glDisable(c.GL_POLYGON_STIPPLE)  # disabling what is not emulated is harmless
 
 
