@@ -119,7 +119,7 @@ class MesaPasses:
         """Does Mesa split the quads of a GL_QUADS or GL_QUAD_STRIP range as its clipping pipeline
         does?  Always for GL_QUADS compiled into a display list (``in_list``): Mesa's lists store
         quads as the triangles (0,1,3)(1,2,3), which keep the last vertex provoking (measured against
-        Mesa with non-planar smooth-shaded quads).  Otherwise it does for a whole draw  It does for a whole draw -- one glBegin/glEnd, or consecutive ones of GL_QUADS,
+        Mesa with non-planar smooth-shaded quads).  Otherwise it does for a whole draw -- one glBegin/glEnd, or consecutive ones of GL_QUADS,
         which it merges as glcompat does, cut where its vertex format grows (glapi.vertex._grow
         ends glcompat's ranges there too) -- when one of its vertices lies outside the view volume or
         outside an enabled user clip plane.  It then splits quads (0,1,3)(1,2,3), otherwise
@@ -132,9 +132,19 @@ class MesaPasses:
         if in_list and mode == c.GL_QUADS:
             return np.ones(quads, bool)
         used = quads * 4 if mode == c.GL_QUADS else quads * 2 + 2
-        rows = (np.arange(first, first + count) if len(rng) < 4 else rng[3])[:used]
+        if len(rng) < 4:          # consecutive vertices: a slice, no gather
+            outside = self._outside(vertices[first:first + used, :4])
+        elif used >= len(vertices) // 2:   # most of the array: test every vertex once, then pick
+            outside = self._outside(vertices[:, :4])[np.asarray(rng[3])[:used]]
+        else:
+            outside = self._outside(vertices[np.asarray(rng[3])[:used], :4])
+        return np.full(quads, bool(outside.any()))
+
+    def _outside(self, position):
+        """Per vertex: outside the view volume or an enabled user clip plane (float64; the caller
+        silences non-finite warnings)."""
         stacks = self.ctx.stacks
-        position = vertices[rows, :4].astype(np.float64)   # the caller silences non-finite warnings
+        position = position.astype(np.float64)
         clip = position @ (stacks[c.GL_PROJECTION].top @ stacks[c.GL_MODELVIEW].top).T
         outside = (np.abs(clip[:, :3]) > clip[:, 3:4]).any(axis=1)
         planes = [self.ctx.state.transform.clip_planes[i] for i, cap in enumerate(CLIP_CAPS)
@@ -142,7 +152,7 @@ class MesaPasses:
         if planes:   # eye-space planes: a vertex with a negative distance is outside
             eye = position @ stacks[c.GL_MODELVIEW].top.T
             outside |= (eye @ np.array(planes, np.float64).T < 0.0).any(axis=1)
-        return np.full(quads, bool(outside.any()))
+        return outside
 
     def stipple_counters(self, vertices, segments, restart):
         """Stippled lines as independent segments, each with its own two vertices carrying the
