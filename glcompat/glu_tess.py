@@ -289,8 +289,8 @@ def _combine(tess, contours, verts, edge_a, edge_b, hit):
 def _winding(point, contours):
     """The winding number of the contours about a 2-D point."""
     w = 0
-    for c in contours:
-        pts = [v[0] for v in c]
+    for contour in contours:
+        pts = [v[0] for v in contour]
         for p, q in zip(pts, pts[1:] + pts[:1]):
             if p[1] <= point[1] < q[1] or q[1] <= point[1] < p[1]:
                 x = p[0] + (point[1] - p[1]) * (q[0] - p[0]) / (q[1] - p[1])
