@@ -95,3 +95,21 @@ def test_feedback_with_lighting_says_it_is_not_emulated():
         with pytest.raises(NotImplementedError, match="GL_LIGHTING"):
             gl.glRectf(0, 0, 1, 1)
             gl.glFlush()
+
+
+def test_stippled_lines_get_line_tokens_as_on_mesa(mesa):
+    """Mesa's feedback stage writes GL_LINE_TOKEN for every segment, stipple on or off."""
+    def scene(g, u):
+        g.glFeedbackBuffer(256, g.GL_2D)
+        g.glRenderMode(g.GL_FEEDBACK)
+        g.glEnable(g.GL_LINE_STIPPLE)
+        g.glLineStipple(1, 0xF0F0)
+        for mode, points in ((g.GL_LINE_STRIP, 3), (g.GL_LINES, 4), (g.GL_LINE_LOOP, 3)):
+            g.glBegin(mode)
+            for k in range(points):
+                g.glVertex2f(0.1 * k, 0.2 * (k % 2))
+            g.glEnd()
+        return [int(r[0]) for r in g.glRenderMode(g.GL_RENDER)]
+    _, theirs = mesa.render(scene, 8, 8)
+    with glcompat.create_context(8, 8):
+        assert scene(gl, glu) == theirs == [gl.GL_LINE_TOKEN] * 7

@@ -2,8 +2,8 @@
 
 In GL_FEEDBACK mode nothing is drawn: each primitive is transformed, clipped and culled as for
 selection (selection.py: Mesa's draw module's order, float32), and written as Mesa's feedback stage
-writes it -- a GL_POINT_TOKEN and one vertex, a GL_LINE_TOKEN (with line stipple on,
-GL_LINE_RESET_TOKEN where the stipple restarts) and two, a GL_POLYGON_TOKEN, 3 and three for each
+writes it -- a GL_POINT_TOKEN and one vertex, a GL_LINE_TOKEN and two (Mesa writes no
+GL_LINE_RESET_TOKEN, even for stippled lines), a GL_POLYGON_TOKEN, 3 and three for each
 triangle (of a clipped polygon: a fan with its first vertex last) -- each vertex its
 window x, y, z (and w for GL_4D_COLOR_TEXTURE), its colour and its texture coordinate as the buffer
 type asks (times the texture matrix where unit 0 samples a texture, as Mesa's vertex program has it),
@@ -147,8 +147,6 @@ def feedback_primitives(ctx, vertices, groups):
     for _, ranges in groups:
         for rng in ranges:
             size = {TRIANGLE_CLASS: 3, LINE_CLASS: 2}.get(PRIMITIVE_CLASS[rng[0]], 1)
-            # Mesa's feedback stage says GL_LINE_RESET_TOKEN only where the stipple counter restarts
-            reset = ctx.state.enable.caps[c.GL_LINE_STIPPLE]
             for prim in range_indices(rng, flat=True, clipped=True).reshape(-1, size):
                 d = dist[prim]
                 if (d < 0).all(axis=0).any():
@@ -165,8 +163,7 @@ def feedback_primitives(ctx, vertices, groups):
                     for k in range(1, len(points) - 1):
                         _write(ctx, [float(c.GL_POLYGON_TOKEN), 3.0], points[[k, k + 1, 0]])
                 elif size == 2:
-                    _write(ctx, [float(c.GL_LINE_RESET_TOKEN if reset else c.GL_LINE_TOKEN)], points[:2])
-                    reset = reset and rng[0] == c.GL_LINES
+                    _write(ctx, [float(c.GL_LINE_TOKEN)], points[:2])   # Mesa writes no GL_LINE_RESET_TOKEN
                 else:
                     _write(ctx, [float(c.GL_POINT_TOKEN)], points[:1])
 
