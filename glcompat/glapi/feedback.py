@@ -17,10 +17,9 @@ import numpy as np
 
 from .. import constants as c
 from .. import state as st
-from ..assembly import LINE_CLASS, PRIMITIVE_CLASS, TRIANGLE_CLASS, range_indices
 from ..errors import record
 from .common import checked, enum_name
-from .selection import _clip_polygon, _clip_space, _culled, _planes, _window_z
+from .selection import _window_z, surviving_primitives
 from .vertex import BASE_FLOATS
 
 # buffer type -> (position values, colour, texture coordinate)
@@ -140,32 +139,17 @@ def _attributes(ctx, vertices):
 
 def feedback_primitives(ctx, vertices, groups):
     """The renderer's draw in GL_FEEDBACK mode: records instead of pixels."""
-    vertices = np.asarray(vertices)
-    clip, eye = _clip_space(ctx, vertices[:, :4])
-    dist = _planes(ctx, clip, eye)
-    attrs = _attributes(ctx, vertices)
-    for _, ranges in groups:
-        for rng in ranges:
-            size = {TRIANGLE_CLASS: 3, LINE_CLASS: 2}.get(PRIMITIVE_CLASS[rng[0]], 1)
-            for prim in range_indices(rng, flat=True, clipped=True).reshape(-1, size):
-                d = dist[prim]
-                if (d < 0).all(axis=0).any():
-                    continue
-                points = np.concatenate([clip[prim].astype(np.float64), attrs[prim]], axis=1)
-                clipped = not (d >= 0).all()
-                if clipped:
-                    points = _clip_polygon(points, d)
-                if len(points) < size or (size == 3 and _culled(ctx, points[:3, :4])):
-                    continue
-                if size == 3 and not clipped:
-                    _write(ctx, [float(c.GL_POLYGON_TOKEN), 3.0], points)
-                elif size == 3:     # Mesa's clipper: a fan about the first vertex, put last (the provoking one)
-                    for k in range(1, len(points) - 1):
-                        _write(ctx, [float(c.GL_POLYGON_TOKEN), 3.0], points[[k, k + 1, 0]])
-                elif size == 2:
-                    _write(ctx, [float(c.GL_LINE_TOKEN)], points[:2])   # Mesa writes no GL_LINE_RESET_TOKEN
-                else:
-                    _write(ctx, [float(c.GL_POINT_TOKEN)], points[:1])
+    attributes = _attributes(ctx, np.asarray(vertices))
+    for size, points, clipped in surviving_primitives(ctx, vertices, groups, attributes):
+        if size == 3 and not clipped:
+            _write(ctx, [float(c.GL_POLYGON_TOKEN), 3.0], points)
+        elif size == 3:     # Mesa's clipper: a fan about the first vertex, put last (the provoking one)
+            for k in range(1, len(points) - 1):
+                _write(ctx, [float(c.GL_POLYGON_TOKEN), 3.0], points[[k, k + 1, 0]])
+        elif size == 2:
+            _write(ctx, [float(c.GL_LINE_TOKEN)], points[:2])   # Mesa writes no GL_LINE_RESET_TOKEN
+        else:
+            _write(ctx, [float(c.GL_POINT_TOKEN)], points[:1])
 
 
 def _write(ctx, head, points):

@@ -255,15 +255,8 @@ def select_primitives(ctx, vertices, groups):
         from .feedback import feedback_primitives
 
         return feedback_primitives(ctx, vertices, groups)
-    clip, eye = _clip_space(ctx, np.asarray(vertices)[:, :4])
-    dist = _planes(ctx, clip, eye)
-    z = _window_z(ctx, clip)
-    for _, ranges in groups:
-        for rng in ranges:
-            size = {TRIANGLE_CLASS: 3, LINE_CLASS: 2}.get(PRIMITIVE_CLASS[rng[0]], 1)
-            prims = range_indices(rng, flat=True, clipped=True).reshape(-1, size)
-            for prim in prims:
-                _primitive(ctx, prim, clip, dist, z)
+    for _, points, _ in surviving_primitives(ctx, vertices, groups):
+        _hit(ctx, _window_z(ctx, points[:, :4].astype(np.float32)))
 
 
 def raster_hit(ctx, z):
@@ -272,22 +265,28 @@ def raster_hit(ctx, z):
         _hit(ctx, np.array([z]))
 
 
-def _primitive(ctx, prim, clip, dist, z):
-    if not np.isfinite(clip[prim]).all():
-        return                                  # a non-finite vertex: Mesa draws nothing of it
-    d = dist[prim]
-    if (d < 0).all(axis=0).any():
-        return                                  # outside one plane: nothing of it is left
-    if (d >= 0).all():
-        if len(prim) == 3 and _culled(ctx, clip[prim]):
-            return
-        return _hit(ctx, z[prim])
-    clipped = _clip_polygon(clip[prim].astype(np.float64), d)
-    if len(clipped) == 0:
-        return
-    if len(prim) == 3 and len(clipped) >= 3 and _culled(ctx, clipped[:3]):
-        return
-    _hit(ctx, _window_z(ctx, clipped.astype(np.float32)))
+def surviving_primitives(ctx, vertices, groups, attributes=None):
+    """Each primitive the renderer would draw that is left after clipping and culling, as Mesa's
+    draw module decomposes, clips and culls it: (its vertex count, its points -- clip coordinates,
+    then the ``attributes`` columns, interpolated where clipped -- and whether it was clipped).  A
+    primitive with a non-finite vertex is none (Mesa draws nothing of it)."""
+    clip, eye = _clip_space(ctx, np.asarray(vertices)[:, :4])
+    dist = _planes(ctx, clip, eye)
+    columns = clip.astype(np.float64)
+    if attributes is not None:
+        columns = np.concatenate([columns, attributes], axis=1)
+    for _, ranges in groups:
+        for rng in ranges:
+            size = {TRIANGLE_CLASS: 3, LINE_CLASS: 2}.get(PRIMITIVE_CLASS[rng[0]], 1)
+            for prim in range_indices(rng, flat=True, clipped=True).reshape(-1, size):
+                d = dist[prim]
+                if not np.isfinite(clip[prim]).all() or (d < 0).all(axis=0).any():
+                    continue                    # non-finite, or outside one plane: nothing of it is left
+                clipped = not (d >= 0).all()
+                points = _clip_polygon(columns[prim], d) if clipped else columns[prim]
+                if len(points) < size or (size == 3 and _culled(ctx, points[:3, :4] if clipped else clip[prim])):
+                    continue
+                yield size, points, clipped
 
 
 __all__ = [n for n in globals() if n.startswith("gl")]
