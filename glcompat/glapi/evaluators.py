@@ -154,18 +154,21 @@ glMapGrid2f, glMapGrid2d = _grid("glMapGrid2f", "grid2", 2), _grid("glMapGrid2d"
 
 # --- evaluating -----------------------------------------------------------------------------------
 
+def _basis(t, degree):
+    """(N, degree + 1) Bernstein polynomials of the degree at t (an (N, 1) column)."""
+    i = np.arange(degree + 1)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.array([comb(degree, j) for j in i], np.float64) * t ** i * (1 - t) ** (degree - i)
+
+
 def _bernstein(t, order):
     """(N, order) Bernstein basis of degree order - 1 at t, and its derivative."""
     n = order - 1
     t = np.asarray(t, np.float64)[:, None]
-    i = np.arange(order)
-    coefficients = np.array([comb(n, j) for j in i], np.float64)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        basis = coefficients * t ** i * (1 - t) ** (n - i)
+    basis = _basis(t, n)
     if n == 0:
         return basis, np.zeros_like(basis)
-    lower = np.array([comb(n - 1, j) for j in range(n)], np.float64) * t ** np.arange(n) * (1 - t) ** (n - 1 - np.arange(n))
-    padded = np.concatenate([np.zeros_like(t), lower, np.zeros_like(t)], axis=1)
+    padded = np.concatenate([np.zeros_like(t), _basis(t, n - 1), np.zeros_like(t)], axis=1)
     return basis, n * (padded[:, :-1] - padded[:, 1:])
 
 
