@@ -49,12 +49,7 @@ def immediate_frame(g, quads, style):
     lists made beforehand (so the loop costs only its GL calls), under the same GL state."""
     g.glClear(g.GL_COLOR_BUFFER_BIT | g.GL_DEPTH_BUFFER_BIT)
     g.glPushAttrib(g.GL_ENABLE_BIT | g.GL_COLOR_BUFFER_BIT | g.GL_DEPTH_BUFFER_BIT | g.GL_TEXTURE_BIT)
-    g.glEnable(g.GL_TEXTURE_2D)
-    g.glBindTexture(g.GL_TEXTURE_2D, style.texture)
-    g.glTexEnvi(g.GL_TEXTURE_ENV, g.GL_TEXTURE_ENV_MODE, g.GL_MODULATE)
-    g.glEnable(g.GL_BLEND)
-    g.glBlendFunc(g.GL_SRC_ALPHA, g.GL_ONE_MINUS_SRC_ALPHA)
-    g.glDepthMask(g.GL_FALSE)
+    _state(g, style)
     g.glBegin(g.GL_QUADS)
     for color, corners in quads:
         g.glColor4f(*color)

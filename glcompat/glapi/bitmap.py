@@ -22,6 +22,7 @@ from ..errors import record
 from ..matrix import MatrixStack
 from .common import SHADER, changing, commit
 from .rasterlight import lit_color
+from .selection import raster_hit
 from .vertex import BASE_FLOATS, save_current
 
 F32 = np.float32
@@ -49,8 +50,6 @@ def _set_raster(ctx, position, valid, distance=0.0, color=None):
     cur = ctx.state.current
     cur.raster_valid = valid
     if valid:
-        from .selection import raster_hit
-
         raster_hit(ctx, float(position[2]))
         cur.raster_position = tuple(float(v) for v in position)
         cur.raster_color = tuple(float(v) for v in (save_current()[0] if color is None else color))
