@@ -113,3 +113,17 @@ def test_stippled_lines_get_line_tokens_as_on_mesa(mesa):
     _, theirs = mesa.render(scene, 8, 8)
     with glcompat.create_context(8, 8):
         assert scene(gl, glu) == theirs == [gl.GL_LINE_TOKEN] * 7
+
+
+def test_a_primitive_with_a_non_finite_vertex_gives_no_record(mesa):
+    def scene(g, u):
+        g.glFeedbackBuffer(64, g.GL_3D)
+        g.glRenderMode(g.GL_FEEDBACK)
+        g.glBegin(g.GL_TRIANGLES)
+        for x, y in ((0.0, 0.0), (float("nan"), 0.5), (0.5, 0.5), (0.1, 0.1), (0.4, 0.1), (0.2, 0.4)):
+            g.glVertex2f(x, y)
+        g.glEnd()
+        return [int(r[0]) for r in g.glRenderMode(g.GL_RENDER)]
+    _, theirs = mesa.render(scene, 8, 8)
+    with glcompat.create_context(8, 8):
+        assert scene(gl, glu) == theirs == [gl.GL_POLYGON_TOKEN]

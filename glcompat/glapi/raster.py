@@ -6,6 +6,7 @@ from .. import constants as c
 from .. import state as st
 from ..errors import record
 from . import vertex
+from .arrays import client_array_enabled
 from .common import NOTHING, RASTER, SHADER, UNIFORMS, assign, assign_fields, changing, check_enum, checked, commit, enum_name, \
     finite_numbers, no_string, real
 
@@ -78,8 +79,6 @@ def glIsEnabled(cap):
     ctx = changing("glIsEnabled", NOTHING)
     if not ctx:
         return 0
-    from .arrays import client_array_enabled
-
     array = client_array_enabled(ctx, cap)
     if array is not None:
         return int(array)
