@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .bench import MesaBaseline, _best, import_pyopengl
+from .bench import MesaBaseline, _best, import_pyopengl, pyplot
 
 SIZE = (256, 256)
 
@@ -228,8 +228,9 @@ def run(out, quick=False):
 
 def plot_volume(rows, path):
     """Time per frame against the mean difference, the marcher's steps and the puffs' grids."""
-    import matplotlib.pyplot as plt
-
+    plt = pyplot()
+    if plt is None:
+        return False
     fig, ax = plt.subplots(figsize=(6, 4))
     for method, marker in (("volume", "o"), ("billboards", "s")):
         chosen = [r for r in rows if r["method"] == method]
@@ -246,11 +247,8 @@ def plot_volume(rows, path):
 
 
 def plot(times, path, count):
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
+    plt = pyplot()
+    if plt is None:
         return False
     keys = ("library", "old demos", "immediate", "mesa")
     labels = ["library\n(glcompat)", "old demos' loop\n(glcompat)", "bare immediate\n(glcompat)",

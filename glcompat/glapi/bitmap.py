@@ -18,9 +18,8 @@ import numpy as np
 
 from .. import constants as c
 from .. import state as st
-from ..errors import record
 from ..matrix import MatrixStack
-from .common import SHADER, changing, commit
+from .common import SHADER, changing, commit, negative_size
 from .rasterlight import lit_color
 from .selection import raster_hit
 from .vertex import BASE_FLOATS, save_current
@@ -195,8 +194,8 @@ def glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap):
     if not ctx:
         return
     width, height = int(width), int(height)
-    if width < 0 or height < 0:
-        return record(ctx, c.GL_INVALID_VALUE, "glBitmap", f"width and height must be >= 0, got {width}x{height}")
+    if negative_size(ctx, "glBitmap", width, height):
+        return
     cur = ctx.state.current
     if not cur.raster_valid:
         return

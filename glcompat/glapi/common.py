@@ -98,6 +98,14 @@ def check_enum(ctx, name, value, allowed, what):
     return False
 
 
+def negative_size(ctx, name, width, height):
+    """True, after GL_INVALID_VALUE, when a rectangle's width or height is negative."""
+    if width < 0 or height < 0:
+        record(ctx, c.GL_INVALID_VALUE, name, f"width and height must be >= 0, got {width} x {height}")
+        return True
+    return False
+
+
 def texture_unit(ctx, name, value, what="texture"):
     """The unit index of ``value`` (GL_TEXTURE0 + i), or None after GL_INVALID_ENUM."""
     from ..state import MAX_TEXTURE_UNITS

@@ -15,7 +15,7 @@ from .. import constants as c
 from .. import pixels as px
 from ..errors import record
 from .bitmap import window_fragments
-from .common import NOTHING, changing, enum_name, finite_numbers
+from .common import NOTHING, changing, enum_name, finite_numbers, negative_size
 
 _NOT_COLOUR = {c.GL_COLOR_INDEX: "colour-index", c.GL_DEPTH_COMPONENT: "depth", c.GL_STENCIL_INDEX: "stencil",
                c.GL_DEPTH_STENCIL: "depth-stencil"}
@@ -76,8 +76,8 @@ def glDrawPixels(width, height, format, type, pixels):
     if not ctx:
         return
     width, height = int(width), int(height)
-    if width < 0 or height < 0:
-        return record(ctx, c.GL_INVALID_VALUE, "glDrawPixels", f"width and height must be >= 0, got {width}x{height}")
+    if negative_size(ctx, "glDrawPixels", width, height):
+        return
     if format in _NOT_COLOUR:
         raise NotImplementedError(f"glDrawPixels({enum_name(format)}): {_NOT_COLOUR[format]} rectangles are not "
                                   f"emulated yet")
@@ -101,8 +101,8 @@ def glCopyPixels(x, y, width, height, type):
     if not ctx:
         return
     width, height = int(width), int(height)
-    if width < 0 or height < 0:
-        return record(ctx, c.GL_INVALID_VALUE, "glCopyPixels", f"width and height must be >= 0, got {width}x{height}")
+    if negative_size(ctx, "glCopyPixels", width, height):
+        return
     if type in (c.GL_DEPTH, c.GL_STENCIL):
         raise NotImplementedError(f"glCopyPixels({enum_name(type)}): depth and stencil copies are not emulated yet")
     if type != c.GL_COLOR:

@@ -12,7 +12,7 @@ from .. import matrix as m
 from .. import pixels as px
 from ..errors import record
 from ..state import CAPS, MAX_TEXTURE_UNITS, TEXGEN_CAPS, TEXTURE_TARGET_CAPS
-from .common import NOTHING, changing, enum_name, integer_query
+from .common import NOTHING, changing, enum_name, integer_query, negative_size
 from .raster import MAX_ATTRIB_STACK_DEPTH, sync_current
 
 _NORMALIZED = "normalized"
@@ -315,8 +315,8 @@ def glReadPixels(x, y, width, height, format, type, array=None):
     if mismatch:
         return record(ctx, c.GL_INVALID_OPERATION, "glReadPixels", mismatch)
     x, y, width, height = (int(v) for v in (x, y, width, height))
-    if width < 0 or height < 0:
-        return record(ctx, c.GL_INVALID_VALUE, "glReadPixels", f"width and height must be >= 0, got {width} x {height}")
+    if negative_size(ctx, "glReadPixels", width, height):
+        return
     if type in px.PACKED_TYPES:   # one element per pixel, in PyOpenGL's (width, height) shape
         rgba = ctx.read_raw(x, y, width, height, c.GL_RGBA, np.float32)
         return px.from_rgba(rgba, format, type).reshape(width, height)

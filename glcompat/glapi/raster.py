@@ -8,7 +8,7 @@ from ..errors import record
 from . import vertex
 from .arrays import client_array_enabled
 from .common import NOTHING, RASTER, SHADER, UNIFORMS, assign, assign_fields, changing, check_enum, checked, commit, enum_name, \
-    finite_numbers, no_string, real
+    finite_numbers, negative_size, no_string, real
 
 # Capabilities whose feature is not emulated yet: enabling one must not silently draw something else.
 NOT_EMULATED_CAPS = {
@@ -251,8 +251,8 @@ def glScissor(x, y, width, height):
     if not ctx:
         return
     x, y, width, height = (int(v) for v in (x, y, width, height))
-    if width < 0 or height < 0:
-        return record(ctx, c.GL_INVALID_VALUE, "glScissor", f"width and height must be >= 0, got {width} x {height}")
+    if negative_size(ctx, "glScissor", width, height):
+        return
     assign(ctx, ctx.state.scissor, "box", (x, y, width, height), RASTER)
 
 
