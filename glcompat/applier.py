@@ -81,6 +81,39 @@ class StateApplier:
         if key.hooks:
             self._set_hook_uniforms(program)
 
+    def set_program_uniforms(self, program, cls, key):
+        """A GLSL program's built-in uniforms from the state (glapi.program_state), every draw, and
+        what its variant adds: the fixed point size and viewport for points, the alpha reference."""
+        from .glapi.program_state import builtin_uniforms
+
+        state = self.ctx.state
+        for name, value in builtin_uniforms(self.ctx, program):
+            _write(program, name, value)
+        if key.variant.points:
+            _write(program, "glc_PointSizeFixed", rasterized_point_size(state.point.size))
+            _write(program, "glc_ViewportSize", state.viewport.viewport[2:])
+            _write(program, "glc_ViewportMargin", point_viewport_margin(state.viewport.viewport))
+        if key.variant.alpha_func:
+            _write(program, "glc_AlphaRef", state.blend.alpha_ref)
+
+    def bind_program_textures(self, user, program):
+        """The texture each sampler of a GLSL program reads: the one bound to its unit's target,
+        enabled or not (GL 2.0, 2.15.3); an incomplete one reads as (0, 0, 0, 1), as GL says."""
+        from .glapi.texture import bound
+
+        raw, store = self.ctx.raw, self.ctx.textures
+        for unit, target in user.samplers(program):
+            if not 0 <= unit < MAX_TEXTURE_UNITS:
+                continue
+            tex = bound(self.ctx, target, unit)
+            raw.glActiveTexture(c.GL_TEXTURE0 + unit)
+            if tex.complete():
+                raw.glBindTexture(tex.target, store.gl_texture(tex))
+                store.apply_sampler(tex, self.renderer.core_wraps(tex))
+            else:
+                raw.glBindTexture(target, 0)
+        raw.glActiveTexture(c.GL_TEXTURE0)
+
     def _set_hook_uniforms(self, program):
         """The values the hook snippets' uniforms were given, and their samplers' units (see
         bind_textures)."""

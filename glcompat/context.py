@@ -158,6 +158,8 @@ class Context:
         self.hook_textures = {}    # sampler uniform name -> glcompat texture name
         self.thread = None         # the threading.Thread this context is current in
         self.in_pass = False       # inside custom_pass(): glcompat's own GL calls are refused
+        self.programs = None       # GLSL shader and program objects (glapi.programs), made at first use
+        self.program = None        # the ProgramObject in use (glUseProgram), None: fixed function
         self._fbo = None
         self._make_framebuffer()
         self.renderer = Renderer(self)

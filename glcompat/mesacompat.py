@@ -88,8 +88,8 @@ class MesaPasses:
         an axis, takes the coordinate as given (no texgen) and has an identity texture matrix, each
         glBegin/glEnd range is shifted by a whole number of periods (an even one for mirrored
         repeat) computed in float64 from the Python floats, so that only the fraction reaches GL."""
-        if np.abs(vertices[:, BASE_FLOATS:]).max(initial=0.0) <= self._REDUCE_ABOVE:
-            return vertices
+        if self.ctx.program is not None or np.abs(vertices[:, BASE_FLOATS:]).max(initial=0.0) <= self._REDUCE_ABOVE:
+            return vertices   # (a GLSL program's coordinates are its own to interpret)
         axes = []
         for i in range(batch.units):
             tex = self.renderer.unit_texture(i)

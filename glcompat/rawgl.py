@@ -35,6 +35,13 @@ SIGNATURES = {
     "glGetTexImage": (None, _u, _i, _u, _u, _p), "glGenerateMipmap": (None, _u), "glGetError": (_u,),
     "glTexParameteri": (None, _u, _u, _i), "glTexParameterf": (None, _u, _u, _f),
     "glTexParameterfv": (None, _u, _u, _p), "glTexParameteriv": (None, _u, _u, _p),
+    # GLSL programs: compiling one stage for its log, and uniforms by location
+    "glCreateShader": (_u, _u), "glShaderSource": (None, _u, _i, _p, _p), "glCompileShader": (None, _u),
+    "glGetShaderiv": (None, _u, _u, _p), "glGetShaderInfoLog": (None, _u, _i, _p, _p), "glDeleteShader": (None, _u),
+    "glGetUniformLocation": (_i, _u, ctypes.c_char_p),
+    "glGetUniformfv": (None, _u, _i, _p), "glGetUniformiv": (None, _u, _i, _p),
+    **{f"glProgramUniform{n}{t}v": (None, _u, _i, _i, _p) for n in (1, 2, 3, 4) for t in "fi"},
+    **{f"glProgramUniformMatrix{n}fv": (None, _u, _i, _i, _b, _p) for n in (2, 3, 4)},
 }
 
 

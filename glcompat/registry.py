@@ -50,6 +50,9 @@ glTexCoordPointer glFogCoordPointer glSecondaryColorPointer glEdgeFlagPointer gl
 glInterleavedArrays glClientActiveTexture glPushClientAttrib glPopClientAttrib glGenBuffers glDeleteBuffers
 glBindBuffer glBufferData glBufferSubData glMapBuffer glUnmapBuffer glIsBuffer glGenQueries glDeleteQueries
 glIsQuery glGetBufferSubData
+glCreateShader glShaderSource glCompileShader glDeleteShader glCreateProgram glAttachShader glDetachShader
+glLinkProgram glDeleteProgram glValidateProgram glBindAttribLocation glVertexAttribPointer
+glEnableVertexAttribArray glDisableVertexAttribArray
 """))
 _EXECUTED_PREFIXES = ("glGet", "glIs")
 _GEOMETRY = set(_words("glBegin glEnd glArrayElement glDrawArrays glDrawElements glDrawRangeElements "
@@ -142,19 +145,15 @@ _FEATURES = {
     "secondary colours": "glSecondaryColor",
     "buffer mapping": "glMapBuffer glUnmapBuffer glGetBufferPointerv",
     "occlusion queries": "glGenQueries glDeleteQueries glIsQuery glBeginQuery glEndQuery glGetQuery",
-    "GLSL programs (GL 2.0)": "glCreateShader glShaderSource glCompileShader glCreateProgram glAttachShader "
-                              "glLinkProgram glUseProgram glUniform glGetUniform glGetShader glGetProgram "
-                              "glDeleteShader glDeleteProgram glDetachShader glIsShader glIsProgram "
-                              "glValidateProgram glBindAttribLocation glGetAttribLocation glGetActiveAttrib "
-                              "glGetActiveUniform glGetAttachedShaders glVertexAttrib glEnableVertexAttribArray "
-                              "glDisableVertexAttribArray glGetVertexAttrib glDrawBuffers glStencilFuncSeparate "
-                              "glStencilOpSeparate glStencilMaskSeparate",
+    "GL 2.0's separate stencil and multiple draw buffers": "glDrawBuffers glStencilFuncSeparate glStencilOpSeparate "
+                                                           "glStencilMaskSeparate",
 }
 _FEATURE_PREFIXES = sorted(((p, f) for f, words in _FEATURES.items() for p in words.split()),
                            key=lambda pf: -len(pf[0]))
 # Parts of GL 1.x that later glcompat features cover: they say "not emulated yet".
 _PLANNED = ("pixel rectangles", "polygon stipple",
-            "secondary colours", "buffer mapping", "GLSL programs (GL 2.0)")
+            "secondary colours", "buffer mapping",
+            "GL 2.0's separate stencil and multiple draw buffers")
 
 
 def _by_prefix(name, table, default):

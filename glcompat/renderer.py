@@ -33,6 +33,7 @@ class Renderer:
         self.programs = ProgramCache(ctx.mgl, self.stats)
         self._vbo = self._ibo = self._sbo = self._svbo = self._sibo = self._dbo = self._sdbo = None
         self._vaos = {}
+        self._program_vaos = {}   # those of GLSL programs' variants (see forget_programs)
         self.applier = StateApplier(self)
         self.passes = MesaPasses(self)
         self.keys = {}   # what key_for and texture_units gave since the last key-relevant change
@@ -49,7 +50,8 @@ class Renderer:
         texture target enabled (the state cannot change inside glBegin/glEnd)."""
         units = self.keys.get("units")
         if units is None:
-            units = self.keys["units"] = self._texture_units()
+            program = self.ctx.program
+            units = self.keys["units"] = program.columns if program is not None else self._texture_units()
         return units
 
     def key(self, cls, facing, constant_color):
@@ -174,17 +176,24 @@ class Renderer:
                 if shifted:
                     piece_dbo = self._sdbo = self._upload(self._sdbo, depth_shift[idx])
                 offset = 0
-            program = self.programs.get(key)
-            self.applier.set_uniforms(program, cls, key)
+            if key.program is not None:
+                program = key.program.variant(key.variant)
+                self.applier.set_program_uniforms(program, cls, key)
+            else:
+                program = self.programs.get(key)
+                self.applier.set_uniforms(program, cls, key)
             # Raster state changes drop the keys; within a flush, culling and polygon offset differ
             # between filled triangles and lines or points, so a change of class applies again.
             if self.keys.get("raster") != (cls, cpu_culled):
                 self.applier.apply_raster(cls, cpu_culled)
                 self.keys["raster"] = (cls, cpu_culled)
-            if self.keys.get("bound") != (key.units, key.hooks):   # glBindTexture drops it
+            if key.program is not None:   # its samplers' units are uniforms: bound every draw
+                self.applier.bind_program_textures(key.program, program)
+                self.keys["bound"] = None
+            elif self.keys.get("bound") != (key.units, key.hooks):   # glBindTexture drops it
                 self.applier.bind_textures(key)
                 self.keys["bound"] = (key.units, key.hooks)
-            self._vao(program, piece_vbo, piece_ibo, sbo, piece_dbo, units).render(
+            self._vao(program, piece_vbo, piece_ibo, sbo, piece_dbo, units, key.program).render(
                 _MODES[cls], vertices=len(idx), first=int(offset))
             self.stats["draw_calls"] += 1
 
@@ -198,30 +207,46 @@ class Renderer:
         buf.write(data)  # no orphaning: on llvmpipe a new store costs more than waiting for the old
         return buf
 
-    def _vao(self, program, vbo, ibo, sbo, dbo, units):
+    def _vao(self, program, vbo, ibo, sbo, dbo, units, user=None):
+        """The vertex array of ``program`` on these buffers; ``user``: the GLSL program object whose
+        variant ``program`` is (its attributes' names for the columns)."""
         key = (id(program), id(vbo), id(ibo), id(sbo), id(dbo), units)
-        vao = self._vaos.get(key)
+        vaos = self._vaos if user is None else self._program_vaos
+        vao = vaos.get(key)
         if vao is None:
-            content = [(vbo, "4f 4f 3f 1f" + " 4f" * units, *_ATTRS, *(f"a_texcoord{i}" for i in range(units)))]
+            names = (*_ATTRS, *(f"a_texcoord{i}" for i in range(units))) if user is None else \
+                user.column_names[:4 + units]
+            content = [(vbo, "4f 4f 3f 1f" + " 4f" * units, *names)]
             if sbo is not None:
                 content.append((sbo, "4f 4f", "a_stipple", "a_stipple_end"))
             if dbo is not None:   # unbound, a_depth_offset reads GL's default 0
                 content.append((dbo, "1f", "a_depth_offset"))
             vao = self.ctx.mgl.vertex_array(program, content, index_buffer=ibo, index_element_size=4,
                                             skip_errors=True)
-            self._vaos[key] = vao
+            vaos[key] = vao
         return vao
 
     def forget(self, *buffers):
         """Drop the vertex arrays that use ``buffers`` (before those are released)."""
         ids = {id(b) for b in buffers}
-        for key in [k for k in self._vaos if ids & set(k[1:5])]:
-            self._vaos.pop(key).release()
+        for vaos in (self._vaos, self._program_vaos):
+            for key in [k for k in vaos if ids & set(k[1:5])]:
+                vaos.pop(key).release()
+
+    def forget_programs(self):
+        """A GLSL program was linked again or deleted: drop its variants' vertex arrays (all
+        programs' -- they are cheap to make) and the keys that name it."""
+        self.flush()
+        for vao in self._program_vaos.values():
+            vao.release()
+        self._program_vaos.clear()
+        self.keys.clear()
 
     def release(self):
-        for vao in self._vaos.values():
-            vao.release()
-        self._vaos.clear()
+        for vaos in (self._vaos, self._program_vaos):
+            for vao in vaos.values():
+                vao.release()
+            vaos.clear()
         for buf in (self._vbo, self._ibo, self._sbo, self._svbo, self._sibo, self._dbo, self._sdbo):
             if buf is not None:
                 buf.release()

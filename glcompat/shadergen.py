@@ -13,6 +13,7 @@ from importlib import resources
 
 from . import constants as c
 from .assembly import LINE_CLASS, POINT_CLASS, TRIANGLE_CLASS
+from .glsl import Variant
 from . import texunits as tx
 from .state import LIGHTING_HINT, MAX_CLIP_PLANES
 from .texunits import unit_key
@@ -93,6 +94,10 @@ class ShaderKey:
     clip_planes: int = 0          # bit i: GL_CLIP_PLANEi enabled
     units: tuple = ()             # per texture unit up to the last one in use: a UnitKey, or None
     hooks: tuple = ()             # (hook point, Snippet) pairs that can matter, sorted by point
+    # A GLSL program in use (glapi.programs.ProgramObject) and what GL does around it (glsl.Variant):
+    # every field above but prim and shade_flat is then the program's business and zeroed.
+    program: object = None
+    variant: object = None
 
 
 def _light_descriptor(light):
@@ -117,6 +122,8 @@ def key_for(ctx, prim, facing=None, constant_color=False):
     fields zeroed.  ``facing`` (True front, False back) marks the outlines and vertices of unfilled
     polygons, whose face was decided on the CPU; ``constant_color``: every vertex has the current
     colour (Mesa's vertex format has no colour)."""
+    if ctx.program is not None:
+        return _program_key(ctx, prim)
     state = ctx.state
     caps = state.enable.caps
     lm = state.lighting
@@ -160,6 +167,18 @@ def key_for(ctx, prim, facing=None, constant_color=False):
     )
 
 
+def _program_key(ctx, prim):
+    state = ctx.state
+    caps = state.enable.caps
+    shade_flat = state.lighting.shade_model == c.GL_FLAT and prim != POINT_CLASS
+    variant = Variant(points=prim == POINT_CLASS,
+                      program_point_size=prim == POINT_CLASS and caps[c.GL_VERTEX_PROGRAM_POINT_SIZE],
+                      flat=shade_flat, two_side=prim == TRIANGLE_CLASS and caps[c.GL_VERTEX_PROGRAM_TWO_SIDE],
+                      alpha_func=COMPARE_CODES.get(state.blend.alpha_func, 0) if caps[c.GL_ALPHA_TEST] else 0,
+                      clip_planes=sum(1 << i for i in range(MAX_CLIP_PLANES) if caps[c.GL_CLIP_PLANE0 + i]))
+    return ShaderKey(prim=prim, shade_flat=shade_flat, program=ctx.program, variant=variant)
+
+
 def _hooks(ctx, can_light_per_fragment, needs_normal_):
     """The context's hook snippets that can change what is drawn: a normal hook only where the
     normal is used (fragment_normal only with lighting, and not with GL_FLAT, which lights per
@@ -195,7 +214,7 @@ def defines(key):
                              for i, (p, s, a) in enumerate(value))
             lines.append(f"#define APPLY_LIGHTS {calls}")
             continue
-        elif name in ("units", "hooks"):
+        elif name in ("units", "hooks", "program", "variant"):
             continue
         elif name == "clip_planes":
             distances = " ".join(f"gl_ClipDistance[{i}] = dot(u_clip_plane[{i}], eye);"

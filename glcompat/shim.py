@@ -145,18 +145,10 @@ def _ctypes_names():
 
 
 def _shaders_module():
-    """OpenGL.GL.shaders: GLSL programs are not emulated yet; its helpers say so when called."""
-    from .registry import EMULATED, NOT_YET, EntryPoint, Stub
+    """OpenGL.GL.shaders: PyOpenGL's compileShader / compileProgram and ShaderProgram."""
+    from . import glsl_shaders
 
-    names = ("compileShader", "compileProgram", "ShaderProgram", "glUseProgram", "glCreateShader",
-             "glShaderSource", "glCompileShader", "glCreateProgram", "glAttachShader", "glLinkProgram",
-             "glGetUniformLocation", "glGetAttribLocation")
-    values = {name: getattr(gl, name, None) or Stub(EntryPoint(name, "2.0", NOT_YET, EMULATED, 0, (), (),
-                                                              "GLSL programs (GL 2.0)")) for name in names}
-    values.update(ShaderCompilationError=RuntimeError, ShaderValidationError=RuntimeError,
-                  ShaderLinkError=RuntimeError, GL_VERTEX_SHADER=gl.GL_VERTEX_SHADER,
-                  GL_FRAGMENT_SHADER=gl.GL_FRAGMENT_SHADER)
-    return values
+    return {name: getattr(glsl_shaders, name) for name in glsl_shaders.__all__}
 
 
 def _gl_module(modules):

@@ -252,7 +252,9 @@ MULTISAMPLE_CAPS = (c.GL_MULTISAMPLE, c.GL_SAMPLE_ALPHA_TO_COVERAGE, c.GL_SAMPLE
 EVAL_CAPS = tuple(getattr(c, f"GL_MAP{d}_{kind}") for d in (1, 2) for kind in (
     "VERTEX_3", "VERTEX_4", "INDEX", "COLOR_4", "NORMAL", "TEXTURE_COORD_1", "TEXTURE_COORD_2", "TEXTURE_COORD_3",
     "TEXTURE_COORD_4")) + (c.GL_AUTO_NORMAL,)
-CAPS += MULTISAMPLE_CAPS + EVAL_CAPS
+# What GL does around a GLSL program's shaders: the shader's point size, back colours for back faces.
+PROGRAM_CAPS = (c.GL_VERTEX_PROGRAM_POINT_SIZE, c.GL_VERTEX_PROGRAM_TWO_SIDE)
+CAPS += MULTISAMPLE_CAPS + EVAL_CAPS + PROGRAM_CAPS
 
 # Caps that default to on.
 _DEFAULT_ON = {c.GL_DITHER, c.GL_MULTISAMPLE}

@@ -93,8 +93,7 @@ def test_one_warning_a_line_of_the_program():
     assert "glLightfv(GL_AMBIENT" in str(short[0].message) and "taken as 1.0" in str(short[0].message)
 
 
-UNKEPT_CAPS = ["GL_POINT_SPRITE", "GL_VERTEX_PROGRAM_TWO_SIDE",
-               "GL_COLOR_SUM", "GL_INDEX_LOGIC_OP", "GL_PROGRAM_POINT_SIZE"]
+UNKEPT_CAPS = ["GL_POINT_SPRITE", "GL_COLOR_SUM", "GL_INDEX_LOGIC_OP"]
 
 
 @pytest.mark.parametrize("cap", UNKEPT_CAPS)

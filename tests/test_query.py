@@ -102,7 +102,8 @@ def test_read_pixels_matches_pyopengl(mesa, ctx):
 
 
 def test_get_string(ctx):
-    assert gl.glGetString(c.GL_VERSION).startswith(b"1.5")
+    assert gl.glGetString(c.GL_VERSION).startswith(b"2.0")   # GL 1.x with GLSL 1.20 programs
+    assert gl.glGetString(c.GL_SHADING_LANGUAGE_VERSION).startswith(b"1.20")
     assert gl.glGetString(c.GL_VENDOR) == b"glcompat"
     core = ctx.mgl.info["GL_RENDERER"].encode()   # the core context's renderer: llvmpipe here, a GPU elsewhere
     assert core and gl.glGetString(c.GL_RENDERER) == b"glcompat on " + core

@@ -13,6 +13,7 @@ from .. import context as _context
 from ..errors import record
 from . import vertex
 from .common import NOTHING, changing, enum_name
+from .programs import generic_column
 
 _TYPES = {c.GL_BYTE: np.int8, c.GL_UNSIGNED_BYTE: np.uint8, c.GL_SHORT: np.int16, c.GL_UNSIGNED_SHORT: np.uint16,
           c.GL_INT: np.int32, c.GL_UNSIGNED_INT: np.uint32, c.GL_FLOAT: np.float32, c.GL_DOUBLE: np.float64}
@@ -23,7 +24,9 @@ _KINDS = {
     "normal": ((3,), (c.GL_BYTE, c.GL_SHORT, c.GL_INT, c.GL_FLOAT, c.GL_DOUBLE), True),
     "texcoord": ((1, 2, 3, 4), (c.GL_SHORT, c.GL_INT, c.GL_FLOAT, c.GL_DOUBLE), False),
     "fog": ((1,), (c.GL_FLOAT, c.GL_DOUBLE), False),
+    "generic": ((1, 2, 3, 4), tuple(_TYPES), False),
 }
+MAX_VERTEX_ATTRIBS = 16
 _CAPS = {c.GL_VERTEX_ARRAY: "vertex", c.GL_COLOR_ARRAY: "color", c.GL_NORMAL_ARRAY: "normal",
          c.GL_TEXTURE_COORD_ARRAY: "texcoord", c.GL_FOG_COORD_ARRAY: "fog"}
 _NOT_EMULATED_ARRAYS = {c.GL_EDGE_FLAG_ARRAY: "edge flags", c.GL_INDEX_ARRAY: "colour index",
@@ -31,11 +34,12 @@ _NOT_EMULATED_ARRAYS = {c.GL_EDGE_FLAG_ARRAY: "edge flags", c.GL_INDEX_ARRAY: "c
 
 
 class ArrayPointer:
-    __slots__ = ("enabled", "size", "type", "stride", "data", "buffer", "offset")
+    __slots__ = ("enabled", "size", "type", "stride", "data", "buffer", "offset", "normalized")
 
     def __init__(self, size=4):
         self.enabled, self.size, self.type, self.stride = False, size, c.GL_FLOAT, 0
         self.data, self.buffer, self.offset = None, None, 0
+        self.normalized = False   # generic attributes: glVertexAttribPointer's flag
 
 
 class ClientState:
@@ -45,12 +49,15 @@ class ClientState:
         self.arrays = {"vertex": ArrayPointer(4), "color": ArrayPointer(4), "normal": ArrayPointer(3),
                        "fog": ArrayPointer(1)}
         self.texcoords = [ArrayPointer(4) for _ in range(vertex.MAX_TEXTURE_UNITS)]
+        self.generic = [ArrayPointer(4) for _ in range(MAX_VERTEX_ATTRIBS)]   # glVertexAttribPointer
         self.buffers = {}          # name -> bytearray
         self.next_buffer = 1
         self.array_buffer = 0      # GL_ARRAY_BUFFER binding
         self.element_buffer = 0    # GL_ELEMENT_ARRAY_BUFFER binding
 
     def pointer(self, kind, unit):
+        if kind == "generic":
+            return self.generic[unit]
         return self.texcoords[unit] if kind == "texcoord" else self.arrays[kind]
 
 
@@ -92,7 +99,7 @@ def client_array_enabled(ctx, array):
     return _client(ctx).pointer(_CAPS[array], ctx.state.texture.client_active).enabled
 
 
-def _set_pointer(ctx, name, kind, size, gl_type, stride, pointer):
+def _set_pointer(ctx, name, kind, size, gl_type, stride, pointer, unit=None):
     sizes, types, _ = _KINDS[kind]
     if size not in sizes:
         return record(ctx, c.GL_INVALID_VALUE, name, f"size must be one of {sizes}, got {size}")
@@ -101,7 +108,7 @@ def _set_pointer(ctx, name, kind, size, gl_type, stride, pointer):
     if stride < 0:
         return record(ctx, c.GL_INVALID_VALUE, name, f"stride must be >= 0, got {stride}")
     client = _client(ctx)
-    p = client.pointer(kind, ctx.state.texture.client_active)
+    p = client.pointer(kind, ctx.state.texture.client_active if unit is None else unit)
     p.size, p.type, p.stride = int(size), int(gl_type), int(stride)
     if client.array_buffer and _offset(pointer) is not None:
         p.buffer, p.offset, p.data = client.array_buffer, _offset(pointer), None
@@ -218,6 +225,37 @@ def glInterleavedArrays(format, stride, pointer):
     client.arrays["fog"].enabled = False
 
 
+def generic_pointer(ctx, index):
+    return _client(ctx).generic[index]
+
+
+def glVertexAttribPointer(index, size, type, normalized, stride, pointer):
+    ctx = changing("glVertexAttribPointer", NOTHING)
+    if not ctx:
+        return
+    if not 0 <= int(index) < MAX_VERTEX_ATTRIBS:
+        return record(ctx, c.GL_INVALID_VALUE, "glVertexAttribPointer",
+                      f"index must be in [0, {MAX_VERTEX_ATTRIBS - 1}], got {index}")
+    _set_pointer(ctx, "glVertexAttribPointer", "generic", size, type, stride, pointer, unit=int(index))
+    _client(ctx).generic[int(index)].normalized = bool(normalized)
+
+
+def _attrib_array(name, on):
+    def call(index):
+        ctx = changing(name, NOTHING)
+        if not ctx:
+            return
+        if not 0 <= int(index) < MAX_VERTEX_ATTRIBS:
+            return record(ctx, c.GL_INVALID_VALUE, name, f"index must be in [0, {MAX_VERTEX_ATTRIBS - 1}], got {index}")
+        _client(ctx).generic[int(index)].enabled = on
+    call.__name__ = call.__qualname__ = name
+    return call
+
+
+glEnableVertexAttribArray = _attrib_array("glEnableVertexAttribArray", True)
+glDisableVertexAttribArray = _attrib_array("glDisableVertexAttribArray", False)
+
+
 # --- gathering -----------------------------------------------------------------------------------------
 
 def _read(ctx, name, p, rows, normalized):
@@ -262,22 +300,32 @@ def gather(ctx, name, rows):
     for i in range(units):
         out[:, 12 + 4 * i:16 + 4 * i] = current_tex[i]
     blocks = [(p_vertex, 0, False), (client.arrays["color"], 4, True), (client.arrays["normal"], 8, True),
-              (client.arrays["fog"], 11, False)] + [(client.texcoords[i], 12 + 4 * i, False) for i in range(units)]
+              (client.arrays["fog"], 11, False)] + [(client.texcoords[i], 12 + 4 * i, False)
+                                                    for i in range(min(units, vertex.MAX_TEXTURE_UNITS))]
+    if ctx.program is not None:   # a GLSL program's generic attributes: 0 is the position
+        blocks += [(p, 0 if i == 0 else 12 + 4 * generic_column(i), p.normalized) for i, p in enumerate(client.generic)
+                   if i == 0 or generic_column(i) < units]
     for p, col, normalized in blocks:
         if not p.enabled:
             continue
         values = _read(ctx, name, p, rows, normalized)
         if values is None:
             return None
-        if col == 4 or col >= 12:   # a short colour or texture coordinate: GL fills in 0, 0, (0,) 1
+        if col in (0, 4) or col >= 12:   # short: GL fills in 0, 0, (0,) 1
             out[:, col:col + 4] = (0.0, 0.0, 0.0, 1.0)
         out[:, col:col + p.size] = values
     return out
 
 
+def has_position(ctx):
+    """GL draws nothing without a vertex array (or, with a GLSL program, generic array 0)."""
+    client = _client(ctx)
+    return client.arrays["vertex"].enabled or (ctx.program is not None and client.generic[0].enabled)
+
+
 def _draw(ctx, name, mode, rows, ranges):
-    if not _client(ctx).arrays["vertex"].enabled:
-        return None  # GL draws nothing without a vertex array
+    if not has_position(ctx):
+        return None
     vertices = gather(ctx, name, rows)
     if vertices is None:
         return None
@@ -390,7 +438,7 @@ def glArrayElement(i):
     """One vertex from the enabled arrays, as if by glColor/glNormal/glTexCoord/glVertex calls."""
     ctx = _context.current()
     client = _client(ctx)
-    if not client.arrays["vertex"].enabled and not ctx.in_begin:
+    if not has_position(ctx) and not ctx.in_begin:
         return
     row = gather(ctx, "glArrayElement", np.array([int(i)]))
     if row is None:
@@ -401,9 +449,11 @@ def glArrayElement(i):
     if client.arrays["normal"].enabled:
         vertex.glNormal3f(*r[8:11])
     for unit in range((len(r) - vertex.BASE_FLOATS) // 4):
-        if client.texcoords[unit].enabled:
+        on = client.texcoords[unit].enabled if unit < vertex.MAX_TEXTURE_UNITS else \
+            client.generic[unit - generic_column(0)].enabled
+        if on:
             vertex.set_multi(unit, tuple(r[12 + 4 * unit:16 + 4 * unit]))
-    if client.arrays["vertex"].enabled:
+    if has_position(ctx):
         vertex.glVertex4f(*r[0:4])
 
 
@@ -548,7 +598,7 @@ def glPushClientAttrib(mask):
         client = _client(ctx)
         saved["arrays"] = ({k: _copy_pointer(p) for k, p in client.arrays.items()},
                            [_copy_pointer(p) for p in client.texcoords], ctx.state.texture.client_active,
-                           client.array_buffer)
+                           client.array_buffer, [_copy_pointer(p) for p in client.generic])
     stack.append(saved)
 
 
@@ -564,7 +614,8 @@ def glPopClientAttrib():
         ctx.unpack, ctx.pack = saved["pixel"]
     if "arrays" in saved:
         client = _client(ctx)
-        client.arrays, client.texcoords, ctx.state.texture.client_active, client.array_buffer = saved["arrays"]
+        (client.arrays, client.texcoords, ctx.state.texture.client_active, client.array_buffer,
+         client.generic) = saved["arrays"]
 
 
 __all__ = [n for n in globals() if n.startswith("gl")]

@@ -119,8 +119,13 @@ def _table():
     t[c.GL_CLIENT_ACTIVE_TEXTURE] = (s(lambda st: [c.GL_TEXTURE0 + st.texture.client_active]), None)
     for pname, value in ((c.GL_MAX_TEXTURE_UNITS, MAX_TEXTURE_UNITS), (c.GL_MAX_TEXTURE_COORDS, MAX_TEXTURE_UNITS),
                          (c.GL_MAX_TEXTURE_IMAGE_UNITS, MAX_TEXTURE_UNITS), (c.GL_MAX_3D_TEXTURE_SIZE, 2048),
-                         (c.GL_MAX_CUBE_MAP_TEXTURE_SIZE, 16384), (c.GL_MAX_LIGHTS, 8), (c.GL_MAX_CLIP_PLANES, 6)):
+                         (c.GL_MAX_CUBE_MAP_TEXTURE_SIZE, 16384), (c.GL_MAX_LIGHTS, 8), (c.GL_MAX_CLIP_PLANES, 6),
+                         (c.GL_MAX_VERTEX_ATTRIBS, 16), (c.GL_MAX_VERTEX_UNIFORM_COMPONENTS, 4096),
+                         (c.GL_MAX_FRAGMENT_UNIFORM_COMPONENTS, 4096), (c.GL_MAX_VARYING_FLOATS, 60),
+                         (c.GL_MAX_DRAW_BUFFERS, 1), (c.GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS, MAX_TEXTURE_UNITS),
+                         (c.GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, MAX_TEXTURE_UNITS)):
         t[pname] = ((lambda v: lambda ctx: [v])(value), None)
+    t[c.GL_CURRENT_PROGRAM] = (lambda ctx: [ctx.program.name if ctx.program is not None else 0], None)
     t[c.GL_TEXTURE_ENV_COLOR] = (s(lambda st: active(st).env.color), _NORMALIZED)
     t[c.GL_CURRENT_TEXTURE_COORDS] = (lambda ctx: ([ctx.state.current.texcoord] + list(
         ctx.state.current.multi_texcoords))[ctx.state.texture.active], None)
@@ -189,8 +194,7 @@ _UNKEPT_PNAMES = {
     "edge flags": "GL_EDGE_FLAG",
     "secondary colours": "GL_CURRENT_SECONDARY_COLOR GL_COLOR_SUM GL_SECONDARY_COLOR_ARRAY",
     "multisampling": "GL_SAMPLE_COVERAGE_",
-    "GLSL programs (GL 2.0)": "GL_CURRENT_PROGRAM GL_MAX_VERTEX_ATTRIBS GL_MAX_VERTEX_UNIFORM_COMPONENTS "
-                              "GL_MAX_FRAGMENT_UNIFORM_COMPONENTS GL_MAX_VARYING_FLOATS GL_MAX_DRAW_BUFFERS",
+    "multiple draw buffers": "GL_DRAW_BUFFER1 GL_DRAW_BUFFER2 GL_DRAW_BUFFER3",
 }
 _UNKEPT_PREFIXES = [(prefix, feature) for feature, words in _UNKEPT_PNAMES.items() for prefix in words.split()]
 
@@ -285,12 +289,14 @@ def glGetString(name):
     strings = {
         c.GL_VENDOR: b"glcompat",
         c.GL_RENDERER: f"glcompat on {info['GL_RENDERER']}".encode(),
-        c.GL_VERSION: f"1.5 glcompat (on {info['GL_VERSION']})".encode(),
+        c.GL_VERSION: f"2.0 glcompat (on {info['GL_VERSION']})".encode(),
+        c.GL_SHADING_LANGUAGE_VERSION: b"1.20 glcompat",
         c.GL_EXTENSIONS: " ".join(extensions(ctx)).encode(),
     }
     if name not in strings:
         return record(ctx, c.GL_INVALID_ENUM, "glGetString",
-                      f"name must be GL_VENDOR, GL_RENDERER, GL_VERSION or GL_EXTENSIONS; got {enum_name(name)}")
+                      f"name must be GL_VENDOR, GL_RENDERER, GL_VERSION, GL_SHADING_LANGUAGE_VERSION or "
+                      f"GL_EXTENSIONS; got {enum_name(name)}")
     return strings[name]
 
 

@@ -20,7 +20,6 @@ NOT_EMULATED_CAPS = {
 # them as they are (off) and glIsEnabled says they are off.
 _UNKEPT_FEATURES = {
     "colour-index mode": "GL_INDEX_LOGIC_OP",
-    "GLSL programs (GL 2.0)": "GL_VERTEX_PROGRAM_POINT_SIZE GL_VERTEX_PROGRAM_TWO_SIDE",
     "point sprites": "GL_POINT_SPRITE",
     "secondary colours": "GL_COLOR_SUM",
 }

@@ -26,6 +26,9 @@ from ..state import MAX_TEXTURE_UNITS
 from .common import real, texture_unit
 
 BASE_FLOATS = 12          # position, colour, normal and fog coordinate
+# Texture-coordinate columns a vertex can carry: the units', then generic attributes 1..15 of GLSL
+# programs (see glapi.programs.generic_column).
+MAX_COLUMNS = MAX_TEXTURE_UNITS + 15
 _DEFAULT_TEX = (0.0, 0.0, 0.0, 1.0)
 FORMAT_ATTRIBUTES = ("position", "colour", "normal", "texcoord 0", "fog coordinate", "texcoord 1..")
 _NO_FORMAT = (4,) * len(FORMAT_ATTRIBUTES)   # while a display list is compiled: nothing to track
@@ -44,7 +47,7 @@ class Immediate:
         self.tex = _DEFAULT_TEX              # unit 0's coordinates, then those of units 1..units-1
         self.tex_rest = ()                   # the part of tex after unit 0
         self.units = 1                       # texture coordinate sets in the vertex layout
-        self.multi = [_DEFAULT_TEX] * MAX_TEXTURE_UNITS  # current coordinates of units 1.. (unit 0 is in tex)
+        self.multi = [_DEFAULT_TEX] * MAX_COLUMNS  # current values of columns 1.. (unit 0's are in tex)
         self.scratch = []
         self.ext = self.scratch.extend
         # Mesa's vertex format (see _grow): the current batch's Batch.fmt once a call binds it; a

@@ -1,0 +1,457 @@
+"""GLSL 1.10/1.20 programs on the emulated state, against the same programs on Mesa's compatibility
+profile: each scene runs unchanged on PyOpenGL + Mesa and on glcompat, and the images must agree
+at the project's bar (99.9% of pixels within 1/255: both sides are llvmpipe running the same math)."""
+import numpy as np
+import pytest
+
+from oracle import mesa_error
+
+import glcompat
+import glcompat.gl as gl
+
+
+def build(g, vertex_source, fragment_source, bindings=()):
+    """Compile and link on ``g`` (PyOpenGL's GL or glcompat.gl); the program, in use."""
+    shaders = []
+    for kind, source in ((g.GL_VERTEX_SHADER, vertex_source), (g.GL_FRAGMENT_SHADER, fragment_source)):
+        shader = g.glCreateShader(kind)
+        g.glShaderSource(shader, source)
+        g.glCompileShader(shader)
+        assert g.glGetShaderiv(shader, g.GL_COMPILE_STATUS), g.glGetShaderInfoLog(shader)
+        shaders.append(shader)
+    program = g.glCreateProgram()
+    for shader in shaders:
+        g.glAttachShader(program, shader)
+    for name, index in bindings:
+        g.glBindAttribLocation(program, index, name)
+    g.glLinkProgram(program)
+    assert g.glGetProgramiv(program, g.GL_LINK_STATUS), g.glGetProgramInfoLog(program)
+    g.glUseProgram(program)
+    return program
+
+
+def triangle(g):
+    g.glBegin(g.GL_TRIANGLES)
+    g.glColor3f(1, 0, 0); g.glTexCoord2f(0, 0); g.glVertex2f(-0.9, -0.9)
+    g.glColor3f(0, 1, 0); g.glTexCoord2f(1, 0); g.glVertex2f(0.9, -0.8)
+    g.glColor3f(0, 0, 1); g.glTexCoord2f(0, 1); g.glVertex2f(-0.7, 0.9)
+    g.glEnd()
+
+
+COLOR_VS = """
+varying vec4 col;
+void main() { gl_Position = ftransform(); col = gl_Color; gl_TexCoord[0] = gl_MultiTexCoord0; }
+"""
+COLOR_FS = """
+varying vec4 col;
+uniform float k;
+uniform vec3 tint;
+void main() { gl_FragColor = col * k + vec4(gl_TexCoord[0].xy * tint.xy, tint.z, 1.0); }
+"""
+
+
+def test_varyings_and_uniforms(differential):
+    def scene(g, u):
+        p = build(g, COLOR_VS, COLOR_FS)
+        g.glUniform1f(g.glGetUniformLocation(p, "k"), 0.6)
+        g.glUniform3f(g.glGetUniformLocation(p, "tint"), 0.3, 0.2, 0.1)
+        g.glMatrixMode(g.GL_MODELVIEW)
+        g.glRotatef(20, 0, 0, 1)
+        triangle(g)
+    differential(scene)
+
+
+LIT_VS = """
+#version 120
+varying vec3 normal, eye;
+void main() {
+    normal = normalize(gl_NormalMatrix * gl_Normal);
+    eye = vec3(gl_ModelViewMatrix * gl_Vertex);
+    gl_Position = gl_ProjectionMatrix * gl_ModelViewMatrix * gl_Vertex;
+}
+"""
+LIT_FS = """
+#version 120
+varying vec3 normal, eye;
+void main() {
+    vec3 n = normalize(normal);
+    vec3 l = normalize(gl_LightSource[0].position.xyz - eye);
+    vec3 h = normalize(l - normalize(eye));
+    float d = max(dot(n, l), 0.0);
+    float s = d > 0.0 ? pow(max(dot(n, h), 0.0), gl_FrontMaterial.shininess) : 0.0;
+    vec4 c = gl_FrontLightModelProduct.sceneColor + gl_FrontLightProduct[0].ambient
+           + gl_FrontLightProduct[0].diffuse * d + gl_FrontLightProduct[0].specular * s;
+    float att = 1.0 / (gl_LightSource[0].constantAttenuation + gl_LightSource[0].linearAttenuation * length(eye));
+    gl_FragColor = vec4(c.rgb * att, c.a);
+}
+"""
+
+
+def lit_sphere(g, u):
+    g.glMatrixMode(g.GL_PROJECTION)
+    u.gluPerspective(40, 1, 1, 10)
+    g.glMatrixMode(g.GL_MODELVIEW)
+    g.glLightfv(g.GL_LIGHT0, g.GL_POSITION, (1.0, 2.0, 3.0, 1.0))
+    g.glLightfv(g.GL_LIGHT0, g.GL_AMBIENT, (0.1, 0.1, 0.2, 1.0))
+    g.glLightfv(g.GL_LIGHT0, g.GL_SPECULAR, (0.9, 0.9, 0.7, 1.0))
+    g.glLightf(g.GL_LIGHT0, g.GL_LINEAR_ATTENUATION, 0.05)
+    g.glMaterialfv(g.GL_FRONT, g.GL_DIFFUSE, (0.8, 0.3, 0.2, 0.7))
+    g.glMaterialfv(g.GL_FRONT, g.GL_SPECULAR, (0.6, 0.6, 0.6, 1.0))
+    g.glMaterialf(g.GL_FRONT, g.GL_SHININESS, 30.0)
+    g.glMaterialfv(g.GL_FRONT, g.GL_EMISSION, (0.05, 0.0, 0.1, 1.0))
+    u.gluLookAt(0, 0, 4, 0, 0, 0, 0, 1, 0)
+    g.glEnable(g.GL_DEPTH_TEST)
+    q = u.gluNewQuadric()
+    u.gluSphere(q, 1.0, 24, 16)
+
+
+def test_per_pixel_lighting_reads_lights_and_materials(differential):
+    def scene(g, u):
+        build(g, LIT_VS, LIT_FS)
+        lit_sphere(g, u)
+    differential(scene, 96, 96)
+
+
+TEXTURE_VS = """
+void main() {
+    gl_Position = ftransform();
+    gl_TexCoord[1] = gl_TextureMatrix[1] * gl_MultiTexCoord1;
+    gl_FrontColor = gl_Color;
+}
+"""
+TEXTURE_FS = """
+uniform sampler2D texture;   // a legal name in GLSL 1.10, the core function's name later
+void main() { gl_FragColor = texture2D(texture, gl_TexCoord[1].st) * gl_Color; }
+"""
+
+
+def checker(g, unit):
+    texels = np.zeros((8, 8, 4), np.uint8)
+    texels[..., 3] = 255
+    texels[::2, ::2, 0] = 255
+    texels[1::2, 1::2, 1] = 200
+    texels[:, :, 2] = np.arange(8, dtype=np.uint8)[None, :] * 30
+    g.glActiveTexture(g.GL_TEXTURE0 + unit)
+    name = g.glGenTextures(1)
+    g.glBindTexture(g.GL_TEXTURE_2D, name)
+    g.glTexParameteri(g.GL_TEXTURE_2D, g.GL_TEXTURE_MIN_FILTER, g.GL_NEAREST)
+    g.glTexParameteri(g.GL_TEXTURE_2D, g.GL_TEXTURE_MAG_FILTER, g.GL_NEAREST)
+    g.glTexImage2D(g.GL_TEXTURE_2D, 0, g.GL_RGBA, 8, 8, 0, g.GL_RGBA, g.GL_UNSIGNED_BYTE, texels.tobytes())
+    g.glActiveTexture(g.GL_TEXTURE0)
+    return name
+
+
+def test_sampler_on_a_unit_with_the_texture_matrix(differential):
+    """The sampler reads unit 1's texture with GL_TEXTURE_2D never enabled (GL 2.0: a program's
+    samplers ignore the enables); the texture matrix of unit 1 reaches gl_TextureMatrix[1]."""
+    def scene(g, u):
+        p = build(g, TEXTURE_VS, TEXTURE_FS)
+        checker(g, 1)
+        g.glUniform1i(g.glGetUniformLocation(p, "texture"), 1)
+        g.glActiveTexture(g.GL_TEXTURE1)
+        g.glMatrixMode(g.GL_TEXTURE)
+        g.glScalef(2.0, 1.5, 1.0)
+        g.glMatrixMode(g.GL_MODELVIEW)
+        g.glActiveTexture(g.GL_TEXTURE0)
+        g.glBegin(g.GL_QUADS)
+        for s, t, x, y in ((0, 0, -1, -1), (1, 0, 1, -1), (1, 1, 1, 1), (0, 1, -1, 1)):
+            g.glColor3f(0.5 + 0.5 * s, 1.0, 0.5 + 0.5 * t)
+            g.glMultiTexCoord2f(g.GL_TEXTURE1, s, t)
+            g.glVertex2f(x * 0.9, y * 0.9)
+        g.glEnd()
+    differential(scene)
+
+
+FOG_VS = """
+void main() {
+    gl_Position = ftransform();
+    vec4 eye = gl_ModelViewMatrix * gl_Vertex;
+    gl_FogFragCoord = abs(eye.z);
+    gl_FrontColor = gl_Color;
+}
+"""
+FOG_FS = """
+void main() {
+    float f = clamp((gl_Fog.end - gl_FogFragCoord) * gl_Fog.scale, 0.0, 1.0);
+    gl_FragColor = mix(gl_Fog.color, gl_Color, f);
+}
+"""
+
+
+def test_fog_parameters(differential):
+    def scene(g, u):
+        build(g, FOG_VS, FOG_FS)
+        g.glFogfv(g.GL_FOG_COLOR, (0.2, 0.4, 0.6, 1.0))
+        g.glFogf(g.GL_FOG_START, 1.0)
+        g.glFogf(g.GL_FOG_END, 6.0)
+        g.glMatrixMode(g.GL_PROJECTION)
+        g.glFrustum(-1, 1, -1, 1, 1, 10)
+        g.glMatrixMode(g.GL_MODELVIEW)
+        g.glBegin(g.GL_QUADS)
+        g.glColor3f(1, 1, 0.2)
+        for x, z in ((-3, -1.2), (3, -1.2), (3, -8), (-3, -8)):
+            g.glVertex3f(x, -1, z)
+        g.glEnd()
+    differential(scene)
+
+
+ATTRIB_VS = """
+attribute vec2 position;
+attribute vec3 weight;
+attribute float scale;
+varying vec3 w;
+void main() { gl_Position = vec4(position * scale, 0.0, 1.0); w = weight; }
+"""
+ATTRIB_FS = """
+varying vec3 w;
+void main() { gl_FragColor = vec4(w, 1.0); }
+"""
+
+
+def test_generic_attributes_from_arrays(differential):
+    """Attribute 0 is the position (bound with glBindAttribLocation), the others found with
+    glGetAttribLocation; one from a normalized unsigned-byte array, one a current value."""
+    def scene(g, u):
+        p = build(g, ATTRIB_VS, ATTRIB_FS, bindings=(("position", 0),))
+        positions = np.array([[-1, -1], [1, -1], [1, 1], [-1, 1]], np.float32) * 0.8
+        weights = np.array([[255, 0, 0], [0, 255, 0], [0, 0, 255], [128, 128, 0]], np.uint8)
+        w = g.glGetAttribLocation(p, "weight")
+        s = g.glGetAttribLocation(p, "scale")
+        assert w > 0 and s > 0 and w != s
+        g.glVertexAttribPointer(0, 2, g.GL_FLOAT, g.GL_FALSE, 0, positions)
+        g.glVertexAttribPointer(w, 3, g.GL_UNSIGNED_BYTE, g.GL_TRUE, 0, weights)
+        g.glEnableVertexAttribArray(0)
+        g.glEnableVertexAttribArray(w)
+        g.glVertexAttrib1f(s, 1.1)
+        g.glDrawArrays(g.GL_TRIANGLE_FAN, 0, 4)
+    differential(scene)
+
+
+def test_generic_attributes_in_immediate_mode(differential):
+    def scene(g, u):
+        build(g, ATTRIB_VS, ATTRIB_FS, bindings=(("position", 0), ("weight", 3), ("scale", 5)))
+        g.glVertexAttrib1f(5, 0.9)
+        g.glBegin(g.GL_TRIANGLES)
+        for (x, y), weight in (((-1, -1), (1, 0, 0)), ((1, -1), (0, 1, 0)), ((0, 1), (0, 0, 1))):
+            g.glVertexAttrib3f(3, *weight)
+            g.glVertexAttrib2f(0, x, y)   # attribute 0 is glVertex: it makes the vertex
+        g.glEnd()
+    differential(scene)
+
+
+ALPHA_FS = """
+void main() { gl_FragColor = vec4(gl_Color.rgb, gl_Color.r); }
+"""
+PASS_VS = """
+void main() { gl_Position = ftransform(); gl_FrontColor = gl_Color; gl_BackColor = vec4(1.0) - gl_Color; }
+"""
+
+
+def test_alpha_test_and_flat_shading_apply_to_programs(differential):
+    def scene(g, u):
+        build(g, PASS_VS, ALPHA_FS)
+        g.glEnable(g.GL_ALPHA_TEST)
+        g.glAlphaFunc(g.GL_GREATER, 0.3)
+        triangle(g)
+        g.glShadeModel(g.GL_FLAT)
+        g.glDisable(g.GL_ALPHA_TEST)
+        g.glTranslatef(0.3, 0.0, 0.0)
+        g.glScalef(0.5, 0.5, 1.0)
+        triangle(g)
+    differential(scene)
+
+
+TWO_SIDE_FS = "void main() { gl_FragColor = gl_Color; }"
+
+
+@pytest.mark.parametrize("two_side", [False, True])
+def test_back_colour_with_vertex_program_two_side(differential, two_side):
+    def scene(g, u):
+        build(g, PASS_VS, TWO_SIDE_FS)
+        if two_side:
+            g.glEnable(g.GL_VERTEX_PROGRAM_TWO_SIDE)
+        triangle(g)                       # counter-clockwise: front
+        g.glScalef(-0.5, 0.5, 1.0)        # mirrored: back facing
+        triangle(g)
+    differential(scene)
+
+
+POINT_VS = """
+void main() { gl_Position = ftransform(); gl_FrontColor = gl_Color; gl_PointSize = 2.0 + 5.0 * gl_Color.g; }
+"""
+
+
+@pytest.mark.parametrize("program_size", [False, True])
+def test_point_size_from_the_program(differential, program_size):
+    def scene(g, u):
+        build(g, POINT_VS, TWO_SIDE_FS)
+        if program_size:
+            g.glEnable(g.GL_VERTEX_PROGRAM_POINT_SIZE)
+        g.glPointSize(3.0)
+        g.glBegin(g.GL_POINTS)
+        for i in range(12):
+            g.glColor3f(1.0, i / 11.0, 0.5)
+            g.glVertex2f(-0.85 + 0.15 * i, 0.6 * np.sin(i))
+        g.glEnd()
+    differential(scene)
+
+
+CLIP_VS = """
+void main() {
+    gl_Position = ftransform();
+    gl_ClipVertex = gl_ModelViewMatrix * gl_Vertex;
+    gl_FrontColor = gl_Color;
+}
+"""
+
+
+def test_clip_planes_clip_against_gl_clip_vertex(differential):
+    def scene(g, u):
+        build(g, CLIP_VS, TWO_SIDE_FS)
+        g.glClipPlane(g.GL_CLIP_PLANE0, (1.0, 0.5, 0.0, 0.1))
+        g.glEnable(g.GL_CLIP_PLANE0)
+        g.glRotatef(15, 0, 0, 1)
+        triangle(g)
+    differential(scene)
+
+
+MATRIX_VS = """
+uniform mat4 warp;
+uniform mat2 spin;
+void main() {
+    vec4 p = warp * gl_Vertex;
+    p.xy = spin * p.xy;
+    gl_Position = gl_ProjectionMatrix * (gl_ModelViewMatrixInverseTranspose * vec4(0.0, 0.0, 0.0, 1.0) + gl_ModelViewMatrix * p);
+    gl_FrontColor = gl_Color;
+}
+"""
+
+
+def test_matrix_uniforms_and_transposed_built_ins(differential):
+    def scene(g, u):
+        p = build(g, MATRIX_VS, TWO_SIDE_FS)
+        warp = np.array([[1.0, 0.2, 0, 0.1], [0, 0.8, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]], np.float32)
+        g.glUniformMatrix4fv(g.glGetUniformLocation(p, "warp"), 1, g.GL_TRUE, warp)
+        g.glUniformMatrix2fv(g.glGetUniformLocation(p, "spin"), 1, g.GL_FALSE, (0.9, 0.3, -0.3, 0.9))
+        g.glTranslatef(0.05, 0.02, 0.0)
+        g.glScalef(0.9, 1.1, 1.0)
+        triangle(g)
+    differential(scene)
+
+
+def test_arrays_of_uniforms_by_element(differential):
+    fs = """
+    uniform vec4 palette[3];
+    uniform float gain[2];
+    void main() { gl_FragColor = (palette[0] * gl_Color.r + palette[1] * gl_Color.g + palette[2] * gl_Color.b) * gain[1]; }
+    """
+    def scene(g, u):
+        p = build(g, PASS_VS, fs)
+        g.glUniform4fv(g.glGetUniformLocation(p, "palette"), 2, (0.5, 0.0, 0.0, 1.0, 0.0, 0.25, 0.5, 1.0))
+        g.glUniform4f(g.glGetUniformLocation(p, "palette[2]"), 0.1, 0.9, 0.1, 1.0)
+        g.glUniform1fv(g.glGetUniformLocation(p, "gain"), 2, (0.0, 0.8))
+        triangle(g)
+    differential(scene)
+
+
+def test_back_to_fixed_function_after_a_program(differential):
+    def scene(g, u):
+        build(g, COLOR_VS, COLOR_FS)
+        g.glUniform1f(g.glGetUniformLocation(g.glGetIntegerv(g.GL_CURRENT_PROGRAM), "k"), 0.5)
+        triangle(g)
+        g.glUseProgram(0)
+        g.glScalef(0.5, 0.5, 1.0)
+        triangle(g)
+    differential(scene)
+
+
+# --- the info logs and the errors -----------------------------------------------------------------
+
+BROKEN = "void main() {\n    vec4 c = gl_Color;\n    gl_FragColor = c * undefined_thing;\n}\n"
+
+
+def _error_line(log):
+    import re
+
+    return [int(m) for m in re.findall(rb"0:(\d+)\(", log)]
+
+
+def test_compile_errors_name_the_users_lines(ctx, mesa):
+    def compile_broken(g, u=None):
+        shader = g.glCreateShader(g.GL_FRAGMENT_SHADER)
+        g.glShaderSource(shader, BROKEN)
+        g.glCompileShader(shader)
+        return g.glGetShaderiv(shader, g.GL_COMPILE_STATUS), g.glGetShaderInfoLog(shader)
+    expected_status, expected_log = mesa.render(compile_broken, 8, 8)[1]
+    status, log = compile_broken(gl)
+    assert not status and not expected_status
+    assert b"undefined_thing" in log
+    assert _error_line(log) == _error_line(expected_log) and set(_error_line(log)) == {3}
+
+
+def test_link_failure_is_reported_and_use_refused(ctx):
+    shader = gl.glCreateShader(gl.GL_VERTEX_SHADER)
+    gl.glShaderSource(shader, "void main() { gl_Position = ftransform(); }")
+    gl.glCompileShader(shader)
+    program = gl.glCreateProgram()
+    gl.glAttachShader(program, shader)
+    gl.glLinkProgram(program)
+    assert not gl.glGetProgramiv(program, gl.GL_LINK_STATUS)
+    assert b"fragment" in gl.glGetProgramInfoLog(program)
+    with pytest.raises(glcompat.GLError) as e:
+        gl.glUseProgram(program)
+    assert e.value.err == gl.GL_INVALID_OPERATION
+
+
+@pytest.mark.parametrize("call", [
+    lambda g: g.glUniform1f(0, 1.0),                           # no program in use
+    lambda g: g.glUseProgram(12345),                           # no such object
+    lambda g: g.glCompileShader(g.glCreateProgram()),          # a program where a shader is due
+    lambda g: g.glCreateShader(g.GL_TEXTURE_2D),               # not a shader type
+    lambda g: g.glVertexAttribPointer(99, 3, g.GL_FLOAT, g.GL_FALSE, 0, None),
+    lambda g: g.glGetShaderiv(g.glCreateShader(g.GL_VERTEX_SHADER), g.GL_LINK_STATUS),
+])
+def test_errors_equal_mesas(ctx, mesa, call):
+    expected = mesa_error(mesa, call)
+    glcompat.ERROR_CHECKING = False
+    try:
+        gl.glGetError()
+        call(gl)
+        got = gl.glGetError()
+    finally:
+        glcompat.ERROR_CHECKING = True
+    assert got == expected != 0
+
+
+def test_uniform_of_the_wrong_type_is_an_invalid_operation(ctx, mesa):
+    def scene(g, u):
+        p = build(g, TEXTURE_VS, TEXTURE_FS)
+        location = g.glGetUniformLocation(p, "texture")
+        try:
+            g.glUniform1f(location, 1.0)      # a sampler takes glUniform1i
+        except Exception as error:
+            return error.err
+        return g.glGetError()
+    expected = mesa.render(scene, 8, 8)[1]
+    assert scene(gl, None) == expected == gl.GL_INVALID_OPERATION
+
+
+def test_pyopengl_shaders_module():
+    from glcompat import shim
+
+    shim.install()
+    try:
+        from OpenGL.GL import shaders
+        from OpenGL.GL import GL_VERTEX_SHADER, GL_FRAGMENT_SHADER, glGetIntegerv, GL_CURRENT_PROGRAM
+
+        with glcompat.create_context(16, 16):
+            program = shaders.compileProgram(shaders.compileShader(COLOR_VS, GL_VERTEX_SHADER),
+                                             shaders.compileShader(COLOR_FS, GL_FRAGMENT_SHADER))
+            with program:
+                assert glGetIntegerv(GL_CURRENT_PROGRAM) == int(program)
+            assert glGetIntegerv(GL_CURRENT_PROGRAM) == 0
+            with pytest.raises(shaders.ShaderCompilationError) as e:
+                shaders.compileShader(BROKEN, GL_FRAGMENT_SHADER)
+            assert b"undefined_thing" in str(e.value).encode()
+    finally:
+        shim.uninstall()
