@@ -121,6 +121,7 @@ vec4 glc_shadow2DProjLod(sampler2DShadow s, vec4 c, float l) { return vec4(vec3(
 _VERSION = re.compile(r"^[ \t]*#[ \t]*version[ \t]+(\d+)[ \t]*(\w*)[ \t]*$", re.M)
 _EXTENSION = re.compile(r"^[ \t]*#[ \t]*extension\b.*$", re.M)
 _IDENT = re.compile(r"[A-Za-z_]\w*")
+_TEXCOORD_DECL = re.compile(r"\b(?:varying|in|out)\s+vec4\s+gl_TexCoord\s*\[\s*(\d+)\s*\]\s*;")
 _TEXCOORD_INDEX = re.compile(r"\bgl_(?:TexCoord|MultiTexCoord)\s*\[\s*(\d+)\s*\]")
 
 
@@ -198,11 +199,17 @@ def parse(source, kind):
             return renamed[word]
         return word
 
+    texcoords = _texcoord_size(source)
+    declared = _TEXCOORD_DECL.search(body)
+    if declared:   # GLSL 1.10 lets a shader size gl_TexCoord itself
+        texcoords = int(declared.group(1))
+        body = body[:declared.start()] + " " * (declared.end() - declared.start()) + body[declared.end():]
     body = _IDENT.sub(rename, body)
     for out in VERTEX_OUTPUTS + ("gl_FragColor", "gl_FragData"):
         if out in used and re.search(rf"\b{PREFIX}{out[3:]}\b(\s*\[[^\]]*\])?\s*([-+*/]?=[^=]|\+\+|--)", body):
             writes.add(out)
-    texcoords = _texcoord_size(source)
+    if declared:
+        used.add("gl_TexCoord")
     return Stage(kind, version, False, body, extensions, first_line, used, texcoords, writes, renamed)
 
 
@@ -254,7 +261,10 @@ def _version_lines(stage):
 
 
 def _finish(header, stage, epilogue_decl, main):
-    return "\n".join(header + epilogue_decl + [f"#line {stage.first_line}", stage.body, main])
+    """The source: declarations, the user's code at its own line numbers, and the wrapping main --
+    if the user's code has a main (a shader of functions only, linked with others, has none)."""
+    has_main = re.search(r"\bglc_user_main\s*\(", stage.body) is not None
+    return "\n".join(header + epilogue_decl + [f"#line {stage.first_line}", stage.body] + ([main] if has_main else []))
 
 
 def vertex_source(stage, fragment, variant):
@@ -366,6 +376,22 @@ def fragment_source(stage, vertex, variant):
         body.append(f"    if (!({_ALPHA_TESTS[variant.alpha_func]})) discard;")
     body.append("}")
     return _finish(lines, stage, decl, "\n".join(body))
+
+
+def fixed_vertex_stage(texcoords):
+    """GL's fixed-function vertex processing, as far as a program without a vertex shader can use
+    it here: the transformed position, the unlit colour, the texture coordinates through their
+    matrices and the eye distance fog uses (draws with lighting or texgen on are refused, see
+    shadergen)."""
+    lines = ["void main() {", "    gl_Position = ftransform();", "    gl_FrontColor = gl_Color;",
+             "    gl_BackColor = gl_Color;", "    gl_FogFragCoord = abs((gl_ModelViewMatrix * gl_Vertex).z);"]
+    lines += [f"    gl_TexCoord[{i}] = gl_TextureMatrix[{i}] * gl_MultiTexCoord{i};" for i in range(texcoords)]
+    return parse("\n".join(lines + ["}"]), "vertex")
+
+
+def fixed_fragment_stage():
+    """GL's fixed-function fragment processing without texturing or fog: the colour."""
+    return parse("void main() { gl_FragColor = gl_Color; }", "fragment")
 
 
 def user_log(log):

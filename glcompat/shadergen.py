@@ -170,6 +170,7 @@ def key_for(ctx, prim, facing=None, constant_color=False):
 def _program_key(ctx, prim):
     state = ctx.state
     caps = state.enable.caps
+    _check_fixed_stage(ctx, ctx.program)
     shade_flat = state.lighting.shade_model == c.GL_FLAT and prim != POINT_CLASS
     variant = Variant(points=prim == POINT_CLASS,
                       program_point_size=prim == POINT_CLASS and caps[c.GL_VERTEX_PROGRAM_POINT_SIZE],
@@ -177,6 +178,26 @@ def _program_key(ctx, prim):
                       alpha_func=COMPARE_CODES.get(state.blend.alpha_func, 0) if caps[c.GL_ALPHA_TEST] else 0,
                       clip_planes=sum(1 << i for i in range(MAX_CLIP_PLANES) if caps[c.GL_CLIP_PLANE0 + i]))
     return ShaderKey(prim=prim, shade_flat=shade_flat, program=ctx.program, variant=variant)
+
+
+def _check_fixed_stage(ctx, program):
+    """A program without a vertex (fragment) shader gets GL's fixed-function vertex (fragment)
+    processing; glcompat's stands in for the state it models and refuses the rest."""
+    caps, enables = ctx.state.enable.caps, ctx.state.texture_enables.units
+    if program.fixed == "vertex":
+        needs = [what for what, on in (("lighting", caps[c.GL_LIGHTING]),
+                                       ("texture coordinate generation", any(u[k] for u in enables for k in (
+                                           c.GL_TEXTURE_GEN_S, c.GL_TEXTURE_GEN_T, c.GL_TEXTURE_GEN_R,
+                                           c.GL_TEXTURE_GEN_Q))),
+                                       ("fog coordinates", ctx.state.fog.coord_src == c.GL_FOG_COORD)) if on]
+    elif program.fixed == "fragment":
+        needs = [what for what, on in (("texturing", any(texture_units(ctx))), ("fog", caps[c.GL_FOG])) if on]
+    else:
+        return
+    if needs:
+        raise NotImplementedError(
+            f"program {program.name} has no {program.fixed} shader: fixed-function {program.fixed} processing with "
+            f"{' and '.join(needs)} alongside a shader is not emulated (attach a {program.fixed} shader)")
 
 
 def _hooks(ctx, can_light_per_fragment, needs_normal_):

@@ -390,17 +390,68 @@ def test_compile_errors_name_the_users_lines(ctx, mesa):
 
 
 def test_link_failure_is_reported_and_use_refused(ctx):
-    shader = gl.glCreateShader(gl.GL_VERTEX_SHADER)
-    gl.glShaderSource(shader, "void main() { gl_Position = ftransform(); }")
+    shader = gl.glCreateShader(gl.GL_FRAGMENT_SHADER)
+    gl.glShaderSource(shader, BROKEN)
     gl.glCompileShader(shader)
     program = gl.glCreateProgram()
     gl.glAttachShader(program, shader)
     gl.glLinkProgram(program)
     assert not gl.glGetProgramiv(program, gl.GL_LINK_STATUS)
-    assert b"fragment" in gl.glGetProgramInfoLog(program)
+    assert b"not compiled" in gl.glGetProgramInfoLog(program)
     with pytest.raises(glcompat.GLError) as e:
         gl.glUseProgram(program)
     assert e.value.err == gl.GL_INVALID_OPERATION
+
+
+def _one_stage(g, kind, source):
+    shader = g.glCreateShader(kind)
+    g.glShaderSource(shader, source)
+    g.glCompileShader(shader)
+    program = g.glCreateProgram()
+    g.glAttachShader(program, shader)
+    g.glLinkProgram(program)
+    assert g.glGetProgramiv(program, g.GL_LINK_STATUS), g.glGetProgramInfoLog(program)
+    g.glUseProgram(program)
+    return program
+
+
+def test_a_fragment_shader_alone_gets_fixed_function_vertices(differential):
+    """No vertex shader: GL transforms the vertices, passes the colour and the texture coordinates
+    through their matrices (texturing enabled or not) and the fog distance."""
+    fs = """
+    void main() {
+        gl_FragColor = vec4(fract(gl_TexCoord[0].st * 3.0), gl_Color.b, 1.0) * (1.0 - gl_FogFragCoord / 8.0);
+    }
+    """
+    def scene(g, u):
+        _one_stage(g, g.GL_FRAGMENT_SHADER, fs)
+        g.glMatrixMode(g.GL_TEXTURE)
+        g.glRotatef(30, 0, 0, 1)
+        g.glMatrixMode(g.GL_PROJECTION)
+        g.glFrustum(-1, 1, -1, 1, 1, 10)
+        g.glMatrixMode(g.GL_MODELVIEW)
+        g.glTranslatef(0, 0, -2.5)
+        g.glRotatef(50, 1, 0, 0)
+        triangle(g)
+    differential(scene)
+
+
+def test_a_vertex_shader_alone_gets_the_fixed_function_colour(differential):
+    def scene(g, u):
+        _one_stage(g, g.GL_VERTEX_SHADER, PASS_VS)
+        triangle(g)
+        g.glEnable(g.GL_VERTEX_PROGRAM_TWO_SIDE)
+        g.glScalef(-0.5, 0.5, 1.0)
+        triangle(g)
+    differential(scene)
+
+
+def test_fixed_function_stages_glcompat_does_not_model_are_refused(ctx):
+    _one_stage(gl, gl.GL_FRAGMENT_SHADER, "void main() { gl_FragColor = gl_Color; }")
+    gl.glEnable(gl.GL_LIGHTING)
+    with pytest.raises(NotImplementedError, match="no vertex shader.*lighting"):
+        triangle(gl)
+        ctx.read_pixels()
 
 
 @pytest.mark.parametrize("call", [
@@ -455,3 +506,131 @@ def test_pyopengl_shaders_module():
             assert b"undefined_thing" in str(e.value).encode()
     finally:
         shim.uninstall()
+
+
+# --- programs across the rest of GL ---------------------------------------------------------------
+
+def test_a_failed_relink_keeps_the_executable_in_use(differential):
+    """GL 2.0, 2.15.2: a failed link of the program in use leaves its last executable in use."""
+    def scene(g, u):
+        p = build(g, COLOR_VS, COLOR_FS)
+        g.glUniform1f(g.glGetUniformLocation(p, "k"), 0.8)
+        broken = g.glCreateShader(g.GL_FRAGMENT_SHADER)
+        g.glShaderSource(broken, BROKEN)
+        g.glCompileShader(broken)
+        g.glAttachShader(p, broken)
+        g.glLinkProgram(p)
+        assert not g.glGetProgramiv(p, g.GL_LINK_STATUS)
+        triangle(g)
+    differential(scene)
+
+
+def test_programs_and_uniforms_in_display_lists(differential):
+    def scene(g, u):
+        p = build(g, COLOR_VS, COLOR_FS)
+        k = g.glGetUniformLocation(p, "k")
+        g.glUseProgram(0)
+        lst = g.glGenLists(1)
+        g.glNewList(lst, g.GL_COMPILE)
+        g.glUseProgram(p)
+        g.glUniform1f(k, 0.4)
+        triangle(g)
+        g.glUseProgram(0)
+        g.glEndList()
+        g.glTranslatef(0.1, 0.05, 0)
+        g.glCallList(lst)
+        g.glScalef(0.5, 0.5, 1)
+        triangle(g)   # fixed function again after the list
+    differential(scene)
+
+
+def test_several_shaders_of_one_stage_link_together(differential):
+    helper = "vec4 shade(vec4 c) { return vec4(c.bgr * 0.7, 1.0); }\n"
+    main = "vec4 shade(vec4 c);\nvoid main() { gl_FragColor = shade(gl_Color); }\n"
+    def scene(g, u):
+        shaders = []
+        for kind, source in ((g.GL_VERTEX_SHADER, PASS_VS), (g.GL_FRAGMENT_SHADER, helper),
+                             (g.GL_FRAGMENT_SHADER, main)):
+            s = g.glCreateShader(kind)
+            g.glShaderSource(s, source)
+            g.glCompileShader(s)
+            shaders.append(s)
+        p = g.glCreateProgram()
+        for s in shaders:
+            g.glAttachShader(p, s)
+        g.glLinkProgram(p)
+        assert g.glGetProgramiv(p, g.GL_LINK_STATUS)
+        g.glUseProgram(p)
+        triangle(g)
+    differential(scene)
+
+
+def test_texture_coordinates_indexed_in_a_loop(differential):
+    vs = """
+    varying vec4 gl_TexCoord[3];
+    void main() {
+        gl_Position = ftransform();
+        for (int i = 0; i < 3; i++) gl_TexCoord[i] = gl_MultiTexCoord0 * float(i + 1);
+    }
+    """
+    fs = """
+    varying vec4 gl_TexCoord[3];
+    void main() {
+        vec4 sum = vec4(0.0);
+        for (int i = 0; i < 3; i++) sum += fract(gl_TexCoord[i]) / 3.0;
+        gl_FragColor = vec4(sum.xy, 0.5, 1.0);
+    }
+    """
+    def scene(g, u):
+        build(g, vs, fs)
+        triangle(g)
+    differential(scene)
+
+
+def test_a_core_profile_shader_runs_as_written(differential):
+    vs = """#version 330 core
+    layout(location = 0) in vec2 position;
+    layout(location = 1) in vec3 color;
+    out vec3 v_color;
+    uniform float zoom;
+    void main() { v_color = color; gl_Position = vec4(position * zoom, 0.0, 1.0); }
+    """
+    fs = """#version 330 core
+    in vec3 v_color;
+    out vec4 frag;
+    void main() { frag = vec4(v_color, 1.0); }
+    """
+    def scene(g, u):
+        p = build(g, vs, fs)
+        g.glUniform1f(g.glGetUniformLocation(p, "zoom"), 0.8)
+        g.glVertexAttribPointer(0, 2, g.GL_FLOAT, g.GL_FALSE, 0, np.array([-1, -1, 1, -1, 0, 1], np.float32))
+        g.glVertexAttribPointer(1, 3, g.GL_FLOAT, g.GL_FALSE, 0, np.eye(3, dtype=np.float32))
+        g.glEnableVertexAttribArray(0)
+        g.glEnableVertexAttribArray(1)
+        g.glDrawArrays(g.GL_TRIANGLES, 0, 3)
+    differential(scene)
+
+
+def test_active_uniforms_and_attributes_equal_mesas(mesa):
+    """The program's active variables with their names, sizes and types as Mesa lists them
+    (the built-in state it reads among them, under the gl_ names)."""
+    fs = COLOR_FS.replace("uniform vec3 tint;", "uniform vec3 tint[2];").replace("tint.", "tint[1].") \
+        .replace("* k", "* k * gl_LightSource[0].diffuse")
+    vs = ATTRIB_VS.replace("varying vec3 w;", "varying vec3 w; varying vec4 col;").replace("w = weight;",
+                                                                                          "w = weight; col = gl_Color;")
+    def scene(g, u):
+        p = build(g, vs, fs)
+        uniforms = {g.glGetActiveUniform(p, i) for i in range(g.glGetProgramiv(p, g.GL_ACTIVE_UNIFORMS))}
+        attributes = {tuple(g.glGetActiveAttrib(p, i)) for i in range(g.glGetProgramiv(p, g.GL_ACTIVE_ATTRIBUTES))}
+        return uniforms, attributes, g.glGetUniformLocation(p, "gl_ModelViewMatrix"), g.glGetUniformLocation(p, "none")
+    expected = mesa.render(scene, 8, 8)[1]
+    with glcompat.create_context(8, 8):
+        got = scene(gl, None)
+    print(got, expected)
+    assert got == expected
+
+
+def test_uniform_values_read_back(ctx):
+    p = build(gl, COLOR_VS, COLOR_FS)
+    gl.glUniform3f(gl.glGetUniformLocation(p, "tint"), 0.25, 0.5, 0.75)
+    np.testing.assert_array_equal(gl.glGetUniformfv(p, gl.glGetUniformLocation(p, "tint")), [0.25, 0.5, 0.75])

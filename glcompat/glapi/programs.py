@@ -56,6 +56,7 @@ class ProgramObject:
         self.delete_pending = False
         self.base = None            # the linked moderngl program of the default variant
         self.stages = None          # (vertex Stage, fragment Stage) of the last link
+        self.fixed = None           # "vertex" or "fragment": the stage it has no shader for
         self.variants = {}          # glsl.Variant -> moderngl program
         self.values = {}            # uniform name (translated) -> (setter, count, data bytes)
         self.locations = {}         # location in base -> uniform name (translated)
@@ -77,11 +78,16 @@ class ProgramObject:
                 self.log = f"error: a {kind} shader attached to the program is not compiled\n"
                 return
             stages[kind] = glsl.merged([s.stage for s in attached]) if attached else None
-        if stages["vertex"] is None or stages["fragment"] is None:
-            missing = "vertex" if stages["vertex"] is None else "fragment"
-            self.log = (f"error: glcompat links programs with both a vertex and a fragment shader; this one has "
-                        f"no {missing} shader (fixed-function {missing} processing with a shader is not emulated)\n")
+        if stages["vertex"] is None and stages["fragment"] is None:
+            self.log = "error: no shaders attached\n"
             return
+        fixed = None   # the stage GL does with fixed-function processing
+        if stages["vertex"] is None:
+            fixed = "vertex"
+            stages["vertex"] = glsl.fixed_vertex_stage(stages["fragment"].texcoords)
+        elif stages["fragment"] is None:
+            fixed = "fragment"
+            stages["fragment"] = glsl.fixed_fragment_stage()
         new_stages = (stages["vertex"], stages["fragment"])
         renamed = {**new_stages[0].renamed, **new_stages[1].renamed}
         try:
@@ -90,7 +96,7 @@ class ProgramObject:
             self.log = glsl.user_log(_log_of(str(e)))
             return
         self.release()
-        self.stages, self.renamed, self.base = new_stages, renamed, base
+        self.stages, self.renamed, self.base, self.fixed = new_stages, renamed, base, fixed
         self.variants[glsl.Variant()] = base
         self.linked = True
         self.values = {}   # GL 2.0: a successful link sets every uniform to 0
