@@ -25,6 +25,50 @@ from .glapi.vertex import Immediate
 MAX_SIZE = 16384
 
 
+class _NativePool:
+    """Closed headless contexts' native GL contexts (with their moderngl context), handed to the
+    next create_context of the same backend.  Making a moderngl context leaks ~40 KB of its own
+    each time (moderngl 5.13's create_context), and a new EGL context costs milliseconds: reusing
+    them keeps a program that makes thousands of contexts flat.  A closed context has freed every
+    GL object of its own first (Context.close), and a new one resets what GL state it assumes."""
+
+    SIZE = 2   # per backend
+
+    def __init__(self):
+        self._lock = threading.Lock()
+        self._free = {}
+
+    def take(self, backend):
+        names = ["egl", "osmesa"] if backend == "auto" else [backend]
+        with self._lock:
+            for name in names:
+                if self._free.get(name):
+                    return self._free[name].pop()
+        return None
+
+    def drain(self):
+        """Release every kept native context (a later create_context makes a new one)."""
+        with self._lock:
+            entries = [e for free in self._free.values() for e in free]
+            self._free.clear()
+        for _backend, loader, _native, mgl, _raw in entries:
+            loader.__enter__()
+            mgl.release()
+            loader.release()
+
+    def give(self, entry):
+        """Keep ``entry`` = (backend, loader, native query, mgl, raw) if there is room: True."""
+        with self._lock:
+            free = self._free.setdefault(entry[0], [])
+            if len(free) >= self.SIZE:
+                return False
+            free.append(entry)
+            return True
+
+
+NATIVE_POOL = _NativePool()
+
+
 class _ThreadCurrent(threading.local):
     ctx = None     # the calling thread's current Context
     guard = None   # releases it when the thread ends (see _ReleaseAtExit)
@@ -121,12 +165,18 @@ class Context:
         from .renderer import Renderer
 
         _check_size(width, height)
-        if loader is not None:  # a window's context, made by its toolkit
-            self.backend, self.loader, self._native_current = backend, loader, loader.current_native
+        pooled = NATIVE_POOL.take(backend) if loader is None else None
+        if pooled is not None:
+            self.backend, self.loader, self._native_current, self.mgl, self.raw = pooled
         else:
-            self.backend, self.loader, self._native_current = create_loader(backend)
-        self.mgl = moderngl.create_context(standalone=True, context=self.loader, require=330)
-        self.raw = RawGL(self.loader)
+            if loader is not None:  # a window's context, made by its toolkit
+                self.backend, self.loader, self._native_current = backend, loader, loader.current_native
+            else:
+                self.backend, self.loader, self._native_current = create_loader(backend)
+            self.mgl = moderngl.create_context(standalone=True, context=self.loader, require=330)
+            self.raw = RawGL(self.loader)
+        self._pooled = loader is None   # headless: its native context may serve the next one
+        self._at_close = []
         self.closed = False
         self._native = None
         self.activate()
@@ -163,6 +213,10 @@ class Context:
         self._fbo = None
         self._make_framebuffer()
         self.renderer = Renderer(self)
+        if pooled is not None:   # GL state the last user of the native context may have left
+            from .renderpass import _reset_foreign_state
+
+            _reset_foreign_state(self)
 
     def activate(self):
         """Make our native context current again if other code (another GL library in the same
@@ -449,13 +503,40 @@ class Context:
         mine = _thread.ctx is self
         self.renderer.batch.clear()
         self.loader.__enter__()
+        for release in reversed(self._at_close):
+            release()
         self._free_framebuffer()
         self.renderer.release()
-        self.mgl.release()
-        self.loader.release()
+        self._release_objects()
         self.closed = True
+        kept = self._pooled and NATIVE_POOL.give((self.backend, self.loader, self._native_current, self.mgl, self.raw))
+        if not kept:
+            self.mgl.release()
+            self.loader.release()
         if mine:
             make_current(None)
+        if kept:   # not current in this thread any more: another thread may take it from the pool
+            release_current(self.loader)
+
+    def at_close(self, release):
+        """Call ``release()`` when the context closes, with it current: for GL objects made on
+        ``ctx.mgl`` that belong to the context (caches of compiled passes)."""
+        self._at_close.append(release)
+
+    def _release_objects(self):
+        """The GL objects the emulated state made: texture objects' GL textures, display lists'
+        geometry, GLSL programs."""
+        names = [t.gl_name for t in list(self.textures.objects.values()) + list(self.textures.defaults.values())
+                 if t.gl_name]
+        if names:
+            self.raw.glDeleteTextures(len(names), (ctypes.c_uint * len(names))(*names))
+        for lst in self.lists.values():
+            lst.release(self.renderer)
+        if self.programs is not None:
+            for obj in self.programs.objects.values():
+                release = getattr(obj, "release", None)
+                if release is not None:
+                    release()
 
     def __enter__(self):
         return self

@@ -28,7 +28,7 @@ texture textureProj textureLod textureProjLod textureSize texelFetch textureOffs
 flat smooth noperspective layout case default switch uint uvec2 uvec3 uvec4 patch sample subroutine
 common partition active resource filter coherent volatile restrict readonly writeonly buffer shared
 precise isampler1D isampler2D isampler3D usampler1D usampler2D usampler3D sampler2DArray
-sampler1DArray samplerBuffer sampler2DRect isamplerCube usamplerCube
+sampler1DArray samplerBuffer isamplerCube usamplerCube
 """.split())
 
 _STRUCTS = {
@@ -88,7 +88,7 @@ CONSTANTS = {"gl_MaxLights": MAX_LIGHTS, "gl_MaxClipPlanes": MAX_CLIP_PLANES, "g
 COLOR_OUTPUTS = ("gl_FrontColor", "gl_BackColor", "gl_FrontSecondaryColor", "gl_BackSecondaryColor")
 VERTEX_OUTPUTS = COLOR_OUTPUTS + ("gl_TexCoord", "gl_FogFragCoord", "gl_ClipVertex")
 FRAGMENT_INPUTS = ("gl_Color", "gl_SecondaryColor", "gl_TexCoord", "gl_FogFragCoord")
-_UNCHANGED = {"gl_Position", "gl_PointSize", "gl_FragCoord", "gl_FrontFacing", "gl_PointCoord", "gl_FragDepth",
+_UNCHANGED = {"gl_Position", "gl_PointSize", "gl_FragCoord", "gl_PointCoord", "gl_FragDepth",
               "gl_DepthRange", "gl_DepthRangeParameters", "gl_MaxVertexAttribs", "gl_MaxVertexUniformComponents",
               "gl_MaxFragmentUniformComponents", "gl_MaxVertexTextureImageUnits",
               "gl_MaxCombinedTextureImageUnits", "gl_MaxTextureImageUnits", "gl_MaxDrawBuffers", "gl_VertexID",
@@ -175,6 +175,8 @@ def parse(source, kind):
 
     def rename(match):
         word = match.group(0)
+        if word == "__VERSION__":   # the user's version, not the translation's
+            return str(version)
         if word.startswith("gl_"):
             if word in _UNCHANGED:
                 return word
@@ -204,13 +206,32 @@ def parse(source, kind):
     if declared:   # GLSL 1.10 lets a shader size gl_TexCoord itself
         texcoords = int(declared.group(1))
         body = body[:declared.start()] + " " * (declared.end() - declared.start()) + body[declared.end():]
+    if legacy:
+        body = _ATTRIBUTE_LIST.sub(_one_per_attribute, body)
     body = _IDENT.sub(rename, body)
+    if not body.strip():
+        raise TranslationError("0:1(1): error: syntax error, unexpected end of file")
     for out in VERTEX_OUTPUTS + ("gl_FragColor", "gl_FragData"):
         if out in used and re.search(rf"\b{PREFIX}{out[3:]}\b(\s*\[[^\]]*\])?\s*([-+*/]?=[^=]|\+\+|--)", body):
             writes.add(out)
     if declared:
         used.add("gl_TexCoord")
     return Stage(kind, version, False, body, extensions, first_line, used, texcoords, writes, renamed)
+
+
+# `attribute vec3 a, b;` -> `attribute vec3 a; attribute vec3 b;` (same line), so that each attribute
+# has a declaration of its own for glBindAttribLocation's layout qualifier.
+_ATTRIBUTE_LIST = re.compile(r"\battribute\s+((?:(?:lowp|mediump|highp)\s+)?\w+)\s+(\w+(?:\s*,\s*\w+)+)\s*;")
+
+
+def _one_per_attribute(match):
+    kind = match.group(1)
+    return " ".join(f"attribute {kind} {name.strip()};" for name in match.group(2).split(","))
+
+
+def is_builtin(name):
+    """Is ``name`` (of the translated source) one of glcompat's stand-ins for a gl_ built-in?"""
+    return name.startswith(PREFIX) and not name.startswith(PREFIX + "id_")
 
 
 def _texcoord_size(source):
@@ -234,6 +255,7 @@ class Variant:
     two_side: bool = False          # GL_VERTEX_PROGRAM_TWO_SIDE: back faces read gl_BackColor
     alpha_func: int = 0             # shadergen.COMPARE_CODES of the alpha test, 0 when off
     clip_planes: int = 0            # bit i: GL_CLIP_PLANEi enabled (applies with gl_ClipVertex)
+    facing: int = 0                 # outlines and vertices of unfilled polygons: 1 front, 2 back
 
 
 _ALPHA_TESTS = {1: "false", 2: "a < glc_AlphaRef", 3: "a == glc_AlphaRef", 4: "a <= glc_AlphaRef",
@@ -344,6 +366,8 @@ def fragment_source(stage, vertex, variant):
     used = set(stage.used)
     lines = _version_lines(stage)
     qualifier = "flat in" if variant.flat else "in"
+    # outlines and vertices of unfilled polygons are lines and points: their face was decided on the CPU
+    lines.append("#define glc_FrontFacing " + {0: "gl_FrontFacing", 1: "true", 2: "false"}[variant.facing])
     for read, front, back in (("gl_Color", "FrontColor", "BackColor"),
                               ("gl_SecondaryColor", "FrontSecondaryColor", "BackSecondaryColor")):
         if read not in used:
@@ -351,7 +375,7 @@ def fragment_source(stage, vertex, variant):
         lines.append(f"{qualifier} vec4 {PREFIX}{front};")
         if variant.two_side:
             lines.append(f"{qualifier} vec4 {PREFIX}{back};")
-            lines.append(f"#define {PREFIX}{read[3:]} (gl_FrontFacing ? {PREFIX}{front} : {PREFIX}{back})")
+            lines.append(f"#define {PREFIX}{read[3:]} (glc_FrontFacing ? {PREFIX}{front} : {PREFIX}{back})")
         else:
             lines.append(f"#define {PREFIX}{read[3:]} {PREFIX}{front}")
     texcoords = max(stage.texcoords if "gl_TexCoord" in used else 0,

@@ -43,7 +43,9 @@ class MesaPasses:
         base = len(vertices)
         for (cls, ranges), group_clipped in zip(groups, clipped):
             if cls == TRIANGLE_CLASS and unfilled_mode:
-                split = state.enable.caps[c.GL_LIGHTING] and state.lighting.two_side
+                # by face where the colour depends on it: two-sided lighting, or a GLSL program (it may
+                # read gl_FrontFacing or, with GL_VERTEX_PROGRAM_TWO_SIDE, gl_BackColor)
+                split = self.ctx.program is not None or (state.enable.caps[c.GL_LIGHTING] and state.lighting.two_side)
                 position = vertices[:, :4].astype(np.float64)
                 parts = unfilled(ranges, self._window(position), state, split, self._clip_distances(position))
                 for mode, facing, idx, provoking, restart, shift, blend in parts:

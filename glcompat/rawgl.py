@@ -35,6 +35,8 @@ SIGNATURES = {
     "glGetTexImage": (None, _u, _i, _u, _u, _p), "glGenerateMipmap": (None, _u), "glGetError": (_u,),
     "glTexParameteri": (None, _u, _u, _i), "glTexParameterf": (None, _u, _u, _f),
     "glTexParameterfv": (None, _u, _u, _p), "glTexParameteriv": (None, _u, _u, _p),
+    "glIsTexture": (_b, _u), "glIsBuffer": (_b, _u), "glIsVertexArray": (_b, _u), "glIsProgram": (_b, _u),
+    "glIsFramebuffer": (_b, _u), "glIsRenderbuffer": (_b, _u),
     # GLSL programs: compiling one stage for its log, and uniforms by location
     "glCreateShader": (_u, _u), "glShaderSource": (None, _u, _i, _p, _p), "glCompileShader": (None, _u),
     "glGetShaderiv": (None, _u, _u, _p), "glGetShaderInfoLog": (None, _u, _i, _p, _p), "glDeleteShader": (None, _u),

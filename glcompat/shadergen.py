@@ -123,7 +123,7 @@ def key_for(ctx, prim, facing=None, constant_color=False):
     polygons, whose face was decided on the CPU; ``constant_color``: every vertex has the current
     colour (Mesa's vertex format has no colour)."""
     if ctx.program is not None:
-        return _program_key(ctx, prim)
+        return _program_key(ctx, prim, facing)
     state = ctx.state
     caps = state.enable.caps
     lm = state.lighting
@@ -167,16 +167,21 @@ def key_for(ctx, prim, facing=None, constant_color=False):
     )
 
 
-def _program_key(ctx, prim):
+def _program_key(ctx, prim, facing):
     state = ctx.state
     caps = state.enable.caps
     _check_fixed_stage(ctx, ctx.program)
+    if prim == LINE_CLASS and caps[c.GL_LINE_STIPPLE]:
+        raise NotImplementedError("line stipple with a GLSL program is not emulated (glDisable(GL_LINE_STIPPLE) "
+                                  "or draw the lines with the fixed-function pipeline)")
     shade_flat = state.lighting.shade_model == c.GL_FLAT and prim != POINT_CLASS
     variant = Variant(points=prim == POINT_CLASS,
                       program_point_size=prim == POINT_CLASS and caps[c.GL_VERTEX_PROGRAM_POINT_SIZE],
-                      flat=shade_flat, two_side=prim == TRIANGLE_CLASS and caps[c.GL_VERTEX_PROGRAM_TWO_SIDE],
+                      flat=shade_flat, two_side=(prim == TRIANGLE_CLASS or facing is not None)
+                      and caps[c.GL_VERTEX_PROGRAM_TWO_SIDE],
                       alpha_func=COMPARE_CODES.get(state.blend.alpha_func, 0) if caps[c.GL_ALPHA_TEST] else 0,
-                      clip_planes=sum(1 << i for i in range(MAX_CLIP_PLANES) if caps[c.GL_CLIP_PLANE0 + i]))
+                      clip_planes=sum(1 << i for i in range(MAX_CLIP_PLANES) if caps[c.GL_CLIP_PLANE0 + i]),
+                      facing=0 if facing is None else (1 if facing else 2))
     return ShaderKey(prim=prim, shade_flat=shade_flat, program=ctx.program, variant=variant)
 
 

@@ -3,11 +3,13 @@ import gc
 import os
 import weakref
 
+import moderngl
 import numpy as np
 import pytest
 from PIL import Image
 
 import glcompat
+import glcompat.debug
 from glcompat import backends
 from glcompat import constants as c
 from glcompat import gl
@@ -52,6 +54,7 @@ def test_auto_reports_every_failure(monkeypatch):
         return make
     monkeypatch.setitem(backends.BACKENDS, "egl", broken("libEGL"))
     monkeypatch.setitem(backends.BACKENDS, "osmesa", broken("libOSMesa"))
+    glcompat.context.NATIVE_POOL.drain()   # no closed context's native context to reuse either
     with pytest.raises(glcompat.ContextError) as info:
         glcompat.create_context(8, 8)
     text = str(info.value)
@@ -309,3 +312,42 @@ def test_a_context_left_current_in_an_ended_thread_is_usable(backend):
 def test_make_current_takes_a_context_or_none():
     with pytest.raises(TypeError, match="Context or None, got str"):
         glcompat.make_current("ctx")
+
+
+def _scene_image():
+    with glcompat.create_context(32, 32) as ctx:
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glColor3f(1, 0.5, 0.25); gl.glVertex2f(-1, -1)
+        gl.glColor3f(0, 1, 0.5); gl.glVertex2f(1, -1)
+        gl.glColor3f(0.5, 0, 1); gl.glVertex2f(0, 1)
+        gl.glEnd()
+        return ctx.read_pixels()
+
+
+def test_a_context_on_a_reused_native_context_starts_clean():
+    """Closed contexts' native contexts serve the next create_context (glcompat.context.NATIVE_POOL):
+    whatever GL state and objects the last user left, the next context draws as a fresh one."""
+    from glcompat.context import NATIVE_POOL
+
+    NATIVE_POOL.drain()
+    fresh = _scene_image()          # a new native context, kept when it closes
+    with glcompat.create_context(48, 48) as ctx:   # the kept one, left in a state of its own
+        gl.glEnable(gl.GL_BLEND); gl.glBlendFunc(gl.GL_ZERO, gl.GL_ONE)
+        gl.glEnable(gl.GL_SCISSOR_TEST); gl.glScissor(1, 1, 2, 2)
+        gl.glEnable(gl.GL_DEPTH_TEST); gl.glDepthFunc(gl.GL_NEVER)
+        gl.glColorMask(0, 1, 0, 1)
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, gl.glGenTextures(1))
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 3, 3, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, bytes(27))
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        gl.glRectf(-1, -1, 1, 1)
+        with ctx.custom_pass() as p:
+            p.mgl.enable(moderngl.CULL_FACE)
+            ctx.raw.glPixelStorei(gl.GL_PACK_ROW_LENGTH, 7)
+        ctx.read_pixels()
+        before = glcompat.debug.live_objects(ctx, 4096)
+    reused = _scene_image()
+    assert np.array_equal(reused, fresh)
+    with glcompat.create_context(8, 8) as ctx:
+        after = glcompat.debug.live_objects(ctx, 4096)
+    assert after["textures"] == after["lists"] == 0 and after["gl_textures"] == 1 < before["gl_textures"]

@@ -634,3 +634,194 @@ def test_uniform_values_read_back(ctx):
     p = build(gl, COLOR_VS, COLOR_FS)
     gl.glUniform3f(gl.glGetUniformLocation(p, "tint"), 0.25, 0.5, 0.75)
     np.testing.assert_array_equal(gl.glGetUniformfv(p, gl.glGetUniformLocation(p, "tint")), [0.25, 0.5, 0.75])
+
+
+# --- the corners found in review --------------------------------------------------------------------
+
+def test_names_later_glsl_reserved_work_everywhere(differential):
+    """`sample`, `smooth`, `texture`, `filter` are plain names in GLSL 1.x: as attributes (bound and
+    queried), uniforms, struct members and active-variable names."""
+    vs = """
+    attribute vec2 sample, smooth;   // two attributes in one declaration
+    struct Look { vec4 filter; float layout; };
+    uniform Look look;
+    varying vec4 c;
+    void main() { gl_Position = vec4(sample, 0.0, 1.0); c = look.filter * look.layout + vec4(smooth, 0.0, 0.0); }
+    """
+    fs = "varying vec4 c; void main() { gl_FragColor = c; }"
+    def scene(g, u):
+        p = build(g, vs, fs, bindings=(("smooth", 6),))
+        assert g.glGetAttribLocation(p, "smooth") == 6
+        names = sorted(g.glGetActiveAttrib(p, i)[0] for i in range(g.glGetProgramiv(p, g.GL_ACTIVE_ATTRIBUTES)))
+        g.glUniform4f(g.glGetUniformLocation(p, "look.filter"), 0.2, 0.4, 0.6, 1.0)
+        g.glUniform1f(g.glGetUniformLocation(p, "look.layout"), 0.9)
+        s = g.glGetAttribLocation(p, "sample")
+        g.glVertexAttribPointer(s, 2, g.GL_FLOAT, g.GL_FALSE, 0, np.array([-1, -1, 1, -1, 0, 1], np.float32))
+        g.glVertexAttribPointer(6, 2, g.GL_FLOAT, g.GL_FALSE, 0, np.array([0, 0, 0.5, 0, 0, 0.5], np.float32))
+        g.glEnableVertexAttribArray(s)
+        g.glEnableVertexAttribArray(6)
+        g.glDrawArrays(g.GL_TRIANGLES, 0, 3)
+        assert names == [b"sample", b"smooth"]
+    differential(scene)
+
+
+def test_uniform_locations_glcompat_was_not_asked_for(differential):
+    """An array element at its base location + i, and locations kept across a relink of the same
+    sources, as GL programs use them."""
+    fs = "uniform vec4 pal[3]; uniform float k; void main() { gl_FragColor = (pal[0] + pal[1] + pal[2]) * k; }"
+    def scene(g, u):
+        p = build(g, PASS_VS, fs)
+        base, k = g.glGetUniformLocation(p, "pal"), g.glGetUniformLocation(p, "k")
+        g.glLinkProgram(p)
+        g.glUniform1f(k, 0.9)
+        g.glUniform4f(base, 0.2, 0.0, 0.0, 1.0)
+        g.glUniform4f(base + 1, 0.0, 0.4, 0.0, 0.0)
+        g.glUniform4f(base + 2, 0.0, 0.0, 0.6, 0.0)
+        g.glRectf(-0.8, -0.8, 0.8, 0.8)
+    differential(scene)
+
+
+def test_a_later_variant_gets_the_last_values(differential):
+    """Values set whole, by element, then whole again reach a variant compiled afterwards (here for
+    GL_FLAT) as they stand, not in the order the names were first set."""
+    fs = "uniform vec4 pal[3]; void main() { gl_FragColor = pal[0] * gl_Color.r + pal[1] * gl_Color.g + pal[2] * gl_Color.b; }"
+    def scene(g, u):
+        p = build(g, PASS_VS, fs)
+        base, one = g.glGetUniformLocation(p, "pal"), g.glGetUniformLocation(p, "pal[1]")
+        g.glUniform4fv(base, 3, [0.1] * 12)
+        g.glUniform4f(one, 1.0, 0.0, 0.0, 1.0)
+        g.glUniform4fv(base, 3, [0.0, 0.0, 0.5, 1.0] * 3)
+        g.glShadeModel(g.GL_FLAT)
+        g.glColor3f(0.0, 1.0, 0.0)
+        g.glRectf(-0.8, -0.8, 0.8, 0.8)
+    differential(scene)
+
+
+def test_sampler_arrays_bind_every_element(differential):
+    vs = "void main() { gl_Position = ftransform(); gl_TexCoord[0] = gl_MultiTexCoord0; }"
+    fs = """uniform sampler2D s[2];
+    void main() { gl_FragColor = texture2D(s[0], gl_TexCoord[0].st) * 0.5 + texture2D(s[1], gl_TexCoord[0].st.ts) * 0.5; }"""
+    def scene(g, u):
+        p = build(g, vs, fs)
+        checker(g, 0)
+        checker(g, 2)
+        g.glUniform1i(g.glGetUniformLocation(p, "s[1]"), 2)
+        triangle(g)
+    differential(scene)
+
+
+def test_generic_attributes_inside_a_display_list(differential):
+    def scene(g, u):
+        build(g, ATTRIB_VS, ATTRIB_FS, bindings=(("position", 0), ("weight", 3), ("scale", 5)))
+        g.glVertexAttrib1f(5, 1.0)
+        lst = g.glGenLists(1)
+        g.glNewList(lst, g.GL_COMPILE)
+        g.glBegin(g.GL_TRIANGLES)
+        for (x, y), weight in (((-1, -1), (1, 0, 0)), ((1, -1), (0, 1, 0)), ((0, 1), (0, 0, 1))):
+            g.glVertexAttrib3f(3, *weight)
+            g.glVertexAttrib2f(0, x, y)
+        g.glEnd()
+        g.glEndList()
+        g.glCallList(lst)
+    differential(scene)
+
+
+@pytest.mark.parametrize("mode", ["GL_LINE", "GL_POINT"])
+def test_unfilled_back_faces_keep_their_face(differential, mode):
+    fs = "void main() { gl_FragColor = gl_FrontFacing ? gl_Color : vec4(1.0, 0.0, 1.0, 1.0) - gl_Color * 0.5; }"
+    def scene(g, u):
+        build(g, PASS_VS, fs)
+        g.glPolygonMode(g.GL_FRONT_AND_BACK, getattr(g, mode))
+        g.glPointSize(3.0)
+        triangle(g)
+        g.glEnable(g.GL_VERTEX_PROGRAM_TWO_SIDE)
+        g.glScalef(-0.6, 0.6, 1)   # mirrored: back facing
+        triangle(g)
+    differential(scene)
+
+
+def test_the_version_macro_is_the_shaders(differential):
+    fs = """#version 120
+    #if __VERSION__ >= 130
+    #define texture2D texture
+    out vec4 colour;
+    #define gl_FragColor colour
+    #endif
+    void main() { gl_FragColor = vec4(float(__VERSION__) / 255.0, gl_Color.gb, 1.0); }
+    """
+    def scene(g, u):
+        build(g, PASS_VS, fs)
+        triangle(g)
+    differential(scene)
+
+
+def test_line_stipple_with_a_program_is_refused(ctx):
+    build(gl, PASS_VS, TWO_SIDE_FS)
+    gl.glEnable(gl.GL_LINE_STIPPLE)
+    with pytest.raises(NotImplementedError, match="line stipple"):
+        gl.glBegin(gl.GL_LINES)
+        gl.glVertex2f(-1, 0); gl.glVertex2f(1, 0)
+        gl.glEnd()
+        ctx.read_pixels()
+
+
+STATE_FS = """
+#version 120
+void main() {
+    vec4 v[12];
+    v[0] = gl_LightSource[1].halfVector * 0.5 + 0.5;
+    v[1] = vec4(gl_LightSource[1].spotDirection * 0.5 + 0.5, 1.0);
+    v[2] = vec4(gl_LightSource[1].spotCosCutoff, gl_LightSource[1].spotCutoff / 180.0,
+                gl_LightSource[1].spotExponent / 128.0, gl_LightSource[1].quadraticAttenuation);
+    v[3] = gl_BackMaterial.diffuse;
+    v[4] = gl_BackLightProduct[1].specular;
+    v[5] = gl_BackLightModelProduct.sceneColor;
+    v[6] = vec4(gl_NormalScale * 0.5, gl_Point.size / 10.0, gl_BackMaterial.shininess / 128.0, 1.0);
+    v[7] = (gl_ModelViewMatrixInverseTranspose * vec4(0.3, -0.2, 0.5, 0.0)) * 0.5 + 0.5;
+    v[8] = (gl_ProjectionMatrixInverse * vec4(0.1, 0.2, 0.3, 1.0)) * 0.25 + 0.5;
+    v[9] = gl_TextureEnvColor[2];
+    v[10] = gl_EyePlaneT[1] * 0.5 + 0.5;
+    v[11] = vec4(gl_Fog.density, gl_Fog.start / 10.0, gl_Fog.end / 10.0, gl_Fog.scale);
+    gl_FragColor = clamp(v[int(gl_FragCoord.x) / 8], 0.0, 1.0);
+}
+"""
+
+
+def test_built_in_state_reads_as_mesas(differential):
+    """Twelve bands, each a group of built-in uniforms as colours: the derived light state (half
+    vector, spot values), the back material and its products, gl_NormalScale, gl_Point, inverse and
+    transposed matrices, texture environment colours, texgen planes and the fog."""
+    def scene(g, u):
+        build(g, "void main() { gl_Position = ftransform(); }", STATE_FS)
+        g.glMatrixMode(g.GL_PROJECTION)
+        g.glOrtho(-1, 1, -1, 1, -2, 2)
+        g.glMatrixMode(g.GL_MODELVIEW)
+        g.glRotatef(30, 1, 1, 0)
+        g.glScalef(0.9, 0.9, 0.9)
+        g.glLightfv(g.GL_LIGHT1, g.GL_POSITION, (0.5, 1.0, 2.0, 1.0))
+        g.glLightfv(g.GL_LIGHT1, g.GL_SPOT_DIRECTION, (0.2, -0.4, -1.0))
+        g.glLightf(g.GL_LIGHT1, g.GL_SPOT_CUTOFF, 40.0)
+        g.glLightf(g.GL_LIGHT1, g.GL_SPOT_EXPONENT, 12.0)
+        g.glLightf(g.GL_LIGHT1, g.GL_QUADRATIC_ATTENUATION, 0.3)
+        g.glLightfv(g.GL_LIGHT1, g.GL_SPECULAR, (0.9, 0.6, 0.3, 1.0))
+        g.glMaterialfv(g.GL_BACK, g.GL_DIFFUSE, (0.3, 0.7, 0.2, 0.6))
+        g.glMaterialfv(g.GL_BACK, g.GL_SPECULAR, (0.5, 0.5, 0.9, 0.8))
+        g.glMaterialfv(g.GL_BACK, g.GL_EMISSION, (0.1, 0.0, 0.2, 1.0))
+        g.glMaterialf(g.GL_BACK, g.GL_SHININESS, 64.0)
+        g.glPointSize(4.0)
+        g.glActiveTexture(g.GL_TEXTURE2)
+        g.glTexEnvfv(g.GL_TEXTURE_ENV, g.GL_TEXTURE_ENV_COLOR, (0.1, 0.5, 0.9, 0.3))
+        g.glActiveTexture(g.GL_TEXTURE1)
+        g.glTexGenfv(g.GL_T, g.GL_EYE_PLANE, (0.2, -0.6, 0.4, 0.1))
+        g.glActiveTexture(g.GL_TEXTURE0)
+        g.glFogf(g.GL_FOG_DENSITY, 0.35)
+        g.glFogf(g.GL_FOG_START, 2.0)
+        g.glFogf(g.GL_FOG_END, 7.0)
+        g.glLoadIdentity()
+        g.glRotatef(20, 0, 0, 1)
+        g.glScalef(2.0, 1.0, 0.5)   # a modelview whose inverse transpose is not its transpose
+        g.glBegin(g.GL_QUADS)
+        for x, y in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+            g.glVertex2f(x * 0.5, y)
+        g.glEnd()
+    differential(scene, 96, 8)

@@ -22,7 +22,7 @@ from .common import NOTHING, changing, enum_name
 
 MAX_LIST_NESTING = 64
 _NAN = float("nan")
-_MARKERS = ((_NAN,) * 4, (_NAN,) * 3, (_NAN,) * 4, _NAN, ((_NAN,) * 4,) * (vertex.MAX_TEXTURE_UNITS - 1))
+_MARKERS = ((_NAN,) * 4, (_NAN,) * 3, (_NAN,) * 4, _NAN, ((_NAN,) * 4,) * (vertex.MAX_COLUMNS - 1))
 
 
 class DisplayList:

@@ -58,6 +58,7 @@ class ProgramObject:
         self.stages = None          # (vertex Stage, fragment Stage) of the last link
         self.fixed = None           # "vertex" or "fragment": the stage it has no shader for
         self.variants = {}          # glsl.Variant -> moderngl program
+        self._sampler_locations = {}  # id(variant program) -> [(location, target)]
         self.values = {}            # uniform name (translated) -> (setter, count, data bytes)
         self.locations = {}         # location in base -> uniform name (translated)
         self.renamed = {}
@@ -106,10 +107,10 @@ class ProgramObject:
         vs_stage, fs_stage = stages or self.stages
         renamed = self.renamed if renamed is None else renamed
         vs = glsl.vertex_source(vs_stage, fs_stage, variant)
-        for name, index in self.bindings.items():
+        for name, index in self.bindings.items():   # each attribute has a declaration of its own (glsl.parse)
             translated = renamed.get(name, name)
-            vs = re.sub(rf"(^|\n)(\s*)in(\s+\w+\s+{re.escape(translated)}\s*;)",
-                        rf"\1\2layout(location = {int(index)}) in\3", vs, count=1)
+            vs = re.sub(rf"(?<![\w.])in(\s+(?:\w+\s+)+?{re.escape(translated)}\s*;)",
+                        rf"layout(location = {int(index)}) in\1", vs, count=1)
         fs = glsl.fragment_source(fs_stage, vs_stage, variant)
         return self._mgl.program(vertex_shader=vs, fragment_shader=fs)
 
@@ -117,7 +118,7 @@ class ProgramObject:
         self.attributes = {}
         for name in self.base:
             member = self.base[name]
-            if isinstance(member, moderngl.Attribute) and not name.startswith(glsl.PREFIX):
+            if isinstance(member, moderngl.Attribute) and not glsl.is_builtin(name):
                 self.attributes[name] = member.location
         generic = [loc for loc in self.attributes.values() if loc > 0]
         texcoords = self.stages[0].texcoords
@@ -128,6 +129,15 @@ class ProgramObject:
                 names[generic_column(loc)] = attr
         position = next((a for a, loc in self.attributes.items() if loc == 0), "glc_Vertex")
         self.column_names = (position, "glc_Color", "glc_Normal", "glc_FogCoord", *names)
+        self.locations = {}   # every uniform location, array elements too: glUniform takes any of them
+        for name in self.base:
+            member = self.base[name]
+            if isinstance(member, moderngl.Uniform) and not glsl.is_builtin(name):
+                elements = [name] if member.array_length == 1 else [f"{name}[{k}]" for k in range(member.array_length)]
+                for element in elements:
+                    location = self.uniform_location(self.base, element)
+                    if location >= 0:
+                        self.locations[location] = element
 
     def variant(self, v):
         program = self.variants.get(v)
@@ -138,14 +148,23 @@ class ProgramObject:
         return program
 
     def samplers(self, program):
-        """(unit, target) of each sampler uniform ``program`` uses."""
+        """(unit, target) of each sampler ``program`` uses, array elements too, with the unit GL
+        holds for it."""
+        found = self._sampler_locations.get(id(program))
+        if found is None:
+            found = []
+            for name in program:
+                member = program[name]
+                if isinstance(member, moderngl.Uniform) and member.gl_type in SAMPLER_TARGETS:
+                    elements = [name] if member.array_length == 1 else \
+                        [f"{name}[{k}]" for k in range(member.array_length)]
+                    found += [(self.uniform_location(program, e), SAMPLER_TARGETS[member.gl_type]) for e in elements]
+            self._sampler_locations[id(program)] = found
+        unit = ctypes.c_int()
         out = []
-        for name in program:
-            member = program[name]
-            if isinstance(member, moderngl.Uniform) and member.gl_type in SAMPLER_TARGETS:
-                stored = self.values.get(name) or self.values.get(name + "[0]")
-                unit = int(np.frombuffer(stored[2], np.int32)[0]) if stored else 0
-                out.append((unit, SAMPLER_TARGETS[member.gl_type]))
+        for location, target in found:
+            self._raw.glGetUniformiv(program.glo, location, ctypes.byref(unit))
+            out.append((unit.value, target))
         return out
 
     # --- uniforms -----------------------------------------------------------------------------
@@ -165,6 +184,7 @@ class ProgramObject:
         self._call(setter, self.base.glo, location, count, data)
         if raw.glGetError():
             return False
+        self.values.pop(name, None)   # replayed into later variants in the order they were set
         self.values[name] = (setter, count, data)
         for program in self.variants.values():
             if program is not self.base:
@@ -187,14 +207,15 @@ class ProgramObject:
         for program in self.variants.values():
             program.release()
         self.variants.clear()
+        self._sampler_locations.clear()
         self.base = None
-        self.locations = {}
 
 
 def _log_of(message):
     """The driver's log from moderngl's exception text (its header lines dropped)."""
     lines = [ln for ln in message.splitlines() if ln.strip() and not set(ln.strip()) <= {"="}
-             and ln.strip() not in ("GLSL Compiler failed", "GLSL Linker failed", "vertex_shader", "fragment_shader")]
+             and ln.strip() not in ("GLSL Compiler failed", "GLSL Linker failed", "vertex_shader", "fragment_shader",
+                                           "Program")]
     return "\n".join(lines) + "\n"
 
 
@@ -496,7 +517,7 @@ def _active(prog, kind):
     for name in prog.base:
         member = prog.base[name]
         if isinstance(member, kind):
-            shown = "gl_" + name[len(glsl.PREFIX):] if name.startswith(glsl.PREFIX) else _user_name(prog, name)
+            shown = "gl_" + name[len(glsl.PREFIX):] if glsl.is_builtin(name) else _user_name(prog, name)
             if shown.startswith("gl_") and kind is moderngl.Uniform and shown[3:].split("[")[0] in \
                     ("PointSizeFixed", "ViewportSize", "ViewportMargin", "AlphaRef"):
                 continue
@@ -508,9 +529,9 @@ def _active(prog, kind):
 
 
 def _user_name(prog, name):
+    """A name of the translated source as the user wrote it (each identifier of "s[0].field")."""
     back = {v: k for k, v in prog.renamed.items()}
-    head = re.match(r"\w+", name).group(0)
-    return back.get(head, head) + name[len(head):]
+    return re.sub(r"[A-Za-z_]\w*", lambda m: back.get(m.group(0), m.group(0)), name)
 
 
 def glGetProgramiv(program, pname, params=None):
@@ -567,8 +588,7 @@ def _linked(ctx, program, fname):
 
 
 def _translated(prog, name):
-    head = re.match(r"\w*", name).group(0)
-    return prog.renamed.get(head, head) + name[len(head):]
+    return re.sub(r"[A-Za-z_]\w*", lambda m: prog.renamed.get(m.group(0), m.group(0)), name)
 
 
 def glGetUniformLocation(program, name):
@@ -580,11 +600,7 @@ def glGetUniformLocation(program, name):
     if name.startswith("gl_"):
         return -1
     ctx.activate()
-    translated = _translated(prog, name)
-    location = prog.uniform_location(prog.base, translated)
-    if location >= 0:
-        prog.locations[location] = translated
-    return location
+    return prog.uniform_location(prog.base, _translated(prog, name))
 
 
 def glGetAttribLocation(program, name):

@@ -43,7 +43,11 @@ def program(p, fragment_source, vertex_source=FULLSCREEN_VERTEX):
     """The moderngl program of these sources on the pass's context, compiled once per context."""
     from glcompat.context import current
 
-    cache = _PROGRAMS.setdefault(current(), {})
+    ctx = current()
+    cache = _PROGRAMS.get(ctx)
+    if cache is None:
+        cache = _PROGRAMS[ctx] = {}
+        ctx.at_close(lambda: [prog.release() for prog in _PROGRAMS.pop(ctx, {}).values()])
     key = (vertex_source, fragment_source)
     if key not in cache:
         cache[key] = p.mgl.program(vertex_shader=vertex_source, fragment_shader=fragment_source)
