@@ -66,9 +66,11 @@ class Demo:
         (image,) = self.frames(size, max(frames, 1), every=False, progress=True)
         return image
 
-    def frames(self, size=(480, 320), count=1, dt=1 / 30, every=True, progress=False):
+    def frames(self, size=(480, 320), count=1, dt=1 / 30, every=True, progress=False, start=0):
         """Headless: draw ``count`` frames ``dt`` seconds apart (frame k at time k dt) and yield each
-        one's image, or with ``every=False`` only the last one's; ``progress``: a progress bar."""
+        one's image, or with ``every=False`` only the last one's; ``progress``: a progress bar.
+        ``start``: frames before it are drawn (a demo's state may build up frame by frame) but not
+        read back or yielded -- a worker rendering frames start..count-1 of an animation."""
         width, height = size
         with glcompat.create_context(width, height) as ctx:
             self.state = {"time": 0.0, "yaw": 25.0}
@@ -82,7 +84,7 @@ class Demo:
             for k in steps:
                 self.state["time"] = k * dt
                 self.frame(width, height)
-                if every or k == count - 1:
+                if k >= start and (every or k == count - 1):
                     image = ctx.read_pixels()
                     self.stats = dict(ctx.stats)
                     yield image

@@ -1,8 +1,8 @@
 """python -m glcompat: run a PyOpenGL + GLUT program on glcompat, or render the demo gallery.
 
     python -m glcompat run PROGRAM.py [--frames N] [--out DIR] [--window]
-    python -m glcompat gallery --out DIR [--size WxH] [--frames N] [--only NAME,...]
-    python -m glcompat animate DEMO --seconds S --fps F --out FILE [--size WxH]
+    python -m glcompat gallery --out DIR [--size WxH] [--frames N] [--only NAME,...] [--jobs N]
+    python -m glcompat animate DEMO --seconds S --fps F --out FILE [--size WxH] [--jobs N]
         (FILE: a .gif, .webp or .png animation, or a folder for a PNG sequence)
 """
 import argparse
@@ -40,7 +40,7 @@ def gallery(args):
     only = args.only.split(",") if args.only else None
     try:
         render_gallery(Path(args.out), size=tuple(int(v) for v in args.size.split("x")), frames=args.frames,
-                       only=only)
+                       only=only, jobs=args.jobs)
     except ValueError as exc:
         print(f"glcompat gallery: {exc}", file=sys.stderr)
         return 2
@@ -51,7 +51,8 @@ def animate(args):
     from .animation import animate_demo
 
     try:
-        n = animate_demo(args.demo, args.seconds, args.fps, args.out, size=tuple(int(v) for v in args.size.split("x")))
+        n = animate_demo(args.demo, args.seconds, args.fps, args.out, size=tuple(int(v) for v in args.size.split("x")),
+                         jobs=args.jobs)
     except ValueError as exc:
         print(f"glcompat animate: {exc}", file=sys.stderr)
         return 2
@@ -75,12 +76,14 @@ def main(argv=None):
     gal.add_argument("--frames", type=int, default=60)
     gal.add_argument("--only", help="comma-separated entries to render (default: all), "
                                     "e.g. fog_9_9,chapter9_s9_9_fog")
+    gal.add_argument("--jobs", type=int, default=1, help="worker processes rendering side by side")
     ani = sub.add_parser("animate", help="render a demo's animation: a GIF, WebP or PNG, or a PNG sequence")
     ani.add_argument("demo", help="a demo's name, e.g. smoke_9_12")
     ani.add_argument("--seconds", type=float, default=3.0)
     ani.add_argument("--fps", type=float, default=30.0)
     ani.add_argument("--out", required=True, help="FILE.gif / FILE.webp / FILE.png, or a folder")
     ani.add_argument("--size", default="480x320")
+    ani.add_argument("--jobs", type=int, default=1, help="worker processes, each rendering a share of the frames")
     args, extra = parser.parse_known_args(argv)   # what glcompat does not know goes to the program
     if extra and args.command != "run":
         parser.error(f"unrecognized arguments: {' '.join(extra)}")

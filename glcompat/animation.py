@@ -53,8 +53,32 @@ def _animated(images, path, fmt, fps):
     return len(frames)
 
 
-def animate_demo(name, seconds, fps, out, size=(480, 320)):
-    """Render demo ``name`` (one of glcompat.demos.DEMOS) for ``seconds`` at ``fps`` and save it."""
+def _demo_frames(name, size, dt, start, stop):
+    """A worker's share of an animation: frames start..stop-1 of demo ``name`` (drawing the ones
+    before too, without reading them back, so that its state is what it is in one process)."""
+    import importlib
+
+    demo = importlib.import_module(f"glcompat.demos.{name}").DEMO
+    return list(demo.frames(size, stop, dt, start=start))
+
+
+def parallel_frames(name, size, count, dt, jobs):
+    """All ``count`` frames of demo ``name``, rendered by ``jobs`` worker processes in contiguous
+    shares, each with its own headless context; the same images as one process draws."""
+    from concurrent.futures import ProcessPoolExecutor
+    from multiprocessing import get_context
+
+    bounds = [round(count * k / jobs) for k in range(jobs + 1)]
+    shares = [(a, b) for a, b in zip(bounds, bounds[1:]) if b > a]
+    with ProcessPoolExecutor(len(shares), mp_context=get_context("spawn")) as pool:
+        parts = pool.map(_demo_frames, *zip(*[(name, size, dt, a, b) for a, b in shares]))
+        for part in parts:
+            yield from part
+
+
+def animate_demo(name, seconds, fps, out, size=(480, 320), jobs=1):
+    """Render demo ``name`` (one of glcompat.demos.DEMOS) for ``seconds`` at ``fps`` and save it;
+    ``jobs`` > 1 renders in that many worker processes (see parallel_frames)."""
     import importlib
 
     from glcompat.demos import DEMOS
@@ -63,6 +87,10 @@ def animate_demo(name, seconds, fps, out, size=(480, 320)):
         raise ValueError(f"no demo {name!r}; the demos are {', '.join(DEMOS)}")
     if not (seconds > 0 and fps > 0):
         raise ValueError(f"--seconds and --fps must be > 0, got {seconds!r} and {fps!r}")
-    demo = importlib.import_module(f"glcompat.demos.{name}").DEMO
+    if jobs < 1:
+        raise ValueError(f"--jobs must be at least 1, got {jobs}")
     count = max(1, round(seconds * fps))
+    if jobs > 1:
+        return save_animation(parallel_frames(name, size, count, 1.0 / fps, min(jobs, count)), out, fps, count)
+    demo = importlib.import_module(f"glcompat.demos.{name}").DEMO
     return save_animation(demo.frames(size, count, 1.0 / fps), out, fps, count)

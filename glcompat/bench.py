@@ -1,10 +1,12 @@
 """Benchmarks: glcompat against PyOpenGL on Mesa's compatibility profile, measured in the same run on
 the same machine and reported as ratios.
 
-    python -m glcompat.bench [all | textures | mapping | bump | volume | billboards] [--quick] [--out DIR]
+    python -m glcompat.bench [all | textures | mapping | shading | bump | volume | billboards] [--quick] [--out DIR]
+    python -m glcompat.bench report [--quick] [--jobs N] [--out DIR]
 
 Needs the test extras (PyOpenGL as the baseline); writes DIR/benchmarks.md (DIR/textures.md for the
-texture uploads alone) and, with matplotlib, a plot beside it.
+texture uploads alone) and, with matplotlib, a plot beside it.  ``report`` runs every benchmark and
+writes one report with a section each (DIR defaults to docs/ there; see glcompat.bench_report).
 """
 import argparse
 import ctypes
@@ -342,16 +344,26 @@ def plot(rows, path):
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("benchmark", nargs="?", choices=("all", "textures", "mapping", "bump", "volume", "billboards"),
-                        default="all", help="all benchmarks against Mesa (the default), the texture uploads alone, "
-                                            "the texture-mapping, bump-mapping or volume renderer's speed against "
-                                            "error, or smoke billboards")
+    parser.add_argument("benchmark", nargs="?", default="all",
+                        choices=("all", "textures", "mapping", "shading", "bump", "volume", "billboards", "report"),
+                        help="all benchmarks against Mesa (the default), the texture uploads alone, the "
+                             "texture-mapping, per-vertex/per-fragment shading, bump-mapping or volume renderer's "
+                             "speed against error, smoke billboards, or the report of them all")
     parser.add_argument("--quick", action="store_true", help="smaller workloads (a smoke run)")
-    parser.add_argument("--out", default="out/bench")
+    parser.add_argument("--out", default=None, help="where to write (out/bench; docs for the report)")
+    parser.add_argument("--jobs", type=int, default=1, help="report: sections run in this many worker processes")
+    parser.add_argument("--sections", nargs="*", default=None, help="report: only these sections")
     args = parser.parse_args(argv)
     from . import bench_textures
 
-    if args.benchmark in ("mapping", "bump", "volume", "billboards"):
+    if args.benchmark == "report":
+        from . import bench_report
+
+        import_pyopengl()   # the GL section's baseline: say what to install before anything runs
+        bench_report.report(args.out or "docs", args.quick, args.jobs, args.sections)
+        return
+    args.out = args.out or "out/bench"
+    if args.benchmark in ("mapping", "shading", "bump", "volume", "billboards"):
         import importlib
 
         importlib.import_module(f".bench_{args.benchmark}", __package__).run(args.out, args.quick)

@@ -26,8 +26,20 @@ def _entry(name):
     return demo.title, demo.render
 
 
-def render_gallery(out, size=(480, 320), frames=60, only=None):
-    """Render the entries named in ``only`` (default: all of them) into the folder ``out``."""
+def render_entry(name, size, frames):
+    """One entry's image (a worker's job with --jobs)."""
+    import warnings
+
+    import glcompat
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", glcompat.BookModeWarning)
+        return _entry(name)[1](size, frames)
+
+
+def render_gallery(out, size=(480, 320), frames=60, only=None, jobs=1):
+    """Render the entries named in ``only`` (default: all of them) into the folder ``out``; ``jobs``
+    worker processes (each with its own headless contexts) render them side by side."""
     import warnings
 
     from tqdm import tqdm
@@ -38,15 +50,28 @@ def render_gallery(out, size=(480, 320), frames=60, only=None):
     unknown = sorted(set(only or ()) - set(names))
     if unknown:
         raise ValueError(f"no gallery entry {', '.join(unknown)}; the entries are {', '.join(names)}")
+    if jobs < 1:
+        raise ValueError(f"--jobs must be at least 1, got {jobs}")
     out.mkdir(parents=True, exist_ok=True)
     entries = [(name, *_entry(name)) for name in names if not only or name in only]
     images = []
+    if jobs > 1:
+        from concurrent.futures import ProcessPoolExecutor
+        from multiprocessing import get_context
+
+        pool = ProcessPoolExecutor(jobs, mp_context=get_context("spawn"))
+        rendered = pool.map(render_entry, [n for n, _, _ in entries], [size] * len(entries), [frames] * len(entries))
+    else:
+        pool, rendered = None, (render_entry(n, size, frames) for n, _, _ in entries)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", glcompat.BookModeWarning)
-        for name, title, render in tqdm(entries, desc="gallery", unit="demo"):
-            image = Image.fromarray(render(size, frames))
+        for (name, title, _render), pixels in tqdm(zip(entries, rendered), total=len(entries), desc="gallery",
+                                                    unit="demo"):
+            image = Image.fromarray(pixels)
             image.save(out / f"{name}.png")
             images.append((name, title, image))
+    if pool is not None:
+        pool.shutdown()
     sheet = contact_sheet(images)
     sheet.save(out / "contact_sheet.png")
     (out / "index.html").write_text(index_html(images))

@@ -222,13 +222,37 @@ def test_evalmesh_in_a_display_list_evaluates_when_the_list_is_called(differenti
     differential(scene)
 
 
-def test_evalcoord_in_a_display_list_says_it_is_not_emulated():
-    with glcompat.create_context(8, 8):
-        gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0.0, 1.0, CURVE)
-        gl.glEnable(gl.GL_MAP1_VERTEX_3)
-        gl.glNewList(1, gl.GL_COMPILE)
-        gl.glBegin(gl.GL_POINTS)
-        with pytest.raises(NotImplementedError, match="glEvalCoord and glEvalPoint in a display list"):
-            gl.glEvalCoord1f(0.5)
-        gl.glEnd()
-        gl.glEndList()
+@pytest.mark.parametrize("change_map", [False, True])
+def test_evalcoord_and_evalpoint_in_a_display_list_evaluate_at_the_call(differential, change_map):
+    """A primitive of a display list with glEvalCoord and glEvalPoint among its vertices: GL
+    evaluates them when the list is called, with the maps and grid of then (a map changed after the
+    compile draws the new curve), between the vertices given as they are."""
+    def scene(g, u):
+        g.glMap1f(g.GL_MAP1_VERTEX_3, 0.0, 1.0, CURVE)
+        g.glEnable(g.GL_MAP1_VERTEX_3)
+        g.glMapGrid1f(8, 0.0, 1.0)
+        lst = g.glGenLists(1)
+        g.glNewList(lst, g.GL_COMPILE)
+        g.glColor3f(1.0, 0.5, 0.0)
+        g.glBegin(g.GL_LINE_STRIP)
+        g.glVertex2f(-0.95, -0.95)
+        for i in range(11):
+            g.glEvalCoord1f(i / 10.0)
+        g.glColor3f(0.0, 0.5, 1.0)
+        g.glVertex2f(0.95, -0.95)
+        for i in range(0, 9, 2):
+            g.glEvalPoint1(i)
+        g.glEnd()
+        g.glPointSize(3.0)
+        g.glBegin(g.GL_POINTS)
+        g.glEvalCoord1f(0.5)
+        g.glEnd()
+        g.glEndList()
+        if change_map:
+            g.glMap1f(g.GL_MAP1_VERTEX_3, 0.0, 1.0, [[x, -y, z] for x, y, z in CURVE])
+            g.glMapGrid1f(4, 0.0, 1.0)
+        g.glColor3f(1, 1, 1)
+        g.glCallList(lst)
+        g.glTranslatef(0.1, 0.1, 0)
+        g.glCallList(lst)
+    differential(scene)

@@ -233,10 +233,8 @@ def _emit(ctx, dims, u, v=None):
     left as they were."""
     from glcompat import gl
 
-    if ctx.compiling is not None:
-        raise NotImplementedError("glEvalCoord and glEvalPoint in a display list are not emulated yet (GL evaluates "
-                                  "them when the list is called); glEvalMesh in a list is")
-
+    if ctx.compiling is not None:   # evaluated when the list is called, with the maps of then
+        return ctx.compiling.defer_evaluation(ctx, _evaluate_now, (dims, u, v))
     found = _attributes(ctx, dims, u, v)
     if found is None:
         return
@@ -253,6 +251,10 @@ def _emit(ctx, dims, u, v=None):
             tex_call(*texcoord[n])
         vertex_call(*position[n])
     vertex.restore_current(saved)
+
+
+def _evaluate_now(dims, u, v):
+    _emit(_context.current(), dims, u, v)
 
 
 def _coord(name, dims, vector):
@@ -279,12 +281,16 @@ def _step(grid):
 
 def glEvalPoint1(i):
     ctx = _context.current()
+    if ctx.compiling is not None:   # the grid of the call, too
+        return ctx.compiling.defer_evaluation(ctx, glEvalPoint1, (int(i),))
     grid = ctx.state.eval.grid1[0]
     _emit(ctx, 1, np.float32(int(i)) * _step(grid) + grid[1])
 
 
 def glEvalPoint2(i, j):
     ctx = _context.current()
+    if ctx.compiling is not None:
+        return ctx.compiling.defer_evaluation(ctx, glEvalPoint2, (int(i), int(j)))
     gu, gv = ctx.state.eval.grid2
     _emit(ctx, 2, np.float32(int(i)) * _step(gu) + gu[1], np.float32(int(j)) * _step(gv) + gv[1])
 

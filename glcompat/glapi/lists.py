@@ -30,6 +30,7 @@ class DisplayList:
         self.ops = []
         self.batch = Batch()
         self.colour_per_vertex = False   # a primitive of the pending batch set its colour
+        self.evaluated = None   # glEvalCoord/glEvalPoint in the open primitive: [(vertices before it, args)]
 
     # compiling
     def begin_batch(self, units):
@@ -56,6 +57,26 @@ class DisplayList:
     def record(self, fn, args):
         self.close_batch()
         self.ops.append(("call", fn, args))
+
+    def defer_evaluation(self, ctx, emit, args):
+        """glEvalCoord or glEvalPoint while compiling: GL evaluates it with the maps of the call, so
+        the primitive it is in is kept as a replay of its vertices and evaluations (see glEnd);
+        outside glBegin/glEnd, the evaluation is recorded alone."""
+        if not ctx.in_begin:
+            return self.record(emit, args)
+        width = vertex.BASE_FLOATS + 4 * ctx.immediate.units
+        before = (len(self.batch.data) - ctx.begin_start) // width
+        self.evaluated = (self.evaluated or []) + [(before, emit, args)]
+
+    def end_evaluated(self, ctx, mode):
+        """glEnd of a primitive with evaluations in it: its vertices so far leave the geometry and
+        the primitive becomes one recorded replay."""
+        width = vertex.BASE_FLOATS + 4 * ctx.immediate.units
+        rows = as_vertices(self.batch.data[ctx.begin_start:], width)
+        del self.batch.data[ctx.begin_start:]
+        steps, self.evaluated = self.evaluated, None
+        self.close_batch()
+        self.ops.append(("call", _replay_primitive, (mode, rows, tuple(steps))))
 
     def record_current(self):
         """Keep the current values the list has set so far: the next op must see them."""
@@ -154,6 +175,37 @@ def glNewList(list, mode):
     ctx.compile_name, ctx.compile_mode = int(list), int(mode)
     ctx.compile_saved = vertex.save_current()
     vertex.restore_current(_MARKERS)
+
+
+def _replay_primitive(mode, rows, steps):
+    """A compiled primitive with evaluations in it, run at glCallList: its vertices as they were
+    given (the values the list left unset are the call's current ones), the evaluations in between
+    with the maps of now."""
+    vertex.glBegin(mode)
+    k = 0
+    for n, row in enumerate(rows):
+        while k < len(steps) and steps[k][0] == n:
+            steps[k][1](*steps[k][2])
+            k += 1
+        _replay_vertex(row)
+    for _, emit, args in steps[k:]:
+        emit(*args)
+    vertex.glEnd()
+
+
+def _replay_vertex(row):
+    r = [float(x) for x in row]
+    if not _unset(tuple(r[4:8])):
+        vertex.glColor4f(*r[4:8])
+    if not _unset(tuple(r[8:11])):
+        vertex.glNormal3f(*r[8:11])
+    if not _unset(r[11]):
+        vertex.glFogCoordf(r[11])
+    for unit in range((len(r) - vertex.BASE_FLOATS) // 4):
+        tex = tuple(r[12 + 4 * unit:16 + 4 * unit])
+        if not _unset(tex):
+            vertex.set_multi(unit, tex)
+    vertex.glVertex4f(*r[0:4])
 
 
 def glEndList():

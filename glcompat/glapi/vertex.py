@@ -163,7 +163,10 @@ def glEnd():
     im = ctx.immediate
     im.ext = im.scratch.extend
     im.scratch.clear()
-    _end_range(ctx)
+    if ctx.compiling is not None and ctx.compiling.evaluated:
+        ctx.compiling.end_evaluated(ctx, ctx.begin_mode)
+    else:
+        _end_range(ctx)
     raise_pending(ctx, "glEnd")
 
 
