@@ -418,11 +418,12 @@ class Context:
         self.renderer.flush()
         return self.read_raw(0, 0, self.width, self.height)[::-1].copy()
 
-    def read_raw(self, x, y, w, h, fmt=c.GL_RGBA, dtype=np.uint8):
-        """Rows bottom first, as glReadPixels gives them."""
-        comps = {c.GL_RGBA: 4, c.GL_RGB: 3}[fmt]
+    def read_raw(self, x, y, w, h, fmt=c.GL_RGBA, dtype=np.uint8, comps=None, gl_type=None):
+        """Rows bottom first, as glReadPixels gives them (the driver's glReadPixels of ``fmt`` into
+        ``dtype``: GL_UNSIGNED_BYTE or GL_FLOAT unless ``gl_type`` says)."""
+        comps = comps or {c.GL_RGBA: 4, c.GL_RGB: 3}[fmt]
         out = np.empty((h, w, comps), dtype=dtype)
-        gl_type = c.GL_UNSIGNED_BYTE if dtype == np.uint8 else c.GL_FLOAT
+        gl_type = gl_type or (c.GL_UNSIGNED_BYTE if dtype == np.uint8 else c.GL_FLOAT)
         self.activate()
         self.bind_framebuffer()
         self.raw.glPixelStorei(c.GL_PACK_ALIGNMENT, 1)

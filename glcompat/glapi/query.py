@@ -300,23 +300,43 @@ def glGetString(name):
     return strings[name]
 
 
-_READ_FORMATS = {c.GL_RGBA: 4, c.GL_RGB: 3}
-_READ_TYPES = {c.GL_UNSIGNED_BYTE: np.uint8, c.GL_FLOAT: np.float32}
+# format -> components; the driver reads all of these from glcompat's framebuffer but the luminance
+# ones, which GL 1.x defines as R + G + B (clamped) and the core profile lacks
+_READ_FORMATS = {c.GL_RGBA: 4, c.GL_RGB: 3, c.GL_BGRA: 4, c.GL_BGR: 3, c.GL_RED: 1, c.GL_GREEN: 1, c.GL_BLUE: 1,
+                 c.GL_ALPHA: 1, c.GL_DEPTH_COMPONENT: 1, c.GL_STENCIL_INDEX: 1, c.GL_LUMINANCE: 1,
+                 c.GL_LUMINANCE_ALPHA: 2}
+_READ_TYPES = {c.GL_UNSIGNED_BYTE: np.uint8, c.GL_BYTE: np.int8, c.GL_UNSIGNED_SHORT: np.uint16, c.GL_SHORT: np.int16,
+               c.GL_UNSIGNED_INT: np.uint32, c.GL_INT: np.int32, c.GL_FLOAT: np.float32}
+
+
+def _luminance(ctx, x, y, width, height, format, dtype):
+    """GL_LUMINANCE (R + G + B) and GL_LUMINANCE_ALPHA, clamped to [0, 1], in the type's steps."""
+    rgba = ctx.read_raw(x, y, width, height, c.GL_RGBA, np.float32)
+    lum = np.minimum(rgba[..., 0] + rgba[..., 1] + rgba[..., 2], np.float32(1.0))
+    values = lum[..., None] if format == c.GL_LUMINANCE else np.stack([lum, rgba[..., 3]], -1)
+    if dtype == np.float32:
+        return values
+    info = np.iinfo(dtype)
+    return np.round(values.astype(np.float64) * info.max).astype(dtype)
 
 
 def glReadPixels(x, y, width, height, format, type, array=None):
-    """Bytes for GL_UNSIGNED_BYTE (rows bottom first, tightly packed), a float32 array of shape
-    (width, height, components) for GL_FLOAT, as PyOpenGL returns them."""
+    """Bytes for GL_UNSIGNED_BYTE (rows bottom first, tightly packed), an array of shape
+    (width, height[, components]) of the type otherwise, as PyOpenGL returns them."""
     ctx = changing("glReadPixels")
     if not ctx:
         return None
     if format not in _READ_FORMATS:
-        if format in (c.GL_DEPTH_COMPONENT, c.GL_STENCIL_INDEX, c.GL_LUMINANCE, c.GL_ALPHA, c.GL_RED):
-            raise NotImplementedError(f"glReadPixels with format {enum_name(format)} is not emulated; use GL_RGB or GL_RGBA")
-        return record(ctx, c.GL_INVALID_ENUM, "glReadPixels", f"format must be GL_RGB or GL_RGBA, got {enum_name(format)}")
+        if format == c.GL_COLOR_INDEX:
+            raise NotImplementedError("glReadPixels(GL_COLOR_INDEX): colour-index mode is not emulated")
+        return record(ctx, c.GL_INVALID_ENUM, "glReadPixels", f"format must be a colour, depth or stencil format "
+                                                             f"of GL 1.x, got {enum_name(format)}")
     if type not in _READ_TYPES and type not in px.PACKED_TYPES:
+        if type == c.GL_BITMAP:
+            return record(ctx, c.GL_INVALID_ENUM if format != c.GL_STENCIL_INDEX else c.GL_INVALID_OPERATION,
+                          "glReadPixels", "GL_BITMAP reads need colour-index or stencil bitmaps, not emulated")
         return record(ctx, c.GL_INVALID_ENUM, "glReadPixels",
-                      f"type must be GL_UNSIGNED_BYTE, GL_FLOAT or a GL 1.2 packed type, got {enum_name(type)}")
+                      f"type must be a GL 1.x component type or a GL 1.2 packed type, got {enum_name(type)}")
     mismatch = px.packed_format_mismatch(format, type)
     if mismatch:
         return record(ctx, c.GL_INVALID_OPERATION, "glReadPixels", mismatch)
@@ -326,10 +346,14 @@ def glReadPixels(x, y, width, height, format, type, array=None):
     if type in px.PACKED_TYPES:   # one element per pixel, in PyOpenGL's (width, height) shape
         rgba = ctx.read_raw(x, y, width, height, c.GL_RGBA, np.float32)
         return px.from_rgba(rgba, format, type).reshape(width, height)
-    data = ctx.read_raw(x, y, width, height, format, _READ_TYPES[type])
+    comps, dtype = _READ_FORMATS[format], _READ_TYPES[type]
+    if format in (c.GL_LUMINANCE, c.GL_LUMINANCE_ALPHA):
+        data = _luminance(ctx, x, y, width, height, format, dtype)
+    else:
+        data = ctx.read_raw(x, y, width, height, format, dtype, comps, type)
     if type == c.GL_UNSIGNED_BYTE:
         return data.tobytes()
-    return data.reshape(width, height, _READ_FORMATS[format])
+    return data.reshape((width, height) if comps == 1 else (width, height, comps))
 
 
 __all__ = [n for n in globals() if n.startswith("gl")]
