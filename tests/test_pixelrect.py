@@ -98,8 +98,8 @@ def test_zoom_state_and_errors(mesa):
     _, theirs = mesa.render(scene, 8, 8)
     with glcompat.create_context(8, 8):
         assert scene(gl, glcompat.glu) == theirs
-    with glcompat.create_context(8, 8), pytest.raises(NotImplementedError, match="depth rectangles"):
-        gl.glDrawPixels(1, 1, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT, np.zeros(1, np.float32))
+    with glcompat.create_context(8, 8), pytest.raises(NotImplementedError, match="colour-index rectangles"):
+        gl.glDrawPixels(1, 1, gl.GL_COLOR_INDEX, gl.GL_FLOAT, np.zeros(1, np.float32))
 
 
 @pytest.mark.parametrize("position,zoom", [((2.5, 3.7), (2.0, -3.0)), ((10.3, 20.5), (0.3, 0.2)),
@@ -115,3 +115,91 @@ def test_a_fractional_raster_position_is_rounded_first(differential, position, z
         g.glRasterPos2f(*position)
         g.glDrawPixels(9, 7, g.GL_RGBA, g.GL_UNSIGNED_BYTE, IMAGE)
     differential(scene)
+
+
+def _scene_with_depth_and_stencil(g):
+    g.glClearDepth(0.6)
+    g.glClearStencil(1)
+    g.glClear(g.GL_COLOR_BUFFER_BIT | g.GL_DEPTH_BUFFER_BIT | g.GL_STENCIL_BUFFER_BIT)
+    g.glEnable(g.GL_DEPTH_TEST)
+    g.glBegin(g.GL_TRIANGLES)
+    g.glColor3f(0.2, 0.6, 0.9)
+    g.glVertex3f(-0.9, -0.9, -0.5); g.glVertex3f(0.9, -0.7, 0.5); g.glVertex3f(-0.2, 0.9, 0.0)
+    g.glEnd()
+
+
+def _depth_buffer(g, size):
+    return np.asarray(g.glReadPixels(0, 0, size, size, g.GL_DEPTH_COMPONENT, g.GL_UNSIGNED_INT), np.int64)
+
+
+@pytest.mark.parametrize("type_", ["GL_FLOAT", "GL_UNSIGNED_SHORT", "GL_UNSIGNED_BYTE"])
+def test_draw_pixels_of_depth(differential, mesa, type_):
+    """Depth pixels are fragments of the raster colour at their own depths, through the depth test
+    (here GL_LESS against a triangle and the cleared depth), zoomed; the depth buffer they leave
+    equals Mesa's to 4 steps in 2^24 (glcompat passes each depth through a float32 vertex)."""
+    ramp = np.linspace(0.0, 1.0, 20 * 12).reshape(12, 20)
+    dtype = {"GL_FLOAT": np.float32, "GL_UNSIGNED_SHORT": np.uint16, "GL_UNSIGNED_BYTE": np.uint8}[type_]
+    data = (ramp * (np.iinfo(dtype).max if dtype != np.float32 else 1.0)).astype(dtype)
+
+    def scene(g, u):
+        _scene_with_depth_and_stencil(g)
+        g.glColor3f(1.0, 0.3, 0.1)   # the raster colour the depth pixels get
+        g.glRasterPos2f(-0.8, -0.6)
+        g.glPixelZoom(2.0, 3.0)
+        g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 1)
+        g.glDrawPixels(20, 12, g.GL_DEPTH_COMPONENT, getattr(g, type_), data)
+        return _depth_buffer(g, 48)
+    got, expected, *_ = differential(scene, 48, 48)
+    _, theirs = mesa.render(scene, 48, 48)
+    with glcompat.create_context(48, 48):
+        ours = scene(gl, glcompat.glu)
+    assert np.abs(ours - theirs).max() <= 4 * 256   # 24-bit depth read as 32-bit: a step is 256
+
+
+@pytest.mark.parametrize("mask", [0xFF, 0x0C])
+def test_draw_pixels_of_stencil_then_a_stencil_test(differential, mask):
+    """Stencil pixels go through the scissor box and the writemask alone; a quad drawn with the
+    stencil test afterwards shows what they wrote."""
+    pattern = (np.arange(16 * 10).reshape(10, 16) % 7).astype(np.uint8) * 5
+
+    def scene(g, u):
+        _scene_with_depth_and_stencil(g)
+        g.glEnable(g.GL_SCISSOR_TEST)
+        g.glScissor(4, 4, 36, 30)
+        g.glStencilMask(mask)
+        g.glRasterPos2f(-0.9, -0.9)
+        g.glPixelZoom(2.0, 2.0)
+        g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 1)
+        g.glDrawPixels(16, 10, g.GL_STENCIL_INDEX, g.GL_UNSIGNED_BYTE, pattern)
+        g.glDisable(g.GL_SCISSOR_TEST)
+        g.glDisable(g.GL_DEPTH_TEST)
+        g.glEnable(g.GL_STENCIL_TEST)
+        for k, colour in ((1, (1, 0, 0)), (5, (0, 1, 0)), (10, (0, 0, 1)), (13, (1, 1, 0))):
+            g.glStencilFunc(g.GL_EQUAL, k, 0xFF)
+            g.glColor3f(*colour)
+            g.glRectf(-1, -1, 1, 1)
+        return np.asarray(g.glReadPixels(0, 0, 48, 48, g.GL_STENCIL_INDEX, g.GL_UNSIGNED_BYTE))
+    differential(scene, 48, 48)
+
+
+def test_copy_pixels_of_depth_and_stencil(differential):
+    def scene(g, u):
+        _scene_with_depth_and_stencil(g)
+        g.glEnable(g.GL_STENCIL_TEST)
+        g.glStencilFunc(g.GL_ALWAYS, 9, 0xFF)
+        g.glStencilOp(g.GL_KEEP, g.GL_KEEP, g.GL_REPLACE)
+        g.glRectf(-0.3, -0.3, 0.2, 0.4)
+        g.glDisable(g.GL_STENCIL_TEST)
+        g.glColor3f(0.9, 0.9, 0.2)
+        g.glRasterPos2f(0.0, 0.0)
+        g.glPixelZoom(1.0, -1.0)
+        g.glCopyPixels(4, 4, 20, 18, g.GL_DEPTH)       # the copied depths, tested against what is there
+        g.glRasterPos2f(-1.0, 0.2)
+        g.glPixelZoom(2.0, 1.0)
+        g.glCopyPixels(14, 14, 10, 10, g.GL_STENCIL)
+        g.glEnable(g.GL_STENCIL_TEST)
+        g.glDisable(g.GL_DEPTH_TEST)
+        g.glStencilFunc(g.GL_EQUAL, 9, 0xFF)
+        g.glColor3f(1, 0, 1)
+        g.glRectf(-1, -1, 1, 1)
+    differential(scene, 48, 48)

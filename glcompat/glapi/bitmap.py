@@ -162,9 +162,10 @@ def _window_space(ctx):
         ctx.renderer.dirty(SHADER)
 
 
-def window_fragments(ctx, xs, ys, colors, name):
+def window_fragments(ctx, xs, ys, colors, name, depths=None):
     """Fragments at window pixels (xs, ys) in ``colors`` (one per fragment, or one for all) at the
-    raster depth, through the per-fragment operations: points at the pixel centres."""
+    raster depth (or at window depths ``depths``), through the per-fragment operations: points at
+    the pixel centres."""
     unit_caps = st.TEXTURE_TARGET_CAPS + st.TEXGEN_CAPS
     if ctx.state.enable.caps[c.GL_FOG] or any(u[t] for u in ctx.state.texture_enables.units for t in unit_caps):
         raise NotImplementedError(f"{name} with fog or texturing enabled is not emulated yet")
@@ -175,7 +176,7 @@ def window_fragments(ctx, xs, ys, colors, name):
     vertices = np.zeros((len(xs), BASE_FLOATS + 4 * units), F32)
     vertices[:, 0] = (np.asarray(xs) + 0.5) * 2.0 / ctx.width - 1.0
     vertices[:, 1] = (np.asarray(ys) + 0.5) * 2.0 / ctx.height - 1.0
-    vertices[:, 2] = 2.0 * cur.raster_position[2] - 1.0
+    vertices[:, 2] = 2.0 * (cur.raster_position[2] if depths is None else np.asarray(depths, np.float64)) - 1.0
     vertices[:, 3] = 1.0
     vertices[:, 4:8] = colors
     vertices[:, 10] = 1.0                              # the normal (0, 0, 1), unused

@@ -1,24 +1,28 @@
-"""Pixel rectangles (GL 2.1, 3.6 and 4.3.3): glDrawPixels and glCopyPixels of colour, and glPixelZoom.
+"""Pixel rectangles (GL 2.1, 3.6 and 4.3.3): glDrawPixels and glCopyPixels of colour, depth and
+stencil, and glPixelZoom.
 
 A pixel (i, j) of the rectangle covers the window region from (x_r + zoom_x i, y_r + zoom_y j) to
 (x_r + zoom_x (i + 1), y_r + zoom_y (j + 1)) about the raster position (rounded to the nearest
 pixel corner first, as Mesa does); each window pixel whose
 centre lies in it gets a fragment of the pixel's colour at the raster depth, through the
 per-fragment operations (bitmap.window_fragments).  The client's pixels are unpacked as a texture
-image's are (every format and type of the texture path, glPixelStore's unpacking); colour index,
-depth and stencil rectangles, pixel transfer other than the identity, and fog or texturing of the
-fragments are not emulated yet and say so.
+image's are (every format and type of the texture path, glPixelStore's unpacking).  Depth pixels
+become fragments of the raster colour at their own depths; stencil pixels are written as GL 4.3.1
+says, through the scissor box and the stencil writemask alone.  Colour index rectangles, pixel
+transfer other than the identity, and fog or texturing of the fragments are not emulated yet and
+say so.
 """
+from contextlib import contextmanager
+
 import numpy as np
 
 from .. import constants as c
 from .. import pixels as px
 from ..errors import record
 from .bitmap import window_fragments
-from .common import NOTHING, changing, enum_name, finite_numbers, negative_size
+from .common import NOTHING, SHADER, changing, commit, enum_name, finite_numbers, negative_size
 
-_NOT_COLOUR = {c.GL_COLOR_INDEX: "colour-index", c.GL_DEPTH_COMPONENT: "depth", c.GL_STENCIL_INDEX: "stencil",
-               c.GL_DEPTH_STENCIL: "depth-stencil"}
+_NOT_COLOUR = {c.GL_COLOR_INDEX: "colour-index", c.GL_DEPTH_STENCIL: "depth-stencil"}
 
 
 def glPixelZoom(xfactor, yfactor):
@@ -60,13 +64,62 @@ def _zoomed(ctx, width, height):
     return gx.ravel(), gy.ravel(), gc.ravel(), gr.ravel()
 
 
-def _draw_rectangle(ctx, name, rgba):
+def _draw_rectangle(ctx, name, rgba=None, depth=None, stencil=None):
+    """The fragments of a colour (rgba), depth or stencil rectangle, (height, width[, 4]), rows bottom first."""
     if not ctx.state.current.raster_valid:
         return
     if ctx.state.pixel_mode.zoom == (0.0, 0.0):
         return
-    xs, ys, cols, rows = _zoomed(ctx, rgba.shape[1], rgba.shape[0])
-    window_fragments(ctx, xs, ys, rgba[rows, cols], name)
+    image = rgba if rgba is not None else depth if depth is not None else stencil
+    xs, ys, cols, rows = _zoomed(ctx, image.shape[1], image.shape[0])
+    if rgba is not None:
+        window_fragments(ctx, xs, ys, rgba[rows, cols], name)
+    elif depth is not None:
+        window_fragments(ctx, xs, ys, ctx.state.current.raster_color, name, depths=depth[rows, cols])
+    else:
+        values = stencil[rows, cols]
+        for value in np.unique(values):
+            keep = values == value
+            with _stencil_writes(ctx, int(value)):
+                window_fragments(ctx, xs[keep], ys[keep], (0.0, 0.0, 0.0, 0.0), name)
+
+
+@contextmanager
+def _stencil_writes(ctx, value):
+    """The state that writes ``value`` into the stencil buffer through the scissor box and the
+    stencil writemask alone (GL 2.1, 4.3.1): no colour, depth or test but the stencil's, which
+    always passes and replaces."""
+    s = ctx.state
+    commit(ctx, SHADER)
+    saved = (s.stencil.func, s.stencil.ref, s.stencil.value_mask, s.stencil.fail, s.stencil.zfail, s.stencil.zpass,
+             s.color.mask, s.depth.mask, dict(s.enable.caps))
+    s.stencil.func, s.stencil.ref, s.stencil.value_mask = c.GL_ALWAYS, value, 0xFF
+    s.stencil.fail = s.stencil.zfail = s.stencil.zpass = c.GL_REPLACE
+    s.color.mask, s.depth.mask = (False, False, False, False), False
+    s.enable.caps.update({c.GL_STENCIL_TEST: True, c.GL_DEPTH_TEST: False, c.GL_ALPHA_TEST: False, c.GL_BLEND: False,
+                          c.GL_COLOR_LOGIC_OP: False, c.GL_FOG: False, c.GL_LIGHTING: False})
+    try:
+        yield
+    finally:
+        ctx.renderer.flush()
+        (s.stencil.func, s.stencil.ref, s.stencil.value_mask, s.stencil.fail, s.stencil.zfail, s.stencil.zpass,
+         s.color.mask, s.depth.mask, caps) = saved
+        s.enable.caps.update(caps)
+        ctx.renderer.dirty(SHADER)
+        ctx.renderer.applier.forget()
+
+
+def _depth_values(components, gl_type):
+    """Client depth components as window depths in [0, 1] (integers normalized)."""
+    return np.clip(px.to_float(components, gl_type)[..., 0], 0.0, 1.0)
+
+
+def _stencil_values(components, gl_type):
+    """Client stencil indices as the 8-bit values the stencil buffer keeps (GL masks to its bits)."""
+    values = components[..., 0]
+    if gl_type == c.GL_FLOAT:
+        values = np.trunc(values)
+    return (values.astype(np.int64) & 0xFF).astype(np.uint8)
 
 
 def glDrawPixels(width, height, format, type, pixels):
@@ -81,6 +134,8 @@ def glDrawPixels(width, height, format, type, pixels):
     if format in _NOT_COLOUR:
         raise NotImplementedError(f"glDrawPixels({enum_name(format)}): {_NOT_COLOUR[format]} rectangles are not "
                                   f"emulated yet")
+    if format in (c.GL_DEPTH_COMPONENT, c.GL_STENCIL_INDEX):
+        return _draw_depth_or_stencil(ctx, width, height, format, type, pixels)
     if format not in px.FORMAT_LAYOUT:
         return record(ctx, c.GL_INVALID_ENUM, "glDrawPixels", f"format {enum_name(format)} is not a pixel format")
     if type not in px.TYPE_DTYPES and type not in px.PACKED_TYPES:
@@ -96,6 +151,27 @@ def glDrawPixels(width, height, format, type, pixels):
     _draw_rectangle(ctx, "glDrawPixels", _rgba(px.components(np.ascontiguousarray(elements[0]), type), format, type))
 
 
+def _draw_depth_or_stencil(ctx, width, height, format, type, pixels):
+    from .texture import _client_elements
+
+    if type == c.GL_BITMAP:
+        raise NotImplementedError("glDrawPixels(GL_STENCIL_INDEX, GL_BITMAP): stencil bitmaps are not emulated yet")
+    if type not in px.TYPE_DTYPES:
+        return record(ctx, c.GL_INVALID_ENUM, "glDrawPixels", f"type {enum_name(type)} is not a component type "
+                                                              f"of {enum_name(format)} pixels")
+    if width == 0 or height == 0 or pixels is None:
+        return
+    # one component a pixel: unpacked as a one-channel image is
+    elements = _client_elements(ctx, "glDrawPixels", pixels, width, height, 1, c.GL_RED, type)
+    if elements is None:
+        return
+    values = np.ascontiguousarray(elements[0])
+    if format == c.GL_DEPTH_COMPONENT:
+        _draw_rectangle(ctx, "glDrawPixels", depth=_depth_values(values, type))
+    else:
+        _draw_rectangle(ctx, "glDrawPixels", stencil=_stencil_values(values, type))
+
+
 def glCopyPixels(x, y, width, height, type):
     ctx = changing("glCopyPixels", None)
     if not ctx:
@@ -103,25 +179,36 @@ def glCopyPixels(x, y, width, height, type):
     width, height = int(width), int(height)
     if negative_size(ctx, "glCopyPixels", width, height):
         return
-    if type in (c.GL_DEPTH, c.GL_STENCIL):
-        raise NotImplementedError(f"glCopyPixels({enum_name(type)}): depth and stencil copies are not emulated yet")
-    if type != c.GL_COLOR:
+    if type not in (c.GL_COLOR, c.GL_DEPTH, c.GL_STENCIL):
         return record(ctx, c.GL_INVALID_ENUM, "glCopyPixels", f"type must be GL_COLOR, GL_DEPTH or GL_STENCIL, "
                                                               f"got {enum_name(type)}")
     if width == 0 or height == 0:
         return
     ctx.renderer.flush()
-    rgba = _read_clipped(ctx, int(x), int(y), width, height)
-    _draw_rectangle(ctx, "glCopyPixels", rgba)
+    if type == c.GL_COLOR:
+        rgba = _read_clipped(ctx, int(x), int(y), width, height, c.GL_RGBA)
+        _draw_rectangle(ctx, "glCopyPixels", rgba=rgba.astype(np.float32) / 255.0)
+    elif type == c.GL_DEPTH:
+        _draw_rectangle(ctx, "glCopyPixels", depth=_read_clipped(ctx, int(x), int(y), width, height,
+                                                               c.GL_DEPTH_COMPONENT)[..., 0])
+    else:
+        _draw_rectangle(ctx, "glCopyPixels", stencil=_read_clipped(ctx, int(x), int(y), width, height,
+                                                                 c.GL_STENCIL_INDEX)[..., 0])
 
 
-def _read_clipped(ctx, x, y, width, height):
-    """The framebuffer's colour in the rectangle as floats; outside the framebuffer undefined (0 here)."""
-    out = np.zeros((height, width, 4), np.float32)
+_READ_AS = {c.GL_RGBA: (4, np.uint8, c.GL_UNSIGNED_BYTE), c.GL_DEPTH_COMPONENT: (1, np.float32, c.GL_FLOAT),
+            c.GL_STENCIL_INDEX: (1, np.uint8, c.GL_UNSIGNED_BYTE)}
+
+
+def _read_clipped(ctx, x, y, width, height, fmt):
+    """The framebuffer's colour (8-bit), depth (float) or stencil in the rectangle, (height, width, n);
+    outside the framebuffer undefined (0 here)."""
+    comps, dtype, gl_type = _READ_AS[fmt]
+    out = np.zeros((height, width, comps), dtype)
     x0, y0 = max(x, 0), max(y, 0)
     x1, y1 = min(x + width, ctx.width), min(y + height, ctx.height)
     if x1 > x0 and y1 > y0:
-        out[y0 - y:y1 - y, x0 - x:x1 - x] = ctx.read_raw(x0, y0, x1 - x0, y1 - y0).astype(np.float32) / 255.0
+        out[y0 - y:y1 - y, x0 - x:x1 - x] = ctx.read_raw(x0, y0, x1 - x0, y1 - y0, fmt, dtype, comps, gl_type)
     return out
 
 
