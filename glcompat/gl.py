@@ -11,16 +11,15 @@ import sys
 from .constants import *  # noqa: F401,F403  (every GL enumerant, as in PyOpenGL)
 from .errors import GLError  # noqa: F401
 from . import registry as _registry
-from .glapi import accum, arrays, bitmap, evaluators, feedback, fragment, lighting, lists, pixelrect, programs, query, \
-    raster, selection, texenv, texture, transform, typed, vertex
+from .glapi import accum, arrays, bitmap, evaluators, feedback, fragment, lighting, lists, pixelrect, pixeltransfer, \
+    programs, query, raster, selection, texenv, texture, transform, typed, vertex
 
 
 def _implementations():
     """name -> function of every GL entry point the glapi modules define."""
     out = {}
-    for module in (accum, arrays, bitmap, evaluators, feedback, fragment, lists, lighting, pixelrect, programs, query, raster,
-                   selection,
-                   texenv, texture, transform, vertex):
+    for module in (accum, arrays, bitmap, evaluators, feedback, fragment, lists, lighting, pixelrect, pixeltransfer,
+                   programs, query, raster, selection, texenv, texture, transform, vertex):
         for name in module.__all__:
             out[name] = getattr(module, name)
     return out
@@ -29,8 +28,8 @@ def _implementations():
 #: Every entry point's status, display-list behaviour, attribute group and glGet names.
 REGISTRY = _registry.install(globals(), _implementations())
 typed.install(globals())   # PyOpenGL's polymorphic and typed conveniences over the entry points
-del accum, arrays, bitmap, evaluators, feedback, fragment, lighting, lists, pixelrect, programs, query, raster, selection, \
-    texenv, texture, transform, typed, vertex
+del accum, arrays, bitmap, evaluators, feedback, fragment, lighting, lists, pixelrect, pixeltransfer, programs, query, \
+    raster, selection, texenv, texture, transform, typed, vertex
 
 # The C type names, as PyOpenGL exports them.
 GLbyte, GLubyte, GLshort, GLushort = ctypes.c_byte, ctypes.c_ubyte, ctypes.c_short, ctypes.c_ushort

@@ -153,6 +153,17 @@ def _unpacked(elements, gl_type):
     return np.stack([(values >> shift) & ((1 << b) - 1) for b, shift in zip(bits, _shifts(bits, reverse))], axis=-1)
 
 
+def rgba_floats(components, fmt, gl_type):
+    """Client components (..., n) of colour format ``fmt`` as RGBA floats, unclamped: GL's missing
+    components 0 and alpha 1 (a luminance is copied to R, G and B)."""
+    values = to_float(components, gl_type)
+    _, layout = FORMAT_LAYOUT[fmt]
+    out = np.empty(values.shape[:-1] + (4,), np.float32)
+    for k, source in enumerate(layout):
+        out[..., k] = float(source) if isinstance(source, str) else values[..., source]
+    return out
+
+
 def to_float(components, gl_type):
     """GL's conversion of client components to floats (Mesa: signed types as SNORM)."""
     if gl_type == c.GL_FLOAT:

@@ -135,7 +135,6 @@ _GET_PREFIXES = sorted(_GETS.items(), key=lambda kv: -len(kv[0]))
 # What the calls glcompat does not emulate belong to, for their NotImplementedError.
 _FEATURES = {
     "colour-index mode": "glIndex glClearIndex glIndexMask glIndexPointer",
-    "pixel rectangles": "glPixelTransfer glPixelMap glGetPixelMap",
     "edge flags": "glEdgeFlag",
     "polygon stipple": "glPolygonStipple glGetPolygonStipple",
     "the imaging subset": "glColorTable glColorSubTable glCopyColorTable glGetColorTable glConvolution "
@@ -151,7 +150,7 @@ _FEATURES = {
 _FEATURE_PREFIXES = sorted(((p, f) for f, words in _FEATURES.items() for p in words.split()),
                            key=lambda pf: -len(pf[0]))
 # Parts of GL 1.x that later glcompat features cover: they say "not emulated yet".
-_PLANNED = ("pixel rectangles", "polygon stipple",
+_PLANNED = ("polygon stipple",
             "secondary colours", "buffer mapping",
             "GL 2.0's separate stencil and multiple draw buffers")
 

@@ -43,8 +43,18 @@ class ColorBufferState:  # GL_COLOR_BUFFER_BIT
 
 
 @dataclass
-class PixelModeState:  # GL_PIXEL_MODE_BIT (the zoom; pixel transfer is not emulated)
+class PixelModeState:  # GL_PIXEL_MODE_BIT: the zoom, pixel transfer and the pixel maps
     zoom: tuple = (1.0, 1.0)
+    scale: tuple = (1.0, 1.0, 1.0, 1.0)   # GL_RED_SCALE ... GL_ALPHA_SCALE
+    bias: tuple = (0.0, 0.0, 0.0, 0.0)
+    depth_scale: float = 1.0
+    depth_bias: float = 0.0
+    map_color: bool = False
+    map_stencil: bool = False
+    index_shift: int = 0
+    index_offset: int = 0
+    # GL_PIXEL_MAP_I_TO_I ... GL_PIXEL_MAP_A_TO_A (0x0C70-0x0C79): one entry, 0, at first
+    maps: dict = field(default_factory=lambda: {m: (0.0,) for m in range(0x0C70, 0x0C7A)})
 
 
 @dataclass

@@ -110,7 +110,7 @@ def test_a_gl_capability_glcompat_does_not_emulate_is_named_never_an_invalid_enu
         assert gl.glGetError() == gl.GL_NO_ERROR
 
 
-@pytest.mark.parametrize("pname", ["GL_PIXEL_MAP_I_TO_I_SIZE", "GL_INDEX_CLEAR_VALUE",
+@pytest.mark.parametrize("pname", ["GL_SAMPLE_COVERAGE_VALUE", "GL_INDEX_CLEAR_VALUE",
                                    "GL_CURRENT_SECONDARY_COLOR"])
 def test_a_query_of_state_glcompat_does_not_keep_names_its_feature(pname):
     with glcompat.create_context(4, 4), pytest.raises(NotImplementedError, match=rf"{pname} .*not emulated yet"):

@@ -19,6 +19,7 @@ import numpy as np
 from .. import constants as c
 from .. import pixels as px
 from ..errors import record
+from . import pixeltransfer
 from .bitmap import window_fragments
 from .common import NOTHING, SHADER, changing, commit, enum_name, finite_numbers, negative_size
 
@@ -31,14 +32,10 @@ def glPixelZoom(xfactor, yfactor):
         ctx.state.pixel_mode.zoom = tuple(float(v) for v in finite_numbers(ctx, "glPixelZoom", [xfactor, yfactor]))
 
 
-def _rgba(components, fmt, gl_type):
-    """Client components (height, width, n) as RGBA floats, GL's missing components 0 and alpha 1."""
-    values = px.to_float(components, gl_type)
-    _, layout = px.FORMAT_LAYOUT[fmt]
-    out = np.empty(values.shape[:2] + (4,), np.float32)
-    for k, source in enumerate(layout):
-        out[..., k] = float(source) if isinstance(source, str) else values[..., source]
-    return np.clip(out, 0.0, 1.0)
+def _rgba(ctx, components, fmt, gl_type):
+    """Client components (height, width, n) as RGBA floats, GL's missing components 0 and alpha 1,
+    through the pixel transfer (which sees float data unclamped), clamped."""
+    return np.clip(pixeltransfer.rgba(ctx, px.rgba_floats(components, fmt, gl_type)), 0.0, 1.0)
 
 
 def _zoomed(ctx, width, height):
@@ -109,17 +106,15 @@ def _stencil_writes(ctx, value):
         ctx.renderer.applier.forget()
 
 
-def _depth_values(components, gl_type):
-    """Client depth components as window depths in [0, 1] (integers normalized)."""
-    return np.clip(px.to_float(components, gl_type)[..., 0], 0.0, 1.0)
+def _depth_values(ctx, depths):
+    """Depths through the transfer's scale and bias, as window depths in [0, 1]."""
+    return np.clip(pixeltransfer.depth(ctx, depths), 0.0, 1.0)
 
 
-def _stencil_values(components, gl_type):
-    """Client stencil indices as the 8-bit values the stencil buffer keeps (GL masks to its bits)."""
-    values = components[..., 0]
-    if gl_type == c.GL_FLOAT:
-        values = np.trunc(values)
-    return (values.astype(np.int64) & 0xFF).astype(np.uint8)
+def _stencil_values(ctx, indices):
+    """Stencil indices through the transfer's shift, offset and map, as the 8-bit values the
+    stencil buffer keeps (GL masks to its bits)."""
+    return (pixeltransfer.stencil(ctx, indices) & 0xFF).astype(np.uint8)
 
 
 def glDrawPixels(width, height, format, type, pixels):
@@ -148,7 +143,7 @@ def glDrawPixels(width, height, format, type, pixels):
     elements = _client_elements(ctx, "glDrawPixels", pixels, width, height, 1, format, type)
     if elements is None:
         return
-    _draw_rectangle(ctx, "glDrawPixels", _rgba(px.components(np.ascontiguousarray(elements[0]), type), format, type))
+    _draw_rectangle(ctx, "glDrawPixels", _rgba(ctx, px.components(np.ascontiguousarray(elements[0]), type), format, type))
 
 
 def _draw_depth_or_stencil(ctx, width, height, format, type, pixels):
@@ -165,11 +160,12 @@ def _draw_depth_or_stencil(ctx, width, height, format, type, pixels):
     elements = _client_elements(ctx, "glDrawPixels", pixels, width, height, 1, c.GL_RED, type)
     if elements is None:
         return
-    values = np.ascontiguousarray(elements[0])
+    values = np.ascontiguousarray(elements[0])[..., 0]
     if format == c.GL_DEPTH_COMPONENT:
-        _draw_rectangle(ctx, "glDrawPixels", depth=_depth_values(values, type))
+        _draw_rectangle(ctx, "glDrawPixels", depth=_depth_values(ctx, px.to_float(values, type)))
     else:
-        _draw_rectangle(ctx, "glDrawPixels", stencil=_stencil_values(values, type))
+        _draw_rectangle(ctx, "glDrawPixels", stencil=_stencil_values(ctx, np.trunc(values) if type == c.GL_FLOAT
+                                                                     else values))
 
 
 def glCopyPixels(x, y, width, height, type):
@@ -186,14 +182,14 @@ def glCopyPixels(x, y, width, height, type):
         return
     ctx.renderer.flush()
     if type == c.GL_COLOR:
-        rgba = _read_clipped(ctx, int(x), int(y), width, height, c.GL_RGBA)
-        _draw_rectangle(ctx, "glCopyPixels", rgba=rgba.astype(np.float32) / 255.0)
+        rgba = _read_clipped(ctx, int(x), int(y), width, height, c.GL_RGBA).astype(np.float32) / 255.0
+        _draw_rectangle(ctx, "glCopyPixels", rgba=np.clip(pixeltransfer.rgba(ctx, rgba), 0.0, 1.0))
     elif type == c.GL_DEPTH:
-        _draw_rectangle(ctx, "glCopyPixels", depth=_read_clipped(ctx, int(x), int(y), width, height,
-                                                               c.GL_DEPTH_COMPONENT)[..., 0])
+        depths = _read_clipped(ctx, int(x), int(y), width, height, c.GL_DEPTH_COMPONENT)[..., 0]
+        _draw_rectangle(ctx, "glCopyPixels", depth=_depth_values(ctx, depths))
     else:
-        _draw_rectangle(ctx, "glCopyPixels", stencil=_read_clipped(ctx, int(x), int(y), width, height,
-                                                                 c.GL_STENCIL_INDEX)[..., 0])
+        indices = _read_clipped(ctx, int(x), int(y), width, height, c.GL_STENCIL_INDEX)[..., 0]
+        _draw_rectangle(ctx, "glCopyPixels", stencil=_stencil_values(ctx, indices))
 
 
 _READ_AS = {c.GL_RGBA: (4, np.uint8, c.GL_UNSIGNED_BYTE), c.GL_DEPTH_COMPONENT: (1, np.float32, c.GL_FLOAT),

@@ -125,6 +125,12 @@ def _table():
                          (c.GL_MAX_DRAW_BUFFERS, 1), (c.GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS, MAX_TEXTURE_UNITS),
                          (c.GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, MAX_TEXTURE_UNITS)):
         t[pname] = ((lambda v: lambda ctx: [v])(value), None)
+    from . import pixeltransfer as pt
+    for pname in pt.PNAMES:
+        t[pname] = ((lambda k: s(lambda st: [pt.value(st.pixel_mode, k)]))(pname), None)
+    for pixel_map in pt.MAPS:   # GL_PIXEL_MAP_*_SIZE
+        t[pixel_map + 0x40] = ((lambda k: s(lambda st: [len(st.pixel_mode.maps[k])]))(pixel_map), None)
+    t[c.GL_MAX_PIXEL_MAP_TABLE] = (lambda ctx: [pt.MAX_PIXEL_MAP_TABLE], None)
     t[c.GL_CURRENT_PROGRAM] = (lambda ctx: [ctx.program.name if ctx.program is not None else 0], None)
     t[c.GL_TEXTURE_ENV_COLOR] = (s(lambda st: active(st).env.color), _NORMALIZED)
     t[c.GL_CURRENT_TEXTURE_COORDS] = (lambda ctx: ([ctx.state.current.texcoord] + list(
@@ -186,10 +192,6 @@ _GETTERS = _table()
 
 # GL 1.x-2.1 state of features glcompat does not emulate yet, by name prefix: a query of one says so.
 _UNKEPT_PNAMES = {
-    "pixel transfers": "GL_PIXEL_MAP_ GL_MAX_PIXEL_MAP_TABLE "
-                                            "GL_RED_SCALE GL_RED_BIAS GL_GREEN_SCALE GL_GREEN_BIAS GL_BLUE_SCALE "
-                                            "GL_BLUE_BIAS GL_ALPHA_SCALE GL_ALPHA_BIAS GL_DEPTH_SCALE GL_DEPTH_BIAS "
-                                            "GL_INDEX_SHIFT GL_INDEX_OFFSET GL_MAP_COLOR GL_MAP_STENCIL",
     "colour-index mode": "GL_INDEX_CLEAR_VALUE GL_INDEX_WRITEMASK GL_INDEX_LOGIC_OP GL_CURRENT_INDEX GL_INDEX_ARRAY",
     "edge flags": "GL_EDGE_FLAG",
     "secondary colours": "GL_CURRENT_SECONDARY_COLOR GL_COLOR_SUM GL_SECONDARY_COLOR_ARRAY",
@@ -309,15 +311,48 @@ _READ_TYPES = {c.GL_UNSIGNED_BYTE: np.uint8, c.GL_BYTE: np.int8, c.GL_UNSIGNED_S
                c.GL_UNSIGNED_INT: np.uint32, c.GL_INT: np.int32, c.GL_FLOAT: np.float32}
 
 
-def _luminance(ctx, x, y, width, height, format, dtype):
-    """GL_LUMINANCE (R + G + B) and GL_LUMINANCE_ALPHA, clamped to [0, 1], in the type's steps."""
-    rgba = ctx.read_raw(x, y, width, height, c.GL_RGBA, np.float32)
-    lum = np.minimum(rgba[..., 0] + rgba[..., 1] + rgba[..., 2], np.float32(1.0))
-    values = lum[..., None] if format == c.GL_LUMINANCE else np.stack([lum, rgba[..., 3]], -1)
+_CHANNELS = {c.GL_RGBA: (0, 1, 2, 3), c.GL_RGB: (0, 1, 2), c.GL_BGRA: (2, 1, 0, 3), c.GL_BGR: (2, 1, 0),
+             c.GL_RED: (0,), c.GL_GREEN: (1,), c.GL_BLUE: (2,), c.GL_ALPHA: (3,), c.GL_LUMINANCE: ("L",),
+             c.GL_LUMINANCE_ALPHA: ("L", 3)}
+
+
+def _to_type(values, dtype):
+    """Floats in GL's range as components of ``dtype``: normalized integers rounded to even after
+    a float32 product for 8 and 16 bits, as Mesa's _mesa_float_to_unorm (float64 for 32 bits)."""
     if dtype == np.float32:
-        return values
+        return values.astype(np.float32)
     info = np.iinfo(dtype)
-    return np.round(values.astype(np.float64) * info.max).astype(dtype)
+    work = np.float32 if info.bits <= 16 else np.float64
+    clipped = np.clip(values.astype(work), work(-1.0 if info.min < 0 else 0.0), work(1.0))
+    return np.rint(clipped * work(info.max)).astype(dtype)
+
+
+def _colour_read(ctx, x, y, width, height, format, dtype):
+    """What the driver cannot read for GL 1.x: colours through the pixel transfer, and luminance
+    (R + G + B, clamped) -- from the framebuffer's floats."""
+    from . import pixeltransfer
+
+    rgba = np.clip(pixeltransfer.rgba(ctx, ctx.read_raw(x, y, width, height, c.GL_RGBA, np.float32)), 0.0, 1.0)
+    lum = np.minimum(rgba[..., 0] + rgba[..., 1] + rgba[..., 2], np.float32(1.0))
+    values = np.stack([lum if k == "L" else rgba[..., k] for k in _CHANNELS[format]], -1)
+    return _to_type(values, dtype)
+
+
+def _depth_or_stencil_read(ctx, x, y, width, height, format, type, dtype):
+    """Depths through the transfer's scale and bias, stencil indices through its shift, offset and
+    map, where those are not the identity; else the driver's values."""
+    from . import pixeltransfer
+
+    mode = ctx.state.pixel_mode
+    if format == c.GL_DEPTH_COMPONENT and (mode.depth_scale, mode.depth_bias) != (1.0, 0.0):
+        depths = ctx.read_raw(x, y, width, height, format, np.float32, 1, c.GL_FLOAT)
+        return _to_type(np.clip(pixeltransfer.depth(ctx, depths), 0.0, 1.0), dtype)
+    if format == c.GL_STENCIL_INDEX and (mode.index_shift, mode.index_offset, mode.map_stencil) != (0, 0, False):
+        indices = pixeltransfer.stencil(ctx, ctx.read_raw(x, y, width, height, format, np.uint32, 1, c.GL_UNSIGNED_INT))
+        if dtype == np.float32:
+            return indices.astype(np.float32)
+        return (indices & np.int64(np.iinfo(dtype).max if np.iinfo(dtype).min == 0 else -1)).astype(dtype)
+    return ctx.read_raw(x, y, width, height, format, dtype, 1, type)
 
 
 def glReadPixels(x, y, width, height, format, type, array=None):
@@ -343,12 +378,16 @@ def glReadPixels(x, y, width, height, format, type, array=None):
     x, y, width, height = (int(v) for v in (x, y, width, height))
     if negative_size(ctx, "glReadPixels", width, height):
         return
+    from .pixeltransfer import colour_active, rgba as transferred
+
     if type in px.PACKED_TYPES:   # one element per pixel, in PyOpenGL's (width, height) shape
-        rgba = ctx.read_raw(x, y, width, height, c.GL_RGBA, np.float32)
+        rgba = np.clip(transferred(ctx, ctx.read_raw(x, y, width, height, c.GL_RGBA, np.float32)), 0.0, 1.0)
         return px.from_rgba(rgba, format, type).reshape(width, height)
     comps, dtype = _READ_FORMATS[format], _READ_TYPES[type]
-    if format in (c.GL_LUMINANCE, c.GL_LUMINANCE_ALPHA):
-        data = _luminance(ctx, x, y, width, height, format, dtype)
+    if format in (c.GL_DEPTH_COMPONENT, c.GL_STENCIL_INDEX):
+        data = _depth_or_stencil_read(ctx, x, y, width, height, format, type, dtype)
+    elif format in (c.GL_LUMINANCE, c.GL_LUMINANCE_ALPHA) or colour_active(ctx):
+        data = _colour_read(ctx, x, y, width, height, format, dtype)
     else:
         data = ctx.read_raw(x, y, width, height, format, dtype, comps, type)
     if type == c.GL_UNSIGNED_BYTE:

@@ -257,7 +257,13 @@ def _define(ctx, name, tex, target, level, internal, sizes):
 
 
 def _write(ctx, name, tex, target, level, internal, elements, fmt, gl_type, offset=(0, 0, 0)):
-    """Convert and give GL the client's elements, a bounded box of rows at a time."""
+    """Convert and give GL the client's elements, a bounded box of rows at a time; colours through
+    the pixel transfer where it is not the identity (GL 2.1, 3.8.1)."""
+    from . import pixeltransfer
+
+    if pixeltransfer.colour_active(ctx) and fmt in px.FORMAT_LAYOUT:
+        floats = px.rgba_floats(px.components(np.ascontiguousarray(elements), gl_type), fmt, gl_type)
+        elements, fmt, gl_type = np.clip(pixeltransfer.rgba(ctx, floats), 0.0, 1.0), c.GL_RGBA, c.GL_FLOAT
     x, y, z = offset
     try:
         for (dz, dy), texels in texel_chunks(elements, fmt, gl_type, internal):
@@ -363,8 +369,10 @@ def _copy_image(ctx, name, target, level, internal, x, y, width, height):
 
 
 def _framebuffer_rgba(ctx, x, y, width, height):
+    from . import pixeltransfer
+
     data = ctx.read_raw(int(x), int(y), int(width), int(height), c.GL_RGBA, np.float32)
-    return data[None]
+    return np.clip(pixeltransfer.rgba(ctx, data), 0.0, 1.0)[None]
 
 
 def glCopyTexImage2D(target, level, internalformat, x, y, width, height, border):
