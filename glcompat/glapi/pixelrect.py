@@ -8,9 +8,9 @@ centre lies in it gets a fragment of the pixel's colour at the raster depth, thr
 per-fragment operations (bitmap.window_fragments).  The client's pixels are unpacked as a texture
 image's are (every format and type of the texture path, glPixelStore's unpacking).  Depth pixels
 become fragments of the raster colour at their own depths; stencil pixels are written as GL 4.3.1
-says, through the scissor box and the stencil writemask alone.  Colour index rectangles, pixel
-transfer other than the identity, and fog or texturing of the fragments are not emulated yet and
-say so.
+says, through the scissor box and the stencil writemask alone; all of them through the pixel
+transfer (pixeltransfer).  Colour index rectangles, stencil bitmaps, and fog or texturing of the
+fragments are not emulated yet and say so.
 """
 from contextlib import contextmanager
 
