@@ -87,14 +87,71 @@ def _flat(row):
                                                  else [item])], np.float64)
 
 
-def test_feedback_with_lighting_says_it_is_not_emulated():
-    with glcompat.create_context(8, 8):
-        gl.glFeedbackBuffer(64, gl.GL_3D_COLOR)
-        gl.glRenderMode(gl.GL_FEEDBACK)
-        gl.glEnable(gl.GL_LIGHTING)
-        with pytest.raises(NotImplementedError, match="GL_LIGHTING"):
-            gl.glRectf(0, 0, 1, 1)
-            gl.glFlush()
+def lit_scene(g, u, two_side=False, colour_material=False, texgen=None, textured=False):
+    """A lit sphere and a lit quad, some of it facing away, recorded as GL_3D_COLOR_TEXTURE."""
+    g.glFeedbackBuffer(200000, g.GL_3D_COLOR_TEXTURE)
+    g.glRenderMode(g.GL_FEEDBACK)
+    g.glMatrixMode(g.GL_PROJECTION)
+    u.gluPerspective(40, 1, 1, 10)
+    g.glMatrixMode(g.GL_MODELVIEW)
+    g.glLightfv(g.GL_LIGHT0, g.GL_POSITION, (1.0, 2.0, 3.0, 1.0))
+    g.glLightf(g.GL_LIGHT0, g.GL_LINEAR_ATTENUATION, 0.1)
+    g.glEnable(g.GL_LIGHT1)
+    g.glLightfv(g.GL_LIGHT1, g.GL_POSITION, (-1.0, 0.5, 1.0, 0.0))
+    g.glLightfv(g.GL_LIGHT1, g.GL_DIFFUSE, (0.3, 0.3, 0.8, 1.0))
+    g.glLightfv(g.GL_LIGHT1, g.GL_SPECULAR, (0.5, 0.5, 0.5, 1.0))
+    g.glMaterialfv(g.GL_FRONT, g.GL_SPECULAR, (0.8, 0.8, 0.8, 1.0))
+    g.glMaterialf(g.GL_FRONT, g.GL_SHININESS, 20.0)
+    g.glMaterialfv(g.GL_BACK, g.GL_DIFFUSE, (0.1, 0.7, 0.2, 0.6))
+    g.glEnable(g.GL_LIGHTING)
+    g.glEnable(g.GL_LIGHT0)
+    g.glEnable(g.GL_NORMALIZE)
+    if two_side:
+        g.glLightModeli(g.GL_LIGHT_MODEL_TWO_SIDE, 1)
+    if colour_material:
+        g.glColorMaterial(g.GL_FRONT_AND_BACK, g.GL_AMBIENT_AND_DIFFUSE)
+        g.glEnable(g.GL_COLOR_MATERIAL)
+    if texgen:
+        for coord, cap in ((g.GL_S, g.GL_TEXTURE_GEN_S), (g.GL_T, g.GL_TEXTURE_GEN_T)):
+            g.glTexGeni(coord, g.GL_TEXTURE_GEN_MODE, getattr(g, texgen))
+            g.glEnable(cap)
+        g.glTexGenfv(g.GL_S, g.GL_OBJECT_PLANE, (0.5, 0.2, 0.0, 0.1))
+        g.glTexGenfv(g.GL_T, g.GL_EYE_PLANE, (0.0, 0.4, 0.3, 0.2))
+    if textured:
+        g.glBindTexture(g.GL_TEXTURE_2D, g.glGenTextures(1))
+        g.glTexImage2D(g.GL_TEXTURE_2D, 0, g.GL_RGB, 1, 1, 0, g.GL_RGB, g.GL_UNSIGNED_BYTE, b"\xff\xff\xff")
+        g.glTexParameteri(g.GL_TEXTURE_2D, g.GL_TEXTURE_MIN_FILTER, g.GL_NEAREST)
+        g.glEnable(g.GL_TEXTURE_2D)
+        g.glMatrixMode(g.GL_TEXTURE)
+        g.glScalef(2.0, 0.5, 1.0)
+        g.glMatrixMode(g.GL_MODELVIEW)
+    u.gluLookAt(0, 0, 5, 0, 0, 0, 0, 1, 0)
+    g.glColor3f(0.9, 0.4, 0.2)
+    u.gluSphere(u.gluNewQuadric(), 1.0, 8, 6)
+    g.glColor3f(0.2, 0.5, 0.9)
+    g.glBegin(g.GL_QUADS)
+    g.glNormal3f(0.0, 0.3, 1.0)
+    for x, y in ((-1.8, -1.5), (-1.0, -1.5), (-1.0, -0.5), (-1.8, -0.5)):   # counter-clockwise: front
+        g.glVertex3f(x, y, 0.5)
+    for x, y in ((1.0, -1.5), (1.0, -0.5), (1.8, -0.5), (1.8, -1.5)):        # clockwise: back
+        g.glVertex3f(x, y, 0.5)
+    g.glEnd()
+    return _records(g.glRenderMode(g.GL_RENDER))
+
+
+@pytest.mark.parametrize("options", [{}, {"two_side": True}, {"colour_material": True, "two_side": True},
+                                     {"texgen": "GL_OBJECT_LINEAR"}, {"texgen": "GL_EYE_LINEAR", "textured": True},
+                                     {"texgen": "GL_SPHERE_MAP", "textured": True}])
+def test_feedback_of_lit_and_texgen_vertices_is_mesas(mesa, options):
+    """Lit colours (two-sided: the back faces' from the back material, and colour material) and
+    generated texture coordinates, as Mesa's vertex program gives them to its feedback stage:
+    equal within 2e-5 (glcompat lights in float64, Mesa in float32)."""
+    _, theirs = mesa.render(lambda g, u: lit_scene(g, u, **options), 100, 100)
+    with glcompat.create_context(100, 100):
+        ours = lit_scene(gl, glu, **options)
+    assert [r[0] for r in ours] == [r[0] for r in theirs] and len(ours) > 50
+    for a, b in zip(ours, theirs):
+        np.testing.assert_allclose(_flat(a), _flat(b), atol=2e-5 * 100, rtol=2e-5)
 
 
 def test_stippled_lines_get_line_tokens_as_on_mesa(mesa):

@@ -8,8 +8,9 @@ triangle (of a clipped polygon: a fan with its first vertex last) -- each vertex
 window x, y, z (and w for GL_4D_COLOR_TEXTURE), its colour and its texture coordinate as the buffer
 type asks (times the texture matrix where unit 0 samples a texture, as Mesa's vertex program has it),
 attributes of clipped vertices interpolated.  glRenderMode(GL_RENDER) returns PyOpenGL's
-parsed records.  The colour is the vertex's own: feedback with lighting or texture-coordinate
-generation on is not emulated yet.
+parsed records.  The colour is the vertex's own, or with GL_LIGHTING on its lit primary colour
+(rasterlight's equation per vertex, the back material for the back faces of two-sided lighting,
+colour material); unit 0's texture coordinates are generated where its texgen is on.
 """
 from dataclasses import dataclass
 
@@ -124,23 +125,114 @@ def glPassThrough(token):
         ctx.feedback.values += [float(c.GL_PASS_THROUGH_TOKEN), float(token)]
 
 
+def _eye_normals(ctx, vertices):
+    """Eye-space positions and normals as the vertex stage has them (GL_NORMALIZE, GL_RESCALE_NORMAL)."""
+    from ..renderpass import normal_matrix
+
+    mv = ctx.stacks[c.GL_MODELVIEW].top
+    eye = vertices[:, :4].astype(np.float64) @ mv.T
+    inv_t = normal_matrix(mv)
+    n = vertices[:, 8:11].astype(np.float64) @ inv_t.T
+    caps = ctx.state.enable.caps
+    if caps[c.GL_NORMALIZE]:
+        length = np.linalg.norm(n, axis=1, keepdims=True)
+        n = np.where(length > 0, n / np.where(length > 0, length, 1.0), n)
+    elif caps[c.GL_RESCALE_NORMAL]:
+        norm = float(np.linalg.norm(inv_t[:, 2]))
+        n = n / norm if norm else n
+    return eye, n
+
+
+def _material(ctx, face, colour):
+    """The material of ``face`` (GL_FRONT or GL_BACK) at a vertex of ``colour``: colour material's
+    tracked properties follow it."""
+    import copy
+
+    lm = ctx.state.lighting
+    material = lm.front if face == c.GL_FRONT else lm.back
+    if not ctx.state.enable.caps[c.GL_COLOR_MATERIAL] or lm.color_material_face not in (face, c.GL_FRONT_AND_BACK):
+        return material
+    material = copy.copy(material)
+    mode = lm.color_material_mode
+    for field in (("ambient", "diffuse") if mode == c.GL_AMBIENT_AND_DIFFUSE else
+                  ({c.GL_AMBIENT: "ambient", c.GL_DIFFUSE: "diffuse", c.GL_SPECULAR: "specular",
+                    c.GL_EMISSION: "emission"}[mode],)):
+        setattr(material, field, tuple(float(v) for v in colour))
+    return material
+
+
+def _lit(ctx, eye, n, colours, back):
+    """Per vertex, the lit primary colour of the front (or, ``back``, the back) face."""
+    from .rasterlight import lit_color
+
+    face, sign = (c.GL_BACK, -1.0) if back else (c.GL_FRONT, 1.0)
+    return np.array([lit_color(ctx, eye[k], sign * n[k], _material(ctx, face, colours[k]), dim=False)
+                     for k in range(len(eye))], np.float64).reshape(-1, 4)
+
+
+def _texgen(ctx, vertices, eye, n, tex):
+    """Unit 0's generated coordinates (GL 2.1, 2.12.4) where its texgen is on."""
+    unit, enables = ctx.state.texture.units[0], ctx.state.texture_enables.units[0]
+    out = tex.copy()
+    u = eye[:, :3] / np.linalg.norm(eye[:, :3], axis=1, keepdims=True).clip(1e-30)
+    r = u - 2.0 * np.einsum("ij,ij->i", n, u)[:, None] * n
+    m = 2.0 * np.sqrt(r[:, 0] ** 2 + r[:, 1] ** 2 + (r[:, 2] + 1.0) ** 2)
+    for k, cap in enumerate(st.TEXGEN_CAPS):
+        if not enables[cap]:
+            continue
+        mode = unit.texgen_mode[k]
+        if mode == c.GL_OBJECT_LINEAR:
+            out[:, k] = vertices[:, :4].astype(np.float64) @ np.asarray(unit.object_plane[k], np.float64)
+        elif mode == c.GL_EYE_LINEAR:
+            out[:, k] = eye @ np.asarray(unit.eye_plane[k], np.float64)
+        elif mode == c.GL_SPHERE_MAP:
+            out[:, k] = r[:, k] / np.where(m > 0, m, 1.0) + 0.5 if k < 2 else out[:, k]
+        elif mode == c.GL_REFLECTION_MAP:
+            out[:, k] = r[:, k] if k < 3 else out[:, k]
+        elif mode == c.GL_NORMAL_MAP:
+            out[:, k] = n[:, k] if k < 3 else out[:, k]
+    return out
+
+
 def _attributes(ctx, vertices):
-    """(N, 8) colour and texture coordinate of each vertex as feedback reports them."""
+    """(N, 12) colour, texture coordinate and back colour of each vertex as feedback reports them:
+    lit (the primary colour: Mesa's feedback has no secondary one) where GL_LIGHTING is on, and
+    unit 0's coordinates generated and transformed where it samples a texture (elsewhere Mesa
+    reports them as given)."""
     s = ctx.state
-    if s.enable.caps[c.GL_LIGHTING]:
-        raise NotImplementedError("feedback with GL_LIGHTING on is not emulated yet")
-    if any(s.texture_enables.units[0][cap] for cap in st.TEXGEN_CAPS):
-        raise NotImplementedError("feedback with texture-coordinate generation on is not emulated yet")
+    colours = np.clip(vertices[:, 4:8].astype(np.float64), 0.0, 1.0)
     tex = vertices[:, BASE_FLOATS:BASE_FLOATS + 4].astype(np.float64)
-    if ctx.renderer.unit_texture(0) is not None:   # Mesa's vertex program transforms only a sampling unit's
+    back = colours
+    sampling = ctx.renderer.unit_texture(0) is not None   # Mesa's vertex program computes only a sampling unit's
+    texgen = sampling and any(s.texture_enables.units[0][cap] for cap in st.TEXGEN_CAPS)
+    if s.enable.caps[c.GL_LIGHTING] or texgen:
+        eye, n = _eye_normals(ctx, vertices)
+        if texgen:
+            tex = _texgen(ctx, vertices, eye, n, tex)
+        if s.enable.caps[c.GL_LIGHTING]:
+            raw = vertices[:, 4:8].astype(np.float64)
+            front = _lit(ctx, eye, n, raw, back=False)
+            back = _lit(ctx, eye, n, raw, back=True) if s.lighting.two_side else front
+            colours = front
+    if sampling:
         tex = tex @ ctx.texture_stacks[0].top.T
-    return np.concatenate([np.clip(vertices[:, 4:8], 0.0, 1.0), tex], axis=1).astype(np.float64)
+    return np.concatenate([colours, tex, back], axis=1)
+
+
+def _back_facing(ctx, clip):
+    xy = clip[:3, :2] / clip[:3, 3:4]
+    (ax, ay), (bx, by) = xy[1] - xy[0], xy[2] - xy[0]
+    return ((ax * by - ay * bx) > 0) != (ctx.state.polygon.front_face == c.GL_CCW)
 
 
 def feedback_primitives(ctx, vertices, groups):
     """The renderer's draw in GL_FEEDBACK mode: records instead of pixels."""
     attributes = _attributes(ctx, np.asarray(vertices))
+    two_sided = ctx.state.enable.caps[c.GL_LIGHTING] and ctx.state.lighting.two_side
     for size, points, clipped in surviving_primitives(ctx, vertices, groups, attributes):
+        if size == 3 and two_sided and _back_facing(ctx, points[:, :4]):
+            points = points.copy()
+            points[:, 4:8] = points[:, 12:16]
         if size == 3 and not clipped:
             _write(ctx, [float(c.GL_POLYGON_TOKEN), 3.0], points)
         elif size == 3:     # Mesa's clipper: a fan about the first vertex, put last (the provoking one)

@@ -50,18 +50,20 @@ def _specular(lm, light, material, normal, vp, vertex, positional):
     return coef * np.asarray(light.specular[:3]) * np.asarray(material.specular[:3]) if coef > 1e-10 else np.zeros(3)
 
 
-def lit_color(ctx, vertex, normal):
+def lit_color(ctx, vertex, normal, material=None, dim=True):
     """The raster colour (r, g, b, a) at ``vertex`` (the coordinates Mesa lights: see bitmap._lit)
-    with the eye-space ``normal``."""
+    with the eye-space ``normal``; ``material`` instead of the front one (a back face, or colour
+    material); ``dim=False`` keeps the lights Mesa's raster position skips (attenuated below 1e-3),
+    as its vertex program does not skip them."""
     lm = ctx.state.lighting
-    m = lm.front
+    m = lm.front if material is None else material
     color = np.asarray(m.emission[:3], np.float64) + np.asarray(m.ambient[:3]) * np.asarray(lm.model_ambient[:3])
     separate = lm.color_control == c.GL_SEPARATE_SPECULAR_COLOR
     for i, light in enumerate(lm.lights):
         if not ctx.state.enable.caps[st.LIGHT_CAPS[i]]:
             continue
         vp, attenuation, positional = _toward(light, vertex)
-        if attenuation < 1e-3:
+        if dim and attenuation < 1e-3:
             continue
         ambient = np.asarray(light.ambient[:3]) * np.asarray(m.ambient[:3])
         n_dot_vp = float(np.dot(normal, vp))
