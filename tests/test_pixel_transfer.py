@@ -254,3 +254,46 @@ def test_errors(ctx, mesa, call, err):
         assert gl.glGetError() == err
     finally:
         glcompat.ERROR_CHECKING = True
+
+
+def _index_maps(g):
+    ramp = np.linspace(0.0, 1.0, 16, dtype=np.float32)
+    g.glPixelMapfv(g.GL_PIXEL_MAP_I_TO_R, 16, ramp)
+    g.glPixelMapfv(g.GL_PIXEL_MAP_I_TO_G, 16, ramp[::-1].copy())
+    g.glPixelMapfv(g.GL_PIXEL_MAP_I_TO_B, 8, (ramp[:8] * 2) % 1.0)
+    g.glPixelMapfv(g.GL_PIXEL_MAP_I_TO_A, 1, np.ones(1, np.float32))
+    return ramp
+
+
+@pytest.mark.parametrize("type_", ["GL_UNSIGNED_BYTE", "GL_UNSIGNED_SHORT", "GL_FLOAT"])
+def test_colour_index_pixels_in_rgba_mode(differential, type_):
+    """GL_COLOR_INDEX pixels become colours through the I_TO_R/G/B/A maps, each index masked to
+    the map's size."""
+    indices = (np.arange(16 * 12).reshape(12, 16) % 23).astype(
+        {"GL_UNSIGNED_BYTE": np.uint8, "GL_UNSIGNED_SHORT": np.uint16, "GL_FLOAT": np.float32}[type_])
+
+    def scene(g, u):
+        _index_maps(g)
+        g.glRasterPos2f(-0.9, -0.9)
+        g.glPixelZoom(3.0, 4.0)
+        g.glDrawPixels(16, 12, g.GL_COLOR_INDEX, getattr(g, type_), indices)
+    differential(scene)
+
+
+def test_colour_index_pixels_are_shifted_offset_and_scaled_as_gl_says(ctx):
+    """The index shift and offset come before the maps and the RGBA scale and bias after (GL 2.1,
+    3.6.5) -- against the specification: Mesa's llvmpipe draws index rectangles on the GPU with
+    the maps alone."""
+    ramp = _index_maps(gl)
+    gl.glPixelTransferi(gl.GL_INDEX_SHIFT, 1)
+    gl.glPixelTransferi(gl.GL_INDEX_OFFSET, 3)
+    gl.glPixelTransferf(gl.GL_RED_SCALE, 0.8)
+    gl.glPixelTransferf(gl.GL_BLUE_BIAS, 0.1)
+    gl.glRasterPos2f(-1, -1)
+    gl.glDrawPixels(8, 1, gl.GL_COLOR_INDEX, gl.GL_UNSIGNED_BYTE, np.arange(8, dtype=np.uint8))
+    identity(gl)
+    index = np.arange(8) * 2 + 3
+    expected = np.stack([ramp[index & 15] * 0.8, ramp[::-1][index & 15], ((ramp[:8] * 2) % 1.0)[index & 7] + 0.1,
+                         np.ones(8)], -1)
+    drawn = ctx.read_pixels()[::-1][0, :8]
+    np.testing.assert_array_equal(drawn, np.rint(np.float32(np.clip(expected, 0, 1)) * np.float32(255)))

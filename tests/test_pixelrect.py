@@ -98,8 +98,8 @@ def test_zoom_state_and_errors(mesa):
     _, theirs = mesa.render(scene, 8, 8)
     with glcompat.create_context(8, 8):
         assert scene(gl, glcompat.glu) == theirs
-    with glcompat.create_context(8, 8), pytest.raises(NotImplementedError, match="colour-index rectangles"):
-        gl.glDrawPixels(1, 1, gl.GL_COLOR_INDEX, gl.GL_FLOAT, np.zeros(1, np.float32))
+    with glcompat.create_context(8, 8), pytest.raises(NotImplementedError, match="bitmaps of indices"):
+        gl.glDrawPixels(8, 1, gl.GL_COLOR_INDEX, gl.GL_BITMAP, b"\xff")
 
 
 @pytest.mark.parametrize("position,zoom", [((2.5, 3.7), (2.0, -3.0)), ((10.3, 20.5), (0.3, 0.2)),

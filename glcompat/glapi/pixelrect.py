@@ -8,9 +8,9 @@ centre lies in it gets a fragment of the pixel's colour at the raster depth, thr
 per-fragment operations (bitmap.window_fragments).  The client's pixels are unpacked as a texture
 image's are (every format and type of the texture path, glPixelStore's unpacking).  Depth pixels
 become fragments of the raster colour at their own depths; stencil pixels are written as GL 4.3.1
-says, through the scissor box and the stencil writemask alone; all of them through the pixel
-transfer (pixeltransfer).  Colour index rectangles, stencil bitmaps, and fog or texturing of the
-fragments are not emulated yet and say so.
+says, through the scissor box and the stencil writemask alone; colour indices become colours
+through the I_TO_RGBA maps; all of them through the pixel transfer (pixeltransfer).  Bitmaps of
+indices, and fog or texturing of the fragments are not emulated yet and say so.
 """
 from contextlib import contextmanager
 
@@ -23,7 +23,7 @@ from . import pixeltransfer
 from .bitmap import window_fragments
 from .common import NOTHING, SHADER, changing, commit, enum_name, finite_numbers, negative_size
 
-_NOT_COLOUR = {c.GL_COLOR_INDEX: "colour-index", c.GL_DEPTH_STENCIL: "depth-stencil"}
+_NOT_COLOUR = {c.GL_DEPTH_STENCIL: "depth-stencil"}
 
 
 def glPixelZoom(xfactor, yfactor):
@@ -129,8 +129,8 @@ def glDrawPixels(width, height, format, type, pixels):
     if format in _NOT_COLOUR:
         raise NotImplementedError(f"glDrawPixels({enum_name(format)}): {_NOT_COLOUR[format]} rectangles are not "
                                   f"emulated yet")
-    if format in (c.GL_DEPTH_COMPONENT, c.GL_STENCIL_INDEX):
-        return _draw_depth_or_stencil(ctx, width, height, format, type, pixels)
+    if format in (c.GL_DEPTH_COMPONENT, c.GL_STENCIL_INDEX, c.GL_COLOR_INDEX):
+        return _draw_indices_or_depths(ctx, width, height, format, type, pixels)
     if format not in px.FORMAT_LAYOUT:
         return record(ctx, c.GL_INVALID_ENUM, "glDrawPixels", f"format {enum_name(format)} is not a pixel format")
     if type not in px.TYPE_DTYPES and type not in px.PACKED_TYPES:
@@ -146,11 +146,13 @@ def glDrawPixels(width, height, format, type, pixels):
     _draw_rectangle(ctx, "glDrawPixels", _rgba(ctx, px.components(np.ascontiguousarray(elements[0]), type), format, type))
 
 
-def _draw_depth_or_stencil(ctx, width, height, format, type, pixels):
+def _draw_indices_or_depths(ctx, width, height, format, type, pixels):
+    """Depth, stencil and (in RGBA mode, through the I_TO_RGBA maps) colour-index pixels."""
     from .texture import _client_elements
 
     if type == c.GL_BITMAP:
-        raise NotImplementedError("glDrawPixels(GL_STENCIL_INDEX, GL_BITMAP): stencil bitmaps are not emulated yet")
+        raise NotImplementedError(f"glDrawPixels({enum_name(format)}, GL_BITMAP): bitmaps of indices are not "
+                                  "emulated yet")
     if type not in px.TYPE_DTYPES:
         return record(ctx, c.GL_INVALID_ENUM, "glDrawPixels", f"type {enum_name(type)} is not a component type "
                                                               f"of {enum_name(format)} pixels")
@@ -163,6 +165,9 @@ def _draw_depth_or_stencil(ctx, width, height, format, type, pixels):
     values = np.ascontiguousarray(elements[0])[..., 0]
     if format == c.GL_DEPTH_COMPONENT:
         _draw_rectangle(ctx, "glDrawPixels", depth=_depth_values(ctx, px.to_float(values, type)))
+    elif format == c.GL_COLOR_INDEX:
+        indices = np.trunc(values) if type == c.GL_FLOAT else values
+        _draw_rectangle(ctx, "glDrawPixels", rgba=pixeltransfer.index_to_rgba(ctx, indices))
     else:
         _draw_rectangle(ctx, "glDrawPixels", stencil=_stencil_values(ctx, np.trunc(values) if type == c.GL_FLOAT
                                                                      else values))

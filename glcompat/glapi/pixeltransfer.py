@@ -144,15 +144,33 @@ def depth(ctx, values):
     return np.clip(values * np.float32(mode.depth_scale) + np.float32(mode.depth_bias), 0.0, 1.0)
 
 
-def stencil(ctx, values):
-    """Stencil indices (integers) shifted, offset and, with GL_MAP_STENCIL, mapped."""
+def index_to_rgba(ctx, indices):
+    """Colour indices of glDrawPixels(GL_COLOR_INDEX) in RGBA mode (GL 2.1, 3.6.5): shifted, offset
+    and looked up in the GL_PIXEL_MAP_I_TO_R/G/B/A maps (masked to their sizes), then the RGBA
+    transfer's scale and bias (the colour maps do not apply to them)."""
     mode = ctx.state.pixel_mode
-    v = values.astype(np.int64)
+    v = shifted(mode, indices)
+    out = np.empty(v.shape + (4,), np.float32)
+    for k, m in enumerate((c.GL_PIXEL_MAP_I_TO_R, c.GL_PIXEL_MAP_I_TO_G, c.GL_PIXEL_MAP_I_TO_B,
+                           c.GL_PIXEL_MAP_I_TO_A)):
+        table = np.asarray(mode.maps[m], np.float32)
+        out[..., k] = table[v & (len(table) - 1)]
+    return np.clip(out * np.float32(mode.scale) + np.float32(mode.bias), 0.0, 1.0)
+
+
+def shifted(mode, indices):
+    v = indices.astype(np.int64)
     if mode.index_shift > 0:
         v = v << mode.index_shift
     elif mode.index_shift < 0:
         v = v >> -mode.index_shift
-    v = v + mode.index_offset
+    return v + mode.index_offset
+
+
+def stencil(ctx, values):
+    """Stencil indices (integers) shifted, offset and, with GL_MAP_STENCIL, mapped."""
+    mode = ctx.state.pixel_mode
+    v = shifted(mode, values)
     if mode.map_stencil:
         table = np.asarray(mode.maps[c.GL_PIXEL_MAP_S_TO_S], np.int64)
         v = table[v & (len(table) - 1)]
