@@ -7,8 +7,18 @@ GL_AUTO_NORMAL.  The grid of a piece follows GLU_SAMPLING_METHOD: GLU_PATH_LENGT
 GLU_PARAMETRIC_ERROR give it steps so that its control polygon's projected edges are at most
 GLU_SAMPLING_TOLERANCE pixels; GLU_DOMAIN_DISTANCE takes GLU_U_STEP and GLU_V_STEP steps per unit of
 the parameter.  libGLU estimates its steps in its own way, so grids and images can differ from
-libGLU's by a step along a piece's edge; trimming (gluBeginTrim, gluPwlCurve) is not emulated yet.
+libGLU's by a step along a piece's edge.
+
+Trimming (gluBeginTrim, gluPwlCurve and GLU_MAP1_TRIM_2/3 curves, gluEndTrim) keeps the part of the
+parameter domain to the left of the trim loops (GLU 1.3, 7.4: outer loops counter-clockwise,
+holes clockwise).  Each grid cell of a piece wholly inside is drawn as two triangles, each one the
+loops cross is clipped to them (the loops cut to the cell, then glcompat's tessellator with the
+positive winding rule); every vertex goes through glEvalCoord2, so the evaluators (and
+GL_AUTO_NORMAL) shade the trimmed surface as the untrimmed one.  libGLU triangulates the cut cells
+its own way, so trimmed edges can differ from its images by a pixel.
 """
+import math
+
 import numpy as np
 
 from . import constants as c
@@ -30,6 +40,7 @@ class NurbsRenderer:
         self.properties = dict(_PROPERTIES)
         self.callbacks = {}
         self.pieces, self.kind = [], None
+        self.loops, self.trim = [], None   # the surface's trim loops, the loop being given
 
     def error(self, code):
         fn = self.callbacks.get(g.GLU_NURBS_ERROR)
@@ -60,7 +71,7 @@ def gluNurbsCallback(nurb, which, fn):
 
 
 def gluBeginSurface(nurb):
-    nurb.kind, nurb.pieces = "surface", []
+    nurb.kind, nurb.pieces, nurb.loops, nurb.trim = "surface", [], [], None
 
 
 def gluBeginCurve(nurb):
@@ -68,14 +79,54 @@ def gluBeginCurve(nurb):
 
 
 def gluBeginTrim(nurb):
-    raise NotImplementedError("gluBeginTrim: trimming NURBS surfaces is not emulated yet by glcompat")
+    if nurb.kind != "surface" or nurb.trim is not None:
+        return nurb.error(g.GLU_NURBS_ERROR15 if nurb.trim is not None else g.GLU_NURBS_ERROR14)
+    nurb.trim = []
 
 
-def gluPwlCurve(*args):
-    raise NotImplementedError("gluPwlCurve: trimming NURBS surfaces is not emulated yet by glcompat")
+def gluPwlCurve(nurb, *args):
+    """A piecewise-linear trim curve: (nurb, data, type) as PyOpenGL takes it, or C's (nurb, count,
+    data, stride, type) -- points of (u, v) or, for GLU_MAP1_TRIM_3, (u, v, w)."""
+    if len(args) == 2:
+        data, kind = args
+        points = np.asarray(data, np.float64)
+    else:
+        count, data, stride, kind = args
+        flat = np.asarray(data, np.float64).ravel()
+        points = np.stack([flat[k * int(stride):k * int(stride) + 3] for k in range(int(count))]) \
+            if kind == g.GLU_MAP1_TRIM_3 else np.stack([flat[k * int(stride):k * int(stride) + 2]
+                                                         for k in range(int(count))])
+    if nurb.trim is None:
+        return nurb.error(g.GLU_NURBS_ERROR13)   # a trim curve outside gluBeginTrim/gluEndTrim
+    dims = 3 if kind == g.GLU_MAP1_TRIM_3 else 2
+    points = points.reshape(len(points), -1)[:, :dims]
+    nurb.trim.append(points[:, :2] / points[:, 2:3] if dims == 3 else points)
 
 
-gluEndTrim = gluPwlCurve
+def gluEndTrim(nurb):
+    if nurb.trim is None:
+        return nurb.error(g.GLU_NURBS_ERROR17)
+    if nurb.trim:
+        loop = np.concatenate(nurb.trim)
+        nurb.loops.append(loop[:-1] if np.allclose(loop[0], loop[-1]) else loop)
+    nurb.trim = None
+
+
+def _trim_curve(nurb, knots, control, kind):
+    """A NURBS trim curve, sampled along its Bezier pieces into the loop being given."""
+    dims = 3 if kind == g.GLU_MAP1_TRIM_3 else 2
+    control = np.asarray(control, np.float64).reshape(len(control), -1)[:, :dims]
+    order = len(knots) - len(control)
+    if not _check(nurb, "gluNurbsCurve", list(knots), len(control), order):
+        return
+    samples = []
+    for u0, u1, points in _bezier_pieces(knots, control, order, 0):
+        t = np.linspace(0.0, 1.0, 33)[:, None]
+        n = len(points) - 1
+        basis = np.stack([math.comb(n, i) * t[:, 0] ** i * (1 - t[:, 0]) ** (n - i) for i in range(n + 1)], 1)
+        samples.append(basis @ points)
+    curve = np.concatenate(samples)
+    nurb.trim.append(curve[:, :2] / curve[:, 2:3] if dims == 3 else curve)
 
 
 def _bezier_pieces(knots, points, order, axis):
@@ -115,6 +166,10 @@ def _check(nurb, name, knots, count, order):
 
 def gluNurbsCurve(nurb, knots, control, kind):
     """As PyOpenGL: control points of shape (count, values); the order is len(knots) - count."""
+    if kind in (g.GLU_MAP1_TRIM_2, g.GLU_MAP1_TRIM_3):
+        if nurb.trim is None:
+            return nurb.error(g.GLU_NURBS_ERROR13)
+        return _trim_curve(nurb, knots, control, kind)
     control = np.asarray(control, np.float64)
     if kind not in _CURVE_MAPS:
         return nurb.error(g.GLU_INVALID_ENUM)
@@ -192,7 +247,9 @@ def gluEndSurface(nurb):
             gl.glEnable(kind)
         us, vs = _steps(nurb, patch, 0, s1 - s0), _steps(nurb, patch, 1, t1 - t0)
         gl.glMapGrid2f(us, s0, s1, vs, t0, t1)
-        if mode == g.GLU_OUTLINE_PATCH:
+        if nurb.loops:
+            _draw_trimmed(nurb.loops, mode, np.linspace(s0, s1, us + 1), np.linspace(t0, t1, vs + 1))
+        elif mode == g.GLU_OUTLINE_PATCH:
             gl.glEvalMesh2(gl.GL_LINE, 0, us, 0, 0)
             gl.glEvalMesh2(gl.GL_LINE, 0, us, vs, vs)
             gl.glEvalMesh2(gl.GL_LINE, 0, 0, 0, vs)
@@ -200,7 +257,108 @@ def gluEndSurface(nurb):
         else:
             gl.glEvalMesh2(gl.GL_FILL if mode == g.GLU_FILL else gl.GL_LINE, 0, us, 0, vs)
     gl.glPopAttrib()
-    nurb.pieces, nurb.kind = [], None
+    nurb.pieces, nurb.kind, nurb.loops = [], None, []
+
+
+def _winding(point, loops):
+    """The winding number of the trim loops about a (u, v) point."""
+    w = 0
+    x, y = point
+    for loop in loops:
+        a, b = loop, np.roll(loop, -1, axis=0)
+        up = (a[:, 1] <= y) & (b[:, 1] > y)
+        down = (a[:, 1] > y) & (b[:, 1] <= y)
+        side = (b[:, 0] - a[:, 0]) * (y - a[:, 1]) - (x - a[:, 0]) * (b[:, 1] - a[:, 1])
+        w += int(np.count_nonzero(up & (side > 0))) - int(np.count_nonzero(down & (side < 0)))
+    return w
+
+
+def _clip_to_cell(loop, lo, hi):
+    """Sutherland-Hodgman: the loop cut to the box [lo, hi] (its orientation kept)."""
+    points = [tuple(p) for p in loop]
+    for axis, bound, keep_above in ((0, lo[0], True), (0, hi[0], False), (1, lo[1], True), (1, hi[1], False)):
+        if not points:
+            break
+        out = []
+        for k, p in enumerate(points):
+            q = points[k - 1]
+            p_in = p[axis] >= bound if keep_above else p[axis] <= bound
+            q_in = q[axis] >= bound if keep_above else q[axis] <= bound
+            if p_in != q_in:
+                t = (bound - q[axis]) / (p[axis] - q[axis])
+                out.append(tuple(q[i] + t * (p[i] - q[i]) for i in range(2)))
+            if p_in:
+                out.append(p)
+        points = out
+    return points
+
+
+def _cut_cell(loops, lo, hi):
+    """Triangles (u, v) of the part of the cell [lo, hi] the trim loops keep: each loop cut to the
+    cell keeps its winding inside it, so the positive winding rule on the cut loops is the region."""
+    from . import glu_tess as tess
+
+    contours = [c for c in (_clip_to_cell(loop, lo, hi) for loop in loops) if len(c) >= 3]
+    if not contours:
+        return []
+    triangles, current = [], []
+    t = tess.gluNewTess()
+    tess.gluTessProperty(t, g.GLU_TESS_WINDING_RULE, g.GLU_TESS_WINDING_POSITIVE)
+    tess.gluTessNormal(t, 0.0, 0.0, 1.0)
+    tess.gluTessCallback(t, g.GLU_TESS_BEGIN, lambda mode: current.clear())
+    tess.gluTessCallback(t, g.GLU_TESS_VERTEX, current.append)
+    tess.gluTessCallback(t, g.GLU_TESS_END, lambda: triangles.extend(current))
+    tess.gluTessCallback(t, g.GLU_TESS_COMBINE, lambda coords, data, weights: (coords[0], coords[1]))
+    tess.gluTessBeginPolygon(t)
+    for contour in contours:
+        tess.gluTessBeginContour(t)
+        for u, v in contour:
+            tess.gluTessVertex(t, (u, v, 0.0), (u, v))
+        tess.gluTessEndContour(t)
+    tess.gluTessEndPolygon(t)
+    return triangles
+
+
+def _draw_trimmed(loops, mode, us, vs):
+    """One piece of a trimmed surface through glEvalCoord2 (see the module)."""
+    from glcompat import gl
+
+    triangles = []
+    for i in range(len(us) - 1):
+        for j in range(len(vs) - 1):
+            lo, hi = np.array([us[i], vs[j]]), np.array([us[i + 1], vs[j + 1]])
+            if not any(_segments_cross_box(loop, lo, hi) for loop in loops):
+                if _winding((lo + hi) / 2, loops) > 0:
+                    a, b, c_, d = (lo[0], lo[1]), (hi[0], lo[1]), (hi[0], hi[1]), (lo[0], hi[1])
+                    triangles += [a, b, d, d, b, c_]   # the diagonal of glEvalMesh2's strips
+                continue
+            triangles += _cut_cell(loops, lo, hi)
+    if mode == g.GLU_OUTLINE_PATCH:
+        for loop in loops:
+            gl.glBegin(gl.GL_LINE_LOOP)
+            for u, v in loop:
+                gl.glEvalCoord2f(u, v)
+            gl.glEnd()
+        return
+    if mode == g.GLU_OUTLINE_POLYGON:
+        for k in range(0, len(triangles), 3):
+            gl.glBegin(gl.GL_LINE_LOOP)
+            for u, v in triangles[k:k + 3]:
+                gl.glEvalCoord2f(u, v)
+            gl.glEnd()
+        return
+    gl.glBegin(gl.GL_TRIANGLES)
+    for u, v in triangles:
+        gl.glEvalCoord2f(u, v)
+    gl.glEnd()
+
+
+def _segments_cross_box(loop, lo, hi):
+    """Could a segment of the loop pass through the box?  (Their bounding boxes overlap: cells it
+    says yes to wrongly are cut to what they are whole.)"""
+    a, b = loop, np.roll(loop, -1, axis=0)
+    seg_lo, seg_hi = np.minimum(a, b), np.maximum(a, b)
+    return bool(((seg_lo <= hi) & (seg_hi >= lo)).all(axis=1).any())
 
 
 def gluEndCurve(nurb):

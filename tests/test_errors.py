@@ -143,8 +143,8 @@ def test_failed_call_changes_nothing(ctx):
     assert list(gl.glGetIntegerv(c.GL_VIEWPORT)) == [1, 2, 30, 40]
 
 
-@pytest.mark.parametrize("name", ["glSecondaryColor3f", "glPolygonStipple", "glGetPixelMapfv", "glColorTable",
-                                  "glIndexi", "glPixelMapfv", "glPixelTransferf"])
+@pytest.mark.parametrize("name", ["glSecondaryColor3f", "glPolygonStipple", "glColorTable", "glConvolutionFilter2D",
+                                  "glIndexi", "glDrawBuffers", "glStencilFuncSeparate"])
 def test_not_emulated_raise_not_implemented(ctx, name):
     with pytest.raises(NotImplementedError, match=name):
         getattr(gl, name)(1, 2, 3)
@@ -153,8 +153,6 @@ def test_not_emulated_raise_not_implemented(ctx, name):
 def test_not_emulated_caps_and_buffers(ctx):
     with pytest.raises(NotImplementedError, match="GL_POLYGON_STIPPLE"):
         gl.glEnable(c.GL_POLYGON_STIPPLE)
-    with pytest.raises(NotImplementedError, match="gluPwlCurve: trimming"):
-        glu.gluPwlCurve()
     gl.glDisable(c.GL_POLYGON_STIPPLE)  # disabling what is not emulated is harmless
 
 

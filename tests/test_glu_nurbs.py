@@ -86,7 +86,7 @@ def test_bezier_pieces_are_the_nurbs():
             np.testing.assert_allclose(bernstein @ piece, _de_boor(knots, points, 4, min(u, 3 - 1e-12)), atol=1e-12)
 
 
-def test_bad_input_and_trimming():
+def test_bad_input():
     errors = []
     with glcompat.create_context(8, 8):
         n = glu.gluNewNurbsRenderer()
@@ -94,6 +94,74 @@ def test_bad_input_and_trimming():
         glu.gluBeginCurve(n)
         glu.gluNurbsCurve(n, [0, 1, 0.5, 2, 3, 4, 5, 6, 7, 8], CURVE, gl.GL_MAP1_VERTEX_3)   # decreasing knots
         glu.gluEndCurve(n)
-        with pytest.raises(NotImplementedError, match="trimming"):
-            glu.gluBeginTrim(n)
-    assert errors == [glu.GLU_NURBS_ERROR5]
+        glu.gluPwlCurve(n, np.zeros((3, 2), np.float32), glu.GLU_MAP1_TRIM_2)   # a trim curve outside a trim
+        glu.gluEndTrim(n)                                                        # and no gluBeginTrim
+    assert errors == [glu.GLU_NURBS_ERROR5, glu.GLU_NURBS_ERROR13, glu.GLU_NURBS_ERROR17]
+
+
+EDGE = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.0, 0.0]], np.float32)
+HOLE_CURVE = np.array([[0.25, 0.5], [0.25, 0.75], [0.75, 0.75], [0.75, 0.5]], np.float32)
+HOLE_PWL = np.array([[0.75, 0.5], [0.5, 0.25], [0.25, 0.5]], np.float32)
+
+
+def trimmed(g, u, mode=None):
+    """The Red Book's trim.c: the hill with a hole of a NURBS curve and a piecewise-linear one."""
+    g.glMatrixMode(g.GL_PROJECTION)
+    u.gluPerspective(45.0, 1.0, 3.0, 8.0)
+    g.glMatrixMode(g.GL_MODELVIEW)
+    g.glTranslatef(0, 0, -5)
+    g.glRotatef(330, 1, 0, 0)
+    g.glScalef(0.5, 0.5, 0.5)
+    for cap in (g.GL_LIGHTING, g.GL_LIGHT0, g.GL_DEPTH_TEST, g.GL_AUTO_NORMAL, g.GL_NORMALIZE):
+        g.glEnable(cap)
+    n = u.gluNewNurbsRenderer()
+    u.gluNurbsProperty(n, u.GLU_SAMPLING_TOLERANCE, 10.0)
+    if mode is not None:
+        u.gluNurbsProperty(n, u.GLU_DISPLAY_MODE, getattr(u, mode))
+    u.gluBeginSurface(n)
+    u.gluNurbsSurface(n, [0, 0, 0, 0, 1, 1, 1, 1], [0, 0, 0, 0, 1, 1, 1, 1], _surface_points(), g.GL_MAP2_VERTEX_3)
+    u.gluBeginTrim(n)
+    u.gluPwlCurve(n, EDGE, u.GLU_MAP1_TRIM_2)
+    u.gluEndTrim(n)
+    u.gluBeginTrim(n)
+    u.gluNurbsCurve(n, [0, 0, 0, 0, 1, 1, 1, 1], HOLE_CURVE, u.GLU_MAP1_TRIM_2)
+    u.gluPwlCurve(n, HOLE_PWL, u.GLU_MAP1_TRIM_2)
+    u.gluEndTrim(n)
+    u.gluEndSurface(n)
+
+
+def test_a_trimmed_surface_is_libglus_but_for_its_edges(mesa):
+    """The hole is where libGLU puts it: the drawn pixels differ along the trim edges alone
+    (measured: 0.18% of the image); the shading inside is the untrimmed surface's, and along the
+    trimmed edges and the domain's border, where libGLU triangulates the cut cells its own way, it
+    differs by more than 8/255 in 1.5% of the pixels (measured 98.5% within 8/255)."""
+    expected, _ = mesa.render(trimmed, 128, 128)
+    with glcompat.create_context(128, 128) as ctx:
+        trimmed(gl, glu)
+        got = ctx.read_pixels()
+    drawn = lambda image: image[..., :3].max(axis=2) > 0   # noqa: E731
+    untrimmed, _ = mesa.render(surface, 128, 128)
+    hole = drawn(untrimmed) & ~drawn(expected)
+    print(f"hole {hole.mean():.4f} of the image; drawn differs in {(drawn(got) != drawn(expected)).mean():.4f}, "
+          f"within 8/255: {agreement(got, expected, 8)[0]:.4f}")
+    assert hole.mean() > 0.02                       # libGLU cut a hole
+    assert not (drawn(got) & hole).mean() > 0.003   # and glcompat's is there
+    assert (drawn(got) != drawn(expected)).mean() < 0.004
+    assert agreement(got, expected, 8)[0] >= 0.98
+
+
+@pytest.mark.parametrize("mode", ["GLU_OUTLINE_POLYGON", "GLU_OUTLINE_PATCH"])
+def test_trimmed_outlines_stay_out_of_the_hole(mesa, mode):
+    """Outlines of a trimmed surface: the triangles' edges, or the trim loops; none crosses the
+    hole libGLU cuts (libGLU's own triangles are other ones, so the lines are not compared)."""
+    filled, _ = mesa.render(trimmed, 128, 128)
+    untrimmed, _ = mesa.render(surface, 128, 128)
+    drawn = lambda image: image[..., :3].max(axis=2) > 0   # noqa: E731
+    hole = drawn(untrimmed) & ~drawn(filled)
+    inner = hole & np.roll(hole, 2, 0) & np.roll(hole, -2, 0) & np.roll(hole, 2, 1) & np.roll(hole, -2, 1)
+    with glcompat.create_context(128, 128) as ctx:
+        gl.glDisable(gl.GL_LIGHTING)
+        trimmed(gl, glu, mode)
+        got = ctx.read_pixels()
+    assert drawn(got).mean() > 0.01
+    assert not (drawn(got) & inner).any()
