@@ -21,6 +21,7 @@ class CurrentState:  # GL_CURRENT_BIT (the current vertex values live in the imm
     raster_valid: bool = True
     raster_color: tuple = (1.0, 1.0, 1.0, 1.0)
     raster_distance: float = 0.0
+    raster_texcoords: tuple = ((0.0, 0.0, 0.0, 1.0),) * 8   # per unit, through its texture matrix
 
 
 @dataclass

@@ -169,7 +169,80 @@ def test_bitmaps_in_a_display_list_and_errors(ctx):
         gl.glBitmap(-1, 2, 0, 0, 0, 0, b"")
     with pytest.raises(ValueError, match="needs 24 bytes"):
         gl.glBitmap(10, 12, 0, 0, 0, 0, LETTER_F[:20])
+
+
+
+def _texture(g):
+    texels = np.zeros((4, 4, 3), np.uint8)
+    texels[..., 0] = np.arange(4)[None, :] * 80
+    texels[..., 1] = np.arange(4)[:, None] * 80
+    texels[..., 2] = 200
+    g.glBindTexture(g.GL_TEXTURE_2D, g.glGenTextures(1))
+    g.glTexParameteri(g.GL_TEXTURE_2D, g.GL_TEXTURE_MIN_FILTER, g.GL_NEAREST)
+    g.glTexParameteri(g.GL_TEXTURE_2D, g.GL_TEXTURE_MAG_FILTER, g.GL_NEAREST)
+    g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 1)
+    g.glTexImage2D(g.GL_TEXTURE_2D, 0, g.GL_RGB, 4, 4, 0, g.GL_RGB, g.GL_UNSIGNED_BYTE, texels)
+    g.glEnable(g.GL_TEXTURE_2D)
+    return texels
+
+
+def _draw(g, kind):
+    if kind == "bitmap":
+        g.glBitmap(10, 12, 0, 0, 0, 0, LETTER_F)
+    else:
+        g.glPixelZoom(2.0, 2.0)
+        g.glDrawPixels(6, 5, g.GL_RGBA, g.GL_FLOAT, np.full((5, 6, 4), (0.9, 0.7, 0.5, 1.0), np.float32))
+
+
+@pytest.mark.parametrize("kind", ["bitmap", "pixels"])
+def test_texturing_applies_to_bitmaps_and_pixel_rectangles(differential, kind):
+    """Their fragments get the raster position's texture coordinates (each raster position its own;
+    glFlush after each, as Mesa batches bitmaps and draws a batch with the last raster position's
+    texture coordinates)."""
+    def scene(g, u):
+        g.glMatrixMode(g.GL_PROJECTION)
+        g.glFrustum(-1, 1, -1, 1, 1, 10)
+        g.glMatrixMode(g.GL_MODELVIEW)
+        _texture(g)
+        for k, (s, t, z) in enumerate(((0.3, 0.6, -2.0), (0.8, 0.1, -4.0), (0.55, 0.9, -3.0))):
+            g.glTexCoord2f(s, t)
+            g.glColor3f(1.0, 0.8 - 0.2 * k, 0.6)
+            g.glRasterPos3f(-0.8 + 0.5 * k * -z / 3, -0.5 + 0.3 * k, z)
+            _draw(g, kind)
+            g.glFlush()
+    differential(scene)
+
+
+@pytest.mark.parametrize("kind", ["bitmap", "pixels"])
+@pytest.mark.parametrize("fog_mode", ["GL_LINEAR", "GL_EXP"])
+def test_fog_and_the_raster_texture_matrix_apply_as_gl_says(ctx, kind, fog_mode):
+    """GL 2.1, 3.10: a bitmap's or pixel rectangle's fragments are fogged with the raster distance
+    as the fog coordinate, and (2.13) the raster texture coordinates went through the texture
+    matrix at glRasterPos.  Against the specification's formulas: Mesa's llvmpipe draws these
+    fragments on the GPU without fog and without the texture matrix."""
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glFrustum(-1, 1, -1, 1, 1, 10)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    texels = _texture(gl)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    gl.glMatrixMode(gl.GL_TEXTURE)
+    gl.glTranslatef(0.5, 0.25, 0.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
     gl.glEnable(gl.GL_FOG)
-    gl.glRasterPos2i(2, 30)
-    with pytest.raises(NotImplementedError, match="fog or texturing"):
-        gl.glBitmap(10, 12, 0, 0, 0, 0, LETTER_F)
+    gl.glFogi(gl.GL_FOG_MODE, getattr(gl, fog_mode))
+    gl.glFogf(gl.GL_FOG_START, 1.0)
+    gl.glFogf(gl.GL_FOG_END, 6.0)
+    gl.glFogf(gl.GL_FOG_DENSITY, 0.3)
+    gl.glFogfv(gl.GL_FOG_COLOR, (0.1, 0.3, 0.2, 1.0))
+    gl.glTexCoord2f(0.3, 0.6)
+    gl.glRasterPos3f(-0.5, -0.5, -2.0)
+    distance = float(gl.glGetFloatv(gl.GL_CURRENT_RASTER_DISTANCE))
+    assert abs(distance - np.sqrt(0.5 ** 2 * 2 + 4)) < 1e-6
+    _draw(gl, kind)
+    f = (6.0 - distance) / 5.0 if fog_mode == "GL_LINEAR" else np.exp(-0.3 * distance)
+    texel = texels[int(0.6 + 0.25) * 0 + int((0.6 + 0.25) * 4), int((0.3 + 0.5) * 4)] / 255.0
+    expected = np.rint((f * texel + (1 - f) * np.array([0.1, 0.3, 0.2])) * 255)
+    image = ctx.read_pixels()
+    drawn = image[..., :3][image[..., :3].any(axis=2)]
+    assert len(drawn) > 20
+    assert np.abs(drawn - expected).max() <= 1, (drawn[0], expected)

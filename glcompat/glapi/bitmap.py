@@ -45,7 +45,7 @@ def _inside(ctx, eye, clip):
                for i, cap in enumerate(st.CLIP_CAPS) if ctx.state.enable.caps[cap])
 
 
-def _set_raster(ctx, position, valid, distance=0.0, color=None):
+def _set_raster(ctx, position, valid, distance=0.0, color=None, texcoords=None):
     cur = ctx.state.current
     cur.raster_valid = valid
     if valid:
@@ -53,6 +53,33 @@ def _set_raster(ctx, position, valid, distance=0.0, color=None):
         cur.raster_position = tuple(float(v) for v in position)
         cur.raster_color = tuple(float(v) for v in (save_current()[0] if color is None else color))
         cur.raster_distance = float(distance)
+        cur.raster_texcoords = _current_texcoords() if texcoords is None else texcoords
+
+
+def _current_texcoords():
+    _, _, tex0, _, others = save_current()
+    return tuple(tuple(float(v) for v in t) for t in ([tex0] + list(others))[:st.MAX_TEXTURE_UNITS])
+
+
+def _raster_texcoords(ctx, v, eye):
+    """Each unit's raster texture coordinates: the current ones, generated where texgen is on
+    (object and eye planes), through the unit's texture matrix (float32, as Mesa's)."""
+    out = []
+    for unit, tex in enumerate(_current_texcoords()):
+        tex = list(tex)
+        state, enables = ctx.state.texture.units[unit], ctx.state.texture_enables.units[unit]
+        for k, cap in enumerate(st.TEXGEN_CAPS):
+            if enables[cap]:
+                mode = state.texgen_mode[k]
+                if mode == c.GL_OBJECT_LINEAR:
+                    tex[k] = float(np.dot(np.asarray(state.object_plane[k], np.float64), np.asarray(v, np.float64)))
+                elif mode == c.GL_EYE_LINEAR:
+                    tex[k] = float(np.dot(np.asarray(state.eye_plane[k], np.float64), np.asarray(eye, np.float64)))
+                else:
+                    raise NotImplementedError("glRasterPos with sphere-map, reflection or normal-map texgen is not "
+                                              "emulated yet")
+        out.append(tuple(float(x) for x in _transform(ctx.texture_stacks[unit].top, [F32(x) for x in tex])))
+    return tuple(out)
 
 
 def _lit(ctx, vertex):
@@ -81,8 +108,12 @@ def _raster_pos(x, y, z, w):
     scale = (F32(vw / 2.0), F32(vh / 2.0), F32(0.5 * (far - near)))
     translate = (F32(vw / 2.0 + vx), F32(vh / 2.0 + vy), F32(0.5 * (far + near)))
     window = [F32(F32(clip[i] * d) * scale[i]) + translate[i] for i in range(3)] + [clip[3]]
-    distance = np.sqrt(F32(F32(eye[0] * eye[0]) + F32(eye[1] * eye[1])) + F32(eye[2] * eye[2]))
-    _set_raster(ctx, window, True, distance, _lit(ctx, v) if ctx.state.enable.caps[c.GL_LIGHTING] else None)
+    if ctx.state.fog.coord_src == c.GL_FOG_COORD:   # Mesa: the current fog coordinate, else the eye distance
+        distance = save_current()[3]
+    else:
+        distance = np.sqrt(F32(F32(eye[0] * eye[0]) + F32(eye[1] * eye[1])) + F32(eye[2] * eye[2]))
+    _set_raster(ctx, window, True, distance, _lit(ctx, v) if ctx.state.enable.caps[c.GL_LIGHTING] else None,
+                _raster_texcoords(ctx, v, eye))
 
 
 def _window_pos(x, y, z):
@@ -90,7 +121,8 @@ def _window_pos(x, y, z):
     if ctx:
         near, far = ctx.state.viewport.depth_range
         depth = F32(min(max(float(z), 0.0), 1.0)) * F32(far - near) + F32(near)
-        _set_raster(ctx, (F32(x), F32(y), depth, F32(1)), True)
+        distance = save_current()[3] if ctx.state.fog.coord_src == c.GL_FOG_COORD else 0.0
+        _set_raster(ctx, (F32(x), F32(y), depth, F32(1)), True, distance)
 
 
 def _variants(prefix, fn, sizes, defaults):
@@ -142,23 +174,34 @@ def _bits(ctx, width, height, bitmap):
 
 @contextmanager
 def _window_space(ctx):
-    """Identity matrices, a viewport over the framebuffer with depth range [0, 1], no lighting, clip
-    planes or point offset, points of size 1: the points land on the pixel centres with the raster
-    depth; the rest of the state (the per-fragment operations) is the program's."""
+    """Identity matrices (the texture matrices too), a viewport over the framebuffer with depth range
+    [0, 1], no lighting, texgen, clip planes or point offset, points of size 1, the fog coordinate
+    taken from the vertices: the points land on the pixel centres with the raster depth, texture
+    coordinates and distance; the rest of the state (texturing, fog, the per-fragment operations)
+    is the program's."""
     commit(ctx, SHADER)
     s = ctx.state
-    saved = (dict(ctx.stacks), s.viewport, s.point, dict(s.enable.caps))
+    saved = (dict(ctx.stacks), list(ctx.texture_stacks), s.viewport, s.point, dict(s.enable.caps),
+             [dict(u) for u in s.texture_enables.units], s.fog.coord_src)
     ctx.stacks[c.GL_MODELVIEW], ctx.stacks[c.GL_PROJECTION] = MatrixStack(1), MatrixStack(1)
+    ctx.texture_stacks[:] = [MatrixStack(1) for _ in ctx.texture_stacks]
+    ctx.stacks[c.GL_TEXTURE] = ctx.texture_stacks[s.texture.active]
     s.viewport = st.ViewportState((0, 0, ctx.width, ctx.height), (0.0, 1.0))
     s.point = st.PointState()
     s.enable.caps.update({cap: False for cap in (c.GL_LIGHTING, c.GL_POLYGON_OFFSET_POINT) + st.CLIP_CAPS})
+    for unit in s.texture_enables.units:
+        unit.update({cap: False for cap in st.TEXGEN_CAPS})
+    s.fog.coord_src = c.GL_FOG_COORD
     try:
         yield
     finally:
         ctx.renderer.flush()
-        stacks, s.viewport, s.point, caps = saved
+        stacks, textures, s.viewport, s.point, caps, enables, s.fog.coord_src = saved
         ctx.stacks.update(stacks)
+        ctx.texture_stacks[:] = textures
         s.enable.caps.update(caps)
+        for unit, old in zip(s.texture_enables.units, enables):
+            unit.update(old)
         ctx.renderer.dirty(SHADER)
 
 
@@ -166,9 +209,6 @@ def window_fragments(ctx, xs, ys, colors, name, depths=None):
     """Fragments at window pixels (xs, ys) in ``colors`` (one per fragment, or one for all) at the
     raster depth (or at window depths ``depths``), through the per-fragment operations: points at
     the pixel centres."""
-    unit_caps = st.TEXTURE_TARGET_CAPS + st.TEXGEN_CAPS
-    if ctx.state.enable.caps[c.GL_FOG] or any(u[t] for u in ctx.state.texture_enables.units for t in unit_caps):
-        raise NotImplementedError(f"{name} with fog or texturing enabled is not emulated yet")
     if not len(xs):
         return
     cur = ctx.state.current
@@ -180,7 +220,9 @@ def window_fragments(ctx, xs, ys, colors, name, depths=None):
     vertices[:, 3] = 1.0
     vertices[:, 4:8] = colors
     vertices[:, 10] = 1.0                              # the normal (0, 0, 1), unused
-    vertices[:, BASE_FLOATS + 3::4] = 1.0
+    vertices[:, 11] = cur.raster_distance              # the fog coordinate: the raster distance
+    for unit in range(units):
+        vertices[:, BASE_FLOATS + 4 * unit:BASE_FLOATS + 4 * unit + 4] = cur.raster_texcoords[unit]
     with _window_space(ctx):
         ctx.renderer.draw(vertices, [[c.GL_POINTS, 0, len(vertices)]])
 

@@ -9,8 +9,9 @@ per-fragment operations (bitmap.window_fragments).  The client's pixels are unpa
 image's are (every format and type of the texture path, glPixelStore's unpacking).  Depth pixels
 become fragments of the raster colour at their own depths; stencil pixels are written as GL 4.3.1
 says, through the scissor box and the stencil writemask alone; colour indices become colours
-through the I_TO_RGBA maps; all of them through the pixel transfer (pixeltransfer).  Bitmaps of
-indices, and fog or texturing of the fragments are not emulated yet and say so.
+through the I_TO_RGBA maps; all of them through the pixel transfer (pixeltransfer), and textured
+and fogged with the raster position's texture coordinates and distance (bitmap.window_fragments).
+Bitmaps of indices are not emulated yet and say so.
 """
 from contextlib import contextmanager
 
