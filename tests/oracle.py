@@ -80,6 +80,20 @@ def agreement(a, b, tol=1):
     return float((diff <= tol).mean()), int(diff.max())
 
 
+def glcompat_error(call):
+    """The GL error code ``call(glcompat.gl)`` records, with error checking off (as in C)."""
+    import glcompat
+    import glcompat.gl as cgl
+
+    glcompat.ERROR_CHECKING = False
+    try:
+        cgl.glGetError()
+        call(cgl)
+        return cgl.glGetError()
+    finally:
+        glcompat.ERROR_CHECKING = True
+
+
 def mesa_error(mesa, call):
     """The GL error code ``call(GL)`` leaves on Mesa (PyOpenGL raises it as a GLError, or it stays
     for glGetError)."""

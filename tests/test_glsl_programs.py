@@ -4,7 +4,7 @@ at the project's bar (99.9% of pixels within 1/255: both sides are llvmpipe runn
 import numpy as np
 import pytest
 
-from oracle import mesa_error
+from oracle import glcompat_error, mesa_error
 
 import glcompat
 import glcompat.gl as gl
@@ -464,14 +464,7 @@ def test_fixed_function_stages_glcompat_does_not_model_are_refused(ctx):
 ])
 def test_errors_equal_mesas(ctx, mesa, call):
     expected = mesa_error(mesa, call)
-    glcompat.ERROR_CHECKING = False
-    try:
-        gl.glGetError()
-        call(gl)
-        got = gl.glGetError()
-    finally:
-        glcompat.ERROR_CHECKING = True
-    assert got == expected != 0
+    assert glcompat_error(call) == expected != 0
 
 
 def test_uniform_of_the_wrong_type_is_an_invalid_operation(ctx, mesa):

@@ -31,8 +31,9 @@ def test_a_curve_is_libglus(differential):
     differential(scene, 128, 128)
 
 
-def surface(g, u):
-    """The Red Book's surface.c: a lit bicubic hill, sampled to 10 pixels."""
+def _hill(g, u, mode=None):
+    """The Red Book's view of its lit hill: a NURBS renderer sampling to 10 pixels, in GLU_DISPLAY_MODE
+    ``mode``, inside gluBeginSurface with the hill's surface given."""
     g.glMatrixMode(g.GL_PROJECTION)
     u.gluPerspective(45.0, 1.0, 3.0, 8.0)
     g.glMatrixMode(g.GL_MODELVIEW)
@@ -43,9 +44,16 @@ def surface(g, u):
         g.glEnable(cap)
     n = u.gluNewNurbsRenderer()
     u.gluNurbsProperty(n, u.GLU_SAMPLING_TOLERANCE, 10.0)
+    if mode is not None:
+        u.gluNurbsProperty(n, u.GLU_DISPLAY_MODE, getattr(u, mode))
     u.gluBeginSurface(n)
     u.gluNurbsSurface(n, [0, 0, 0, 0, 1, 1, 1, 1], [0, 0, 0, 0, 1, 1, 1, 1], _surface_points(), g.GL_MAP2_VERTEX_3)
-    u.gluEndSurface(n)
+    return n
+
+
+def surface(g, u):
+    """The Red Book's surface.c: a lit bicubic hill, sampled to 10 pixels."""
+    u.gluEndSurface(_hill(g, u))
 
 
 def test_a_surface_is_libglus_but_for_its_grid(mesa):
@@ -106,20 +114,7 @@ HOLE_PWL = np.array([[0.75, 0.5], [0.5, 0.25], [0.25, 0.5]], np.float32)
 
 def trimmed(g, u, mode=None):
     """The Red Book's trim.c: the hill with a hole of a NURBS curve and a piecewise-linear one."""
-    g.glMatrixMode(g.GL_PROJECTION)
-    u.gluPerspective(45.0, 1.0, 3.0, 8.0)
-    g.glMatrixMode(g.GL_MODELVIEW)
-    g.glTranslatef(0, 0, -5)
-    g.glRotatef(330, 1, 0, 0)
-    g.glScalef(0.5, 0.5, 0.5)
-    for cap in (g.GL_LIGHTING, g.GL_LIGHT0, g.GL_DEPTH_TEST, g.GL_AUTO_NORMAL, g.GL_NORMALIZE):
-        g.glEnable(cap)
-    n = u.gluNewNurbsRenderer()
-    u.gluNurbsProperty(n, u.GLU_SAMPLING_TOLERANCE, 10.0)
-    if mode is not None:
-        u.gluNurbsProperty(n, u.GLU_DISPLAY_MODE, getattr(u, mode))
-    u.gluBeginSurface(n)
-    u.gluNurbsSurface(n, [0, 0, 0, 0, 1, 1, 1, 1], [0, 0, 0, 0, 1, 1, 1, 1], _surface_points(), g.GL_MAP2_VERTEX_3)
+    n = _hill(g, u, mode)
     u.gluBeginTrim(n)
     u.gluPwlCurve(n, EDGE, u.GLU_MAP1_TRIM_2)
     u.gluEndTrim(n)

@@ -8,6 +8,7 @@ import pytest
 
 import glcompat
 import glcompat.gl as gl
+from oracle import glcompat_error, mesa_error
 
 
 def _colour_transfer(g):
@@ -244,16 +245,8 @@ def test_the_state_reads_back_as_mesas(mesa):
     (lambda g: g.glPixelMapfv(g.GL_TEXTURE_2D, 1, np.zeros(1, np.float32)), gl.GL_INVALID_ENUM),
 ])
 def test_errors(ctx, mesa, call, err):
-    from oracle import mesa_error
-
     assert mesa_error(mesa, call) == err
-    glcompat.ERROR_CHECKING = False
-    try:
-        gl.glGetError()
-        call(gl)
-        assert gl.glGetError() == err
-    finally:
-        glcompat.ERROR_CHECKING = True
+    assert glcompat_error(call) == err
 
 
 def _index_maps(g):

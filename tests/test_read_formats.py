@@ -5,6 +5,7 @@ import pytest
 
 import glcompat
 import glcompat.gl as gl
+from oracle import glcompat_error
 
 FORMATS = ("GL_RGBA", "GL_RGB", "GL_BGRA", "GL_BGR", "GL_RED", "GL_GREEN", "GL_BLUE", "GL_ALPHA", "GL_LUMINANCE",
            "GL_LUMINANCE_ALPHA", "GL_DEPTH_COMPONENT", "GL_STENCIL_INDEX")
@@ -67,11 +68,4 @@ def test_every_format_and_type_equals_mesas(mesa):
 def test_bad_reads_give_gls_errors(ctx, call, expected):
     """GL 1.5, 4.3.2 (PyOpenGL refuses these itself before Mesa sees them, so the codes are the
     specification's); nothing is read."""
-    glcompat.ERROR_CHECKING = False
-    try:
-        gl.glGetError()
-        call(gl)
-        got = gl.glGetError()
-    finally:
-        glcompat.ERROR_CHECKING = True
-    assert got == expected != 0
+    assert glcompat_error(call) == expected != 0

@@ -337,11 +337,6 @@ def glDeleteShader(shader):
         del programs(ctx).objects[obj.name]
 
 
-def glIsShader(shader):
-    ctx = checked("glIsShader")
-    return bool(ctx) and isinstance(programs(ctx).objects.get(int(shader)), ShaderObject)
-
-
 def glGetShaderiv(shader, pname, params=None):
     ctx = checked("glGetShaderiv")
     if not ctx:
@@ -368,16 +363,23 @@ def _out(params, value):
     return value
 
 
-def glGetShaderInfoLog(shader, *c_args):
-    ctx = checked("glGetShaderInfoLog")
-    obj = _object(ctx, shader, "glGetShaderInfoLog", ShaderObject) if ctx else None
-    return obj.log.encode() if obj is not None else b""
+def _is(fname, cls):
+    def call(name):
+        ctx = checked(fname)
+        return bool(ctx) and isinstance(programs(ctx).objects.get(int(name)), cls)
+    call.__name__ = call.__qualname__ = fname
+    return call
 
 
-def glGetShaderSource(shader, *c_args):
-    ctx = checked("glGetShaderSource")
-    obj = _object(ctx, shader, "glGetShaderSource", ShaderObject) if ctx else None
-    return obj.source.encode() if obj is not None else b""
+def _text_of(fname, cls, field):
+    """glGetShaderInfoLog, glGetShaderSource, glGetProgramInfoLog: bytes, as PyOpenGL returns them
+    (C's length and buffer arguments are accepted and ignored)."""
+    def call(name, *c_args):
+        ctx = checked(fname)
+        obj = _object(ctx, name, fname, cls) if ctx else None
+        return getattr(obj, field).encode() if obj is not None else b""
+    call.__name__ = call.__qualname__ = fname
+    return call
 
 
 # --- program objects -------------------------------------------------------------------------------
@@ -498,11 +500,6 @@ def _delete_program(ctx, prog):
     programs(ctx).objects.pop(prog.name, None)
 
 
-def glIsProgram(program):
-    ctx = checked("glIsProgram")
-    return bool(ctx) and isinstance(programs(ctx).objects.get(int(program)), ProgramObject)
-
-
 def glValidateProgram(program):
     ctx = checked("glValidateProgram")
     prog = _object(ctx, program, "glValidateProgram", ProgramObject) if ctx else None
@@ -554,10 +551,10 @@ def glGetProgramiv(program, pname, params=None):
     return _out(params, values[pname])
 
 
-def glGetProgramInfoLog(program, *c_args):
-    ctx = checked("glGetProgramInfoLog")
-    prog = _object(ctx, program, "glGetProgramInfoLog", ProgramObject) if ctx else None
-    return prog.log.encode() if prog is not None else b""
+glIsShader, glIsProgram = _is("glIsShader", ShaderObject), _is("glIsProgram", ProgramObject)
+glGetShaderInfoLog = _text_of("glGetShaderInfoLog", ShaderObject, "log")
+glGetShaderSource = _text_of("glGetShaderSource", ShaderObject, "source")
+glGetProgramInfoLog = _text_of("glGetProgramInfoLog", ProgramObject, "log")
 
 
 def _get_active(kind, fname):
