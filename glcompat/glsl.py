@@ -84,10 +84,8 @@ ATTRIBUTES = {"gl_Vertex": "vec4", "gl_Color": "vec4", "gl_Normal": "vec3", "gl_
 # Constants GLSL 3.30 core dropped.
 CONSTANTS = {"gl_MaxLights": MAX_LIGHTS, "gl_MaxClipPlanes": MAX_CLIP_PLANES, "gl_MaxTextureUnits": 8,
              "gl_MaxTextureCoords": MAX_TEXTURE_COORDS, "gl_MaxVaryingFloats": 60}
-# Colour varyings: what the vertex stage writes -> what the fragment stage reads.
+# The colour varyings the vertex stage writes (the fragment stage reads gl_Color and gl_SecondaryColor).
 COLOR_OUTPUTS = ("gl_FrontColor", "gl_BackColor", "gl_FrontSecondaryColor", "gl_BackSecondaryColor")
-VERTEX_OUTPUTS = COLOR_OUTPUTS + ("gl_TexCoord", "gl_FogFragCoord", "gl_ClipVertex")
-FRAGMENT_INPUTS = ("gl_Color", "gl_SecondaryColor", "gl_TexCoord", "gl_FogFragCoord")
 _UNCHANGED = {"gl_Position", "gl_PointSize", "gl_FragCoord", "gl_PointCoord", "gl_FragDepth",
               "gl_DepthRange", "gl_DepthRangeParameters", "gl_MaxVertexAttribs", "gl_MaxVertexUniformComponents",
               "gl_MaxFragmentUniformComponents", "gl_MaxVertexTextureImageUnits",
@@ -140,7 +138,6 @@ class Stage:
     first_line: int       # the user's line number of the body's first line
     used: set             # gl_ built-ins the source names
     texcoords: int        # gl_TexCoord size / gl_MultiTexCoord count it needs
-    writes: set           # gl_ outputs it assigns (vertex) -- by name, a superset is fine
     renamed: dict         # user name -> its name in the translated source
 
 
@@ -168,9 +165,9 @@ def parse(source, kind):
             raise TranslationError(f"0:{first_line - 1}(1): error: #version must be the first directive")
     extensions = [e.group(0).strip() for e in _EXTENSION.finditer(body)]
     body = _EXTENSION.sub("", body)
-    used, writes, renamed = set(), set(), {}
+    used, renamed = set(), {}
     if core:
-        return Stage(kind, version, True, body, extensions, first_line, used, 0, writes, renamed)
+        return Stage(kind, version, True, body, extensions, first_line, used, 0, renamed)
     legacy = version < 130
 
     def rename(match):
@@ -211,12 +208,9 @@ def parse(source, kind):
     body = _IDENT.sub(rename, body)
     if not body.strip():
         raise TranslationError("0:1(1): error: syntax error, unexpected end of file")
-    for out in VERTEX_OUTPUTS + ("gl_FragColor", "gl_FragData"):
-        if out in used and re.search(rf"\b{PREFIX}{out[3:]}\b(\s*\[[^\]]*\])?\s*([-+*/]?=[^=]|\+\+|--)", body):
-            writes.add(out)
     if declared:
         used.add("gl_TexCoord")
-    return Stage(kind, version, False, body, extensions, first_line, used, texcoords, writes, renamed)
+    return Stage(kind, version, False, body, extensions, first_line, used, texcoords, renamed)
 
 
 # `attribute vec3 a, b;` -> `attribute vec3 a; attribute vec3 b;` (same line), so that each attribute
@@ -432,7 +426,6 @@ def merged(stages):
     return Stage(first.kind, max(s.version for s in stages), all(s.core for s in stages), body,
                  sorted({e for s in stages for e in s.extensions}), first.first_line,
                  set().union(*(s.used for s in stages)), max(s.texcoords for s in stages),
-                 set().union(*(s.writes for s in stages)),
                  {k: v for s in stages for k, v in s.renamed.items()})
 
 
