@@ -422,12 +422,17 @@ class Context:
         """Rows bottom first, as glReadPixels gives them (the driver's glReadPixels of ``fmt`` into
         ``dtype``: GL_UNSIGNED_BYTE or GL_FLOAT unless ``gl_type`` says)."""
         comps = comps or {c.GL_RGBA: 4, c.GL_RGB: 3}[fmt]
-        out = np.empty((h, w, comps), dtype=dtype)
+        out = np.zeros((h, w, comps), dtype=dtype)   # outside the framebuffer: 0, as Mesa gives
         gl_type = gl_type or (c.GL_UNSIGNED_BYTE if dtype == np.uint8 else c.GL_FLOAT)
+        x0, y0, x1, y1 = max(x, 0), max(y, 0), min(x + w, self.width), min(y + h, self.height)
+        if x1 <= x0 or y1 <= y0:
+            return out
+        inside = np.empty((y1 - y0, x1 - x0, comps), dtype=dtype)
         self.activate()
         self.bind_framebuffer()
         self.raw.glPixelStorei(c.GL_PACK_ALIGNMENT, 1)
-        self.raw.glReadPixels(x, y, w, h, fmt, gl_type, out.ctypes.data)
+        self.raw.glReadPixels(x0, y0, x1 - x0, y1 - y0, fmt, gl_type, inside.ctypes.data)
+        out[y0 - y:y1 - y, x0 - x:x1 - x] = inside
         return out
 
     def write_raw(self, region, rgba):

@@ -79,8 +79,10 @@ def gluBeginCurve(nurb):
 
 
 def gluBeginTrim(nurb):
-    if nurb.kind != "surface" or nurb.trim is not None:
-        return nurb.error(g.GLU_NURBS_ERROR15 if nurb.trim is not None else g.GLU_NURBS_ERROR14)
+    if nurb.kind != "surface":
+        return nurb.error(g.GLU_NURBS_ERROR15)   # gluBeginSurface() must precede gluBeginTrim()
+    if nurb.trim is not None:
+        return nurb.error(g.GLU_NURBS_ERROR16)   # gluEndTrim() must follow gluBeginTrim()
     nurb.trim = []
 
 
@@ -97,8 +99,11 @@ def gluPwlCurve(nurb, *args):
             if kind == g.GLU_MAP1_TRIM_3 else np.stack([flat[k * int(stride):k * int(stride) + 2]
                                                          for k in range(int(count))])
     if nurb.trim is None:
-        return nurb.error(g.GLU_NURBS_ERROR13)   # a trim curve outside gluBeginTrim/gluEndTrim
+        return nurb.error(g.GLU_NURBS_ERROR19)   # gluBeginTrim() must precede gluPwlCurve()
     dims = 3 if kind == g.GLU_MAP1_TRIM_3 else 2
+    if points.size < 2 * dims:
+        raise ValueError(f"gluPwlCurve: a trim curve needs at least two points of {dims} values, got {points.size} "
+                         "values")
     points = points.reshape(len(points), -1)[:, :dims]
     nurb.trim.append(points[:, :2] / points[:, 2:3] if dims == 3 else points)
 
@@ -158,8 +163,11 @@ def _check(nurb, name, knots, count, order):
     if order < 1 or order > 8:
         nurb.error(g.GLU_NURBS_ERROR1)   # spline order un-supported
         return False
-    if len(knots) != count + order or any(b < a for a, b in zip(knots, knots[1:])):
-        nurb.error(g.GLU_NURBS_ERROR4 if len(knots) != count + order else g.GLU_NURBS_ERROR5)
+    if len(knots) != count + order:
+        nurb.error(g.GLU_NURBS_ERROR2)   # too few knots
+        return False
+    if any(b < a for a, b in zip(knots, knots[1:])):
+        nurb.error(g.GLU_NURBS_ERROR4)   # decreasing knot sequence
         return False
     return True
 
@@ -168,7 +176,7 @@ def gluNurbsCurve(nurb, knots, control, kind):
     """As PyOpenGL: control points of shape (count, values); the order is len(knots) - count."""
     if kind in (g.GLU_MAP1_TRIM_2, g.GLU_MAP1_TRIM_3):
         if nurb.trim is None:
-            return nurb.error(g.GLU_NURBS_ERROR13)
+            return nurb.error(g.GLU_NURBS_ERROR19)
         return _trim_curve(nurb, knots, control, kind)
     control = np.asarray(control, np.float64)
     if kind not in _CURVE_MAPS:
@@ -260,17 +268,16 @@ def gluEndSurface(nurb):
     nurb.pieces, nurb.kind, nurb.loops = [], None, []
 
 
-def _winding(point, loops):
-    """The winding number of the trim loops about a (u, v) point."""
-    w = 0
-    x, y = point
-    for loop in loops:
-        a, b = loop, np.roll(loop, -1, axis=0)
-        up = (a[:, 1] <= y) & (b[:, 1] > y)
-        down = (a[:, 1] > y) & (b[:, 1] <= y)
-        side = (b[:, 0] - a[:, 0]) * (y - a[:, 1]) - (x - a[:, 0]) * (b[:, 1] - a[:, 1])
-        w += int(np.count_nonzero(up & (side > 0))) - int(np.count_nonzero(down & (side < 0)))
-    return w
+def _segments_cross_box(loop, lo, hi):
+    """Could a segment of the loop pass through the box?  (Their bounding boxes overlap.)"""
+    a, b = loop, np.roll(loop, -1, axis=0)
+    seg_lo, seg_hi = np.minimum(a, b), np.maximum(a, b)
+    return bool(((seg_lo <= hi) & (seg_hi >= lo)).all(axis=1).any())
+
+
+def _area(points):
+    p = np.asarray(points, np.float64)
+    return 0.5 * float(np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1]))
 
 
 def _clip_to_cell(loop, lo, hi):
@@ -298,9 +305,24 @@ def _cut_cell(loops, lo, hi):
     cell keeps its winding inside it, so the positive winding rule on the cut loops is the region."""
     from . import glu_tess as tess
 
-    contours = [c for c in (_clip_to_cell(loop, lo, hi) for loop in loops) if len(c) >= 3]
+    lo, hi = np.asarray(lo, np.float64), np.asarray(hi, np.float64)
+    square = [(lo[0], lo[1]), (hi[0], lo[1]), (hi[0], hi[1]), (lo[0], hi[1])]
+    contours, whole = [], 0
+    for loop in loops:
+        if _segments_cross_box(loop, lo, hi):
+            cut = _clip_to_cell(loop, lo, hi)
+            if len(cut) >= 3:
+                contours.append(cut)
+        else:   # it does not reach the cell: the whole cell is inside it or outside it
+            whole += int(_windings([loop], ((lo + hi) / 2)[None, :])[0])
+    if whole:
+        contours += [square if whole > 0 else square[::-1]] * abs(whole)
     if not contours:
         return []
+    if len(contours) == 1 and len(contours[0]) == 4 and _area(contours[0]) > 0 and \
+            np.allclose(sorted(contours[0]), sorted(square)):
+        a, b, c_, d = square
+        return [a, b, d, d, b, c_]   # the whole cell, as the inner ones
     triangles, current = [], []
     t = tess.gluNewTess()
     tess.gluTessProperty(t, g.GLU_TESS_WINDING_RULE, g.GLU_TESS_WINDING_POSITIVE)
@@ -319,46 +341,74 @@ def _cut_cell(loops, lo, hi):
     return triangles
 
 
+def _boundary_cells(loops, us, vs):
+    """(nu, nv) booleans: the cells a loop segment's bounding box touches -- the ones to cut (a cell
+    marked wrongly is cut to what it is whole)."""
+    marked = np.zeros((len(us) - 1, len(vs) - 1), bool)
+    for loop in loops:
+        a, b = loop, np.roll(loop, -1, axis=0)
+        lo, hi = np.minimum(a, b), np.maximum(a, b)
+        i0 = np.clip(np.searchsorted(us, lo[:, 0], "right") - 1, 0, len(us) - 2)
+        i1 = np.clip(np.searchsorted(us, hi[:, 0], "left"), 1, len(us) - 1)
+        j0 = np.clip(np.searchsorted(vs, lo[:, 1], "right") - 1, 0, len(vs) - 2)
+        j1 = np.clip(np.searchsorted(vs, hi[:, 1], "left"), 1, len(vs) - 1)
+        for ia, ib, ja, jb, keep in zip(i0, i1, j0, j1, (hi >= (us[0], vs[0])).all(1) & (lo <= (us[-1], vs[-1])).all(1)):
+            if keep:
+                marked[ia:ib, ja:jb] = True
+    return marked
+
+
+def _windings(loops, points):
+    """The winding number of the loops about each of ``points`` (n, 2), vectorized over the points."""
+    w = np.zeros(len(points), np.int64)
+    x, y = points[:, 0][:, None], points[:, 1][:, None]
+    for loop in loops:
+        a, b = loop[None, :, :], np.roll(loop, -1, axis=0)[None, :, :]
+        up = (a[..., 1] <= y) & (b[..., 1] > y)
+        down = (a[..., 1] > y) & (b[..., 1] <= y)
+        side = (b[..., 0] - a[..., 0]) * (y - a[..., 1]) - (x - a[..., 0]) * (b[..., 1] - a[..., 1])
+        w += (up & (side > 0)).sum(axis=1) - (down & (side < 0)).sum(axis=1)
+    return w
+
+
 def _draw_trimmed(loops, mode, us, vs):
-    """One piece of a trimmed surface through glEvalCoord2 (see the module)."""
+    """One piece of a trimmed surface through the evaluators (see the module): the cells wholly
+    inside as two triangles each, the ones the loops cross cut."""
     from glcompat import gl
 
-    triangles = []
-    for i in range(len(us) - 1):
-        for j in range(len(vs) - 1):
-            lo, hi = np.array([us[i], vs[j]]), np.array([us[i + 1], vs[j + 1]])
-            if not any(_segments_cross_box(loop, lo, hi) for loop in loops):
-                if _winding((lo + hi) / 2, loops) > 0:
-                    a, b, c_, d = (lo[0], lo[1]), (hi[0], lo[1]), (hi[0], hi[1]), (lo[0], hi[1])
-                    triangles += [a, b, d, d, b, c_]   # the diagonal of glEvalMesh2's strips
-                continue
-            triangles += _cut_cell(loops, lo, hi)
+    from .glapi.evaluators import evaluate_at
+
+    marked = _boundary_cells(loops, us, vs)
+    ui, vi = np.nonzero(~marked)
+    centres = np.stack([(us[ui] + us[ui + 1]) / 2, (vs[vi] + vs[vi + 1]) / 2], 1)
+    inside = np.zeros(len(centres), bool)
+    for k in range(0, len(centres), 2048):   # bounded memory: points x segments at a time
+        inside[k:k + 2048] = _windings(loops, centres[k:k + 2048]) > 0
+    ui, vi = ui[inside], vi[inside]
+    # a, b, d, d, b, c of each cell: the diagonal of glEvalMesh2's strips
+    cu = np.stack([ui, ui + 1, ui, ui, ui + 1, ui + 1], 1).ravel()
+    cv = np.stack([vi, vi, vi + 1, vi + 1, vi, vi + 1], 1).ravel()
+    tri_u, tri_v = list(us[cu]), list(vs[cv])
+    for i, j in zip(*np.nonzero(marked)):
+        for u, v in _cut_cell(loops, (us[i], vs[j]), (us[i + 1], vs[j + 1])):
+            tri_u.append(u)
+            tri_v.append(v)
+    tri_u, tri_v = np.asarray(tri_u, np.float32), np.asarray(tri_v, np.float32)
     if mode == g.GLU_OUTLINE_PATCH:
         for loop in loops:
             gl.glBegin(gl.GL_LINE_LOOP)
-            for u, v in loop:
-                gl.glEvalCoord2f(u, v)
+            evaluate_at(loop[:, 0].astype(np.float32), loop[:, 1].astype(np.float32))
             gl.glEnd()
         return
     if mode == g.GLU_OUTLINE_POLYGON:
-        for k in range(0, len(triangles), 3):
+        for k in range(0, len(tri_u), 3):
             gl.glBegin(gl.GL_LINE_LOOP)
-            for u, v in triangles[k:k + 3]:
-                gl.glEvalCoord2f(u, v)
+            evaluate_at(tri_u[k:k + 3], tri_v[k:k + 3])
             gl.glEnd()
         return
     gl.glBegin(gl.GL_TRIANGLES)
-    for u, v in triangles:
-        gl.glEvalCoord2f(u, v)
+    evaluate_at(tri_u, tri_v)
     gl.glEnd()
-
-
-def _segments_cross_box(loop, lo, hi):
-    """Could a segment of the loop pass through the box?  (Their bounding boxes overlap: cells it
-    says yes to wrongly are cut to what they are whole.)"""
-    a, b = loop, np.roll(loop, -1, axis=0)
-    seg_lo, seg_hi = np.minimum(a, b), np.maximum(a, b)
-    return bool(((seg_lo <= hi) & (seg_hi >= lo)).all(axis=1).any())
 
 
 def gluEndCurve(nurb):

@@ -54,8 +54,6 @@ class PixelModeState:  # GL_PIXEL_MODE_BIT: the zoom, pixel transfer and the pix
     map_stencil: bool = False
     index_shift: int = 0
     index_offset: int = 0
-    # GL_PIXEL_MAP_I_TO_I ... GL_PIXEL_MAP_A_TO_A (0x0C70-0x0C79): one entry, 0, at first
-    maps: dict = field(default_factory=lambda: {m: (0.0,) for m in range(0x0C70, 0x0C7A)})
 
 
 @dataclass
@@ -297,6 +295,9 @@ class State:
     eval: EvalState = field(default_factory=EvalState)
     accum: AccumState = field(default_factory=AccumState)
     pixel_mode: PixelModeState = field(default_factory=PixelModeState)
+    # glPixelMap's GL_PIXEL_MAP_I_TO_I ... GL_PIXEL_MAP_A_TO_A (0x0C70-0x0C79), one entry, 0, at first:
+    # in no attribute group (glPopAttrib leaves them)
+    pixel_maps: dict = field(default_factory=lambda: {m: (0.0,) for m in range(0x0C70, 0x0C7A)})
     enable: EnableState = field(default_factory=EnableState)
 
     def enabled(self, cap):

@@ -171,7 +171,6 @@ def test_bitmaps_in_a_display_list_and_errors(ctx):
         gl.glBitmap(10, 12, 0, 0, 0, 0, LETTER_F[:20])
 
 
-
 def _texture(g):
     texels = np.zeros((4, 4, 3), np.uint8)
     texels[..., 0] = np.arange(4)[None, :] * 80
@@ -240,9 +239,33 @@ def test_fog_and_the_raster_texture_matrix_apply_as_gl_says(ctx, kind, fog_mode)
     assert abs(distance - np.sqrt(0.5 ** 2 * 2 + 4)) < 1e-6
     _draw(gl, kind)
     f = (6.0 - distance) / 5.0 if fog_mode == "GL_LINEAR" else np.exp(-0.3 * distance)
-    texel = texels[int(0.6 + 0.25) * 0 + int((0.6 + 0.25) * 4), int((0.3 + 0.5) * 4)] / 255.0
+    texel = texels[int((0.6 + 0.25) * 4), int((0.3 + 0.5) * 4)] / 255.0
     expected = np.rint((f * texel + (1 - f) * np.array([0.1, 0.3, 0.2])) * 255)
     image = ctx.read_pixels()
     drawn = image[..., :3][image[..., :3].any(axis=2)]
     assert len(drawn) > 20
     assert np.abs(drawn - expected).max() <= 1, (drawn[0], expected)
+
+
+def test_raster_texture_coordinates_read_back_with_every_texgen_mode(mesa):
+    """GL_CURRENT_RASTER_TEXTURE_COORDS: the current coordinates through texgen (here each mode in
+    turn, sphere maps too) and the texture matrix at glRasterPos, as Mesa computes them."""
+    def scene(g, u):
+        g.glMatrixMode(g.GL_TEXTURE)
+        g.glScalef(0.5, 2.0, 1.0)
+        g.glMatrixMode(g.GL_MODELVIEW)
+        g.glRotatef(30, 1, 1, 0)
+        g.glNormal3f(0.3, 0.4, 0.8)
+        g.glTexCoord4f(0.2, 0.3, 0.4, 1.0)
+        out = []
+        for mode in ("GL_OBJECT_LINEAR", "GL_EYE_LINEAR", "GL_SPHERE_MAP", "GL_REFLECTION_MAP", "GL_NORMAL_MAP"):
+            for coord, cap in ((g.GL_S, g.GL_TEXTURE_GEN_S), (g.GL_T, g.GL_TEXTURE_GEN_T)):
+                g.glTexGeni(coord, g.GL_TEXTURE_GEN_MODE, getattr(g, mode))
+                g.glEnable(cap)
+            g.glRasterPos3f(0.2, -0.1, -0.5)
+            out.append(np.asarray(g.glGetFloatv(g.GL_CURRENT_RASTER_TEXTURE_COORDS), np.float64))
+        return out
+    expected = mesa.render(scene, 8, 8)[1]
+    with glcompat.create_context(8, 8):
+        got = scene(gl, None)
+    np.testing.assert_allclose(np.array(got), np.array(expected), atol=2e-6)

@@ -94,17 +94,35 @@ def test_bezier_pieces_are_the_nurbs():
             np.testing.assert_allclose(bernstein @ piece, _de_boor(knots, points, 4, min(u, 3 - 1e-12)), atol=1e-12)
 
 
-def test_bad_input():
-    errors = []
+def test_bad_input_gives_libglus_error_codes(mesa):
+    """Each wrong call reports libGLU's error for it: decreasing knots (4), a trim outside a surface
+    (15), a trim curve outside a trim (19), a nested trim (16).  (libGLU goes on to report the
+    states its recovery passes through -- ERROR9 after the bad curve, 27/12/18 at the next surface --
+    which glcompat does not imitate: the first code of each call is compared.)"""
+    def scene(g, u):
+        errors = []
+        n = u.gluNewNurbsRenderer()
+        u.gluNurbsCallback(n, u.GLU_NURBS_ERROR, errors.append)
+        firsts = []
+        for call in (lambda: (u.gluBeginCurve(n), u.gluNurbsCurve(n, [0, 1, 0.5, 2, 3, 4, 5, 6, 7, 8], CURVE,
+                                                                   g.GL_MAP1_VERTEX_3), u.gluEndCurve(n)),
+                     lambda: u.gluBeginTrim(n),
+                     lambda: (u.gluBeginSurface(n), errors.clear(),
+                              u.gluPwlCurve(n, np.zeros((3, 2), np.float32), u.GLU_MAP1_TRIM_2)),
+                     lambda: (u.gluBeginTrim(n), u.gluBeginTrim(n))):
+            call()
+            firsts.append(int(errors[0]) if errors else 0)
+            errors.clear()
+        return firsts
+    expected = mesa.render(scene, 8, 8)[1]
     with glcompat.create_context(8, 8):
+        assert scene(gl, glu) == expected
+    assert expected == [glu.GLU_NURBS_ERROR4, glu.GLU_NURBS_ERROR15, glu.GLU_NURBS_ERROR19, glu.GLU_NURBS_ERROR16]
+    with glcompat.create_context(8, 8), pytest.raises(ValueError, match="at least two points"):
         n = glu.gluNewNurbsRenderer()
-        glu.gluNurbsCallback(n, glu.GLU_NURBS_ERROR, errors.append)
-        glu.gluBeginCurve(n)
-        glu.gluNurbsCurve(n, [0, 1, 0.5, 2, 3, 4, 5, 6, 7, 8], CURVE, gl.GL_MAP1_VERTEX_3)   # decreasing knots
-        glu.gluEndCurve(n)
-        glu.gluPwlCurve(n, np.zeros((3, 2), np.float32), glu.GLU_MAP1_TRIM_2)   # a trim curve outside a trim
-        glu.gluEndTrim(n)                                                        # and no gluBeginTrim
-    assert errors == [glu.GLU_NURBS_ERROR5, glu.GLU_NURBS_ERROR13, glu.GLU_NURBS_ERROR17]
+        glu.gluBeginSurface(n)
+        glu.gluBeginTrim(n)
+        glu.gluPwlCurve(n, np.zeros((0, 2), np.float32), glu.GLU_MAP1_TRIM_2)
 
 
 EDGE = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.0, 0.0]], np.float32)
@@ -148,7 +166,8 @@ def test_a_trimmed_surface_is_libglus_but_for_its_edges(mesa):
 @pytest.mark.parametrize("mode", ["GLU_OUTLINE_POLYGON", "GLU_OUTLINE_PATCH"])
 def test_trimmed_outlines_stay_out_of_the_hole(mesa, mode):
     """Outlines of a trimmed surface: the triangles' edges, or the trim loops; none crosses the
-    hole libGLU cuts (libGLU's own triangles are other ones, so the lines are not compared)."""
+    hole libGLU cuts, and they run along its edge (libGLU's own triangles are other ones, so the
+    lines are not compared pixel for pixel)."""
     filled, _ = mesa.render(trimmed, 128, 128)
     untrimmed, _ = mesa.render(surface, 128, 128)
     drawn = lambda image: image[..., :3].max(axis=2) > 0   # noqa: E731
@@ -160,3 +179,9 @@ def test_trimmed_outlines_stay_out_of_the_hole(mesa, mode):
         got = ctx.read_pixels()
     assert drawn(got).mean() > 0.01
     assert not (drawn(got) & inner).any()
+    near = drawn(got)
+    for axis in (0, 1):
+        for shift in (-2, -1, 1, 2):
+            near = near | np.roll(drawn(got), shift, axis)
+    edge = hole & ~inner
+    assert (near & edge).sum() >= 0.8 * edge.sum()   # the hole's outline is drawn

@@ -273,10 +273,11 @@ def test_colour_index_pixels_in_rgba_mode(differential, type_):
     differential(scene)
 
 
-def test_colour_index_pixels_are_shifted_offset_and_scaled_as_gl_says(ctx):
-    """The index shift and offset come before the maps and the RGBA scale and bias after (GL 2.1,
-    3.6.5) -- against the specification: Mesa's llvmpipe draws index rectangles on the GPU with
-    the maps alone."""
+def test_colour_index_pixels_are_shifted_and_offset_as_gl_says(ctx):
+    """The index shift and offset come before the maps (GL 2.1, 3.6.5), and the RGBA scale and bias
+    do not apply: they are arithmetic on RGBA groups, which comes before the index lookup (Mesa's
+    software path, glTexImage of indices, agrees) -- against the specification: Mesa's llvmpipe
+    draws index rectangles on the GPU with the maps alone."""
     ramp = _index_maps(gl)
     gl.glPixelTransferi(gl.GL_INDEX_SHIFT, 1)
     gl.glPixelTransferi(gl.GL_INDEX_OFFSET, 3)
@@ -286,7 +287,37 @@ def test_colour_index_pixels_are_shifted_offset_and_scaled_as_gl_says(ctx):
     gl.glDrawPixels(8, 1, gl.GL_COLOR_INDEX, gl.GL_UNSIGNED_BYTE, np.arange(8, dtype=np.uint8))
     identity(gl)
     index = np.arange(8) * 2 + 3
-    expected = np.stack([ramp[index & 15] * 0.8, ramp[::-1][index & 15], ((ramp[:8] * 2) % 1.0)[index & 7] + 0.1,
-                         np.ones(8)], -1)
+    expected = np.stack([ramp[index & 15], ramp[::-1][index & 15], ((ramp[:8] * 2) % 1.0)[index & 7], np.ones(8)], -1)
     drawn = ctx.read_pixels()[::-1][0, :8]
     np.testing.assert_array_equal(drawn, np.rint(np.float32(np.clip(expected, 0, 1)) * np.float32(255)))
+
+
+def test_pixel_maps_are_in_no_attribute_group_and_are_stored_as_mesa_stores_them(mesa):
+    """glPopAttrib(GL_PIXEL_MODE_BIT) restores the transfer's scalars but not the maps; a map's
+    indices are rounded and its colours clamped when given."""
+    def scene(g, u):
+        g.glPushAttrib(g.GL_PIXEL_MODE_BIT)
+        g.glPixelTransferf(g.GL_RED_SCALE, 0.5)
+        g.glPixelMapfv(g.GL_PIXEL_MAP_R_TO_R, 4, np.array([0.1, -0.5, 1.5, 0.7], np.float32))
+        g.glPixelMapfv(g.GL_PIXEL_MAP_S_TO_S, 2, np.array([0.0, 3.7], np.float32))
+        g.glPopAttrib()
+        return (float(g.glGetFloatv(g.GL_RED_SCALE)), int(g.glGetIntegerv(g.GL_PIXEL_MAP_R_TO_R_SIZE)),
+                tuple(np.round(g.glGetPixelMapfv(g.GL_PIXEL_MAP_R_TO_R), 6)),
+                tuple(g.glGetPixelMapfv(g.GL_PIXEL_MAP_S_TO_S)))   # (Mesa's uiv form of it gives float bits)
+    expected = mesa.render(scene, 8, 8)[1]
+    with glcompat.create_context(8, 8):
+        assert scene(gl, None) == expected
+
+
+@pytest.mark.parametrize("type_", ["GL_BYTE", "GL_SHORT"])
+def test_signed_depth_pixels_convert_as_table_2_9(mesa, type_):
+    values = np.array([[-128, -1, 0, 3, 64, 127]], np.int8) if type_ == "GL_BYTE" else \
+        np.array([[-32768, -1, 0, 3, 9000, 32767]], np.int16)
+
+    def scene(g, u):
+        g.glRasterPos2f(-1, -1)
+        g.glDrawPixels(6, 1, g.GL_DEPTH_COMPONENT, getattr(g, type_), values)
+        return g.glReadPixels(0, 0, 6, 1, g.GL_DEPTH_COMPONENT, g.GL_FLOAT)
+    expected = mesa.render(scene, 6, 1)[1]
+    with glcompat.create_context(6, 1):
+        np.testing.assert_allclose(scene(gl, None), expected, atol=2.0 ** -22)

@@ -69,3 +69,42 @@ def test_bad_reads_give_gls_errors(ctx, call, expected):
     """GL 1.5, 4.3.2 (PyOpenGL refuses these itself before Mesa sees them, so the codes are the
     specification's); nothing is read."""
     assert glcompat_error(call) == expected != 0
+
+
+def test_reads_partly_outside_the_framebuffer_and_into_an_array(mesa):
+    """Pixels outside the framebuffer read as 0 (GL leaves them undefined; Mesa gives 0), and an
+    array passed to glReadPixels is filled and returned, as PyOpenGL does."""
+    def scene(g, u):
+        frame(g)
+        outside = g.glReadPixels(10, 12, 10, 8, g.GL_RGBA, g.GL_FLOAT)
+        depth = g.glReadPixels(-3, -2, 6, 5, g.GL_DEPTH_COMPONENT, g.GL_FLOAT)
+        into = np.zeros((9, 13, 4), np.uint8)
+        filled = g.glReadPixels(1, 2, 13, 9, g.GL_RGBA, g.GL_UNSIGNED_BYTE, into)
+        return outside, depth, np.asarray(filled).copy(), into.copy()
+    expected = mesa.render(scene, 16, 16)[1]
+    with glcompat.create_context(16, 16):
+        got = scene(gl, None)
+    for have, want in zip(got, expected):
+        assert have.shape == want.shape
+        np.testing.assert_array_equal(have, want)
+    assert got[0][..., :3].reshape(-1, 3)[-1].tolist() == [0, 0, 0] and got[3].any()
+
+
+def test_a_read_into_an_array_follows_the_pack_state(mesa):
+    def scene(g, u):
+        frame(g)
+        g.glPixelStorei(g.GL_PACK_ROW_LENGTH, 7)
+        g.glPixelStorei(g.GL_PACK_SKIP_ROWS, 1)
+        g.glPixelStorei(g.GL_PACK_SKIP_PIXELS, 2)
+        g.glPixelStorei(g.GL_PACK_ALIGNMENT, 8)
+        into = np.zeros(200, np.uint8)
+        g.glReadPixels(3, 4, 4, 3, g.GL_RGB, g.GL_UNSIGNED_BYTE, into)
+        for pname, value in ((g.GL_PACK_ROW_LENGTH, 0), (g.GL_PACK_SKIP_ROWS, 0), (g.GL_PACK_SKIP_PIXELS, 0),
+                             (g.GL_PACK_ALIGNMENT, 4)):
+            g.glPixelStorei(pname, value)
+        return into
+    expected = mesa.render(scene, 16, 16)[1]
+    with glcompat.create_context(16, 16):
+        got = scene(gl, None)
+    assert expected.any()
+    np.testing.assert_array_equal(got, expected)

@@ -62,22 +62,17 @@ def _current_texcoords():
 
 
 def _raster_texcoords(ctx, v, eye):
-    """Each unit's raster texture coordinates: the current ones, generated where texgen is on
-    (object and eye planes), through the unit's texture matrix (float32, as Mesa's)."""
+    """Each unit's raster texture coordinates: the current ones, generated where texgen is on,
+    through the unit's texture matrix (float32, as Mesa's).  Mesa's _mesa_RasterPos generates
+    sphere, reflection and normal maps from the current normal as given (object space, not
+    normalized) and the eye position: so here."""
+    from .rasterlight import generated_texcoords
+
+    normal = np.asarray(save_current()[1], np.float64)
+    obj, eye = np.asarray([v], np.float64), np.asarray([eye], np.float64)
     out = []
     for unit, tex in enumerate(_current_texcoords()):
-        tex = list(tex)
-        state, enables = ctx.state.texture.units[unit], ctx.state.texture_enables.units[unit]
-        for k, cap in enumerate(st.TEXGEN_CAPS):
-            if enables[cap]:
-                mode = state.texgen_mode[k]
-                if mode == c.GL_OBJECT_LINEAR:
-                    tex[k] = float(np.dot(np.asarray(state.object_plane[k], np.float64), np.asarray(v, np.float64)))
-                elif mode == c.GL_EYE_LINEAR:
-                    tex[k] = float(np.dot(np.asarray(state.eye_plane[k], np.float64), np.asarray(eye, np.float64)))
-                else:
-                    raise NotImplementedError("glRasterPos with sphere-map, reflection or normal-map texgen is not "
-                                              "emulated yet")
+        tex = generated_texcoords(ctx, unit, obj, eye, normal[None, :], [tex])[0]
         out.append(tuple(float(x) for x in _transform(ctx.texture_stacks[unit].top, [F32(x) for x in tex])))
     return tuple(out)
 

@@ -253,6 +253,12 @@ def _emit(ctx, dims, u, v=None):
     vertex.restore_current(saved)
 
 
+def evaluate_at(u, v):
+    """glEvalCoord2f at each of the (float32) parameter pairs, in one evaluation: the vertices go
+    into the open primitive (GLU's NURBS renderer draws trimmed surfaces so)."""
+    _emit(_context.current(), 2, np.asarray(u, np.float32), np.asarray(v, np.float32))
+
+
 def _evaluate_now(dims, u, v):
     _emit(_context.current(), dims, u, v)
 

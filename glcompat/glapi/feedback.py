@@ -20,6 +20,7 @@ from .. import constants as c
 from .. import state as st
 from ..errors import record
 from .common import checked, enum_name
+from .rasterlight import generated_texcoords
 from .selection import _window_z, surviving_primitives
 from .vertex import BASE_FLOATS
 
@@ -170,30 +171,6 @@ def _lit(ctx, eye, n, colours, back):
                      for k in range(len(eye))], np.float64).reshape(-1, 4)
 
 
-def _texgen(ctx, vertices, eye, n, tex):
-    """Unit 0's generated coordinates (GL 2.1, 2.12.4) where its texgen is on."""
-    unit, enables = ctx.state.texture.units[0], ctx.state.texture_enables.units[0]
-    out = tex.copy()
-    u = eye[:, :3] / np.linalg.norm(eye[:, :3], axis=1, keepdims=True).clip(1e-30)
-    r = u - 2.0 * np.einsum("ij,ij->i", n, u)[:, None] * n
-    m = 2.0 * np.sqrt(r[:, 0] ** 2 + r[:, 1] ** 2 + (r[:, 2] + 1.0) ** 2)
-    for k, cap in enumerate(st.TEXGEN_CAPS):
-        if not enables[cap]:
-            continue
-        mode = unit.texgen_mode[k]
-        if mode == c.GL_OBJECT_LINEAR:
-            out[:, k] = vertices[:, :4].astype(np.float64) @ np.asarray(unit.object_plane[k], np.float64)
-        elif mode == c.GL_EYE_LINEAR:
-            out[:, k] = eye @ np.asarray(unit.eye_plane[k], np.float64)
-        elif mode == c.GL_SPHERE_MAP:
-            out[:, k] = r[:, k] / np.where(m > 0, m, 1.0) + 0.5 if k < 2 else out[:, k]
-        elif mode == c.GL_REFLECTION_MAP:
-            out[:, k] = r[:, k] if k < 3 else out[:, k]
-        elif mode == c.GL_NORMAL_MAP:
-            out[:, k] = n[:, k] if k < 3 else out[:, k]
-    return out
-
-
 def _attributes(ctx, vertices):
     """(N, 12) colour, texture coordinate and back colour of each vertex as feedback reports them:
     lit (the primary colour: Mesa's feedback has no secondary one) where GL_LIGHTING is on, and
@@ -208,7 +185,7 @@ def _attributes(ctx, vertices):
     if s.enable.caps[c.GL_LIGHTING] or texgen:
         eye, n = _eye_normals(ctx, vertices)
         if texgen:
-            tex = _texgen(ctx, vertices, eye, n, tex)
+            tex = generated_texcoords(ctx, 0, vertices[:, :4].astype(np.float64), eye, n, tex)
         if s.enable.caps[c.GL_LIGHTING]:
             raw = vertices[:, 4:8].astype(np.float64)
             front = _lit(ctx, eye, n, raw, back=False)

@@ -107,6 +107,15 @@ def _stencil_writes(ctx, value):
         ctx.renderer.applier.forget()
 
 
+def _depth_floats(values, gl_type):
+    """Client depth components as floats: signed integers by GL 2.1's table 2.9, (2c + 1) / (2^b - 1),
+    as Mesa converts depths (colours take the SNORM rule of px.to_float)."""
+    if gl_type in (c.GL_BYTE, c.GL_SHORT, c.GL_INT):
+        bits = np.dtype(px.TYPE_DTYPES[gl_type]).itemsize * 8
+        return ((2.0 * values.astype(np.float64) + 1.0) / (2.0 ** bits - 1.0)).astype(np.float32)
+    return px.to_float(values, gl_type)
+
+
 def _depth_values(ctx, depths):
     """Depths through the transfer's scale and bias, as window depths in [0, 1]."""
     return np.clip(pixeltransfer.depth(ctx, depths), 0.0, 1.0)
@@ -165,7 +174,7 @@ def _draw_indices_or_depths(ctx, width, height, format, type, pixels):
         return
     values = np.ascontiguousarray(elements[0])[..., 0]
     if format == c.GL_DEPTH_COMPONENT:
-        _draw_rectangle(ctx, "glDrawPixels", depth=_depth_values(ctx, px.to_float(values, type)))
+        _draw_rectangle(ctx, "glDrawPixels", depth=_depth_values(ctx, _depth_floats(values, type)))
     elif format == c.GL_COLOR_INDEX:
         indices = np.trunc(values) if type == c.GL_FLOAT else values
         _draw_rectangle(ctx, "glDrawPixels", rgba=pixeltransfer.index_to_rgba(ctx, indices))

@@ -43,6 +43,8 @@ def _transfer(name, cast):
         mode = ctx.state.pixel_mode
         if pname not in PNAMES:
             return record(ctx, c.GL_INVALID_ENUM, name, f"pname {enum_name(pname)} is no pixel transfer parameter")
+        if not np.isfinite(float(param)):
+            return record(ctx, c.GL_INVALID_VALUE, name, f"the value must be a finite number, got {param!r}")
         v = cast(param)
         if pname in _SCALES:
             mode.scale = tuple(v if k == _SCALES[pname] else s for k, s in enumerate(mode.scale))
@@ -81,10 +83,13 @@ def _pixel_map(name, kind):
         if len(data) < size:
             raise ValueError(f"{name}: {size} values asked for, {len(data)} given")
         data = data[:size]
+        if not np.isfinite(data).all():
+            return record(ctx, c.GL_INVALID_VALUE, name, "the map's values must be finite numbers")
         if kind != "f" and map not in _INTEGER_MAPS:   # integers map to [0, 1] for colours
             data = data / (0xFFFFFFFF if kind == "ui" else 0xFFFF)
-        mode = ctx.state.pixel_mode
-        mode.maps = {**mode.maps, map: tuple(float(v) for v in data)}   # a new dict: glPushAttrib keeps the old
+        # as Mesa stores them: indices rounded to integers, colours clamped to [0, 1]
+        data = np.round(data) if map in _INTEGER_MAPS else np.clip(data, 0.0, 1.0)
+        ctx.state.pixel_maps = {**ctx.state.pixel_maps, map: tuple(float(v) for v in data)}
     call.__name__ = call.__qualname__ = name
     return call
 
@@ -100,9 +105,11 @@ def _get_pixel_map(name, dtype, kind):
             return None
         if map not in MAPS:
             return record(ctx, c.GL_INVALID_ENUM, name, f"map {enum_name(map)} is no pixel map")
-        data = np.asarray(ctx.state.pixel_mode.maps[map], np.float64)
+        data = np.asarray(ctx.state.pixel_maps[map], np.float64)
         if kind != "f" and map not in _INTEGER_MAPS:
             data = np.round(np.clip(data, 0.0, 1.0) * (0xFFFFFFFF if kind == "ui" else 0xFFFF))
+        elif kind != "f":   # indices saturate at the type's largest value, as Mesa's
+            data = np.clip(data, 0, np.iinfo(dtype).max)
         out = data.astype(dtype)
         if values is not None:
             np.asarray(values).reshape(-1)[:len(out)] = out
@@ -127,11 +134,11 @@ def rgba(ctx, values):
     """Float RGBA (..., 4) through the colour transfer: scale and bias, clamped, mapped."""
     if not colour_active(ctx):
         return values
-    mode = ctx.state.pixel_mode
+    mode, maps = ctx.state.pixel_mode, ctx.state.pixel_maps
     out = np.clip(values.astype(np.float32) * np.float32(mode.scale) + np.float32(mode.bias), 0.0, 1.0)
     if mode.map_color:
         for k, m in enumerate(COLOR_MAPS):
-            table = np.asarray(mode.maps[m], np.float32)
+            table = np.asarray(maps[m], np.float32)
             index = np.clip(np.rint(out[..., k] * np.float32(len(table) - 1)), 0, len(table) - 1)   # Mesa: to even
             out[..., k] = table[index.astype(np.int64)]
     return out
@@ -146,16 +153,15 @@ def depth(ctx, values):
 
 def index_to_rgba(ctx, indices):
     """Colour indices of glDrawPixels(GL_COLOR_INDEX) in RGBA mode (GL 2.1, 3.6.5): shifted, offset
-    and looked up in the GL_PIXEL_MAP_I_TO_R/G/B/A maps (masked to their sizes), then the RGBA
-    transfer's scale and bias (the colour maps do not apply to them)."""
-    mode = ctx.state.pixel_mode
-    v = shifted(mode, indices)
+    and looked up in the GL_PIXEL_MAP_I_TO_R/G/B/A maps (masked to their sizes).  The RGBA scale,
+    bias and maps come before the index lookup in GL's order, for RGBA groups only: not here."""
+    v = shifted(ctx.state.pixel_mode, indices)
     out = np.empty(v.shape + (4,), np.float32)
     for k, m in enumerate((c.GL_PIXEL_MAP_I_TO_R, c.GL_PIXEL_MAP_I_TO_G, c.GL_PIXEL_MAP_I_TO_B,
                            c.GL_PIXEL_MAP_I_TO_A)):
-        table = np.asarray(mode.maps[m], np.float32)
+        table = np.asarray(ctx.state.pixel_maps[m], np.float32)
         out[..., k] = table[v & (len(table) - 1)]
-    return np.clip(out * np.float32(mode.scale) + np.float32(mode.bias), 0.0, 1.0)
+    return np.clip(out, 0.0, 1.0)
 
 
 def shifted(mode, indices):
@@ -172,7 +178,7 @@ def stencil(ctx, values):
     mode = ctx.state.pixel_mode
     v = shifted(mode, values)
     if mode.map_stencil:
-        table = np.asarray(mode.maps[c.GL_PIXEL_MAP_S_TO_S], np.int64)
+        table = np.asarray(ctx.state.pixel_maps[c.GL_PIXEL_MAP_S_TO_S], np.int64)
         v = table[v & (len(table) - 1)]
     return v
 

@@ -129,8 +129,9 @@ def _table():
     for pname in pt.PNAMES:
         t[pname] = ((lambda k: s(lambda st: [pt.value(st.pixel_mode, k)]))(pname), None)
     for pixel_map in pt.MAPS:   # GL_PIXEL_MAP_*_SIZE
-        t[pixel_map + 0x40] = ((lambda k: s(lambda st: [len(st.pixel_mode.maps[k])]))(pixel_map), None)
+        t[pixel_map + 0x40] = ((lambda k: s(lambda st: [len(st.pixel_maps[k])]))(pixel_map), None)
     t[c.GL_MAX_PIXEL_MAP_TABLE] = (lambda ctx: [pt.MAX_PIXEL_MAP_TABLE], None)
+    t[c.GL_CURRENT_RASTER_TEXTURE_COORDS] = (s(lambda st: st.current.raster_texcoords[st.texture.active]), None)
     t[c.GL_CURRENT_PROGRAM] = (lambda ctx: [ctx.program.name if ctx.program is not None else 0], None)
     t[c.GL_TEXTURE_ENV_COLOR] = (s(lambda st: active(st).env.color), _NORMALIZED)
     t[c.GL_CURRENT_TEXTURE_COORDS] = (lambda ctx: ([ctx.state.current.texcoord] + list(
@@ -355,6 +356,27 @@ def _depth_or_stencil_read(ctx, x, y, width, height, format, type, dtype):
     return ctx.read_raw(x, y, width, height, format, dtype, 1, type)
 
 
+def _pack_into(ctx, array, data, width, height, format, type):
+    """Write the pixels (height, width, n) into ``array`` as GL packs them: rows GL_PACK_ROW_LENGTH
+    pixels apart, padded to GL_PACK_ALIGNMENT, after GL_PACK_SKIP_ROWS rows and _SKIP_PIXELS pixels."""
+    pixel = data.dtype.itemsize * data.shape[2] if data.ndim == 3 else data.dtype.itemsize
+    pack = ctx.pack
+    row_pixels = pack.row_length or width
+    size = data.dtype.itemsize
+    row = row_pixels * pixel if size >= pack.alignment else pack.alignment * -(-(row_pixels * pixel) // pack.alignment)
+    offset = pack.skip_rows * row + pack.skip_pixels * pixel
+    needed = offset + (height - 1) * row + width * pixel if width and height else 0
+    out = np.asarray(array)
+    if not out.flags.c_contiguous or out.nbytes < needed:
+        raise ValueError(f"glReadPixels: the array must be contiguous and hold {needed} bytes with this pack "
+                         f"state, it holds {out.nbytes}")
+    target = out.reshape(-1).view(np.uint8)
+    rows = data.reshape(height, width * pixel // size).view(np.uint8).reshape(height, width * pixel)
+    for r in range(height):
+        target[offset + r * row:offset + r * row + width * pixel] = rows[r]
+    return array
+
+
 def glReadPixels(x, y, width, height, format, type, array=None):
     """Bytes for GL_UNSIGNED_BYTE (rows bottom first, tightly packed), an array of shape
     (width, height[, components]) of the type otherwise, as PyOpenGL returns them."""
@@ -390,6 +412,8 @@ def glReadPixels(x, y, width, height, format, type, array=None):
         data = _colour_read(ctx, x, y, width, height, format, dtype)
     else:
         data = ctx.read_raw(x, y, width, height, format, dtype, comps, type)
+    if array is not None:   # PyOpenGL fills a caller's array, laid out by glPixelStore's GL_PACK_*
+        return _pack_into(ctx, array, np.ascontiguousarray(data), width, height, format, type)
     if type == c.GL_UNSIGNED_BYTE:
         return data.tobytes()
     return data.reshape((width, height) if comps == 1 else (width, height, comps))

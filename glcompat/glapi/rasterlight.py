@@ -1,4 +1,6 @@
-"""The colour of a lit raster position: GL's lighting equation for the one vertex glRasterPos
+"""What GL computes per vertex, on the CPU, for the vertices glcompat does not draw: the texture
+coordinates texgen generates (generated_texcoords: raster positions and feedback), and the colour of
+a lit raster position -- GL's lighting equation for the one vertex glRasterPos
 makes, as Mesa's shade_rastpos evaluates it on the CPU (front material only; with
 GL_SEPARATE_SPECULAR_COLOR the specular part would be the raster's secondary colour, which glcompat
 does not keep, so it is left out -- not compared with Mesa).  Computed in float64: Mesa's float32
@@ -7,6 +9,31 @@ import numpy as np
 
 from .. import constants as c
 from .. import state as st
+
+
+def generated_texcoords(ctx, unit, obj, eye, n, tex):
+    """Texture coordinates (N, 4) of ``unit`` with its texgen applied (GL 2.1, 2.12.4) to object
+    positions ``obj``, eye positions ``eye`` (N, 4) and eye normals ``n`` (N, 3); ``tex`` as given."""
+    state, enables = ctx.state.texture.units[unit], ctx.state.texture_enables.units[unit]
+    out = np.array(tex, np.float64)
+    u = eye[:, :3] / np.linalg.norm(eye[:, :3], axis=1, keepdims=True).clip(1e-30)
+    r = u - 2.0 * np.einsum("ij,ij->i", n, u)[:, None] * n
+    m = 2.0 * np.sqrt(r[:, 0] ** 2 + r[:, 1] ** 2 + (r[:, 2] + 1.0) ** 2)
+    for k, cap in enumerate(st.TEXGEN_CAPS):
+        if not enables[cap]:
+            continue
+        mode = state.texgen_mode[k]
+        if mode == c.GL_OBJECT_LINEAR:
+            out[:, k] = obj @ np.asarray(state.object_plane[k], np.float64)
+        elif mode == c.GL_EYE_LINEAR:
+            out[:, k] = eye @ np.asarray(state.eye_plane[k], np.float64)
+        elif mode == c.GL_SPHERE_MAP and k < 2:
+            out[:, k] = r[:, k] / np.where(m > 0, m, 1.0) + 0.5
+        elif mode == c.GL_REFLECTION_MAP and k < 3:
+            out[:, k] = r[:, k]
+        elif mode == c.GL_NORMAL_MAP and k < 3:
+            out[:, k] = n[:, k]
+    return out
 
 
 def _unit(v):
