@@ -208,8 +208,7 @@ def glInterleavedArrays(format, stride, pointer):
     offset = 0
     unit = ctx.state.texture.client_active
 
-    def set_array(kind, size, gl_type, on):
-        nonlocal offset
+    def set_array(kind, size, gl_type, on):   # at the interleaved offset reached so far
         p = client.pointer(kind, unit)
         p.enabled = on
         if on:
