@@ -258,8 +258,17 @@ def run(quick=False):
             scene(cgl)
             ctx.read_pixels()
             first = time.perf_counter() - t
-            rows.append((f"first frame of {label}, ms (programs compiled: {ctx.stats['programs_compiled']})",
-                         float("nan"), first * 1e3, ""))
+            st = ctx.stats
+            hits = st["cache_hits"] / max(1, st["cache_hits"] + st["programs_compiled"])
+            rows.append((f"first frame of {label}, ms (programs compiled: {st['programs_compiled']})",
+                         float("nan"), first * 1e3, f"program cache hit rate {hits:.0%}"))
+
+    # 5. chapter-style scenes and GLU quadrics against Mesa and libGLU
+    from OpenGL import GLU
+
+    from . import bench_scenes
+
+    rows += bench_scenes.run(baseline, GL, GLU, quick)
     return rows, {"accelerated": accelerated, "pyopengl": OpenGL.__version__}
 
 

@@ -91,16 +91,24 @@ def cylinder(q, base, top, height, slices, stacks):
             _tex(1 - f(i) / f(slices), f(j) / f(stacks))
 
     if q.draw_style == GLU_FILL:
+        s1, c1 = np.array(sin1, f), np.array(cos1, f)
+        normals = None
+        if q.normals != GLU_NONE:
+            ns, nc = (sin3, cos3) if q.normals == GLU_FLAT else (sin2, cos2)
+            per_slice = np.stack([np.array(ns, f), np.array(nc, f), np.full(slices + 1, z_normal, f)], 1)
+            normals = _pairs(per_slice, per_slice)
+        s_tex = 1 - f(1) * np.arange(slices + 1).astype(f) / f(slices)
+        ends, texs = ([], []), ([], [])
         for j in range(stacks):
-            r_lo, r_hi, z_lo, z_hi = radius(j), radius(j + 1), z_at(j), z_at(j + 1)
-            v.glBegin(c.GL_QUAD_STRIP)
-            for i in range(slices + 1):
-                normal(i)
-                order = ((j, r_lo, z_lo), (j + 1, r_hi, z_hi))
-                for jj, r, z in (order if q.orientation == GLU_OUTSIDE else order[::-1]):
-                    tex(i, jj)
-                    _vertex(r * sin1[i], r * cos1[i], z)
-            v.glEnd()
+            order = ((j, radius(j), z_at(j)), (j + 1, radius(j + 1), z_at(j + 1)))
+            if q.orientation != GLU_OUTSIDE:
+                order = order[::-1]
+            for k, (jj, r, z) in enumerate(order):
+                ends[k].append(np.stack([r * s1, r * c1, np.full(slices + 1, z)], 1))
+                texs[k].append(np.stack([s_tex, np.full(slices + 1, f(jj) / f(stacks), f)], 1))
+        texcoords = _pairs(np.array(texs[0]), np.array(texs[1])) if q.texture else None
+        v.primitives(c.GL_QUAD_STRIP, _pairs(np.array(ends[0]), np.array(ends[1])),
+                     None if normals is None else np.broadcast_to(normals, (stacks,) + normals.shape), texcoords)
     elif q.draw_style == GLU_POINT:
         v.glBegin(c.GL_POINTS)
         for i in range(slices):
@@ -164,35 +172,33 @@ def sphere(q, radius, slices, stacks):
             start, finish = 1, stacks - 1
             _pole_fans(q, slices, stacks, radius, sin1a, cos1a, sin2a, cos2a, sin3a, cos3a,
                         sin1b, cos1b, sin2b, cos2b, sin3b, cos3b)
-        for j in range(start, finish):
-            z_lo, z_hi, s1, s2 = cos1b[j], cos1b[j + 1], sin1b[j], sin1b[j + 1]
-            if q.normals == GLU_FLAT:
-                s4, c4 = sin3b[j + 1], cos3b[j + 1]
-            elif outside:
-                s3, c3, s4, c4 = sin2b[j + 1], cos2b[j + 1], sin2b[j], cos2b[j]
-            else:
-                s3, c3, s4, c4 = sin2b[j], cos2b[j], sin2b[j + 1], cos2b[j + 1]
-            v.glBegin(c.GL_QUAD_STRIP)
-            for i in range(slices + 1):
-                if q.normals == GLU_SMOOTH:
-                    _normal(sin2a[i] * s3, cos2a[i] * s3, c3)
-                if outside:
-                    tex(i, j + 1)
-                    _vertex(s2 * sin1a[i], s2 * cos1a[i], z_hi)
-                else:
-                    tex(i, j)
-                    _vertex(s1 * sin1a[i], s1 * cos1a[i], z_lo)
-                if q.normals == GLU_SMOOTH:
-                    _normal(sin2a[i] * s4, cos2a[i] * s4, c4)
-                elif q.normals == GLU_FLAT:
-                    _normal(sin3a[i] * s4, cos3a[i] * s4, c4)
-                if outside:
-                    tex(i, j)
-                    _vertex(s1 * sin1a[i], s1 * cos1a[i], z_lo)
-                else:
-                    tex(i, j + 1)
-                    _vertex(s2 * sin1a[i], s2 * cos1a[i], z_hi)
-            v.glEnd()
+        s1a, c1a, s2a, c2a, s3a, c3a = (np.array(a, f)[None, :] for a in (sin1a, cos1a, sin2a, cos2a, sin3a, cos3a))
+        js = np.arange(start, finish)
+        if len(js):
+            column = lambda values: np.array(values, f)[js][:, None]   # noqa: E731 (a stack's value)
+            z_lo, z_hi, s1, s2 = column(cos1b), column(cos1b[1:] + [0]), column(sin1b), column(sin1b[1:] + [0])
+            ones = np.ones((len(js), slices + 1), f)
+            # each slice's two vertices: the one at z_hi first outside, z_lo first inside
+            hi = np.stack([s2 * s1a, s2 * c1a, z_hi * ones], -1)
+            lo = np.stack([s1 * s1a, s1 * c1a, z_lo * ones], -1)
+            first, second = (hi, lo) if outside else (lo, hi)
+            normals, normals_from = None, 0
+            if q.normals == GLU_SMOOTH:
+                b_next, b_this = (column(sin2b[1:] + [0]), column(cos2b[1:] + [0])), (column(sin2b), column(cos2b))
+                (s3, c3), (s4, c4) = (b_next, b_this) if outside else (b_this, b_next)
+                normals = _pairs(np.stack([s2a * s3, c2a * s3, c3 * ones], -1), np.stack([s2a * s4, c2a * s4, c4 * ones], -1))
+            elif q.normals == GLU_FLAT:   # set before the second vertex of each slice, kept for the next first
+                s4, c4 = column(sin3b[1:] + [0]), column(cos3b[1:] + [0])
+                flat = np.stack([s3a * s4, c3a * s4, c4 * ones], -1)
+                normals, normals_from = _pairs(np.roll(flat, 1, axis=1), flat), 1
+            texcoords = None
+            if q.texture:
+                s_tex = (1 - f(1) * np.arange(slices + 1).astype(f) / f(slices))[None, :] * ones
+                t_hi = (1 - (js + 1).astype(f) / f(stacks))[:, None] * ones
+                t_lo = (1 - js.astype(f) / f(stacks))[:, None] * ones
+                t_first, t_second = (t_hi, t_lo) if outside else (t_lo, t_hi)
+                texcoords = _pairs(np.stack([s_tex, t_first], -1), np.stack([s_tex, t_second], -1))
+            v.primitives(c.GL_QUAD_STRIP, _pairs(first, second), normals, texcoords, normals_from)
     elif q.draw_style == GLU_POINT:
         v.glBegin(c.GL_POINTS)
         for j in range(stacks + 1):
@@ -223,6 +229,12 @@ def sphere(q, radius, slices, stacks):
                 tex(i, j)
                 _vertex(sin1a[i] * sin1b[j], cos1a[i] * sin1b[j], cos1b[j])
             v.glEnd()
+
+
+def _pairs(a, b):
+    """a0, b0, a1, b1, ... along the second-to-last axis of two (..., n, k) arrays: quad strips'
+    vertices, slice by slice."""
+    return np.stack([a, b], -2).reshape(a.shape[:-2] + (2 * a.shape[-2], a.shape[-1]))
 
 
 def _pole_fans(q, slices, stacks, radius, sin1a, cos1a, sin2a, cos2a, sin3a, cos3a,
@@ -312,14 +324,17 @@ def partial_disk(q, inner, outer, slices, loops, start, sweep):
                 tex(r_lo, i)
                 _vertex(r_lo * sin_c[i], r_lo * cos_c[i], 0.0)
             v.glEnd()
-        for j in range(finish):
-            r_lo, r_hi = radius(j), radius(j + 1)
-            v.glBegin(c.GL_QUAD_STRIP)
-            for i in range(slices + 1):
-                for r in ((r_lo, r_hi) if outside else (r_hi, r_lo)):
-                    tex(r, i)
-                    _vertex(r * sin_c[i], r * cos_c[i], 0.0)
-            v.glEnd()
+        sc, cc = np.array(sin_c, f), np.array(cos_c, f)
+        if finish > 0:
+            ends, texs = ([], []), ([], [])
+            for j in range(finish):
+                rs = (radius(j), radius(j + 1)) if outside else (radius(j + 1), radius(j))
+                for k, r in enumerate(rs):
+                    ends[k].append(np.stack([r * sc, r * cc, np.zeros(slices + 1)], 1))
+                    t = f(float(r) / outer / 2)
+                    texs[k].append(np.stack([(t * sc).astype(np.float64) + 0.5, (t * cc).astype(np.float64) + 0.5], 1))
+            texcoords = _pairs(np.array(texs[0]), np.array(texs[1])) if q.texture else None
+            v.primitives(c.GL_QUAD_STRIP, _pairs(np.array(ends[0]), np.array(ends[1])), None, texcoords)
     elif q.draw_style == GLU_POINT:
         v.glBegin(c.GL_POINTS)
         for i in range(slices2):

@@ -18,6 +18,8 @@ made current would reach the first thread's context: any other call first says t
 """
 import threading
 
+import numpy as np
+
 from .. import constants as c
 from .. import context as _context
 from ..assembly import INDEPENDENT_SIZE, MIN_VERTICES
@@ -236,6 +238,51 @@ def _grow(im, attr, size):
         _add_range(batch, mode, start // width, done, width)
         ctx.begin_start = start = start + keep * width
     batch.barrier = start
+
+
+def primitives(mode, positions, normals=None, texcoords=None, normals_from=0):
+    """Primitives of ``mode``, one per row of ``positions`` (count, n, 3): for each, glBegin(mode),
+    then per vertex k glNormal3f(normals[.., k]) (for k >= ``normals_from``), glTexCoord2f and
+    glVertex3f, then glEnd -- the vertices those calls make, in bulk (GLU's quadrics are drawn so).
+    Each primitive's first vertices (through its first normal) go through the calls themselves, for
+    Mesa's vertex-format bookkeeping (_grow); the rest are rows made once for all of them."""
+    count, n = positions.shape[:2]
+    head = min(n, (normals_from if normals is not None else 0) + 1)
+    rows = None
+    for j in range(count):
+        glBegin(mode)
+        for k in range(head):
+            if normals is not None and k >= normals_from:
+                glNormal3f(*(float(x) for x in normals[j, k]))
+            if texcoords is not None:
+                glTexCoord2f(*(float(x) for x in texcoords[j, k]))
+            glVertex3f(*(float(x) for x in positions[j, k]))
+        if n > head:
+            im = _cur()
+            if rows is None:   # what the calls leave unset is the same for every primitive
+                rows = _rows(im, positions[:, head:], None if normals is None else normals[:, head:],
+                             None if texcoords is None else texcoords[:, head:])
+            im.ext(rows[j].ravel().tolist())
+            if normals is not None:   # the current values are the last vertex's, as after the calls
+                im.normal = tuple(float(x) for x in rows[j, -1, 8:11]) + (im.fog,)
+            if texcoords is not None:
+                im.tex = tuple(float(x) for x in rows[j, -1, 12:16]) + im.tex_rest
+        glEnd()
+
+
+def _rows(im, positions, normals, texcoords):
+    rows = np.empty(positions.shape[:2] + (BASE_FLOATS + 4 * im.units,), np.float64)
+    rows[..., 0:3] = positions
+    rows[..., 3] = 1.0
+    rows[..., 4:8] = im.color
+    rows[..., 8:12] = im.normal
+    if normals is not None:
+        rows[..., 8:11] = normals
+    rows[..., 12:] = im.tex
+    if texcoords is not None:
+        rows[..., 12:14] = texcoords
+        rows[..., 14:16] = (0.0, 1.0)
+    return rows
 
 
 def _not_numbers(name, args):
