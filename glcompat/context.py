@@ -515,14 +515,15 @@ class Context:
         self.renderer.release()
         self._release_objects()
         self.closed = True
-        kept = self._pooled and NATIVE_POOL.give((self.backend, self.loader, self._native_current, self.mgl, self.raw))
-        if not kept:
-            self.mgl.release()
-            self.loader.release()
         if mine:
             make_current(None)
-        if kept:   # not current in this thread any more: another thread may take it from the pool
+        if self._pooled:   # not current in this thread any more, then offered to the next context
             release_current(self.loader)
+            if NATIVE_POOL.give((self.backend, self.loader, self._native_current, self.mgl, self.raw)):
+                return
+            self.loader.__enter__()
+        self.mgl.release()
+        self.loader.release()
 
     def at_close(self, release):
         """Call ``release()`` when the context closes, with it current: for GL objects made on
