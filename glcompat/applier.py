@@ -8,7 +8,7 @@ import numpy as np
 
 from . import constants as c
 from .assembly import LINE_CLASS, POINT_CLASS, TRIANGLE_CLASS
-from .renderpass import enabled_lights, fog_values, material_values, normal_matrix
+from .renderpass import enabled_lights, fog_values, material_values, normal_matrix, normal_scale
 from .shadergen import needs_eye, needs_normal
 from .state import CLIP_CAPS, MAX_TEXTURE_UNITS
 
@@ -133,8 +133,7 @@ class StateApplier:
     def _set_normal_matrix(self, program):
         inv_t = normal_matrix(self.ctx.stacks[c.GL_MODELVIEW].top)
         _write(program, "u_normal_matrix", inv_t.T)  # column-major bytes of the inverse transpose
-        norm = float(np.linalg.norm(inv_t[:, 2]))
-        _write(program, "u_rescale", 1.0 / norm if norm else 1.0)
+        _write(program, "u_rescale", normal_scale(inv_t))
 
     def _set_unit(self, program, i):
         unit = self.ctx.state.texture.units[i]

@@ -283,10 +283,15 @@ def _finish(header, stage, epilogue_decl, main):
     return "\n".join(header + epilogue_decl + [f"#line {stage.first_line}", stage.body] + ([main] if has_main else []))
 
 
+def _as_written(stage):
+    """A GLSL 1.30+ core stage: its own source, comments blanked."""
+    return "\n".join([f"#version {stage.version}"] + stage.extensions + [f"#line {stage.first_line}", stage.body])
+
+
 def vertex_source(stage, fragment, variant):
     """The core GLSL of vertex ``stage`` linked with ``fragment`` (a Stage or None) for ``variant``."""
     if stage.core:
-        return "\n".join(["#version %d" % stage.version] + stage.extensions + [f"#line {stage.first_line}", stage.body])
+        return _as_written(stage)
     used = set(stage.used)
     lines = _version_lines(stage)
     for name, glsl_type in ATTRIBUTES.items():
@@ -356,7 +361,7 @@ _POINT_PLACEMENT = """    if (any(greaterThan(abs(gl_Position.xyz), vec3(gl_Posi
 def fragment_source(stage, vertex, variant):
     """The core GLSL of fragment ``stage`` linked with ``vertex`` for ``variant``."""
     if stage.core:
-        return "\n".join(["#version %d" % stage.version] + stage.extensions + [f"#line {stage.first_line}", stage.body])
+        return _as_written(stage)
     used = set(stage.used)
     lines = _version_lines(stage)
     qualifier = "flat in" if variant.flat else "in"

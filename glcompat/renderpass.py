@@ -49,6 +49,13 @@ def normal_matrix(modelview):
         return np.linalg.pinv(mv3).T
 
 
+def normal_scale(inv_t):
+    """GL_RESCALE_NORMAL's factor (gl_NormalScale) for the normal matrix ``inv_t``: one over the
+    length of its third column, 1 for a degenerate one."""
+    norm = float(np.linalg.norm(np.asarray(inv_t)[:, 2]))
+    return 1.0 / norm if norm else 1.0
+
+
 def light_values(light):
     """One light as uniform-ready values: position in eye space (w 0: a direction; a positional
     light divided by w), the unit spot direction, cos(cutoff), exponent and attenuation."""

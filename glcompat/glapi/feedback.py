@@ -128,7 +128,7 @@ def glPassThrough(token):
 
 def _eye_normals(ctx, vertices):
     """Eye-space positions and normals as the vertex stage has them (GL_NORMALIZE, GL_RESCALE_NORMAL)."""
-    from ..renderpass import normal_matrix
+    from ..renderpass import normal_matrix, normal_scale
 
     mv = ctx.stacks[c.GL_MODELVIEW].top
     eye = vertices[:, :4].astype(np.float64) @ mv.T
@@ -139,8 +139,7 @@ def _eye_normals(ctx, vertices):
         length = np.linalg.norm(n, axis=1, keepdims=True)
         n = np.where(length > 0, n / np.where(length > 0, length, 1.0), n)
     elif caps[c.GL_RESCALE_NORMAL]:
-        norm = float(np.linalg.norm(inv_t[:, 2]))
-        n = n / norm if norm else n
+        n = n * normal_scale(inv_t)
     return eye, n
 
 

@@ -213,14 +213,9 @@ _READ_AS = {c.GL_RGBA: (4, np.uint8, c.GL_UNSIGNED_BYTE), c.GL_DEPTH_COMPONENT: 
 
 def _read_clipped(ctx, x, y, width, height, fmt):
     """The framebuffer's colour (8-bit), depth (float) or stencil in the rectangle, (height, width, n);
-    outside the framebuffer undefined (0 here)."""
+    outside the framebuffer undefined (0, as Context.read_raw gives)."""
     comps, dtype, gl_type = _READ_AS[fmt]
-    out = np.zeros((height, width, comps), dtype)
-    x0, y0 = max(x, 0), max(y, 0)
-    x1, y1 = min(x + width, ctx.width), min(y + height, ctx.height)
-    if x1 > x0 and y1 > y0:
-        out[y0 - y:y1 - y, x0 - x:x1 - x] = ctx.read_raw(x0, y0, x1 - x0, y1 - y0, fmt, dtype, comps, gl_type)
-    return out
+    return ctx.read_raw(x, y, width, height, fmt, dtype, comps, gl_type)
 
 
 __all__ = [n for n in globals() if n.startswith("gl")]

@@ -7,7 +7,7 @@ import re
 import numpy as np
 
 from .. import constants as c
-from ..renderpass import normal_matrix
+from ..renderpass import normal_matrix, normal_scale
 from ..state import MAX_LIGHTS, MAX_TEXTURE_UNITS
 
 _MEMBER = re.compile(r"glc_(\w+?)(?:\[(\d+)\])?(?:\.(\w+))?$")
@@ -79,9 +79,7 @@ def _value(ctx, base, index, field):
     if base == "NormalMatrix":
         return normal_matrix(ctx.stacks[c.GL_MODELVIEW].top).T.ravel()
     if base == "NormalScale":
-        inv_t = normal_matrix(ctx.stacks[c.GL_MODELVIEW].top)
-        norm = float(np.linalg.norm(inv_t[:, 2]))
-        return 1.0 / norm if norm else 1.0
+        return normal_scale(normal_matrix(ctx.stacks[c.GL_MODELVIEW].top))
     if base == "LightSource":
         return _light(lm, int(index), field)
     if base in ("FrontMaterial", "BackMaterial"):

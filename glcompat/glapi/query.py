@@ -312,17 +312,18 @@ _READ_TYPES = {c.GL_UNSIGNED_BYTE: np.uint8, c.GL_BYTE: np.int8, c.GL_UNSIGNED_S
                c.GL_UNSIGNED_INT: np.uint32, c.GL_INT: np.int32, c.GL_FLOAT: np.float32}
 
 
-_CHANNELS = {c.GL_RGBA: (0, 1, 2, 3), c.GL_RGB: (0, 1, 2), c.GL_BGRA: (2, 1, 0, 3), c.GL_BGR: (2, 1, 0),
-             c.GL_RED: (0,), c.GL_GREEN: (1,), c.GL_BLUE: (2,), c.GL_ALPHA: (3,), c.GL_LUMINANCE: ("L",),
-             c.GL_LUMINANCE_ALPHA: ("L", 3)}
+# the texture path's channels, but glReadPixels' luminance is R + G + B (GL 1.5, 4.3.2), "L" here
+_CHANNELS = {**px.READ_CHANNELS, c.GL_LUMINANCE: ("L",), c.GL_LUMINANCE_ALPHA: ("L", 3)}
 
 
 def _to_type(values, dtype):
-    """Floats in GL's range as components of ``dtype``: normalized integers rounded to even after
-    a float32 product for 8 and 16 bits, as Mesa's _mesa_float_to_unorm (float64 for 32 bits)."""
+    """Floats in GL's range as components of ``dtype``: unsigned 8 and 16 bits as Mesa's
+    _mesa_float_to_unorm (pixels.float_to_unorm), other integers rounded in float64."""
     if dtype == np.float32:
         return values.astype(np.float32)
     info = np.iinfo(dtype)
+    if info.min == 0 and info.bits <= 16:
+        return px.float_to_unorm(values, info.bits).astype(dtype)
     work = np.float32 if info.bits <= 16 else np.float64
     clipped = np.clip(values.astype(work), work(-1.0 if info.min < 0 else 0.0), work(1.0))
     return np.rint(clipped * work(info.max)).astype(dtype)
