@@ -13,7 +13,7 @@ from .. import context as _context
 from ..errors import record
 from . import vertex
 from .common import NOTHING, changing, enum_name
-from .programs import generic_column
+from .programs import MAX_VERTEX_ATTRIBS, attrib_index, generic_column
 
 _TYPES = {c.GL_BYTE: np.int8, c.GL_UNSIGNED_BYTE: np.uint8, c.GL_SHORT: np.int16, c.GL_UNSIGNED_SHORT: np.uint16,
           c.GL_INT: np.int32, c.GL_UNSIGNED_INT: np.uint32, c.GL_FLOAT: np.float32, c.GL_DOUBLE: np.float64}
@@ -26,7 +26,6 @@ _KINDS = {
     "fog": ((1,), (c.GL_FLOAT, c.GL_DOUBLE), False),
     "generic": ((1, 2, 3, 4), tuple(_TYPES), False),
 }
-MAX_VERTEX_ATTRIBS = 16
 _CAPS = {c.GL_VERTEX_ARRAY: "vertex", c.GL_COLOR_ARRAY: "color", c.GL_NORMAL_ARRAY: "normal",
          c.GL_TEXTURE_COORD_ARRAY: "texcoord", c.GL_FOG_COORD_ARRAY: "fog"}
 _NOT_EMULATED_ARRAYS = {c.GL_EDGE_FLAG_ARRAY: "edge flags", c.GL_INDEX_ARRAY: "colour index",
@@ -232,11 +231,11 @@ def glVertexAttribPointer(index, size, type, normalized, stride, pointer):
     ctx = changing("glVertexAttribPointer", NOTHING)
     if not ctx:
         return
-    if not 0 <= int(index) < MAX_VERTEX_ATTRIBS:
-        return record(ctx, c.GL_INVALID_VALUE, "glVertexAttribPointer",
-                      f"index must be in [0, {MAX_VERTEX_ATTRIBS - 1}], got {index}")
-    _set_pointer(ctx, "glVertexAttribPointer", "generic", size, type, stride, pointer, unit=int(index))
-    _client(ctx).generic[int(index)].normalized = bool(normalized)
+    index = attrib_index(ctx, "glVertexAttribPointer", index)
+    if index is None:
+        return
+    _set_pointer(ctx, "glVertexAttribPointer", "generic", size, type, stride, pointer, unit=index)
+    _client(ctx).generic[index].normalized = bool(normalized)
 
 
 def _attrib_array(name, on):
@@ -244,9 +243,9 @@ def _attrib_array(name, on):
         ctx = changing(name, NOTHING)
         if not ctx:
             return
-        if not 0 <= int(index) < MAX_VERTEX_ATTRIBS:
-            return record(ctx, c.GL_INVALID_VALUE, name, f"index must be in [0, {MAX_VERTEX_ATTRIBS - 1}], got {index}")
-        _client(ctx).generic[int(index)].enabled = on
+        index = attrib_index(ctx, name, index)
+        if index is not None:
+            _client(ctx).generic[index].enabled = on
     call.__name__ = call.__qualname__ = name
     return call
 

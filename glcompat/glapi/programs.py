@@ -439,9 +439,8 @@ def glBindAttribLocation(program, index, name):
     if prog is None:
         return
     name = _text(name)
-    if not 0 <= int(index) < MAX_VERTEX_ATTRIBS:
-        return record(ctx, c.GL_INVALID_VALUE, "glBindAttribLocation",
-                      f"index must be in [0, {MAX_VERTEX_ATTRIBS - 1}], got {index}")
+    if attrib_index(ctx, "glBindAttribLocation", index) is None:
+        return
     if name.startswith("gl_"):
         return record(ctx, c.GL_INVALID_OPERATION, "glBindAttribLocation", f"{name} is a built-in attribute")
     prog.bindings[name] = int(index)
@@ -691,7 +690,8 @@ def _get_uniform(fname, program, location, dtype, params):
 
 # --- generic vertex attributes ------------------------------------------------------------------------------
 
-def _attrib_index(ctx, fname, index):
+def attrib_index(ctx, fname, index):
+    """``index`` as a generic attribute's (an int), or None after GL_INVALID_VALUE."""
     if not 0 <= int(index) < MAX_VERTEX_ATTRIBS:
         record(ctx, c.GL_INVALID_VALUE, fname, f"index must be in [0, {MAX_VERTEX_ATTRIBS - 1}], got {index}")
         return None
@@ -701,13 +701,14 @@ def _attrib_index(ctx, fname, index):
 def set_generic(ctx, fname, index, values):
     """glVertexAttrib: attribute 0 is glVertex; others set the current value (and, inside glBegin
     with a program that reads it, the next vertex's)."""
-    if not 0 <= int(index) < MAX_VERTEX_ATTRIBS:
-        return record(ctx, c.GL_INVALID_VALUE, fname, f"index must be in [0, {MAX_VERTEX_ATTRIBS - 1}], got {index}")
+    index = attrib_index(ctx, fname, index)
+    if index is None:
+        return
     v = tuple(float(x) for x in values) + (0.0, 0.0, 0.0, 1.0)[len(values):]
-    if int(index) == 0:
+    if index == 0:
         return vertex.glVertex4f(*v)
-    programs(ctx).generic[int(index)] = v
-    vertex.set_multi(generic_column(int(index)), v)
+    programs(ctx).generic[index] = v
+    vertex.set_multi(generic_column(index), v)
 
 
 def _attrib_call(fname, size, normalize=None, vector=False):
@@ -748,7 +749,7 @@ def glGetVertexAttribfv(index, pname, params=None):
     from .arrays import generic_pointer
 
     ctx = checked("glGetVertexAttribfv")
-    if not ctx or _attrib_index(ctx, "glGetVertexAttribfv", index) is None:
+    if not ctx or attrib_index(ctx, "glGetVertexAttribfv", index) is None:
         return None
     p = generic_pointer(ctx, int(index))
     values = {c.GL_CURRENT_VERTEX_ATTRIB: programs(ctx).generic[int(index)] if int(index) else (0.0, 0.0, 0.0, 1.0),

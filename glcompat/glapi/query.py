@@ -13,6 +13,7 @@ from .. import pixels as px
 from ..errors import record
 from ..state import CAPS, MAX_TEXTURE_UNITS, TEXGEN_CAPS, TEXTURE_TARGET_CAPS
 from .common import NOTHING, changing, enum_name, integer_query, negative_size
+from .programs import MAX_VERTEX_ATTRIBS
 from .raster import MAX_ATTRIB_STACK_DEPTH, sync_current
 
 _NORMALIZED = "normalized"
@@ -120,7 +121,7 @@ def _table():
     for pname, value in ((c.GL_MAX_TEXTURE_UNITS, MAX_TEXTURE_UNITS), (c.GL_MAX_TEXTURE_COORDS, MAX_TEXTURE_UNITS),
                          (c.GL_MAX_TEXTURE_IMAGE_UNITS, MAX_TEXTURE_UNITS), (c.GL_MAX_3D_TEXTURE_SIZE, 2048),
                          (c.GL_MAX_CUBE_MAP_TEXTURE_SIZE, 16384), (c.GL_MAX_LIGHTS, 8), (c.GL_MAX_CLIP_PLANES, 6),
-                         (c.GL_MAX_VERTEX_ATTRIBS, 16), (c.GL_MAX_VERTEX_UNIFORM_COMPONENTS, 4096),
+                         (c.GL_MAX_VERTEX_ATTRIBS, MAX_VERTEX_ATTRIBS), (c.GL_MAX_VERTEX_UNIFORM_COMPONENTS, 4096),
                          (c.GL_MAX_FRAGMENT_UNIFORM_COMPONENTS, 4096), (c.GL_MAX_VARYING_FLOATS, 60),
                          (c.GL_MAX_DRAW_BUFFERS, 1), (c.GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS, MAX_TEXTURE_UNITS),
                          (c.GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, MAX_TEXTURE_UNITS)):
