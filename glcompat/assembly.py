@@ -43,10 +43,27 @@ def indices(mode, first, count, flat=False, elements=None, clipped=False):
     vertices from ``first``, or -- for glDrawElements -- the vertices ``elements`` lists.
     ``clipped``: per quad (or for all), whether Mesa draws it through its clipping pipeline (see
     the table above)."""
-    local = _local_indices(mode, count, flat, clipped)
+    local = _cached_local_indices(mode, count, flat, clipped)
     if elements is not None:
         return np.asarray(elements, dtype=np.uint32)[local]
-    return (local + first).astype(np.uint32)
+    return local + np.uint32(first)
+
+
+_LOCAL = {}   # (mode, count, flat, clipped) -> uint32 local indices: the same strips come every frame
+
+
+def _cached_local_indices(mode, count, flat, clipped):
+    flags = np.asarray(clipped, dtype=bool)
+    if flags.ndim and flags.size and not (flags.all() or not flags.any()):
+        return _local_indices(mode, count, flat, clipped).astype(np.uint32)   # mixed per quad
+    key = (mode, count, bool(flat), bool(flags.any()))
+    local = _LOCAL.get(key)
+    if local is None:
+        if len(_LOCAL) >= 512:
+            _LOCAL.clear()
+        local = _LOCAL[key] = _local_indices(mode, count, flat, key[3]).astype(np.uint32)
+        local.flags.writeable = False
+    return local
 
 
 def _local_indices(mode, count, flat, clipped=False):

@@ -49,6 +49,13 @@ class Geometry:
             ibo = self._ibos[layout] = mgl.buffer(np.ascontiguousarray(indices).tobytes())
         return self._vbo, ibo
 
+    def rewrite(self, vertices):
+        """New values in the same rows (a display list's current values at a call): the buffer
+        is written over, the pieces and index buffers stay."""
+        self.vertices = vertices
+        if self._vbo is not None:
+            self._vbo.write(np.ascontiguousarray(vertices).tobytes())
+
     def release(self, renderer):
         buffers = [b for b in [self._vbo, *self._ibos.values()] if b is not None]
         renderer.forget(*buffers)

@@ -198,6 +198,7 @@ class Context:
         self.compiling = None      # the DisplayList being compiled by glNewList, if any
         self.render_mode = c.GL_RENDER   # glRenderMode: GL_SELECT draws hits instead of pixels
         self.lists = {}            # display list name -> DisplayList
+        self.recorded = {}         # shapes drawn as recorded lists (see glapi.lists.replay_recorded)
         self.list_base = 0
         self.list_depth = 0
         self.begin_mode = None
@@ -537,7 +538,7 @@ class Context:
                  if t.gl_name]
         if names:
             self.raw.glDeleteTextures(len(names), (ctypes.c_uint * len(names))(*names))
-        for lst in self.lists.values():
+        for lst in [*self.lists.values(), *self.recorded.values()]:
             lst.release(self.renderer)
         if self.programs is not None:
             for obj in self.programs.objects.values():

@@ -21,7 +21,7 @@ from .glu_tess import (gluBeginPolygon, gluDeleteTess, gluEndPolygon, gluGetTess
                        gluTessEndContour, gluTessEndPolygon, gluTessNormal, gluTessProperty, gluTessVertex)
 
 
-from .glapi.lists import compilable  # noqa: E402
+from .glapi.lists import compilable, replay_recorded  # noqa: E402
 
 
 @compilable
@@ -212,20 +212,32 @@ def gluQuadricCallback(quadric, which, callback):
         quadric.error_callback = callback
 
 
+def _quadric(draw, quadric, *args):
+    """``draw(quadric, *args)``, recorded at the first call with these arguments and settings and
+    replayed after (glapi.lists.replay_recorded): the same primitives without Python per vertex."""
+    ctx = _context.current()
+    if not all(np.isfinite(a) for a in args):
+        return draw(quadric, *args)
+    errors = quadric.errors
+    key = (draw.__name__, *args, quadric.normals, quadric.texture, quadric.orientation, quadric.draw_style)
+    replay_recorded(ctx, key, lambda: draw(quadric, *args), lambda: quadric.errors == errors)
+
+
 def gluSphere(quadric, radius, slices, stacks):
-    quad.sphere(quadric, float(radius), int(slices), int(stacks))
+    _quadric(quad.sphere, quadric, float(radius), int(slices), int(stacks))
 
 
 def gluCylinder(quadric, base, top, height, slices, stacks):
-    quad.cylinder(quadric, float(base), float(top), float(height), int(slices), int(stacks))
+    _quadric(quad.cylinder, quadric, float(base), float(top), float(height), int(slices), int(stacks))
 
 
 def gluDisk(quadric, inner, outer, slices, loops):
-    quad.partial_disk(quadric, float(inner), float(outer), int(slices), int(loops), 0.0, 360.0)
+    _quadric(quad.partial_disk, quadric, float(inner), float(outer), int(slices), int(loops), 0.0, 360.0)
 
 
 def gluPartialDisk(quadric, inner, outer, slices, loops, start, sweep):
-    quad.partial_disk(quadric, float(inner), float(outer), int(slices), int(loops), float(start), float(sweep))
+    _quadric(quad.partial_disk, quadric, float(inner), float(outer), int(slices), int(loops), float(start),
+             float(sweep))
 
 __all__ = [n for n in globals() if n.startswith(("glu", "GLU_"))]
 

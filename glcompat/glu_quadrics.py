@@ -26,8 +26,10 @@ class Quadric:
         self.orientation = GLU_OUTSIDE
         self.draw_style = GLU_FILL
         self.error_callback = None
+        self.errors = 0   # errors so far (a recorded shape is kept only if its call raised none)
 
     def error(self, code):
+        self.errors += 1
         if self.error_callback is not None:
             self.error_callback(code)
 

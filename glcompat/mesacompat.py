@@ -117,7 +117,17 @@ class MesaPasses:
                     rows[:, col] -= k * q
         return exact.astype(np.float32)
 
-    def quads_clipped(self, vertices, rng, in_list=False):
+    def clipped(self, vertices, groups, in_list=False):
+        """quads_clipped of each range of ``groups`` ([(class, ranges)]), group by group.  Where
+        several ranges of consecutive vertices ask, every vertex is tested once (one matrix product
+        for the flush, not one per glBegin/glEnd)."""
+        quad_ranges = [r for _, rs in groups for r in rs if r[0] in (c.GL_QUADS, c.GL_QUAD_STRIP)
+                       and not (in_list and r[0] == c.GL_QUADS)]
+        many = len(quad_ranges) > 1 and 2 * sum(r[2] for r in quad_ranges) >= len(vertices)
+        outside = self._outside(vertices[:, :4]) if many else None
+        return [[self.quads_clipped(vertices, r, in_list, outside) for r in rs] for _, rs in groups]
+
+    def quads_clipped(self, vertices, rng, in_list=False, outside=None):
         """Does Mesa split the quads of a GL_QUADS or GL_QUAD_STRIP range as its clipping pipeline
         does?  Always for GL_QUADS compiled into a display list (``in_list``): Mesa's lists store
         quads as the triangles (0,1,3)(1,2,3), which keep the last vertex provoking (measured against
@@ -126,7 +136,8 @@ class MesaPasses:
         ends glcompat's ranges there too) -- when one of its vertices lies outside the view volume or
         outside an enabled user clip plane.  It then splits quads (0,1,3)(1,2,3), otherwise
         (0,1,2)(0,2,3) (quad strips likewise change their triangles' order), which shows in smooth
-        shading and where quads are not convex; see assembly.  False for other ranges."""
+        shading and where quads are not convex; see assembly.  False for other ranges.
+        ``outside``: _outside of every vertex, when the caller has it."""
         mode, first, count = rng[0], rng[1], rng[2]
         if mode not in (c.GL_QUADS, c.GL_QUAD_STRIP):
             return False
@@ -135,9 +146,10 @@ class MesaPasses:
             return np.ones(quads, bool)
         used = quads * 4 if mode == c.GL_QUADS else quads * 2 + 2
         if len(rng) < 4:          # consecutive vertices: a slice, no gather
-            outside = self._outside(vertices[first:first + used, :4])
-        elif used >= len(vertices) // 2:   # most of the array: test every vertex once, then pick
-            outside = self._outside(vertices[:, :4])[np.asarray(rng[3])[:used]]
+            outside = self._outside(vertices[first:first + used, :4]) if outside is None else \
+                outside[first:first + used]
+        elif outside is not None or used >= len(vertices) // 2:   # most of the array: test every vertex once
+            outside = (self._outside(vertices[:, :4]) if outside is None else outside)[np.asarray(rng[3])[:used]]
         else:
             outside = self._outside(vertices[np.asarray(rng[3])[:used], :4])
         return np.full(quads, bool(outside.any()))

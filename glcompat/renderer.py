@@ -143,7 +143,7 @@ class Renderer:
         flat = state.lighting.shade_model == c.GL_FLAT
         with np.errstate(invalid="ignore", over="ignore"):   # non-finite vertices: Mesa drops them
             in_list = geometry is not None   # kept geometry is a display list's
-            clipped = [[self.passes.quads_clipped(vertices, r, in_list) for r in rs] for _, rs in groups]
+            clipped = self.passes.clipped(vertices, groups, in_list)
         layout = (flat, b"".join(np.asarray(flags).tobytes() for group in clipped for flags in group))
         cached = geometry.pieces.get(layout) if geometry is not None and filled else None
         depth_shift = None

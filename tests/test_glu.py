@@ -187,3 +187,75 @@ def test_quadric_errors_reach_the_callback(ctx):
     glu.gluCylinder(q, 1, 1, 1, 1, 1)
     glu.gluQuadricDrawStyle(q, 12345)
     assert errors == [glu.GLU_INVALID_VALUE, glu.GLU_INVALID_VALUE, glu.GLU_INVALID_ENUM]
+
+
+# GLU's quadrics are recorded as a list at the first call with given arguments and settings and
+# replayed after (glapi.lists.replay_recorded): what the calls leave current, and what a later call
+# inherits, must still be what the per-vertex calls of libGLU give.
+
+def _recorded_scene(g, u):
+    """Spheres, cylinders and disks repeated with new current colours, normals and texture
+    coordinates in between, the same shape in and out of a display list; returns the current
+    normal and texture coordinates after each quadric."""
+    perspective(g, u, eye=(0.0, 0.5, 5.0))
+    g.glEnable(g.GL_DEPTH_TEST)
+    q, flat = u.gluNewQuadric(), u.gluNewQuadric()
+    u.gluQuadricNormals(flat, u.GLU_NONE)   # lit by the current normal of the call
+    currents = []
+    for i in range(3):
+        g.glPushMatrix()
+        g.glTranslatef(1.6 * (i - 1), 0.9, 0)
+        g.glColor3f(0.2 + 0.3 * i, 0.8 - 0.2 * i, 0.4)
+        u.gluSphere(q, 0.5, 12, 8)
+        currents.append((tuple(g.glGetFloatv(g.GL_CURRENT_NORMAL)), tuple(g.glGetFloatv(g.GL_CURRENT_TEXTURE_COORDS))))
+        g.glTranslatef(0, -1.3, 0)
+        g.glEnable(g.GL_LIGHTING)
+        g.glEnable(g.GL_LIGHT0)
+        g.glNormal3f(0.3 * i - 0.3, 0.2, 0.9)
+        u.gluCylinder(flat, 0.4, 0.2, 0.8, 10, 2)
+        g.glDisable(g.GL_LIGHTING)
+        g.glTexCoord2f(0.1 * i, 0.5)
+        u.gluQuadricTexture(q, i == 2)
+        u.gluDisk(q, 0.1, 0.3, 10, 2)
+        currents.append((tuple(g.glGetFloatv(g.GL_CURRENT_NORMAL)), tuple(g.glGetFloatv(g.GL_CURRENT_TEXTURE_COORDS))))
+        g.glPopMatrix()
+    name = g.glGenLists(1)
+    g.glNewList(name, g.GL_COMPILE)
+    u.gluSphere(q, 0.5, 12, 8)
+    g.glEndList()
+    g.glColor3f(1.0, 1.0, 0.0)
+    g.glTranslatef(0, -2.0, 0)
+    g.glCallList(name)
+    return currents
+
+
+def test_recorded_quadrics_take_the_current_values_of_each_call(differential, mesa):
+    _, expected = mesa.render(_recorded_scene, 64, 64)
+    differential(_recorded_scene, width=96, height=96)
+    with glcompat.create_context(64, 64) as context:
+        got = _recorded_scene(glcompat.gl, glcompat.glu)
+        assert len(context.recorded) == 4   # sphere, cylinder, disk untextured and textured
+    # the values are float32 on both sides: equal to their last bit but for GL's float formatting
+    np.testing.assert_allclose([a + b for a, b in got], [a + b for a, b in expected], atol=1e-6)
+
+
+def test_a_failed_quadric_is_not_kept(ctx):
+    errors = []
+    q = glu.gluNewQuadric()
+    glu.gluQuadricCallback(q, glu.GLU_ERROR, errors.append)
+    for _ in range(2):
+        glu.gluSphere(q, 1.0, 1, 8)   # too few slices: an error every call
+    assert errors == [glu.GLU_INVALID_VALUE] * 2
+    assert not ctx.recorded
+
+
+def test_recorded_quadrics_are_bounded_and_released(ctx):
+    from glcompat.glapi import lists
+
+    q = glu.gluNewQuadric()
+    for i in range(lists.RECORDED_SIZE + 10):
+        glu.gluSphere(q, 0.01 * (i + 1), 6, 4)
+    assert len(ctx.recorded) == lists.RECORDED_SIZE
+    assert ("sphere", 0.01, 6, 4) not in {k[:4] for k in ctx.recorded}   # the oldest went first
+    glu.gluSphere(q, float("nan"), 6, 4)   # a non-finite size is drawn as given, never kept
+    assert len(ctx.recorded) == lists.RECORDED_SIZE

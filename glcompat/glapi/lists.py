@@ -81,8 +81,9 @@ class DisplayList:
     def record_current(self):
         """Keep the current values the list has set so far: the next op must see them."""
         current = vertex.save_current()
-        if any(not _unset(v) for v in current):
-            self.ops.append(("current", current))
+        if any(not _unset(v) for v in current):   # with which of them the list set (for the call)
+            self.ops.append(("current", current, tuple(not _unset(v) for v in current[:4]),
+                             tuple(not _unset(v) for v in current[4])))
 
     def call_nested(self, name):
         """A glCallList inside the list: it sees the current values set before it, and what it
@@ -113,37 +114,82 @@ class ListGeometry:
         blocks = [(4, 8), (8, 11), (11, 12)] + [(12 + 4 * i, 16 + 4 * i) for i in range((vertices.shape[1] - 12) // 4)]
         self.inherited = [(a, b) for a, b in blocks if nan[:, a].any()]
         self.geometry = Geometry(vertices, ranges)
-        self._last = None  # (current values, filled-in geometry)
+        self._rows = {a: np.isnan(vertices[:, a]) for a, _ in self.inherited}
+        self._filled = None  # (width, current values, geometry with them filled in)
 
     def draw(self, renderer):
         units = renderer.texture_units()
         width = vertex.BASE_FLOATS + 4 * units
-        if not self.inherited and self.vertices.shape[1] >= width:
+        own = self.vertices.shape[1]
+        if not self.inherited and own >= width:
             return renderer.draw(self.vertices, self.ranges, self.geometry, self.constant_color)
         color, normal, tex0, fog, others = vertex.save_current()
         current = np.array(tuple(color) + tuple(normal) + (fog,) + tuple(tex0)
-                           + tuple(x for t in others for x in t), dtype=np.float32)[: max(width, self.vertices.shape[1]) - 4]
+                           + tuple(x for t in others for x in t), dtype=np.float32)[: max(width, own) - 4]
         key = current.tobytes()
-        if self._last is None or self._last[0] != key:
+        filled = self._filled
+        if filled is None or filled[0] != width:
+            if filled is not None:
+                filled[2].release(renderer)
             v = self.vertices
-            if v.shape[1] < width:  # the call enables more texture units than the compile did
-                pad = np.tile(current[v.shape[1] - 4:width - 4], (len(v), 1))
-                v = np.concatenate([v, pad], axis=1)
-            else:
-                v = v.copy()
+            if own < width:  # the call enables more texture units than the compile did
+                v = np.concatenate([v, np.empty((len(v), width - own), np.float32)], axis=1)
+            filled = self._filled = [width, None, Geometry(v.copy(), self.ranges)]
+        geometry = filled[2]
+        if filled[1] != key:   # the new current values, written over the old ones in place
+            v = geometry.vertices
             for a, b in self.inherited:
-                rows = np.isnan(v[:, a])
-                v[np.ix_(rows, np.arange(a, b))] = current[a - 4:b - 4]
-            if self._last is not None:
-                self._last[1].release(renderer)
-            self._last = (key, Geometry(v, self.ranges))
-        geometry = self._last[1]
+                v[self._rows[a], a:b] = current[a - 4:b - 4]
+            if own < width:
+                v[:, own:width] = current[own - 4:width - 4]
+            geometry.rewrite(v)
+            filled[1] = key
         renderer.draw(geometry.vertices, self.ranges, geometry, self.constant_color)
 
     def release(self, renderer):
         self.geometry.release(renderer)
-        if self._last is not None:
-            self._last[1].release(renderer)
+        if self._filled is not None:
+            self._filled[2].release(renderer)
+
+
+RECORDED_SIZE = 64   # shapes kept per context (the least recently drawn goes first)
+
+
+def replay_recorded(ctx, key, emit, kept=lambda: True):
+    """Run ``emit`` -- calls that a display list keeps (glBegin/glEnd and the vertex calls), making
+    the same primitives for the same ``key`` -- as a list recorded at the first call and replayed
+    after, as glCallList of a list holding them would run (the current values it leaves unset are
+    the call's, and what it sets stays current).  GLU's quadrics go so: their thousand vertex calls
+    become one draw from kept buffers.  ``kept()`` after the recording: may it be kept (not after
+    a GLU error)?  Inside glNewList or glBegin/glEnd, ``emit`` runs as it is."""
+    if ctx.compiling is not None or ctx.in_begin:
+        return emit()
+    cache = ctx.recorded
+    dl = cache.pop(key, None)
+    if dl is None:
+        dl = _record(ctx, emit)
+        if not kept():
+            return dl.release(ctx.renderer)
+    cache[key] = dl   # the most recently drawn last
+    while len(cache) > RECORDED_SIZE:
+        cache.pop(next(iter(cache))).release(ctx.renderer)
+    _execute(ctx, dl)
+
+
+def _record(ctx, emit):
+    ctx.renderer.flush()
+    saved = vertex.save_current()
+    dl = ctx.compiling = DisplayList()
+    vertex.restore_current(_MARKERS)
+    try:
+        emit()
+        dl.close_batch()
+    finally:
+        dl.record_current()
+        ctx.compiling = None
+        vertex.restore_current(saved)
+        ctx.immediate.fmt = ctx.renderer.batch.fmt
+    return dl
 
 
 def glGenLists(range):
@@ -254,9 +300,10 @@ def _execute(ctx, dl):
             elif kind == "list":
                 call_list(ctx, op[1])
             else:  # the current values the list set, merged with the ones it left alone
-                merged = [cur if _unset(new) else new for new, cur in zip(op[1], vertex.save_current())]
-                merged[4] = tuple(cur if _unset(new) else new for new, cur in zip(op[1][4], vertex.save_current()[4]))
-                vertex.restore_current(tuple(merged))
+                _, values, set_values, set_units = op
+                now = vertex.save_current()
+                vertex.restore_current((*(new if s else old for new, old, s in zip(values, now, set_values)),
+                                        tuple(new if s else old for new, old, s in zip(values[4], now[4], set_units))))
     finally:
         ctx.list_depth -= 1
 
