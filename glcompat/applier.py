@@ -192,11 +192,19 @@ class StateApplier:
         raw = self.ctx.raw
         self._set(cap, on, lambda v: (raw.glEnable if v else raw.glDisable)(cap))
 
+    def _stored_rows(self, box):
+        """A window rectangle (x, y, w, h) in the framebuffer's stored rows: the same, or for a
+        framebuffer kept top row first (Context.flip_y) mirrored, y = H - y - h."""
+        if not self.ctx.rows_flipped:
+            return box
+        x, y, w, h = box
+        return x, self.ctx.height - y - h, w, h
+
     def apply_clear_state(self):
         """What glClear obeys: scissor box and masks."""
         s, raw = self.ctx.state, self.ctx.raw
         self._enable(c.GL_SCISSOR_TEST, s.enable.caps[c.GL_SCISSOR_TEST])
-        self._set("scissor", s.scissor.box, lambda v: raw.glScissor(*v))
+        self._set("scissor", self._stored_rows(s.scissor.box), lambda v: raw.glScissor(*v))
         self._set("color_mask", s.color.mask, lambda v: raw.glColorMask(*map(int, v)))
         self._set("depth_mask", s.depth.mask, lambda v: raw.glDepthMask(int(v)))
         self._set("stencil_mask", s.stencil.writemask, lambda v: raw.glStencilMask(v))
@@ -224,7 +232,7 @@ class StateApplier:
         if cls == POINT_CLASS:   # points are clipped in the vertex stage (see ffp.vert)
             m = point_viewport_margin(s.viewport.viewport)
             x, y, w, h = x - m, y - m, w + 2 * m, h + 2 * m
-        self._set("viewport", (x, y, w, h), lambda v: raw.glViewport(*v))
+        self._set("viewport", self._stored_rows((x, y, w, h)), lambda v: raw.glViewport(*v))
         self._set("depth_range", s.viewport.depth_range, lambda v: raw.glDepthRange(*v))
         self._enable(c.GL_DEPTH_TEST, caps[c.GL_DEPTH_TEST])
         self._set("depth_func", s.depth.func, raw.glDepthFunc)

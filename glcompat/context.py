@@ -151,20 +151,28 @@ def make_current(ctx):
     return ctx
 
 
-def create_context(width=256, height=256, backend="auto", loader=None):
+def create_context(width=256, height=256, backend="auto", loader=None, flip_y=False):
     """A new Context of ``width`` x ``height`` pixels, made current.  ``backend``: 'auto', 'egl'
     (moderngl on headless EGL) or 'osmesa' (Mesa's OSMesa through ctypes); 'window' with the
-    ``loader`` of a window's current context (glcompat.glut makes those)."""
-    ctx = Context(width, height, backend, loader)
+    ``loader`` of a window's current context (glcompat.glut makes those).
+
+    ``flip_y``: rasterize as Mesa does into a window-system framebuffer, which it keeps upside
+    down (rows top first, its FlipY).  GL's results are the same either way but where a
+    primitive's edge or a texel boundary falls exactly on a pixel centre: the float arithmetic
+    then rounds the other way.  glcompat's GLUT windows use it, so that programs draw what they
+    draw in a freeglut window on Mesa; every read and write of pixels sees GL's orientation."""
+    ctx = Context(width, height, backend, loader, flip_y)
     make_current(ctx)
     return ctx
 
 
 class Context:
-    def __init__(self, width, height, backend="auto", loader=None):
+    def __init__(self, width, height, backend="auto", loader=None, flip_y=False):
         from .renderer import Renderer
 
         _check_size(width, height)
+        self.flip_y = bool(flip_y)
+        self.rows_flipped = False   # the framebuffer's rows are top first now (flip_y, outside custom passes)
         pooled = NATIVE_POOL.take(backend) if loader is None else None
         if pooled is not None:
             self.backend, self.loader, self._native_current, self.mgl, self.raw = pooled
@@ -258,7 +266,9 @@ class Context:
         if status != c.GL_FRAMEBUFFER_COMPLETE:
             raise ContextError(f"the offscreen framebuffer is incomplete (status 0x{status:04X})")
         self._fbo, self._color_rbo, self.depth_texture_glo = fbo.value, color.value, depth
+        self.rows_flipped = self.flip_y
         self._snapshot = None          # (framebuffer, depth texture) of depth_snapshot, made on demand
+        self._flip_scratch = None      # (framebuffer, colour renderbuffer, depth texture) of flip_rows
         self._mgl_framebuffer = None
         # Cleared as a new window's buffers are: colour 0, depth 1, stencil 0.
         raw.glColorMask(1, 1, 1, 1); raw.glDepthMask(1); raw.glStencilMask(0xFF)
@@ -318,11 +328,15 @@ class Context:
         if self._fbo:
             raw = self.raw
             raw.glBindFramebuffer(c.GL_FRAMEBUFFER, 0)
-            fbos = [self._fbo] + ([self._snapshot[0]] if self._snapshot else [])
-            textures = [self.depth_texture_glo] + ([self._snapshot[1]] if self._snapshot else [])
+            scratch = self._flip_scratch
+            fbos = [self._fbo] + ([self._snapshot[0]] if self._snapshot else []) + ([scratch[0]] if scratch else [])
+            textures = [self.depth_texture_glo] + ([self._snapshot[1]] if self._snapshot else []) + \
+                ([scratch[2]] if scratch else [])
+            rbos = [self._color_rbo] + ([scratch[1]] if scratch else [])
             raw.glDeleteFramebuffers(len(fbos), (ctypes.c_uint * len(fbos))(*fbos))
             raw.glDeleteTextures(len(textures), (ctypes.c_uint * len(textures))(*textures))
-            raw.glDeleteRenderbuffers(1, ctypes.byref(ctypes.c_uint(self._color_rbo)))
+            raw.glDeleteRenderbuffers(len(rbos), (ctypes.c_uint * len(rbos))(*rbos))
+            self._flip_scratch = None
             self._fbo = None
 
     def bind_framebuffer(self):
@@ -432,9 +446,41 @@ class Context:
         self.activate()
         self.bind_framebuffer()
         self.raw.glPixelStorei(c.GL_PACK_ALIGNMENT, 1)
-        self.raw.glReadPixels(x0, y0, x1 - x0, y1 - y0, fmt, gl_type, inside.ctypes.data)
+        if self.rows_flipped:   # GL's rows y0..y1 are the stored rows H - y1 .. H - y0, top first
+            self.raw.glReadPixels(x0, self.height - y1, x1 - x0, y1 - y0, fmt, gl_type, inside.ctypes.data)
+            inside = inside[::-1]
+        else:
+            self.raw.glReadPixels(x0, y0, x1 - x0, y1 - y0, fmt, gl_type, inside.ctypes.data)
         out[y0 - y:y1 - y, x0 - x:x1 - x] = inside
         return out
+
+    def flip_rows(self):
+        """Turn the framebuffer's colour, depth and stencil upside down (through a scratch
+        framebuffer of the same formats): custom passes see GL's orientation in a flip_y context."""
+        raw = self.raw
+        if self._flip_scratch is None:
+            color, fbo = ctypes.c_uint(), ctypes.c_uint()
+            raw.glGenRenderbuffers(1, ctypes.byref(color))
+            raw.glBindRenderbuffer(c.GL_RENDERBUFFER, color.value)
+            raw.glRenderbufferStorage(c.GL_RENDERBUFFER, c.GL_RGBA8, self.width, self.height)
+            depth = self._depth_stencil_texture()
+            raw.glGenFramebuffers(1, ctypes.byref(fbo))
+            raw.glBindFramebuffer(c.GL_FRAMEBUFFER, fbo.value)
+            raw.glFramebufferRenderbuffer(c.GL_FRAMEBUFFER, c.GL_COLOR_ATTACHMENT0, c.GL_RENDERBUFFER, color.value)
+            raw.glFramebufferTexture2D(c.GL_FRAMEBUFFER, c.GL_DEPTH_STENCIL_ATTACHMENT, c.GL_TEXTURE_2D, depth, 0)
+            self._flip_scratch = (fbo.value, color.value, depth)
+        scratch = self._flip_scratch[0]
+        w, h = self.width, self.height
+        everything = c.GL_COLOR_BUFFER_BIT | c.GL_DEPTH_BUFFER_BIT | c.GL_STENCIL_BUFFER_BIT
+        raw.glDisable(c.GL_SCISSOR_TEST)   # blits obey the scissor; colour writes obey the mask
+        raw.glColorMask(1, 1, 1, 1); raw.glDepthMask(1); raw.glStencilMask(0xFF)
+        for source, target, rows in ((self._fbo, scratch, (h, 0)), (scratch, self._fbo, (0, h))):
+            raw.glBindFramebuffer(c.GL_READ_FRAMEBUFFER, source)
+            raw.glBindFramebuffer(c.GL_DRAW_FRAMEBUFFER, target)
+            raw.glBlitFramebuffer(0, 0, w, h, 0, rows[0], w, rows[1], everything, c.GL_NEAREST)
+        self.bind_framebuffer()
+        self.rows_flipped = not self.rows_flipped
+        self.renderer.applier.forget()
 
     def write_raw(self, region, rgba):
         """Put (h, w, 4) uint8 pixels, rows bottom first, into the framebuffer at region (x, y, w, h),
@@ -461,7 +507,8 @@ class Context:
         raw.glBindFramebuffer(c.GL_READ_FRAMEBUFFER, self._fbo)
         raw.glBindFramebuffer(c.GL_DRAW_FRAMEBUFFER, 0)
         raw.glDisable(c.GL_SCISSOR_TEST)
-        raw.glBlitFramebuffer(0, 0, self.width, self.height, 0, 0, self.width, self.height,
+        top, bottom = (0, self.height) if self.rows_flipped else (self.height, 0)   # GL's top row up
+        raw.glBlitFramebuffer(0, 0, self.width, self.height, 0, bottom, self.width, top,
                               c.GL_COLOR_BUFFER_BIT, c.GL_NEAREST)
         self.renderer.rebind()
 

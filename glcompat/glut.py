@@ -65,10 +65,10 @@ class Window:
         if options.window:
             self.handle = _glfw_window(title, size, position)
             self.context = glcompat.create_context(self.width, self.height, backend="window",
-                                                   loader=_GlfwLoader(self.handle))
+                                                   loader=_GlfwLoader(self.handle), flip_y=True)
             _wire_events(self)
-        else:
-            self.context = glcompat.create_context(self.width, self.height)
+        else:   # drawn as Mesa draws a window's framebuffer (see create_context)
+            self.context = glcompat.create_context(self.width, self.height, flip_y=True)
         self.shown = False
 
     def present(self):

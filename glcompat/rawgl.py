@@ -24,7 +24,7 @@ SIGNATURES = {
     "glBlendColor": (None, _f, _f, _f, _f), "glLogicOp": (None, _u),
     "glGenTextures": (None, _i, _p), "glDeleteTextures": (None, _i, _p), "glBindTexture": (None, _u, _u),
     "glActiveTexture": (None, _u), "glIsEnabled": (_b, _u), "glBindSampler": (None, _u, _u),
-    "glBindBuffer": (None, _u, _u),
+    "glBindBuffer": (None, _u, _u), "glClipControl": (None, _u, _u),
     "glBlitFramebuffer": (None, _i, _i, _i, _i, _i, _i, _i, _i, _u, _u),
     "glTexImage1D": (None, _u, _i, _i, _i, _i, _u, _u, _p),
     "glTexImage2D": (None, _u, _i, _i, _i, _i, _i, _u, _u, _p),

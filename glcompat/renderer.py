@@ -30,7 +30,7 @@ class Renderer:
         self.batch = Batch()
         self.stats = {"programs_compiled": 0, "cache_hits": 0, "draw_calls": 0, "flushes": 0, "vertices": 0,
                       "keys_computed": 0}
-        self.programs = ProgramCache(ctx.mgl, self.stats)
+        self.programs = ProgramCache(ctx.mgl, self.stats, ctx.flip_y)
         self._vbo = self._ibo = self._sbo = self._svbo = self._sibo = self._dbo = self._sdbo = None
         self._vaos = {}
         self._program_vaos = {}   # those of GLSL programs' variants (see forget_programs)
@@ -86,6 +86,9 @@ class Renderer:
         self.applier.forget()
         self.keys.clear()
         self.ctx.raw.glEnable(_PROGRAM_POINT_SIZE)
+        # a flip_y context's rows are stored top first: window y = H - GL's (see Context.flip_rows)
+        self.ctx.raw.glClipControl(c.GL_UPPER_LEFT if self.ctx.rows_flipped else c.GL_LOWER_LEFT,
+                                   c.GL_NEGATIVE_ONE_TO_ONE)
         # moderngl turns seamless cube-map filtering on; GL 1.x filters each face on its own
         self.ctx.raw.glDisable(c.GL_TEXTURE_CUBE_MAP_SEAMLESS)
 

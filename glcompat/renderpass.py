@@ -182,6 +182,8 @@ class CustomPass:
         if ctx.closed:
             return
         _reset_foreign_state(ctx)
+        if ctx.flip_y and not ctx.rows_flipped:
+            ctx.flip_rows()
         ctx.renderer.rebind()
 
 
@@ -219,6 +221,9 @@ def open_pass(ctx):
     ctx.activate()
     ctx.bind_framebuffer()
     ctx.renderer.rebind()       # from here on glcompat assumes nothing about GL's state
+    if ctx.rows_flipped:        # a pass sees GL's orientation, rows bottom first
+        ctx.flip_rows()
+        ctx.renderer.rebind()
     p = CustomPass(ctx)
     ctx.in_pass = True
     return p

@@ -284,12 +284,29 @@ def sources(key):
     return _fill_hooks(vs, "vertex", key.hooks), _fill_hooks(fs, "fragment", key.hooks)
 
 
+def fragcoord_from_top(source):
+    """A fragment shader for a framebuffer kept top row first (Context.flip_y): gl_FragCoord
+    counted from the top, which is GL's bottom-up y there.  The redeclaration goes after #version
+    and #extension lines, with the extension that allows it before GLSL 1.50; a shader that does
+    not read gl_FragCoord, or redeclares it itself, is left as it is."""
+    if not re.search(r"\bgl_FragCoord\b", source) or re.search(r"\bin\s+vec4\s+gl_FragCoord\b", source):
+        return source
+    lines = source.split("\n")
+    at = 1 + max((i for i, line in enumerate(lines) if line.lstrip().startswith(("#version", "#extension"))),
+                 default=-1)
+    version = re.match(r"\s*#version\s+(\d+)", source)
+    extension = ["#extension GL_ARB_fragment_coord_conventions : require"] \
+        if not version or int(version.group(1)) < 150 else []
+    return "\n".join(lines[:at] + extension + ["layout(origin_upper_left) in vec4 gl_FragCoord;"] + lines[at:])
+
+
 class ProgramCache:
     """Programs by key; the last key is checked first since consecutive draws usually share one."""
 
-    def __init__(self, mgl, stats):
+    def __init__(self, mgl, stats, flip_y=False):
         self._mgl = mgl
         self._stats = stats
+        self._flip_y = flip_y
         self._programs = {}
         self._last_key = None
         self._last = None
@@ -301,6 +318,8 @@ class ProgramCache:
         program = self._programs.get(key)
         if program is None:
             vs, fs = sources(key)
+            if self._flip_y:
+                fs = fragcoord_from_top(fs)
             program = self._mgl.program(vertex_shader=vs, fragment_shader=fs)
             self._programs[key] = program
             self._stats["programs_compiled"] += 1

@@ -14,7 +14,6 @@ import numpy as np
 import pytest
 from PIL import Image
 
-import glut_stub
 from conftest import BAR
 from oracle import agreement
 from xvfb import start as start_xvfb, stop as stop_xvfb
@@ -22,15 +21,10 @@ from xvfb import start as start_xvfb, stop as stop_xvfb
 TESTS = Path(__file__).parent
 PROGRAMS = sorted((TESTS / "programs").glob("glut_*.py"))
 FRAMES = 3
-# Programs whose frames are known to differ from freeglut's, with the measured agreement and the cause
-# (test_a_divergent_program_matches_mesa_in_a_framebuffer_object checks that cause).
-DIVERGENT = {
-    "glut_redbook_texture_env": "0.9825, 0.9861, 0.9861 of pixels within 1/255 in frames 0-2: freeglut's window "
-                                "is a window-system framebuffer, which Mesa rasterizes upside down (its FlipY), "
-                                "glcompat draws into a framebuffer object; nearest-filtered texel edges that fall "
-                                "on pixel centres (s, t = 0.25, 0.75 across a 70 x 50 pixel quad) round to the "
-                                "other texel",
-}
+# Programs whose frames are known to differ from freeglut's, with the measured agreement and the
+# cause (none now: glut_redbook_texture_env differed until glcompat's GLUT windows kept their rows
+# top first as Mesa keeps a window's, see tests/test_flip_y.py).
+DIVERGENT = {}
 
 
 @pytest.fixture(scope="module")
@@ -79,17 +73,6 @@ def test_frames_match_freeglut(display, program, tmp_path):
         share, worst = agreement(got[name], expected[name])
         print(f"{program.stem} {name}: {share:.5f} of pixels within 1/255, max diff {worst}")
         assert share >= BAR, (name, share, worst)
-
-
-@pytest.mark.parametrize("name", sorted(DIVERGENT))
-def test_a_divergent_program_matches_mesa_in_a_framebuffer_object(mesa, name, tmp_path):
-    """What DIVERGENT says of the window: the first frame of each program listed there is Mesa's own,
-    pixel for pixel, where Mesa draws it into a framebuffer object as glcompat does (through the
-    GLUT of glut_stub)."""
-    program = TESTS / "programs" / f"{name}.py"
-    got = glcompat_frames(program, 1, tmp_path)["frame_0000.png"]
-    expected = glut_stub.render_on(mesa, program, 1, got.shape[1::-1])[..., :3]
-    assert agreement(got, expected) == (1.0, 0)
 
 
 def test_an_animated_program_differs_from_frame_to_frame(display, tmp_path):

@@ -20,6 +20,7 @@ from .. import context as _context
 from .. import glsl
 from ..errors import record
 from . import vertex
+from ..shadergen import fragcoord_from_top
 from .common import NOTHING, SHADER, checked, commit, enum_name
 
 MAX_VERTEX_ATTRIBS = 16
@@ -46,8 +47,9 @@ class ShaderObject:
 
 
 class ProgramObject:
-    def __init__(self, name, mgl, raw):
+    def __init__(self, name, mgl, raw, flip_y=False):
         self.name, self._mgl, self._raw = name, mgl, raw
+        self.flip_y = flip_y   # the context keeps its rows top first (see shadergen.fragcoord_from_top)
         self.shaders = []
         self.bindings = {}          # glBindAttribLocation: attribute name -> index (applied at link)
         self.linked = False
@@ -112,6 +114,8 @@ class ProgramObject:
             vs = re.sub(rf"(?<![\w.])in(\s+(?:\w+\s+)+?{re.escape(translated)}\s*;)",
                         rf"layout(location = {int(index)}) in\1", vs, count=1)
         fs = glsl.fragment_source(fs_stage, vs_stage, variant)
+        if self.flip_y:
+            fs = fragcoord_from_top(fs)
         return self._mgl.program(vertex_shader=vs, fragment_shader=fs)
 
     def _read_interface(self):
@@ -388,7 +392,7 @@ def glCreateProgram():
     ctx = checked("glCreateProgram")
     if not ctx:
         return 0
-    return _new(ctx, lambda name: ProgramObject(name, ctx.mgl, ctx.raw))
+    return _new(ctx, lambda name: ProgramObject(name, ctx.mgl, ctx.raw, ctx.flip_y))
 
 
 def glAttachShader(program, shader):
