@@ -43,6 +43,9 @@ def indices(mode, first, count, flat=False, elements=None, clipped=False):
     vertices from ``first``, or -- for glDrawElements -- the vertices ``elements`` lists.
     ``clipped``: per quad (or for all), whether Mesa draws it through its clipping pipeline (see
     the table above)."""
+    size = INDEPENDENT_SIZE.get(mode)
+    if elements is not None and size and mode != c.GL_QUADS:   # the elements as they are, whole primitives
+        return np.asarray(elements, dtype=np.uint32)[:count - count % size]
     local = _cached_local_indices(mode, count, flat, clipped)
     if elements is not None:
         return np.asarray(elements, dtype=np.uint32)[local]

@@ -25,6 +25,7 @@ SIGNATURES = {
     "glGenTextures": (None, _i, _p), "glDeleteTextures": (None, _i, _p), "glBindTexture": (None, _u, _u),
     "glActiveTexture": (None, _u), "glIsEnabled": (_b, _u), "glBindSampler": (None, _u, _u),
     "glBindBuffer": (None, _u, _u), "glClipControl": (None, _u, _u),
+    "glVertexAttrib4f": (None, _u, _f, _f, _f, _f), "glGetVertexAttribfv": (None, _u, _u, _p),
     "glBlitFramebuffer": (None, _i, _i, _i, _i, _i, _i, _i, _i, _u, _u),
     "glTexImage1D": (None, _u, _i, _i, _i, _i, _u, _u, _p),
     "glTexImage2D": (None, _u, _i, _i, _i, _i, _i, _u, _u, _p),

@@ -33,6 +33,7 @@ class Renderer:
         self.programs = ProgramCache(ctx.mgl, self.stats, ctx.flip_y)
         self._vbo = self._ibo = self._sbo = self._svbo = self._sibo = self._dbo = self._sdbo = None
         self._vaos = {}
+        self._attribute_buffers, self._attribute_ibo = [], None   # draw_attributes' buffers, one per column
         self._program_vaos = {}   # those of GLSL programs' variants (see forget_programs)
         self.applier = StateApplier(self)
         self.passes = MesaPasses(self)
@@ -179,26 +180,71 @@ class Renderer:
                 if shifted:
                     piece_dbo = self._sdbo = self._upload(self._sdbo, depth_shift[idx])
                 offset = 0
-            if key.program is not None:
-                program = key.program.variant(key.variant)
-                self.applier.set_program_uniforms(program, cls, key)
-            else:
-                program = self.programs.get(key)
-                self.applier.set_uniforms(program, cls, key)
-            # Raster state changes drop the keys; within a flush, culling and polygon offset differ
-            # between filled triangles and lines or points, so a change of class applies again.
-            if self.keys.get("raster") != (cls, cpu_culled):
-                self.applier.apply_raster(cls, cpu_culled)
-                self.keys["raster"] = (cls, cpu_culled)
-            if key.program is not None:   # its samplers' units are uniforms: bound every draw
-                self.applier.bind_program_textures(key.program, program)
-                self.keys["bound"] = None
-            elif self.keys.get("bound") != (key.units, key.hooks):   # glBindTexture drops it
-                self.applier.bind_textures(key)
-                self.keys["bound"] = (key.units, key.hooks)
+            program = self._use(cls, key, cpu_culled)
             self._vao(program, piece_vbo, piece_ibo, sbo, piece_dbo, units, key.program).render(
                 _MODES[cls], vertices=len(idx), first=int(offset))
             self.stats["draw_calls"] += 1
+
+    def _use(self, cls, key, cpu_culled=False):
+        """The program of ``key``, with its uniforms, the raster state and its textures applied."""
+        if key.program is not None:
+            program = key.program.variant(key.variant)
+            self.applier.set_program_uniforms(program, cls, key)
+        else:
+            program = self.programs.get(key)
+            self.applier.set_uniforms(program, cls, key)
+        # Raster state changes drop the keys; within a flush, culling and polygon offset differ
+        # between filled triangles and lines or points, so a change of class applies again.
+        if self.keys.get("raster") != (cls, cpu_culled):
+            self.applier.apply_raster(cls, cpu_culled)
+            self.keys["raster"] = (cls, cpu_culled)
+        if key.program is not None:   # its samplers' units are uniforms: bound every draw
+            self.applier.bind_program_textures(key.program, program)
+            self.keys["bound"] = None
+        elif self.keys.get("bound") != (key.units, key.hooks):   # glBindTexture drops it
+            self.applier.bind_textures(key)
+            self.keys["bound"] = (key.units, key.hooks)
+        return program
+
+    def draw_attributes(self, columns, constants, cls, indices, constant_color):
+        """Vertex arrays drawn from buffers of their own: ``columns`` maps attribute names (a_position,
+        a_color, a_normal, a_fogcoord, a_texcoordN) to float32 (n, size) arrays, ``constants`` the
+        others to the current values every vertex has (GL's current generic attribute values, not
+        copied per vertex), ``indices`` (uint32) the vertices of the independent primitives of
+        class ``cls``.  What glcompat's arrays give where no CPU pass needs the vertices (see
+        glapi.arrays.direct)."""
+        self.flush()
+        self.ctx.activate()
+        self.stats["flushes"] += 1
+        self.stats["vertices"] += len(next(iter(columns.values())))
+        key = self.key(cls, None, constant_color)
+        program = self._use(cls, key)
+        slots = self._attribute_buffers
+        content = []
+        for slot, (name, values) in enumerate(columns.items()):
+            if program.get(name, None) is None:   # optimized out, or not in this key's shader
+                continue
+            while len(slots) <= slot:
+                slots.append(None)
+            slots[slot] = self._upload(slots[slot], values)
+            content.append((slots[slot], f"{values.shape[1]}f", name))
+        ibo = self._attribute_ibo = self._upload(self._attribute_ibo, indices)
+        vao_key = (id(program), id(ibo), tuple((id(b), f, n) for b, f, n in content))
+        vao = self._vaos.get(vao_key)
+        if vao is None:
+            vao = self._vaos[vao_key] = self.ctx.mgl.vertex_array(program, content, index_buffer=ibo,
+                                                                   index_element_size=4, skip_errors=True)
+        raw = self.ctx.raw
+        locations = []
+        for name, value in constants.items():
+            member = program.get(name, None)
+            if member is not None:
+                locations.append(member.location)
+                raw.glVertexAttrib4f(member.location, *(tuple(value) + (0.0, 0.0, 0.0, 1.0)[len(value):]))
+        vao.render(_MODES[cls], vertices=len(indices))
+        for location in locations:   # GL's default again: other vertex arrays leave inputs unbound (a_depth_offset)
+            raw.glVertexAttrib4f(location, 0.0, 0.0, 0.0, 1.0)
+        self.stats["draw_calls"] += 1
 
     def _upload(self, buf, array):
         data = np.ascontiguousarray(array)
@@ -250,7 +296,8 @@ class Renderer:
             for vao in vaos.values():
                 vao.release()
             vaos.clear()
-        for buf in (self._vbo, self._ibo, self._sbo, self._svbo, self._sibo, self._dbo, self._sdbo):
+        for buf in (self._vbo, self._ibo, self._sbo, self._svbo, self._sibo, self._dbo, self._sdbo,
+                    self._attribute_ibo, *self._attribute_buffers):
             if buf is not None:
                 buf.release()
         self.programs.release()

@@ -210,6 +210,8 @@ def _reset_foreign_state(ctx):
         raw.glPixelStorei(pname, value)
     raw.glBindBuffer(c.GL_PIXEL_PACK_BUFFER, 0)
     raw.glBindBuffer(c.GL_PIXEL_UNPACK_BUFFER, 0)
+    for location in range(16):   # unbound inputs read the current generic values: GL's default
+        raw.glVertexAttrib4f(location, 0.0, 0.0, 0.0, 1.0)
 
 
 def open_pass(ctx):

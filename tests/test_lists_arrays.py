@@ -267,7 +267,10 @@ def test_draw_elements_with_types_and_strides(differential, index_type):
     differential(scene)
 
 
-def test_texture_normal_and_fog_arrays_with_lighting(differential):
+# GL_QUADS go through glcompat's vertex layout (Mesa's split of a quad depends on its clipping);
+# GL_TRIANGLE_FAN goes from the arrays to GL as they are (glapi.arrays.direct).
+@pytest.mark.parametrize("mode", ["GL_QUADS", "GL_TRIANGLE_FAN"])
+def test_texture_normal_and_fog_arrays_with_lighting(differential, mode):
     pts = np.array([(-1, -1, 0), (1, -1, 0.2), (1, 1, 0), (-1, 1, -0.3)], np.float64)
     normals = np.array([(0, 0, 1), (0.3, 0, 1), (0, 0.3, 1), (-0.2, -0.2, 1)], np.float32)
     tcs = np.array([(0, 0), (1, 0), (1, 1), (0, 1)], np.int16)
@@ -285,13 +288,14 @@ def test_texture_normal_and_fog_arrays_with_lighting(differential):
         g.glVertexPointer(3, g.GL_DOUBLE, 0, pts)
         g.glNormalPointer(g.GL_FLOAT, 0, normals)
         g.glTexCoordPointer(2, g.GL_SHORT, 0, tcs)
-        g.glDrawArrays(g.GL_QUADS, 0, 4)
+        g.glDrawArrays(getattr(g, mode), 0, 4)
     differential(scene)
 
 
 @pytest.mark.parametrize("fmt", ["GL_V2F", "GL_C4UB_V3F", "GL_C3F_V3F", "GL_N3F_V3F", "GL_T2F_V3F", "GL_T2F_C3F_V3F",
                                  "GL_T2F_C4F_N3F_V3F", "GL_C4F_N3F_V3F", "GL_T4F_C4F_N3F_V4F"])
-def test_interleaved_arrays(differential, fmt):
+@pytest.mark.parametrize("mode", ["GL_QUADS", "GL_TRIANGLE_FAN"])
+def test_interleaved_arrays(differential, fmt, mode):
     rng = np.random.default_rng(3)
     layout = {"GL_V2F": (0, 0, 0, 2), "GL_C4UB_V3F": (0, -1, 0, 3), "GL_C3F_V3F": (0, 3, 0, 3),
               "GL_N3F_V3F": (0, 0, 3, 3), "GL_T2F_V3F": (2, 0, 0, 3), "GL_T2F_C3F_V3F": (2, 3, 0, 3),
@@ -319,8 +323,80 @@ def test_interleaved_arrays(differential, fmt):
             make_texture(g, texels(4, 4, 3, seed=81))
             g.glEnable(g.GL_TEXTURE_2D)
         g.glInterleavedArrays(getattr(g, fmt), 0, data)
-        g.glDrawArrays(g.GL_QUADS, 0, 4)
+        g.glDrawArrays(getattr(g, mode), 0, 4)
     differential(scene)
+
+
+def _count_direct(monkeypatch):
+    """How many draws went from the arrays to GL as they are (Renderer.draw_attributes)."""
+    from glcompat.renderer import Renderer
+
+    calls = []
+    original = Renderer.draw_attributes
+    monkeypatch.setattr(Renderer, "draw_attributes", lambda self, *a: (calls.append(a[2]), original(self, *a)))
+    return calls
+
+
+DIRECT_CASES = {
+    # the current colour, normal and texture coordinates where an array is off, lit and fogged
+    "current values": dict(color=False, normal=False, tex1=False, fog_coord=False, flat=False),
+    # a second unit's coordinates alone (unit 0 textured from its current value), fog coordinates
+    "unit 1 and fog coordinates": dict(color=True, normal=True, tex1=True, fog_coord=True, flat=False),
+    "flat shaded strips": dict(color=True, normal=False, tex1=False, fog_coord=False, flat=True),
+}
+
+
+@pytest.mark.parametrize("case", sorted(DIRECT_CASES))
+def test_arrays_drawn_from_buffers_of_their_own_match_mesa(differential, monkeypatch, case):
+    opts = DIRECT_CASES[case]
+    n = 12
+    angle = np.linspace(0, 2 * np.pi, n // 2)
+    pts = np.stack([np.repeat(np.cos(angle), 2) * np.tile([0.5, 1.0], n // 2),
+                    np.repeat(np.sin(angle), 2) * np.tile([0.5, 1.0], n // 2), np.linspace(-0.5, 0.5, n)], 1)
+    rng = np.random.default_rng(11)
+    colors = rng.integers(0, 256, (n, 4)).astype(np.uint8)
+    normals = (rng.normal(size=(n, 3)) * 0.3 + (0, 0, 1)).astype(np.float32)
+    tcs = (rng.random((n, 2)) * 2).astype(np.float32)
+    fogs = np.linspace(0.0, 6.0, n).astype(np.float32)
+    direct = _count_direct(monkeypatch)
+
+    def scene(g, u):
+        perspective(g, u)
+        g.glShadeModel(g.GL_FLAT if opts["flat"] else g.GL_SMOOTH)
+        g.glEnable(g.GL_LIGHTING)
+        g.glEnable(g.GL_LIGHT0)
+        g.glEnable(g.GL_COLOR_MATERIAL)
+        g.glEnable(g.GL_FOG)
+        g.glFogi(g.GL_FOG_MODE, g.GL_LINEAR)
+        g.glFogf(g.GL_FOG_END, 8.0)
+        if opts["fog_coord"]:
+            g.glFogi(g.GL_FOG_COORD_SRC, g.GL_FOG_COORD)
+        g.glColor4f(0.2, 0.9, 0.4, 1.0)
+        g.glNormal3f(0.2, 0.3, 0.9)
+        g.glMultiTexCoord2f(g.GL_TEXTURE0, 0.3, 0.6)
+        g.glMultiTexCoord2f(g.GL_TEXTURE1, 0.7, 0.2)
+        for unit, seed in ((g.GL_TEXTURE0, 82), (g.GL_TEXTURE1, 83)):
+            g.glActiveTexture(unit)
+            make_texture(g, texels(4, 4, 3, seed=seed))
+            g.glEnable(g.GL_TEXTURE_2D)
+        g.glActiveTexture(g.GL_TEXTURE0)
+        g.glEnableClientState(g.GL_VERTEX_ARRAY)
+        g.glVertexPointer(3, g.GL_DOUBLE, 0, pts)
+        for on, array, point in ((opts["color"], g.GL_COLOR_ARRAY, lambda: g.glColorPointer(4, g.GL_UNSIGNED_BYTE, 0, colors)),
+                                 (opts["normal"], g.GL_NORMAL_ARRAY, lambda: g.glNormalPointer(g.GL_FLOAT, 0, normals)),
+                                 (opts["fog_coord"], g.GL_FOG_COORD_ARRAY, lambda: g.glFogCoordPointer(g.GL_FLOAT, 0, fogs))):
+            if on:
+                g.glEnableClientState(array)
+                point()
+        if opts["tex1"]:
+            g.glClientActiveTexture(g.GL_TEXTURE1)
+            g.glEnableClientState(g.GL_TEXTURE_COORD_ARRAY)
+            g.glTexCoordPointer(2, g.GL_FLOAT, 0, tcs)
+            g.glClientActiveTexture(g.GL_TEXTURE0)
+        g.glDrawArrays(g.GL_TRIANGLE_STRIP, 0, n)
+        g.glDrawElements(g.GL_TRIANGLES, 6, g.GL_UNSIGNED_SHORT, np.array([0, 3, 6, 6, 9, 1], np.uint16))
+    differential(scene)
+    assert direct == [0, 0]   # both draws, triangles (class 0), went from the arrays as they are
 
 
 def test_array_element_and_multi_draw(differential):
@@ -484,3 +560,33 @@ def test_push_client_attrib_restores_arrays_and_pixel_store(differential):
         assert g.glGetIntegerv(g.GL_UNPACK_ALIGNMENT) == 2 and g.glIsEnabled(g.GL_COLOR_ARRAY)
         g.glDrawArrays(g.GL_TRIANGLES, 0, 3)
     differential(scene)
+
+
+def _generic_values(ctx):
+    import ctypes
+
+    out = []
+    for location in range(16):
+        value = (ctypes.c_float * 4)()
+        ctx.raw.glGetVertexAttribfv(location, c.GL_CURRENT_VERTEX_ATTRIB, value)
+        out.append(tuple(value))
+    return out
+
+
+def test_arrays_leave_the_current_generic_attributes_as_gl_starts_them():
+    """The current values an array draw gives GL for the arrays that are off (glVertexAttrib)
+    are GL's defaults again afterwards: other draws leave inputs unbound and read them, and a
+    closed context's native context is handed to the next (context.NATIVE_POOL)."""
+    defaults = [(0.0, 0.0, 0.0, 1.0)] * 16
+    for _ in range(2):
+        with glcompat.create_context(16, 16) as ctx:
+            assert _generic_values(ctx) == defaults
+            gl.glColor4f(0.9, 0.5, 0.25, 0.5)
+            gl.glNormal3f(0.0, 0.6, 0.8)
+            gl.glEnable(c.GL_LIGHTING)
+            gl.glEnableClientState(c.GL_VERTEX_ARRAY)
+            gl.glVertexPointer(2, c.GL_FLOAT, 0, np.array([(-1, -1), (1, -1), (0, 1)], np.float32))
+            gl.glDrawArrays(c.GL_TRIANGLES, 0, 3)
+            gl.glFinish()
+            assert ctx.read_pixels()[8, 8, :3].any()
+            assert _generic_values(ctx) == defaults

@@ -10,6 +10,7 @@ import numpy as np
 
 from .. import constants as c
 from .. import context as _context
+from ..assembly import POINT_CLASS, PRIMITIVE_CLASS, TRIANGLE_CLASS, indices as assembly_indices
 from ..errors import record
 from . import vertex
 from .common import NOTHING, changing, enum_name
@@ -258,7 +259,8 @@ glDisableVertexAttribArray = _attrib_array("glDisableVertexAttribArray", False)
 
 def _read(ctx, name, p, rows, normalized):
     """Array ``p``'s components at element indices ``rows`` as float32 (n, size) -- integers mapped
-    to [0, 1] or [-1, 1] where ``normalized`` (colours, normals) -- or None after an error."""
+    to [0, 1] or [-1, 1] where ``normalized`` (colours, normals) -- or None after an error.  The
+    result may be a view of the array's memory (the caller copies it into the vertex layout)."""
     dtype = np.dtype(_TYPES[p.type])
     element = dtype.itemsize * p.size
     stride = p.stride or element
@@ -267,20 +269,32 @@ def _read(ctx, name, p, rows, normalized):
         record(ctx, c.GL_INVALID_OPERATION, name, "an enabled array has no data (buffer deleted?)")
         return None
     base = p.offset
-    count = int(rows.max()) + 1 if len(rows) else 0
+    count = int(rows[-1]) + 1 if len(rows) and _consecutive(rows) else int(rows.max()) + 1 if len(rows) else 0
     needed = base + (count - 1) * stride + element if count else 0
     if needed > len(raw):
         record(ctx, c.GL_INVALID_OPERATION, name,
                f"the arrays hold {len(raw)} bytes but element {count - 1} needs {needed}")
         return None
     buf = np.frombuffer(raw, dtype=np.uint8)
-    view = np.lib.stride_tricks.as_strided(buf[base:], shape=(count, element), strides=(stride, 1))
-    values = view[rows].copy().view(dtype).reshape(len(rows), p.size)
+    if _consecutive(rows) and stride % dtype.itemsize == 0 and (base + int(buf.ctypes.data)) % dtype.itemsize == 0:
+        # elements first..last in place: a strided view of the components, no gather
+        first = int(rows[0]) if len(rows) else 0
+        typed = np.frombuffer(raw, dtype, count=(needed - base) // dtype.itemsize if count else 0, offset=base)
+        values = np.lib.stride_tricks.as_strided(typed, shape=(count, p.size), strides=(stride, dtype.itemsize))[first:]
+    else:
+        view = np.lib.stride_tricks.as_strided(buf[base:], shape=(count, element), strides=(stride, 1))
+        values = view[rows].copy().view(dtype).reshape(len(rows), p.size)
     if not (normalized and np.issubdtype(dtype, np.integer)):
-        return values.astype(np.float32)
+        return values
     info = np.iinfo(dtype)
     v = values.astype(np.float64)
     return (v / info.max if info.min == 0 else (2.0 * v + 1.0) / (2.0 ** (8 * dtype.itemsize) - 1)).astype(np.float32)
+
+
+def _consecutive(rows):
+    """Are element indices ``rows`` first, first + 1, ... (glDrawArrays, and glDrawElements' span)?
+    (They are sorted where they come from: an arange, or np.unique.)"""
+    return len(rows) == 0 or int(rows[-1]) - int(rows[0]) == len(rows) - 1
 
 
 def gather(ctx, name, rows):
@@ -290,26 +304,25 @@ def gather(ctx, name, rows):
     units = ctx.renderer.texture_units()
     color, normal, tex0, fog, others = vertex.save_current()
     current_tex = [tex0] + list(others)
-    out = np.empty((len(rows), vertex.BASE_FLOATS + 4 * units), np.float32)
-    out[:, 0:4] = (0.0, 0.0, 0.0, 1.0)
-    out[:, 4:8] = color
-    out[:, 8:11] = normal
-    out[:, 11] = fog
-    for i in range(units):
-        out[:, 12 + 4 * i:16 + 4 * i] = current_tex[i]
     blocks = [(p_vertex, 0, False), (client.arrays["color"], 4, True), (client.arrays["normal"], 8, True),
               (client.arrays["fog"], 11, False)] + [(client.texcoords[i], 12 + 4 * i, False)
                                                     for i in range(min(units, vertex.MAX_TEXTURE_UNITS))]
     if ctx.program is not None:   # a GLSL program's generic attributes: 0 is the position
         blocks += [(p, 0 if i == 0 else 12 + 4 * generic_column(i), p.normalized) for i, p in enumerate(client.generic)
                    if i == 0 or generic_column(i) < units]
+    blocks = [b for b in blocks if b[0].enabled]
+    out = np.empty((len(rows), vertex.BASE_FLOATS + 4 * units), np.float32)
+    written = {col for p, col, _ in blocks if p.size == (3 if col == 8 else 1 if col == 11 else 4)}
+    defaults = [(0, (0.0, 0.0, 0.0, 1.0)), (4, color), (8, normal), (11, (fog,))] + \
+        [(12 + 4 * i, current_tex[i]) for i in range(units)]
+    for col, value in defaults:   # the current values where no array gives all of a block
+        if col not in written:
+            out[:, col:col + len(value)] = value
     for p, col, normalized in blocks:
-        if not p.enabled:
-            continue
         values = _read(ctx, name, p, rows, normalized)
         if values is None:
             return None
-        if col in (0, 4) or col >= 12:   # short: GL fills in 0, 0, (0,) 1
+        if (col in (0, 4) or col >= 12) and p.size < 4:   # short: GL fills in 0, 0, (0,) 1
             out[:, col:col + 4] = (0.0, 0.0, 0.0, 1.0)
         out[:, col:col + p.size] = values
     return out
@@ -321,9 +334,51 @@ def has_position(ctx):
     return client.arrays["vertex"].enabled or (ctx.program is not None and client.generic[0].enabled)
 
 
+def direct(ctx, mode):
+    """Can a draw of ``mode`` go from the arrays to GL as they are (Renderer.draw_attributes), with
+    no CPU pass that needs glcompat's vertex layout?  Not in a display list, selection or feedback,
+    with a GLSL program, for unfilled polygons, stippled lines, quads and polygons (whose split
+    Mesa decides from the clipped vertices), or for large texture coordinates that are reduced."""
+    if ctx.compiling is not None or ctx.render_mode != c.GL_RENDER or ctx.program is not None:
+        return False
+    cls = PRIMITIVE_CLASS[mode]
+    state = ctx.state
+    if cls == TRIANGLE_CLASS:
+        return mode in (c.GL_TRIANGLES, c.GL_TRIANGLE_STRIP, c.GL_TRIANGLE_FAN) and \
+            (state.polygon.mode_front, state.polygon.mode_back) == (c.GL_FILL, c.GL_FILL)
+    return cls == POINT_CLASS or not state.enable.caps[c.GL_LINE_STIPPLE]
+
+
+def _draw_direct(ctx, name, mode, rows, ranges):
+    client = _client(ctx)
+    units = ctx.renderer.texture_units()
+    color, normal, tex0, fog, others = vertex.save_current()
+    current_tex = [tex0] + list(others)
+    arrays = [("a_position", client.arrays["vertex"], False, None), ("a_color", client.arrays["color"], True, color),
+              ("a_normal", client.arrays["normal"], True, normal), ("a_fogcoord", client.arrays["fog"], False, (fog,))]
+    arrays += [(f"a_texcoord{i}", client.texcoords[i], False, current_tex[i]) for i in range(units)]
+    columns, constants = {}, {}
+    for attribute, p, normalized, current in arrays:
+        if p.enabled:
+            values = _read(ctx, name, p, rows, normalized)
+            if values is None:
+                return None
+            columns[attribute] = np.ascontiguousarray(values, np.float32)
+        else:
+            constants[attribute] = current
+    _mode, first, count, *elements = ranges[0]
+    flat = ctx.state.lighting.shade_model == c.GL_FLAT
+    indices = assembly_indices(mode, first, count, flat, elements[0] if elements else None)
+    if len(indices):
+        ctx.renderer.draw_attributes(columns, constants, PRIMITIVE_CLASS[mode], indices,
+                                     not client.arrays["color"].enabled)
+
+
 def _draw(ctx, name, mode, rows, ranges):
     if not has_position(ctx):
         return None
+    if len(ranges) == 1 and direct(ctx, mode):
+        return _draw_direct(ctx, name, mode, rows, ranges)
     vertices = gather(ctx, name, rows)
     if vertices is None:
         return None
@@ -398,7 +453,7 @@ def _element_indices(ctx, name, count, gl_type, indices):
         if start + count * dtype.itemsize > len(raw):
             record(ctx, c.GL_INVALID_OPERATION, name, "the element buffer is too short for count indices")
             return None
-        return np.frombuffer(bytes(raw[start:start + count * dtype.itemsize]), dtype).astype(np.int64)
+        return np.frombuffer(bytes(raw[start:start + count * dtype.itemsize]), dtype)
     if isinstance(indices, (bytes, bytearray, memoryview)):
         values = np.frombuffer(bytes(indices), dtype)
     else:
@@ -406,7 +461,7 @@ def _element_indices(ctx, name, count, gl_type, indices):
     if len(values) < count:
         record(ctx, c.GL_INVALID_VALUE, name, f"indices holds {len(values)} values, count is {count}")
         return None
-    return values[:count].astype(np.int64)
+    return values[:count]   # unsigned, as given: element arithmetic below stays >= 0
 
 
 def glDrawElements(mode, count, type, indices):
@@ -419,10 +474,10 @@ def glDrawElements(mode, count, type, indices):
         return
     lo, hi = int(elements.min()), int(elements.max())
     if hi - lo < 4 * count:   # the usual mesh: gather the span, no sort
-        rows, local = np.arange(lo, hi + 1), elements - lo
+        rows, local = np.arange(lo, hi + 1), elements - lo if lo else elements
     else:
         rows, local = np.unique(elements, return_inverse=True)
-    _draw(ctx, "glDrawElements", mode, rows, [[int(mode), 0, count, local.astype(np.uint32)]])
+    _draw(ctx, "glDrawElements", mode, rows, [[int(mode), 0, count, np.asarray(local, np.uint32)]])
 
 
 def glDrawRangeElements(mode, start, end, count, type, indices):
