@@ -583,7 +583,8 @@ def test_arrays_leave_the_current_generic_attributes_as_gl_starts_them():
             assert _generic_values(ctx) == defaults
             gl.glColor4f(0.9, 0.5, 0.25, 0.5)
             gl.glNormal3f(0.0, 0.6, 0.8)
-            gl.glEnable(c.GL_LIGHTING)
+            for cap in (c.GL_LIGHTING, c.GL_LIGHT0, c.GL_COLOR_MATERIAL):   # both read by the shader
+                gl.glEnable(cap)
             gl.glEnableClientState(c.GL_VERTEX_ARRAY)
             gl.glVertexPointer(2, c.GL_FLOAT, 0, np.array([(-1, -1), (1, -1), (0, 1)], np.float32))
             gl.glDrawArrays(c.GL_TRIANGLES, 0, 3)
