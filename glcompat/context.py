@@ -160,7 +160,9 @@ def create_context(width=256, height=256, backend="auto", loader=None, flip_y=Fa
     down (rows top first, its FlipY).  GL's results are the same either way but where a
     primitive's edge or a texel boundary falls exactly on a pixel centre: the float arithmetic
     then rounds the other way.  glcompat's GLUT windows use it, so that programs draw what they
-    draw in a freeglut window on Mesa; every read and write of pixels sees GL's orientation."""
+    draw in a freeglut window on Mesa; every read and write of pixels sees GL's orientation.  It
+    needs glClipControl (GL 4.5 or ARB_clip_control); without it the context keeps GL's order
+    (``ctx.flip_y`` says which it got)."""
     ctx = Context(width, height, backend, loader, flip_y)
     make_current(ctx)
     return ctx
@@ -183,6 +185,8 @@ class Context:
                 self.backend, self.loader, self._native_current = create_loader(backend)
             self.mgl = moderngl.create_context(standalone=True, context=self.loader, require=330)
             self.raw = RawGL(self.loader)
+        if self.raw.glClipControl is None:   # GL before 4.5 without ARB_clip_control: rows bottom first
+            self.flip_y = False
         self._pooled = loader is None   # headless: its native context may serve the next one
         self._at_close = []
         self.closed = False
@@ -207,6 +211,7 @@ class Context:
         self.render_mode = c.GL_RENDER   # glRenderMode: GL_SELECT draws hits instead of pixels
         self.lists = {}            # display list name -> DisplayList
         self.recorded = {}         # shapes drawn as recorded lists (see glapi.lists.replay_recorded)
+        self.recorded_seen = set()  # ... and the keys drawn once so far
         self.list_base = 0
         self.list_depth = 0
         self.begin_mode = None
@@ -314,7 +319,8 @@ class Context:
 
     @property
     def framebuffer_glo(self):
-        """The GL name of the framebuffer object glcompat draws into."""
+        """The GL name of the framebuffer object glcompat draws into (in a flip_y context its rows
+        are stored top first outside custom passes: see create_context)."""
         return self._fbo
 
     def moderngl_framebuffer(self):
@@ -453,6 +459,13 @@ class Context:
             self.raw.glReadPixels(x0, y0, x1 - x0, y1 - y0, fmt, gl_type, inside.ctypes.data)
         out[y0 - y:y1 - y, x0 - x:x1 - x] = inside
         return out
+
+    def orient(self):
+        """Tell GL how the rows are stored now: clip control's origin, and the point sprites'
+        (gl_PointCoord's t runs from GL's top, whichever way the rows are kept)."""
+        flipped = self.rows_flipped
+        self.raw.glClipControl(c.GL_UPPER_LEFT if flipped else c.GL_LOWER_LEFT, c.GL_NEGATIVE_ONE_TO_ONE)
+        self.raw.glPointParameteri(c.GL_POINT_SPRITE_COORD_ORIGIN, c.GL_LOWER_LEFT if flipped else c.GL_UPPER_LEFT)
 
     def flip_rows(self):
         """Turn the framebuffer's colour, depth and stencil upside down (through a scratch

@@ -26,10 +26,8 @@ class Quadric:
         self.orientation = GLU_OUTSIDE
         self.draw_style = GLU_FILL
         self.error_callback = None
-        self.errors = 0   # errors so far (a recorded shape is kept only if its call raised none)
 
     def error(self, code):
-        self.errors += 1
         if self.error_callback is not None:
             self.error_callback(code)
 
@@ -54,14 +52,27 @@ def _tex(s, t):
     v.glTexCoord2f(float(s), float(t))
 
 
+def valid(draw, *args):
+    """Are these arguments ones ``draw`` (cylinder, sphere or partial_disk) draws with, rather than
+    reporting GLU_INVALID_VALUE as quad.c does?"""
+    if draw is cylinder:
+        base, top, height, slices, stacks = args
+        delta = f(base - top)
+        return slices >= 2 and stacks >= 1 and base >= 0.0 and top >= 0.0 and height >= 0.0 and \
+            f(math.sqrt(float(delta * delta + f(height) * f(height)))) != 0.0
+    if draw is sphere:
+        radius, slices, stacks = args
+        return slices >= 2 and stacks >= 1 and radius >= 0.0
+    inner, outer, slices, loops = args[:4]
+    return slices >= 2 and loops >= 1 and outer > 0.0 and 0.0 <= inner <= outer
+
+
 def cylinder(q, base, top, height, slices, stacks):
-    slices = min(slices, CACHE_SIZE - 1)
-    if slices < 2 or stacks < 1 or base < 0.0 or top < 0.0 or height < 0.0:
+    if not valid(cylinder, base, top, height, slices, stacks):
         return q.error(GLU_INVALID_VALUE)
+    slices = min(slices, CACHE_SIZE - 1)
     delta = f(base - top)
     length = f(math.sqrt(float(delta * delta + f(height) * f(height))))
-    if length == 0.0:
-        return q.error(GLU_INVALID_VALUE)
     z_normal = f(delta / length)
     ratio = f(f(height) / length)
     sign = f(1) if q.orientation == GLU_OUTSIDE else f(-1)
@@ -143,9 +154,9 @@ def cylinder(q, base, top, height, slices, stacks):
 
 
 def sphere(q, radius, slices, stacks):
-    slices, stacks = min(slices, CACHE_SIZE - 1), min(stacks, CACHE_SIZE - 1)
-    if slices < 2 or stacks < 1 or radius < 0.0:
+    if not valid(sphere, radius, slices, stacks):
         return q.error(GLU_INVALID_VALUE)
+    slices, stacks = min(slices, CACHE_SIZE - 1), min(stacks, CACHE_SIZE - 1)
     outside = q.orientation == GLU_OUTSIDE
     sign = f(1) if outside else f(-1)
     sin1a = [_sin(f(2 * math.pi * i / slices)) for i in range(slices)]
@@ -271,9 +282,9 @@ def _pole_fans(q, slices, stacks, radius, sin1a, cos1a, sin2a, cos2a, sin3a, cos
 
 
 def partial_disk(q, inner, outer, slices, loops, start, sweep):
-    slices = min(slices, CACHE_SIZE - 1)
-    if slices < 2 or loops < 1 or outer <= 0.0 or inner < 0.0 or inner > outer:
+    if not valid(partial_disk, inner, outer, slices, loops):
         return q.error(GLU_INVALID_VALUE)
+    slices = min(slices, CACHE_SIZE - 1)
     if sweep < -360.0 or sweep > 360.0:
         sweep = 360.0
     if sweep < 0:

@@ -24,7 +24,7 @@ SIGNATURES = {
     "glBlendColor": (None, _f, _f, _f, _f), "glLogicOp": (None, _u),
     "glGenTextures": (None, _i, _p), "glDeleteTextures": (None, _i, _p), "glBindTexture": (None, _u, _u),
     "glActiveTexture": (None, _u), "glIsEnabled": (_b, _u), "glBindSampler": (None, _u, _u),
-    "glBindBuffer": (None, _u, _u), "glClipControl": (None, _u, _u),
+    "glBindBuffer": (None, _u, _u), "glClipControl": (None, _u, _u), "glPointParameteri": (None, _u, _i),
     "glVertexAttrib4f": (None, _u, _f, _f, _f, _f), "glGetVertexAttribfv": (None, _u, _u, _p),
     "glBlitFramebuffer": (None, _i, _i, _i, _i, _i, _i, _i, _i, _u, _u),
     "glTexImage1D": (None, _u, _i, _i, _i, _i, _u, _u, _p),
@@ -48,12 +48,19 @@ SIGNATURES = {
 }
 
 
+# GL 4.5 (ARB_clip_control): only contexts with flip_y need it; where the driver lacks it, None.
+OPTIONAL = {"glClipControl"}
+
+
 class RawGL:
     """Attribute access gives the bound C function: ``raw.glEnable(GL_DEPTH_TEST)``."""
 
     def __init__(self, loader):
         for name, (restype, *argtypes) in SIGNATURES.items():
             address = loader.load_opengl_function(name)
+            if not address and name in OPTIONAL:
+                setattr(self, name, None)
+                continue
             if not address:
                 raise RuntimeError(f"the GL driver has no {name}")
             setattr(self, name, ctypes.CFUNCTYPE(restype, *argtypes)(address))

@@ -87,9 +87,8 @@ class Renderer:
         self.applier.forget()
         self.keys.clear()
         self.ctx.raw.glEnable(_PROGRAM_POINT_SIZE)
-        # a flip_y context's rows are stored top first: window y = H - GL's (see Context.flip_rows)
-        self.ctx.raw.glClipControl(c.GL_UPPER_LEFT if self.ctx.rows_flipped else c.GL_LOWER_LEFT,
-                                   c.GL_NEGATIVE_ONE_TO_ONE)
+        if self.ctx.flip_y:   # its rows are stored top first: window y = H - GL's (see Context.flip_rows)
+            self.ctx.orient()
         # moderngl turns seamless cube-map filtering on; GL 1.x filters each face on its own
         self.ctx.raw.glDisable(c.GL_TEXTURE_CUBE_MAP_SEAMLESS)
 
@@ -204,6 +203,12 @@ class Renderer:
         elif self.keys.get("bound") != (key.units, key.hooks):   # glBindTexture drops it
             self.applier.bind_textures(key)
             self.keys["bound"] = (key.units, key.hooks)
+        if cls == POINT_CLASS and self.ctx.rows_flipped:   # see shadergen.rows_top_first
+            state = self.ctx.state
+            x, y, w, h = state.scissor.box if state.enable.caps[c.GL_SCISSOR_TEST] else (-1 << 20, -1 << 20, 1 << 21, 1 << 21)
+            member = program.get("glc_point_scissor", None)
+            if member is not None:
+                member.value = (x, y, x + w, y + h)
         return program
 
     def draw_attributes(self, columns, constants, cls, indices, constant_color):

@@ -212,6 +212,9 @@ def _reset_foreign_state(ctx):
     raw.glBindBuffer(c.GL_PIXEL_UNPACK_BUFFER, 0)
     for location in range(16):   # unbound inputs read the current generic values: GL's default
         raw.glVertexAttrib4f(location, 0.0, 0.0, 0.0, 1.0)
+    if raw.glClipControl is not None:   # a flip_y context's orientation (Context.orient) goes too
+        raw.glClipControl(c.GL_LOWER_LEFT, c.GL_NEGATIVE_ONE_TO_ONE)
+    raw.glPointParameteri(c.GL_POINT_SPRITE_COORD_ORIGIN, c.GL_UPPER_LEFT)
 
 
 def open_pass(ctx):

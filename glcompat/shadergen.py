@@ -284,20 +284,42 @@ def sources(key):
     return _fill_hooks(vs, "vertex", key.hooks), _fill_hooks(fs, "fragment", key.hooks)
 
 
-def fragcoord_from_top(source):
-    """A fragment shader for a framebuffer kept top row first (Context.flip_y): gl_FragCoord
-    counted from the top, which is GL's bottom-up y there.  The redeclaration goes after #version
-    and #extension lines, with the extension that allows it before GLSL 1.50; a shader that does
-    not read gl_FragCoord, or redeclares it itself, is left as it is."""
-    if not re.search(r"\bgl_FragCoord\b", source) or re.search(r"\bin\s+vec4\s+gl_FragCoord\b", source):
+def rows_top_first(source, points=False):
+    """A fragment shader for a framebuffer kept top row first (Context.flip_y) that sees window
+    coordinates as GL's: gl_FragCoord counted from the top, which is GL's bottom-up y there (a
+    redeclaration of the shader's own has its origin turned), and dFdy negated.  ``points``: the
+    scissor box tested per fragment too (``glc_point_scissor``: x0, y0, x1, y1), where llvmpipe's
+    point rasterization lets the row below the box through with clip control's upper-left origin."""
+    if points:
+        source = re.sub(r"(\bvoid\s+main\s*\(\s*(?:void)?\s*\)\s*\{)",
+                        "uniform vec4 glc_point_scissor;\n\\1\n    if (any(lessThan(gl_FragCoord.xy, glc_point_scissor.xy)) || "
+                        "any(greaterThanEqual(gl_FragCoord.xy, glc_point_scissor.zw)))\n        discard;",
+                        source, count=1)
+    extra, layout = [], False
+    redeclared = re.search(r"(?:\blayout\s*\(([^)]*)\)\s*)?\bin\s+vec4\s+gl_FragCoord\s*;", source)
+    if redeclared:
+        qualifiers = [q.strip() for q in (redeclared.group(1) or "").split(",") if q.strip()]
+        if "origin_upper_left" in qualifiers:
+            qualifiers.remove("origin_upper_left")
+        else:
+            qualifiers.append("origin_upper_left")
+            layout = not redeclared.group(1)
+        declaration = (f"layout({', '.join(qualifiers)}) " if qualifiers else "") + "in vec4 gl_FragCoord;"
+        source = source[:redeclared.start()] + declaration + source[redeclared.end():]
+    elif re.search(r"\bgl_FragCoord\b", source):
+        extra.append("layout(origin_upper_left) in vec4 gl_FragCoord;")
+        layout = True
+    if re.search(r"\bdFdy\b", source):
+        extra.append("#define dFdy(x) (-dFdy(x))")
+    if not extra and not layout:
         return source
     lines = source.split("\n")
     at = 1 + max((i for i, line in enumerate(lines) if line.lstrip().startswith(("#version", "#extension"))),
                  default=-1)
     version = re.match(r"\s*#version\s+(\d+)", source)
-    extension = ["#extension GL_ARB_fragment_coord_conventions : require"] \
-        if not version or int(version.group(1)) < 150 else []
-    return "\n".join(lines[:at] + extension + ["layout(origin_upper_left) in vec4 gl_FragCoord;"] + lines[at:])
+    if layout and (not version or int(version.group(1)) < 150):
+        extra.insert(0, "#extension GL_ARB_fragment_coord_conventions : require")
+    return "\n".join(lines[:at] + extra + lines[at:])
 
 
 class ProgramCache:
@@ -319,7 +341,7 @@ class ProgramCache:
         if program is None:
             vs, fs = sources(key)
             if self._flip_y:
-                fs = fragcoord_from_top(fs)
+                fs = rows_top_first(fs, key.prim == POINT_CLASS)
             program = self._mgl.program(vertex_shader=vs, fragment_shader=fs)
             self._programs[key] = program
             self._stats["programs_compiled"] += 1

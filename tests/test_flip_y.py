@@ -15,7 +15,6 @@ import pytest
 import glcompat
 from glcompat import constants as c
 from glcompat import gl, glu
-from conftest import BAR
 from oracle import agreement
 from scenes import ortho, perspective, sphere
 
@@ -111,6 +110,17 @@ def rasterized_geometry(g, u, rect):
     for i in range(6):
         g.glVertex2f(5 + 8.5 * i, 35 + 2 * i)
     g.glEnd()
+    g.glViewport(*rect(0, 0, W, H))
+    ortho(g, W, H)
+    g.glScissor(*rect(60, 10, 30, 20))   # points on and around a scissor box's edges, of 1 and 2 pixels
+    g.glEnable(g.GL_SCISSOR_TEST)
+    for size, x in ((1.0, 62.5), (2.0, 70.0)):
+        g.glPointSize(size)
+        g.glBegin(g.GL_POINTS)
+        for y in range(6, 34):
+            g.glVertex2f(x + (y % 3), y + 0.5)
+        g.glEnd()
+    g.glDisable(g.GL_SCISSOR_TEST)
 
 
 def test_texels_on_pixel_centres_round_as_in_mesas_window(mesa):
@@ -125,9 +135,9 @@ def test_texels_on_pixel_centres_round_as_in_mesas_window(mesa):
 def test_geometry_rasterizes_as_in_mesas_window(mesa):
     window = mesa_window(mesa, rasterized_geometry)
     flipped, _ = ours(rasterized_geometry, True)
-    share, worst = agreement(flipped, window)
-    print(f"{share:.5f} of pixels within 1/255, max diff {worst}")
-    assert share >= BAR
+    # the same rasterizer on both sides, oriented alike: every pixel equal (a few pixels of a
+    # scissored point row are what a wrong orientation costs, far below the differential bar)
+    assert agreement(flipped, window) == (1.0, 0)
 
 
 def pixel_operations(g, u, rect):
@@ -171,6 +181,13 @@ def pixel_operations(g, u, rect):
     g.glEnable(g.GL_SCISSOR_TEST)
     g.glAccum(g.GL_LOAD, 0.5)
     g.glAccum(g.GL_RETURN, 1.0)
+    g.glScissor(*rect(52, 6, 14, 30))   # pixel rectangles and bitmaps (drawn as points) through a scissor box
+    g.glRasterPos2i(48, 2)
+    g.glDrawPixels(20, 12, g.GL_RGBA, g.GL_UNSIGNED_BYTE, image[::-1].copy())
+    g.glRasterPos2i(50, 30)
+    g.glBitmap(16, 8, 0, 0, 0, 0, bytes([0xFF, 0xFF] * 8))
+    g.glRasterPos2i(56, 20)
+    g.glCopyPixels(4, 50, 20, 20, g.GL_COLOR)
     g.glDisable(g.GL_SCISSOR_TEST)
     reads = [_array(g.glReadPixels(3, 45, 40, 33, fmt, kind))
              for fmt, kind in ((g.GL_RGBA, g.GL_UNSIGNED_BYTE), (g.GL_DEPTH_COMPONENT, g.GL_FLOAT),
@@ -266,3 +283,61 @@ def test_resize_and_read_pixels_of_a_flipped_context(size):
         row = _array(gl.glReadPixels(0, 0, size[0], 1, c.GL_RGB, c.GL_UNSIGNED_BYTE)).reshape(-1, 3)
     assert (img[-3:, :, 0] == 255).all() and (img[:-3, :, 0] == 0).all()
     assert (row[:, 0] == 255).all()
+
+
+GLSL_CASES = {
+    # (vertex shader, fragment shader, what is drawn): each reads window coordinates a way of its own
+    "gl_PointCoord": ("void main() { gl_Position = ftransform(); }",
+                      "void main() { gl_FragColor = vec4(gl_PointCoord, 0.0, 1.0); }", "point"),
+    "dFdy": ("varying float y; void main() { y = gl_Vertex.y / 80.0; gl_Position = ftransform(); }",
+             "varying float y; void main() { gl_FragColor = vec4(0.5 + 10.0 * dFdy(y), 0.5 - 10.0 * dFdy(y), 0.0, 1.0); }",
+             "quad"),
+    "gl_FragCoord as written (3.30)": (
+        "#version 330 core\nin vec4 position;\nuniform mat4 mvp;\nvoid main() { gl_Position = mvp * position; }",
+        "#version 330 core\nout vec4 colour;\nvoid main() { colour = vec4(gl_FragCoord.xy / vec2(96.0, 80.0), 0.0, 1.0); }",
+        "core"),
+    "origin_upper_left redeclared (3.30)": (
+        "#version 330 core\nin vec4 position;\nuniform mat4 mvp;\nvoid main() { gl_Position = mvp * position; }",
+        "#version 330 core\nlayout(origin_upper_left) in vec4 gl_FragCoord;\nout vec4 colour;\n"
+        "void main() { colour = vec4(gl_FragCoord.xy / vec2(96.0, 80.0), 0.0, 1.0); }", "core"),
+    "pixel_center_integer redeclared (3.30)": (
+        "#version 330 core\nin vec4 position;\nuniform mat4 mvp;\nvoid main() { gl_Position = mvp * position; }",
+        "#version 330 core\nlayout(pixel_center_integer) in vec4 gl_FragCoord;\nout vec4 colour;\n"
+        "void main() { colour = vec4(fract(gl_FragCoord.xy / 8.0), gl_FragCoord.y / 80.0, 1.0); }", "core"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(GLSL_CASES))
+def test_glsl_programs_see_gl_window_coordinates(case):
+    from glcompat.glsl_shaders import compileProgram, compileShader
+
+    vs, fs, what = GLSL_CASES[case]
+    images = []
+    for flip_y in (True, False):
+        with glcompat.create_context(W, H, flip_y=flip_y) as ctx:
+            ortho(gl, W, H)
+            program = compileProgram(compileShader(vs, c.GL_VERTEX_SHADER), compileShader(fs, c.GL_FRAGMENT_SHADER))
+            gl.glUseProgram(program)
+            if what == "point":
+                gl.glPointSize(16.0)
+                gl.glBegin(c.GL_POINTS)
+                gl.glVertex2f(30.0, 40.0)
+                gl.glEnd()
+            elif what == "quad":
+                gl.glRecti(0, 0, W, H)
+            else:   # generic attribute 0 and a matrix uniform: the program's own inputs
+                gl.glUniformMatrix4fv(gl.glGetUniformLocation(program, "mvp"), 1, c.GL_FALSE,
+                                      np.array([[2 / W, 0, 0, 0], [0, 2 / H, 0, 0], [0, 0, 1, 0], [-1, -1, 0, 1]], np.float32))
+                location = gl.glGetAttribLocation(program, "position")
+                gl.glEnableVertexAttribArray(location)
+                gl.glVertexAttribPointer(location, 2, c.GL_FLOAT, c.GL_FALSE, 0,
+                                         np.array([(0, 0), (W, 0), (W, H), (0, 0), (W, H), (0, H)], np.float32))
+                gl.glDrawArrays(c.GL_TRIANGLES, 0, 6)
+            assert gl.glGetError() == c.GL_NO_ERROR
+            images.append(ctx.read_pixels())
+    assert agreement(*images) == (1.0, 0)
+    if case == "dFdy":   # y grows up the window: dFdy > 0, red over green everywhere
+        assert (images[0][..., 0].astype(int) > images[0][..., 1].astype(int) + 40).all()
+    else:
+        drawn = images[0][..., :3].reshape(-1, 3)
+        assert len(np.unique(drawn, axis=0)) > 2, "the case draws too little to tell the orientations apart"

@@ -189,9 +189,25 @@ def test_quadric_errors_reach_the_callback(ctx):
     assert errors == [glu.GLU_INVALID_VALUE, glu.GLU_INVALID_VALUE, glu.GLU_INVALID_ENUM]
 
 
-# GLU's quadrics are recorded as a list at the first call with given arguments and settings and
+# GLU's quadrics are recorded as a list at the second call with given arguments and settings and
 # replayed after (glapi.lists.replay_recorded): what the calls leave current, and what a later call
 # inherits, must still be what the per-vertex calls of libGLU give.
+
+@pytest.mark.parametrize("shape,style,normals", QUADRIC_CASES[::3])
+def test_replayed_quadrics_match_libglu(differential, shape, style, normals):
+    """The third call of a shape draws a recorded one: cleared in between, each frame is the last."""
+    scene = _quadric_scene(shape, style, normals)
+
+    def thrice(g, u):
+        for _ in range(3):
+            g.glClear(g.GL_COLOR_BUFFER_BIT | g.GL_DEPTH_BUFFER_BIT)
+            g.glPushAttrib(g.GL_ALL_ATTRIB_BITS)
+            g.glPushMatrix()
+            scene(g, u)
+            g.glPopMatrix()
+            g.glPopAttrib()
+    differential(thrice, width=72, height=72)
+
 
 def _recorded_scene(g, u):
     """Spheres, cylinders and disks repeated with new current colours, normals and texture
@@ -234,28 +250,59 @@ def test_recorded_quadrics_take_the_current_values_of_each_call(differential, me
     differential(_recorded_scene, width=96, height=96)
     with glcompat.create_context(64, 64) as context:
         got = _recorded_scene(glcompat.gl, glcompat.glu)
-        assert len(context.recorded) == 4   # sphere, cylinder, disk untextured and textured
+        # sphere, cylinder and untextured disk were recorded at their second call; the textured
+        # disk, drawn once, is only remembered
+        assert sorted(k[0] for k in context.recorded) == ["cylinder", "partial_disk", "sphere"]
+        assert [k[0] for k in context.recorded_seen] == ["partial_disk"]
     # the values are float32 on both sides: equal to their last bit but for GL's float formatting
     np.testing.assert_allclose([a + b for a, b in got], [a + b for a, b in expected], atol=1e-6)
 
 
-def test_a_failed_quadric_is_not_kept(ctx):
-    errors = []
+def test_a_failed_quadric_is_not_kept_and_its_callback_runs_outside_any_list(ctx):
+    seen = []
+
+    def callback(code):   # GL calls in the callback take effect, as with libGLU
+        seen.append((code, tuple(gl.glGetFloatv(c.GL_CURRENT_NORMAL))))
+        gl.glColor3f(1.0, 0.0, 0.0)
+        gl.glEnable(c.GL_BLEND)
     q = glu.gluNewQuadric()
-    glu.gluQuadricCallback(q, glu.GLU_ERROR, errors.append)
-    for _ in range(2):
+    glu.gluQuadricCallback(q, glu.GLU_ERROR, callback)
+    gl.glNormal3f(0.0, 1.0, 0.0)
+    for _ in range(3):
         glu.gluSphere(q, 1.0, 1, 8)   # too few slices: an error every call
-    assert errors == [glu.GLU_INVALID_VALUE] * 2
-    assert not ctx.recorded
+    assert seen == [(glu.GLU_INVALID_VALUE, (0.0, 1.0, 0.0))] * 3
+    assert not ctx.recorded and not ctx.recorded_seen
+    assert tuple(gl.glGetFloatv(c.GL_CURRENT_COLOR)) == (1.0, 0.0, 0.0, 1.0) and gl.glIsEnabled(c.GL_BLEND)
 
 
 def test_recorded_quadrics_are_bounded_and_released(ctx):
+    from glcompat import debug
     from glcompat.glapi import lists
 
     q = glu.gluNewQuadric()
-    for i in range(lists.RECORDED_SIZE + 10):
-        glu.gluSphere(q, 0.01 * (i + 1), 6, 4)
+    glu.gluSphere(q, 0.5, 6, 4)
+    glu.gluSphere(q, 0.5, 6, 4)
+    gl.glFinish()
+    one = debug.live_objects(ctx, names=4096)["gl_buffers"]
+    for i in range(lists.RECORDED_SIZE + 40):
+        for _ in range(2):
+            glu.gluSphere(q, 0.01 * (i + 1), 6, 4)
     assert len(ctx.recorded) == lists.RECORDED_SIZE
     assert ("sphere", 0.01, 6, 4) not in {k[:4] for k in ctx.recorded}   # the oldest went first
+    # the evicted lists' buffers went with them: as many as the kept lists hold, not one per shape drawn
+    assert debug.live_objects(ctx, names=4096)["gl_buffers"] <= one + 2 * lists.RECORDED_SIZE
     glu.gluSphere(q, float("nan"), 6, 4)   # a non-finite size is drawn as given, never kept
+    glu.gluSphere(q, float("nan"), 6, 4)
     assert len(ctx.recorded) == lists.RECORDED_SIZE
+
+
+def test_recorded_quadrics_keep_to_a_byte_budget(ctx, monkeypatch):
+    from glcompat.glapi import lists
+
+    monkeypatch.setattr(lists, "RECORDED_BYTES", 1 << 20)
+    q = glu.gluNewQuadric()
+    for i in range(6):
+        for _ in range(2):
+            glu.gluSphere(q, 1.0 + i, 48, 32)   # about 0.2 MB of vertices each
+    assert sum(dl.nbytes() for dl in ctx.recorded.values()) <= 1 << 20
+    assert 1 <= len(ctx.recorded) < 6

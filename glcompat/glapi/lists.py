@@ -99,6 +99,10 @@ class DisplayList:
                 op[1].release(renderer)
         self.ops.clear()
 
+    def nbytes(self):
+        """The bytes of the list's vertices (its GPU buffers hold as many again, or twice)."""
+        return sum(op[1].vertices.nbytes for op in self.ops if op[0] == "geometry")
+
 
 class ListGeometry:
     """A display list's vertices, with the columns it leaves to the current values at the call.
@@ -152,26 +156,32 @@ class ListGeometry:
             self._filled[2].release(renderer)
 
 
-RECORDED_SIZE = 64   # shapes kept per context (the least recently drawn goes first)
+RECORDED_SIZE = 64              # shapes kept per context (the least recently drawn goes first) ...
+RECORDED_BYTES = 64 << 20       # ... and the bytes of their vertices
 
 
-def replay_recorded(ctx, key, emit, kept=lambda: True):
+def replay_recorded(ctx, key, emit):
     """Run ``emit`` -- calls that a display list keeps (glBegin/glEnd and the vertex calls), making
-    the same primitives for the same ``key`` -- as a list recorded at the first call and replayed
-    after, as glCallList of a list holding them would run (the current values it leaves unset are
-    the call's, and what it sets stays current).  GLU's quadrics go so: their thousand vertex calls
-    become one draw from kept buffers.  ``kept()`` after the recording: may it be kept (not after
-    a GLU error)?  Inside glNewList or glBegin/glEnd, ``emit`` runs as it is."""
+    the same primitives for the same ``key`` -- as a list recorded at the second call with that key
+    and replayed from then on, as glCallList of a list holding them would run (the current values
+    it leaves unset are the call's, and what it sets stays current).  GLU's quadrics go so: their
+    thousand vertex calls become one draw from kept buffers.  A key seen once is only remembered
+    (arguments that change every frame are not worth recording); inside glNewList or
+    glBegin/glEnd, ``emit`` runs as it is."""
     if ctx.compiling is not None or ctx.in_begin:
         return emit()
-    cache = ctx.recorded
+    cache, seen = ctx.recorded, ctx.recorded_seen
     dl = cache.pop(key, None)
     if dl is None:
+        if key not in seen:
+            if len(seen) >= 4 * RECORDED_SIZE:
+                seen.clear()
+            seen.add(key)
+            return emit()
+        seen.discard(key)
         dl = _record(ctx, emit)
-        if not kept():
-            return dl.release(ctx.renderer)
     cache[key] = dl   # the most recently drawn last
-    while len(cache) > RECORDED_SIZE:
+    while len(cache) > RECORDED_SIZE or len(cache) > 1 and sum(d.nbytes() for d in cache.values()) > RECORDED_BYTES:
         cache.pop(next(iter(cache))).release(ctx.renderer)
     _execute(ctx, dl)
 

@@ -20,7 +20,7 @@ from .. import context as _context
 from .. import glsl
 from ..errors import record
 from . import vertex
-from ..shadergen import fragcoord_from_top
+from ..shadergen import rows_top_first
 from .common import NOTHING, SHADER, checked, commit, enum_name
 
 MAX_VERTEX_ATTRIBS = 16
@@ -49,7 +49,7 @@ class ShaderObject:
 class ProgramObject:
     def __init__(self, name, mgl, raw, flip_y=False):
         self.name, self._mgl, self._raw = name, mgl, raw
-        self.flip_y = flip_y   # the context keeps its rows top first (see shadergen.fragcoord_from_top)
+        self.flip_y = flip_y   # the context keeps its rows top first (see shadergen.rows_top_first)
         self.shaders = []
         self.bindings = {}          # glBindAttribLocation: attribute name -> index (applied at link)
         self.linked = False
@@ -115,7 +115,7 @@ class ProgramObject:
                         rf"layout(location = {int(index)}) in\1", vs, count=1)
         fs = glsl.fragment_source(fs_stage, vs_stage, variant)
         if self.flip_y:
-            fs = fragcoord_from_top(fs)
+            fs = rows_top_first(fs, variant.points)
         return self._mgl.program(vertex_shader=vs, fragment_shader=fs)
 
     def _read_interface(self):
