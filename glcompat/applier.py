@@ -210,41 +210,68 @@ class StateApplier:
         self._set("stencil_mask", s.stencil.writemask, lambda v: raw.glStencilMask(v))
 
     def apply_raster(self, cls, cpu_culled=False):
-        s, raw, caps = self.ctx.state, self.ctx.raw, self.ctx.state.enable.caps
+        """GL's raster state for a draw of class ``cls``, a group of GL calls at a time: each
+        group's values are compared with the ones it last gave GL, and given again only if they
+        differ."""
+        s, raw, caps, applied = self.ctx.state, self.ctx.raw, self.ctx.state.enable.caps, self._applied
         self.apply_clear_state()
-        b, st = s.blend, s.stencil
-        self._enable(c.GL_BLEND, caps[c.GL_BLEND])
-        if caps[c.GL_BLEND]:
-            self._set("blend_func", (b.src_rgb, b.dst_rgb, b.src_alpha, b.dst_alpha),
-                      lambda v: raw.glBlendFuncSeparate(*v))
-            self._set("blend_eq", (b.eq_rgb, b.eq_alpha), lambda v: raw.glBlendEquationSeparate(*v))
-            self._set("blend_color", b.color, lambda v: raw.glBlendColor(*v))
-        self._enable(c.GL_COLOR_LOGIC_OP, caps[c.GL_COLOR_LOGIC_OP])
-        if caps[c.GL_COLOR_LOGIC_OP]:
-            self._set("logic_op", b.logic_op, raw.glLogicOp)
-        self._enable(c.GL_STENCIL_TEST, caps[c.GL_STENCIL_TEST])
-        if caps[c.GL_STENCIL_TEST]:
-            self._set("stencil_func", (st.func, st.ref, st.value_mask), lambda v: raw.glStencilFunc(*v))
-            self._set("stencil_op", (st.fail, st.zfail, st.zpass), lambda v: raw.glStencilOp(*v))
-        for cap in CLIP_CAPS:  # GL_CLIP_DISTANCEi has GL_CLIP_PLANEi's value
-            self._enable(cap, caps[cap])
+        b, st, p = s.blend, s.stencil, s.polygon
+        blend = (True, b.src_rgb, b.dst_rgb, b.src_alpha, b.dst_alpha, b.eq_rgb, b.eq_alpha, b.color) \
+            if caps[c.GL_BLEND] else (False,)
+        if applied.get("blend") != blend:
+            if blend[0]:
+                raw.glEnable(c.GL_BLEND)
+                raw.glBlendFuncSeparate(*blend[1:5])
+                raw.glBlendEquationSeparate(*blend[5:7])
+                raw.glBlendColor(*blend[7])
+            else:
+                raw.glDisable(c.GL_BLEND)
+            applied["blend"] = blend
+        logic = (True, b.logic_op) if caps[c.GL_COLOR_LOGIC_OP] else (False,)
+        if applied.get("logic") != logic:
+            (raw.glEnable if logic[0] else raw.glDisable)(c.GL_COLOR_LOGIC_OP)
+            if logic[0]:
+                raw.glLogicOp(logic[1])
+            applied["logic"] = logic
+        stencil = (True, st.func, st.ref, st.value_mask, st.fail, st.zfail, st.zpass) \
+            if caps[c.GL_STENCIL_TEST] else (False,)
+        if applied.get("stencil") != stencil:
+            (raw.glEnable if stencil[0] else raw.glDisable)(c.GL_STENCIL_TEST)
+            if stencil[0]:
+                raw.glStencilFunc(*stencil[1:4])
+                raw.glStencilOp(*stencil[4:7])
+            applied["stencil"] = stencil
+        clip = tuple(caps[cap] for cap in CLIP_CAPS)   # GL_CLIP_DISTANCEi has GL_CLIP_PLANEi's value
+        if applied.get("clip") != clip:
+            for cap, on in zip(CLIP_CAPS, clip):
+                (raw.glEnable if on else raw.glDisable)(cap)
+            applied["clip"] = clip
         x, y, w, h = s.viewport.viewport
         if cls == POINT_CLASS:   # points are clipped in the vertex stage (see ffp.vert)
             m = point_viewport_margin(s.viewport.viewport)
             x, y, w, h = x - m, y - m, w + 2 * m, h + 2 * m
-        self._set("viewport", self._stored_rows((x, y, w, h)), lambda v: raw.glViewport(*v))
-        self._set("depth_range", s.viewport.depth_range, lambda v: raw.glDepthRange(*v))
-        self._enable(c.GL_DEPTH_TEST, caps[c.GL_DEPTH_TEST])
-        self._set("depth_func", s.depth.func, raw.glDepthFunc)
-        p = s.polygon
-        fill = cls == TRIANGLE_CLASS
-        self._enable(c.GL_CULL_FACE, caps[c.GL_CULL_FACE] and fill and not cpu_culled)
-        self._set("cull_face", p.cull_face, raw.glCullFace)
-        self._set("front_face", p.front_face, raw.glFrontFace)
+        view = (self._stored_rows((x, y, w, h)), s.viewport.depth_range)
+        if applied.get("viewport") != view:
+            raw.glViewport(*view[0])
+            raw.glDepthRange(*view[1])
+            applied["viewport"] = view
+        depth = (caps[c.GL_DEPTH_TEST], s.depth.func)
+        if applied.get("depth") != depth:
+            (raw.glEnable if depth[0] else raw.glDisable)(c.GL_DEPTH_TEST)
+            raw.glDepthFunc(depth[1])
+            applied["depth"] = depth
         # Unfilled polygons arrive here as lines and points (see unfilled.py), so the core profile
         # always fills; their GL_POLYGON_OFFSET_LINE / _POINT shift travels with their vertices.
-        self._enable(c.GL_POLYGON_OFFSET_FILL, fill and caps[c.GL_POLYGON_OFFSET_FILL])
-        self._set("polygon_offset", (p.offset_factor, p.offset_units), lambda v: raw.glPolygonOffset(*v))
+        fill = cls == TRIANGLE_CLASS
+        faces = (caps[c.GL_CULL_FACE] and fill and not cpu_culled, p.cull_face, p.front_face,
+                 fill and caps[c.GL_POLYGON_OFFSET_FILL], p.offset_factor, p.offset_units)
+        if applied.get("faces") != faces:
+            (raw.glEnable if faces[0] else raw.glDisable)(c.GL_CULL_FACE)
+            raw.glCullFace(faces[1])
+            raw.glFrontFace(faces[2])
+            (raw.glEnable if faces[3] else raw.glDisable)(c.GL_POLYGON_OFFSET_FILL)
+            raw.glPolygonOffset(*faces[4:6])
+            applied["faces"] = faces
         if cls == LINE_CLASS:
             self._set("line_width", rasterized_width(s.line.width), raw.glLineWidth)
 

@@ -165,7 +165,7 @@ class Renderer:
             vbo = self._vbo = self._upload(self._vbo, drawn)
             ibo = self._ibo = self._upload(self._ibo, all_idx)
         units = drawn.shape[1] // 4 - 3
-        offsets = np.cumsum([0] + [len(p.indices) for p in pieces])
+        offsets = (0,) if len(pieces) == 1 else np.cumsum([0] + [len(p.indices) for p in pieces])
         self.passes.stipple_carry = 0.0  # the stipple counter runs on across the pieces of one flush
         dbo = self._dbo = self._upload(self._dbo, depth_shift) if depth_shift is not None else None
         for (cls, idx, restart, cpu_culled, facing, shifted), offset in zip(pieces, offsets):

@@ -1,13 +1,35 @@
 """The fixed-function state, one plain dataclass per GL attribute group.
 
-glPushAttrib copies whole groups (``copy.deepcopy``) and glPopAttrib puts them back, so every value
-that an attribute group saves lives in exactly one of these objects.  Enables are kept in
+glPushAttrib copies whole groups (``clone``: a deep copy) and glPopAttrib puts them back, so every
+value that an attribute group saves lives in exactly one of these objects.  Enables are kept in
 ``EnableState.caps`` and each group lists the caps it saves besides (GL 1.5 spec, table 6.x).
 """
 import copy
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, is_dataclass
 
 from . import constants as c
+
+_SHARED = (int, float, bool, str, bytes, type(None), frozenset)
+
+
+def clone(value):
+    """A deep copy of a state value, as copy.deepcopy makes it but without its memo and reduce
+    machinery (most of glPushAttrib's cost): dataclasses, lists, dicts and tuples copied, numbers
+    and strings shared; anything else goes to deepcopy."""
+    kind = type(value)
+    if kind in _SHARED:
+        return value
+    if kind is tuple:
+        return value if all(type(v) in _SHARED for v in value) else tuple(clone(v) for v in value)
+    if kind is list:
+        return [clone(v) for v in value]
+    if kind is dict:
+        return {k: clone(v) for k, v in value.items()}
+    if is_dataclass(value) and not isinstance(value, type):
+        new = object.__new__(kind)
+        new.__dict__.update({k: clone(v) for k, v in value.__dict__.items()})
+        return new
+    return copy.deepcopy(value)
 
 
 @dataclass
@@ -335,7 +357,7 @@ def push_groups(state, mask):
     for bit, (names, group_caps) in ATTRIB_GROUPS.items():
         if mask & bit:
             for name in names:
-                fields[name] = copy.deepcopy(getattr(state, name))
+                fields[name] = clone(getattr(state, name))
             for cap in group_caps:
                 caps[cap] = state.enable.caps[cap]
     return mask, fields, caps

@@ -57,29 +57,59 @@ def _saver(out, frames, watchdog):
 
 
 def install(out, frames, quiet=3.0):
-    """Wrap freeglut's glutSwapBuffers and display callbacks so that each frame is saved."""
+    """Wrap freeglut's glutSwapBuffers and display callbacks so that each frame is saved.  A display
+    the window system asked for alone (an Expose of a mapped window, which comes when it comes on a
+    loaded machine) shows nothing new of the program's and is not saved: a window's frames are its
+    first display, those after the program asked for one (glutPostRedisplay, glutPostWindowRedisplay,
+    or a call that changes the window, glutReshapeWindow ...) and swaps outside display callbacks --
+    as glcompat's GLUT, which has no window-system events headless, shows them."""
     from OpenGL import GL, GLUT
 
     save = _saver(out, frames, _Watchdog(quiet))
-    mode = {"double": False}
-    real_swap, real_mode, real_display = GLUT.glutSwapBuffers, GLUT.glutInitDisplayMode, GLUT.glutDisplayFunc
+    state = {"double": False, "asked": set(), "drawing": None}   # drawing: in a display, is it a frame?
+    real = {name: getattr(GLUT, name) for name in ("glutSwapBuffers", "glutInitDisplayMode", "glutDisplayFunc",
+                                                    "glutCreateWindow", "glutPostRedisplay", "glutPostWindowRedisplay",
+                                                    "glutReshapeWindow", "glutPositionWindow", "glutFullScreen",
+                                                    "glutShowWindow")}
 
     def glutSwapBuffers():
-        save(GL.GL_BACK)
-        real_swap()
+        if state["drawing"] is not False:   # a display that is a frame, or a swap from elsewhere
+            save(GL.GL_BACK)
+        real["glutSwapBuffers"]()
 
     def glutInitDisplayMode(flags):
-        mode["double"] = bool(flags & GLUT.GLUT_DOUBLE)
-        real_mode(flags)
+        state["double"] = bool(flags & GLUT.GLUT_DOUBLE)
+        real["glutInitDisplayMode"](flags)
+
+    def glutCreateWindow(*args):
+        window = real["glutCreateWindow"](*args)
+        state["asked"].add(window)
+        return window
+
+    def asking(name, window=None):
+        def call(*args):
+            state["asked"].add(int(args[0]) if window else GLUT.glutGetWindow())
+            return real[name](*args)
+        return call
 
     def glutDisplayFunc(func):
         def display():
-            func()
-            if not mode["double"]:
+            window = GLUT.glutGetWindow()
+            state["drawing"] = window in state["asked"]
+            state["asked"].discard(window)
+            try:
+                func()
+            finally:
+                drawing, state["drawing"] = state["drawing"], None
+            if drawing and not state["double"]:
                 save(GL.GL_FRONT)
-        real_display(display)
+        real["glutDisplayFunc"](display)
 
     GLUT.glutSwapBuffers, GLUT.glutInitDisplayMode, GLUT.glutDisplayFunc = glutSwapBuffers, glutInitDisplayMode, glutDisplayFunc
+    GLUT.glutCreateWindow = glutCreateWindow
+    GLUT.glutPostWindowRedisplay = asking("glutPostWindowRedisplay", window=True)
+    for name in ("glutPostRedisplay", "glutReshapeWindow", "glutPositionWindow", "glutFullScreen", "glutShowWindow"):
+        setattr(GLUT, name, asking(name))
 
 
 def main(argv=None):

@@ -1,5 +1,4 @@
 """Helpers shared by the GL entry points: the current context, the glBegin/glEnd rule, enum checks."""
-import copy
 from contextlib import contextmanager
 from dataclasses import fields
 
@@ -8,6 +7,7 @@ import numpy as np
 from .. import constants as c
 from .. import context as _context
 from ..errors import ShortArrayWarning, record, warn_at_caller
+from ..state import clone
 
 
 # What a state change makes the renderer recompute (Renderer.dirty): like Mesa's _NEW_* bits, each
@@ -67,7 +67,7 @@ def staged(ctx, obj, dirty=SHADER):
     """``with staged(ctx, obj) as new:`` change a copy of state object ``obj``; on leaving, if it
     differs, commit and copy it over -- for setters with many branches (glTexEnv, glTexGen).  An
     exception inside leaves ``obj`` as it was."""
-    new = copy.deepcopy(obj)
+    new = clone(obj)
     yield new
     if new != obj:
         commit(ctx, dirty)
