@@ -211,13 +211,14 @@ class Renderer:
                 member.value = (x, y, x + w, y + h)
         return program
 
-    def draw_attributes(self, columns, constants, cls, indices, constant_color):
+    def draw_attributes(self, columns, constants, cls, indices, constant_color, kept=None):
         """Vertex arrays drawn from buffers of their own: ``columns`` maps attribute names (a_position,
         a_color, a_normal, a_fogcoord, a_texcoordN) to float32 (n, size) arrays, ``constants`` the
         others to the current values every vertex has (GL's current generic attribute values, not
         copied per vertex), ``indices`` (uint32) the vertices of the independent primitives of
         class ``cls``.  What glcompat's arrays give where no CPU pass needs the vertices (see
-        glapi.arrays.direct)."""
+        glapi.arrays.direct), and display lists (``kept``: a dict that keeps their buffers, by
+        column name and "indices", made at the first draw; the caller releases them)."""
         self.flush()
         self.ctx.activate()
         self.stats["flushes"] += 1
@@ -229,11 +230,21 @@ class Renderer:
         for slot, (name, values) in enumerate(columns.items()):
             if program.get(name, None) is None:   # optimized out, or not in this key's shader
                 continue
+            if kept is not None:
+                if name not in kept:
+                    kept[name] = self.ctx.mgl.buffer(np.ascontiguousarray(values).tobytes())
+                content.append((kept[name], f"{values.shape[1]}f", name))
+                continue
             while len(slots) <= slot:
                 slots.append(None)
             slots[slot] = self._upload(slots[slot], values)
             content.append((slots[slot], f"{values.shape[1]}f", name))
-        ibo = self._attribute_ibo = self._upload(self._attribute_ibo, indices)
+        if kept is not None:
+            ibo = kept.get("indices")
+            if ibo is None:
+                ibo = kept["indices"] = self.ctx.mgl.buffer(np.ascontiguousarray(indices, np.uint32).tobytes())
+        else:
+            ibo = self._attribute_ibo = self._upload(self._attribute_ibo, indices)
         vao_key = (id(program), id(ibo), tuple((id(b), f, n) for b, f, n in content))
         vao = self._vaos.get(vao_key)
         if vao is None:

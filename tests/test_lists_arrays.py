@@ -333,7 +333,7 @@ def _count_direct(monkeypatch):
 
     calls = []
     original = Renderer.draw_attributes
-    monkeypatch.setattr(Renderer, "draw_attributes", lambda self, *a: (calls.append(a[2]), original(self, *a)))
+    monkeypatch.setattr(Renderer, "draw_attributes", lambda self, *a, **k: (calls.append(a[2]), original(self, *a, **k)))
     return calls
 
 
@@ -591,3 +591,78 @@ def test_arrays_leave_the_current_generic_attributes_as_gl_starts_them():
             gl.glFinish()
             assert ctx.read_pixels()[8, 8, :3].any()
             assert _generic_values(ctx) == defaults
+
+
+def _strips_list(g, u):
+    """Two triangle strips in a list: colours per vertex, one normal for all (set before glBegin),
+    texture coordinates left to the call; called twice with other current coordinates."""
+    perspective(g, u)
+    g.glEnable(g.GL_LIGHTING)
+    g.glEnable(g.GL_LIGHT0)
+    g.glEnable(g.GL_COLOR_MATERIAL)
+    make_texture(g, texels(4, 4, 3, seed=85))
+    g.glEnable(g.GL_TEXTURE_2D)
+    name = g.glGenLists(1)
+    g.glNewList(name, g.GL_COMPILE)
+    g.glNormal3f(0.2, 0.3, 0.9)
+    for row in range(2):
+        g.glBegin(g.GL_TRIANGLE_STRIP)
+        for k in range(8):
+            g.glColor3f(0.2 + 0.1 * k, 0.9 - 0.1 * k, 0.3 + 0.3 * row)
+            g.glVertex3f(-1.0 + 0.3 * k, -0.6 + 0.5 * (k % 2) + 0.7 * row, 0.1 * k - 0.4)
+        g.glEnd()
+    g.glEndList()
+    plain = g.glGenLists(1)   # a fan that leaves colour, normal and texture coordinates to the call
+    g.glNewList(plain, g.GL_COMPILE)
+    g.glBegin(g.GL_TRIANGLE_FAN)
+    for k in range(6):
+        g.glVertex3f(0.6 * np.cos(k), 0.6 * np.sin(k) - 0.2, -0.2)
+    g.glEnd()
+    g.glEndList()
+    for dx, s in ((0.0, 0.2), (0.4, 0.7)):
+        g.glPushMatrix()
+        g.glTranslatef(dx, -dx * 0.5, 0.0)
+        g.glTexCoord2f(s, 1.0 - s)
+        g.glCallList(name)
+        g.glColor3f(s, 1.0 - s, 0.5)
+        g.glNormal3f(s - 0.5, 0.2, 0.8)
+        g.glCallList(plain)
+        g.glPopMatrix()
+
+
+def _mixed_lists(g, u):
+    """A list of a strip and lines (two classes), and one that sets the colour of some vertices
+    only: both keep glcompat's vertex layout."""
+    perspective(g, u)
+    lists = g.glGenLists(2)
+    g.glNewList(lists, g.GL_COMPILE)
+    g.glBegin(g.GL_TRIANGLE_STRIP)
+    for k in range(6):
+        g.glColor3f(0.2 + 0.1 * k, 0.9 - 0.1 * k, 0.5)
+        g.glVertex3f(-1.0 + 0.3 * k, -0.6 + 0.5 * (k % 2), 0.1 * k - 0.4)
+    g.glEnd()
+    g.glBegin(g.GL_LINES)
+    g.glVertex2f(-1.0, 0.8); g.glVertex2f(1.0, 0.5)
+    g.glEnd()
+    g.glEndList()
+    g.glNewList(lists + 1, g.GL_COMPILE)
+    g.glBegin(g.GL_TRIANGLES)
+    g.glVertex2f(-0.9, -0.9); g.glVertex2f(-0.3, -0.9)
+    g.glColor3f(1.0, 0.0, 0.5)
+    g.glVertex2f(-0.6, -0.4)
+    g.glEnd()
+    g.glEndList()
+    for shade in (0.2, 0.8):
+        g.glColor3f(0.3, 0.3, shade)
+        g.glCallList(lists)
+        g.glCallList(lists + 1)
+        g.glTranslatef(0.3, 0.2, 0.0)
+
+
+def test_lists_drawn_from_buffers_of_their_own_match_mesa(differential, monkeypatch):
+    direct = _count_direct(monkeypatch)
+    differential(_strips_list)
+    assert direct == [0] * 4   # every call drew from the list's own buffers
+    direct.clear()
+    differential(_mixed_lists)
+    assert direct == []

@@ -120,8 +120,12 @@ class ListGeometry:
         self.geometry = Geometry(vertices, ranges)
         self._rows = {a: np.isnan(vertices[:, a]) for a, _ in self.inherited}
         self._filled = None  # (width, current values, geometry with them filled in)
+        self._plan = False   # the columns for Renderer.draw_attributes, None where it cannot serve
+        self._kept = {}      # their buffers
 
     def draw(self, renderer):
+        if self._direct(renderer):
+            return
         units = renderer.texture_units()
         width = vertex.BASE_FLOATS + 4 * units
         own = self.vertices.shape[1]
@@ -150,10 +154,40 @@ class ListGeometry:
             filled[1] = key
         renderer.draw(geometry.vertices, self.ranges, geometry, self.constant_color)
 
+    def _direct(self, renderer):
+        """Draw from buffers of the columns that vary, the rest given as GL's current attribute
+        values (the compile's where every vertex has the same, the call's where the list left them):
+        what vertex arrays get (glapi.arrays.direct), for lists of triangles, strips, fans, lines or
+        points drawn where no CPU pass needs glcompat's layout.  False where it cannot."""
+        from .arrays import direct
+
+        if self._plan is False:
+            self._plan = _attribute_plan(self.vertices, self.ranges)
+        plan = self._plan
+        ctx = renderer.ctx
+        if plan is None or not direct(ctx, self.ranges[0][0]):
+            return False
+        cls, columns, fixed, inherited, indices = plan
+        color, normal, tex0, fog, others = vertex.save_current()
+        current = {"a_color": color, "a_normal": normal, "a_fogcoord": (fog,), "a_texcoord0": tex0}
+        current.update((f"a_texcoord{i + 1}", t) for i, t in enumerate(others))
+        constants = dict(fixed)
+        constants.update((name, current[name]) for name in inherited)
+        units = renderer.texture_units()
+        constants.update((f"a_texcoord{i}", current[f"a_texcoord{i}"]) for i in range(units)
+                         if f"a_texcoord{i}" not in columns and f"a_texcoord{i}" not in constants)
+        renderer.draw_attributes(columns, constants, cls, indices, self.constant_color, kept=self._kept)
+        return True
+
     def release(self, renderer):
         self.geometry.release(renderer)
         if self._filled is not None:
             self._filled[2].release(renderer)
+        buffers = list(self._kept.values())
+        renderer.forget(*buffers)
+        for b in buffers:
+            b.release()
+        self._kept.clear()
 
 
 RECORDED_SIZE = 64              # shapes kept per context (the least recently drawn goes first) ...
@@ -200,6 +234,39 @@ def _record(ctx, emit):
         vertex.restore_current(saved)
         ctx.immediate.fmt = ctx.renderer.batch.fmt
     return dl
+
+
+_DIRECT_MODES = (c.GL_TRIANGLES, c.GL_TRIANGLE_STRIP, c.GL_TRIANGLE_FAN, c.GL_LINES, c.GL_LINE_STRIP,
+                 c.GL_LINE_LOOP, c.GL_POINTS)
+
+
+def _attribute_plan(vertices, ranges):
+    """(class, columns, compile-time constants, names left to the call, indices) of a list's
+    geometry for Renderer.draw_attributes, or None: ranges of another kind or of two classes, or a
+    block that some vertices set and others left to the call."""
+    from ..assembly import PRIMITIVE_CLASS, indices as assembly_indices
+
+    modes = {r[0] for r in ranges}
+    if not modes <= set(_DIRECT_MODES) or len({PRIMITIVE_CLASS[m] for m in modes}) != 1:
+        return None
+    columns, fixed, inherited = {}, {}, []
+    size = ((2 if (vertices[:, 2] == 0.0).all() else 3) if (vertices[:, 3] == 1.0).all() else 4)
+    columns["a_position"] = np.ascontiguousarray(vertices[:, :size])   # GL fills in z 0 and w 1
+    blocks = [("a_color", 4, 8), ("a_normal", 8, 11), ("a_fogcoord", 11, 12)] + \
+        [(f"a_texcoord{i}", 12 + 4 * i, 16 + 4 * i) for i in range((vertices.shape[1] - 12) // 4)]
+    for name, a, b in blocks:
+        unset = np.isnan(vertices[:, a])
+        if unset.all():
+            inherited.append(name)
+        elif unset.any():
+            return None
+        elif (vertices[:, a:b] == vertices[0, a:b]).all():
+            fixed[name] = tuple(float(x) for x in vertices[0, a:b])
+        else:
+            columns[name] = np.ascontiguousarray(vertices[:, a:b])
+    idx = [assembly_indices(r[0], r[1], r[2], False, r[3] if len(r) > 3 else None) for r in ranges]
+    indices = np.concatenate(idx) if len(idx) > 1 else idx[0]
+    return PRIMITIVE_CLASS[ranges[0][0]], columns, fixed, inherited, indices.astype(np.uint32)
 
 
 def glGenLists(range):
