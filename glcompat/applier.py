@@ -28,6 +28,8 @@ class StateApplier:
         no names: all of it (after a context switch or a custom pass)."""
         if not names:
             self._applied.clear()
+            self.renderer.keys.pop("raster", None)   # the renderer's marks that raster state and
+            self.renderer.keys.pop("bound", None)    # textures are applied go with it
         for name in names:
             self._applied.pop(name, None)
 

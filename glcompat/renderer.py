@@ -159,6 +159,8 @@ class Renderer:
                 geometry.pieces[layout] = (drawn, pieces, all_idx)
         else:
             drawn, pieces, all_idx = cached
+        if not len(all_idx):   # primitives too short to draw (a list's glDrawArrays of 2 triangles' vertices)
+            return
         if geometry is not None and filled:
             vbo, ibo = geometry.buffers(self.ctx.mgl, vertices, all_idx, layout)
         else:
@@ -257,9 +259,11 @@ class Renderer:
             if member is not None:
                 locations.append(member.location)
                 raw.glVertexAttrib4f(member.location, *(tuple(value) + (0.0, 0.0, 0.0, 1.0)[len(value):]))
-        vao.render(_MODES[cls], vertices=len(indices))
-        for location in locations:   # GL's default again: other vertex arrays leave inputs unbound (a_depth_offset)
-            raw.glVertexAttrib4f(location, 0.0, 0.0, 0.0, 1.0)
+        try:
+            vao.render(_MODES[cls], vertices=len(indices))
+        finally:
+            for location in locations:   # GL's default again: other vertex arrays leave inputs unbound (a_depth_offset)
+                raw.glVertexAttrib4f(location, 0.0, 0.0, 0.0, 1.0)
         self.stats["draw_calls"] += 1
 
     def _upload(self, buf, array):

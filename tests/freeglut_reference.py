@@ -68,7 +68,8 @@ def install(out, frames, quiet=3.0):
     save = _saver(out, frames, _Watchdog(quiet))
     state = {"double": False, "asked": set(), "drawing": None}   # drawing: in a display, is it a frame?
     real = {name: getattr(GLUT, name) for name in ("glutSwapBuffers", "glutInitDisplayMode", "glutDisplayFunc",
-                                                    "glutCreateWindow", "glutPostRedisplay", "glutPostWindowRedisplay",
+                                                    "glutCreateWindow", "glutCreateSubWindow", "glutPostRedisplay",
+                                                    "glutPostWindowRedisplay",
                                                     "glutReshapeWindow", "glutPositionWindow", "glutFullScreen",
                                                     "glutShowWindow")}
 
@@ -81,10 +82,12 @@ def install(out, frames, quiet=3.0):
         state["double"] = bool(flags & GLUT.GLUT_DOUBLE)
         real["glutInitDisplayMode"](flags)
 
-    def glutCreateWindow(*args):
-        window = real["glutCreateWindow"](*args)
-        state["asked"].add(window)
-        return window
+    def creating(name):
+        def call(*args):
+            window = real[name](*args)
+            state["asked"].add(window)
+            return window
+        return call
 
     def asking(name, window=None):
         def call(*args):
@@ -106,7 +109,7 @@ def install(out, frames, quiet=3.0):
         real["glutDisplayFunc"](display)
 
     GLUT.glutSwapBuffers, GLUT.glutInitDisplayMode, GLUT.glutDisplayFunc = glutSwapBuffers, glutInitDisplayMode, glutDisplayFunc
-    GLUT.glutCreateWindow = glutCreateWindow
+    GLUT.glutCreateWindow, GLUT.glutCreateSubWindow = creating("glutCreateWindow"), creating("glutCreateSubWindow")
     GLUT.glutPostWindowRedisplay = asking("glutPostWindowRedisplay", window=True)
     for name in ("glutPostRedisplay", "glutReshapeWindow", "glutPositionWindow", "glutFullScreen", "glutShowWindow"):
         setattr(GLUT, name, asking(name))

@@ -341,3 +341,20 @@ def test_glsl_programs_see_gl_window_coordinates(case):
     else:
         drawn = images[0][..., :3].reshape(-1, 3)
         assert len(np.unique(drawn, axis=0)) > 2, "the case draws too little to tell the orientations apart"
+
+
+@pytest.mark.parametrize("flip_y", [True, False])
+def test_turning_the_rows_twice_leaves_the_scissor_applied(flip_y):
+    """Context.flip_rows blits with the scissor test off: the next draw applies it again."""
+    with glcompat.create_context(32, 32, flip_y=flip_y) as ctx:
+        ortho(gl, 32, 32)
+        gl.glScissor(4, 4, 8, 8)
+        gl.glEnable(c.GL_SCISSOR_TEST)
+        gl.glRecti(0, 0, 2, 2)   # (outside the box: nothing)
+        ctx.flush()
+        ctx.flip_rows()
+        ctx.flip_rows()
+        gl.glColor3f(1, 1, 1)
+        gl.glRecti(0, 0, 32, 32)
+        drawn = ctx.read_pixels()[..., 0] > 0
+    assert drawn.sum() == 64 and drawn[32 - 12:32 - 4, 4:12].all()

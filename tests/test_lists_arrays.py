@@ -666,3 +666,72 @@ def test_lists_drawn_from_buffers_of_their_own_match_mesa(differential, monkeypa
     direct.clear()
     differential(_mixed_lists)
     assert direct == []
+
+
+def test_a_list_keeps_its_own_copy_of_the_element_indices(differential):
+    """GL copies a glDrawElements' indices into the list: the caller's array may change after."""
+    pts = np.array([(-0.8, -0.8), (0.8, -0.8), (0.0, 0.8), (-0.2, -0.2), (0.2, -0.2), (0.0, 0.2)], np.float32)
+
+    def scene(g, u):
+        g.glEnableClientState(g.GL_VERTEX_ARRAY)
+        g.glVertexPointer(2, g.GL_FLOAT, 0, pts)
+        elements = np.array([0, 1, 2], np.uint32)
+        name = g.glGenLists(1)
+        g.glNewList(name, g.GL_COMPILE)
+        g.glDrawElements(g.GL_TRIANGLES, 3, g.GL_UNSIGNED_INT, elements)
+        g.glEndList()
+        elements[:] = [3, 4, 5]
+        g.glDisableClientState(g.GL_VERTEX_ARRAY)
+        g.glCallList(name)
+    differential(scene)
+
+
+def test_lists_of_primitives_too_short_to_draw(differential):
+    """Array draws with fewer vertices than one primitive: nothing is drawn, no error (as Mesa)."""
+    pts = np.array([(-0.8, -0.8), (0.8, -0.8), (0.0, 0.8)], np.float32)
+
+    def scene(g, u):
+        g.glEnableClientState(g.GL_VERTEX_ARRAY)
+        g.glVertexPointer(2, g.GL_FLOAT, 0, pts)
+        name = g.glGenLists(1)
+        g.glNewList(name, g.GL_COMPILE)
+        g.glDrawArrays(g.GL_TRIANGLES, 0, 2)
+        g.glDrawArrays(g.GL_QUADS, 0, 3)
+        g.glDrawElements(g.GL_LINES, 1, g.GL_UNSIGNED_BYTE, bytes([1]))
+        g.glDrawArrays(g.GL_TRIANGLE_STRIP, 0, 2)
+        g.glEndList()
+        g.glCallList(name)
+        g.glDrawArrays(g.GL_TRIANGLES, 0, 3)   # something drawn, so that the image is not blank
+        assert g.glGetError() == g.GL_NO_ERROR
+    differential(scene)
+
+
+def test_a_list_called_with_more_texture_units_than_it_was_compiled_with(differential, monkeypatch):
+    """Units the list knew nothing of take the call's current coordinates."""
+    direct = _count_direct(monkeypatch)
+
+    def scene(g, u):
+        perspective(g, u)
+        for unit, seed in ((g.GL_TEXTURE0, 86), (g.GL_TEXTURE1, 87)):
+            g.glActiveTexture(unit)
+            make_texture(g, texels(4, 4, 3, seed=seed))
+        g.glActiveTexture(g.GL_TEXTURE0)
+        g.glEnable(g.GL_TEXTURE_2D)
+        name = g.glGenLists(1)
+        g.glNewList(name, g.GL_COMPILE)
+        g.glBegin(g.GL_TRIANGLE_FAN)
+        for k in range(6):
+            g.glTexCoord2f(0.5 + 0.5 * np.cos(k), 0.5 + 0.5 * np.sin(k))
+            g.glVertex3f(0.9 * np.cos(k), 0.9 * np.sin(k), 0.0)
+        g.glEnd()
+        g.glEndList()
+        g.glActiveTexture(g.GL_TEXTURE1)
+        g.glEnable(g.GL_TEXTURE_2D)
+        g.glTexEnvi(g.GL_TEXTURE_ENV, g.GL_TEXTURE_ENV_MODE, g.GL_ADD)
+        g.glActiveTexture(g.GL_TEXTURE0)
+        for s in (0.1, 0.6):
+            g.glMultiTexCoord2f(g.GL_TEXTURE1, s, 1.0 - s)
+            g.glCallList(name)
+            g.glTranslatef(0.3, 0.0, 0.1)
+    differential(scene)
+    assert direct == [0, 0]

@@ -258,9 +258,10 @@ glDisableVertexAttribArray = _attrib_array("glDisableVertexAttribArray", False)
 # --- gathering -----------------------------------------------------------------------------------------
 
 def _read(ctx, name, p, rows, normalized):
-    """Array ``p``'s components at element indices ``rows`` as float32 (n, size) -- integers mapped
-    to [0, 1] or [-1, 1] where ``normalized`` (colours, normals) -- or None after an error.  The
-    result may be a view of the array's memory (the caller copies it into the vertex layout)."""
+    """Array ``p``'s components at element indices ``rows`` (n, size) -- integers mapped to [0, 1]
+    or [-1, 1] as float32 where ``normalized`` (colours, normals), other values in the array's own
+    type -- or None after an error.  The result may be a view of the array's memory (the caller
+    copies it into the vertex layout or a buffer)."""
     dtype = np.dtype(_TYPES[p.type])
     element = dtype.itemsize * p.size
     stride = p.stride or element
@@ -338,7 +339,7 @@ def direct(ctx, mode):
     """Can a draw of ``mode`` go from the arrays to GL as they are (Renderer.draw_attributes), with
     no CPU pass that needs glcompat's vertex layout?  Not in a display list, selection or feedback,
     with a GLSL program, for unfilled polygons, stippled lines, quads and polygons (whose split
-    Mesa decides from the clipped vertices), or for large texture coordinates that are reduced."""
+    Mesa decides from the clipped vertices)."""
     if ctx.compiling is not None or ctx.render_mode != c.GL_RENDER or ctx.program is not None:
         return False
     cls = PRIMITIVE_CLASS[mode]
@@ -384,7 +385,8 @@ def _draw(ctx, name, mode, rows, ranges):
         return None
     constant_color = not _client(ctx).arrays["color"].enabled
     if ctx.compiling is not None:  # a vertex-array draw in a display list: the list keeps the data
-        ctx.compiling.close_batch()
+        ctx.compiling.close_batch()   # (the indices copied: the caller may reuse its array, GL copied it)
+        ranges = [r[:3] + [np.array(r[3], np.uint32)] if len(r) > 3 else r for r in ranges]
         ctx.compiling.add_geometry(vertices, ranges, constant_color)
         return None
     ctx.renderer.draw(vertices, ranges, constant_color=constant_color)

@@ -168,6 +168,8 @@ class ListGeometry:
         if plan is None or not direct(ctx, self.ranges[0][0]):
             return False
         cls, columns, fixed, inherited, indices = plan
+        if not len(indices):   # primitives too short to draw: nothing, as in GL
+            return True
         color, normal, tex0, fog, others = vertex.save_current()
         current = {"a_color": color, "a_normal": normal, "a_fogcoord": (fog,), "a_texcoord0": tex0}
         current.update((f"a_texcoord{i + 1}", t) for i, t in enumerate(others))
