@@ -247,7 +247,7 @@ class Renderer:
                 ibo = kept["indices"] = self.ctx.mgl.buffer(np.ascontiguousarray(indices, np.uint32).tobytes())
         else:
             ibo = self._attribute_ibo = self._upload(self._attribute_ibo, indices)
-        vao_key = (id(program), id(ibo), tuple((id(b), f, n) for b, f, n in content))
+        vao_key = (id(program), id(ibo), *(id(b) for b, _, _ in content), tuple((f, n) for _, f, n in content))
         vao = self._vaos.get(vao_key)
         if vao is None:
             vao = self._vaos[vao_key] = self.ctx.mgl.vertex_array(program, content, index_buffer=ibo,
@@ -270,8 +270,8 @@ class Renderer:
         data = np.ascontiguousarray(array)
         if buf is None or buf.size < data.nbytes:
             if buf is not None:
+                self.forget(buf)   # its vertex arrays go with it (released, not left to leak)
                 buf.release()
-                self._vaos.clear()
             buf = self.ctx.mgl.buffer(reserve=max(1 << 16, 1 << (data.nbytes - 1).bit_length()), dynamic=True)
         buf.write(data)  # no orphaning: on llvmpipe a new store costs more than waiting for the old
         return buf
@@ -296,10 +296,12 @@ class Renderer:
         return vao
 
     def forget(self, *buffers):
-        """Drop the vertex arrays that use ``buffers`` (before those are released)."""
+        """Drop the vertex arrays that use ``buffers`` (before those are released).  A vertex
+        array's key is the id of its program, then the ids of its buffers, then what else tells
+        it apart (see _vao and draw_attributes)."""
         ids = {id(b) for b in buffers}
         for vaos in (self._vaos, self._program_vaos):
-            for key in [k for k in vaos if ids & set(k[1:5])]:
+            for key in [k for k in vaos if ids.intersection(k[1:])]:
                 vaos.pop(key).release()
 
     def forget_programs(self):

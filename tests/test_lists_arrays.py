@@ -735,3 +735,28 @@ def test_a_list_called_with_more_texture_units_than_it_was_compiled_with(differe
             g.glTranslatef(0.3, 0.0, 0.1)
     differential(scene)
     assert direct == [0, 0]
+
+
+def test_growing_draws_release_the_vertex_arrays_of_the_buffers_they_outgrow(ctx):
+    """Each time a draw outgrows glcompat's shared buffers they are made anew; the vertex arrays on
+    the old ones are released with them (GL's count follows glcompat's, none left behind)."""
+    from glcompat import debug
+
+    def counts():
+        live = debug.live_objects(ctx, names=1 << 12)
+        return live["vertex_arrays"], live["gl_vertexArrays"]
+    gl.glEnableClientState(c.GL_VERTEX_ARRAY)
+    ours0, driver0 = counts()
+    for k in range(6, 17):   # 64 ... 65,536 triangles: the buffers grow many times
+        n = 3 << k
+        pts = np.random.default_rng(k).random((n, 2)).astype(np.float32) * 2 - 1
+        gl.glVertexPointer(2, c.GL_FLOAT, 0, pts)
+        gl.glDrawArrays(c.GL_TRIANGLES, 0, n)
+        gl.glBegin(c.GL_TRIANGLES)
+        for x, y in pts[: 3 << (k - 4)]:
+            gl.glVertex2f(float(x), float(y))
+        gl.glEnd()
+        gl.glFinish()
+    ours, driver = counts()
+    assert ours <= ours0 + 4
+    assert driver - driver0 == ours - ours0
