@@ -249,7 +249,7 @@ def _attribute_plan(vertices, ranges):
     from ..assembly import PRIMITIVE_CLASS, indices as assembly_indices
 
     modes = {r[0] for r in ranges}
-    if not modes <= set(_DIRECT_MODES) or len({PRIMITIVE_CLASS[m] for m in modes}) != 1:
+    if not len(vertices) or not modes <= set(_DIRECT_MODES) or len({PRIMITIVE_CLASS[m] for m in modes}) != 1:
         return None
     columns, fixed, inherited = {}, {}, []
     size = ((2 if (vertices[:, 2] == 0.0).all() else 3) if (vertices[:, 3] == 1.0).all() else 4)
