@@ -253,9 +253,9 @@ class Context:
 
     # --- framebuffer -------------------------------------------------------------------------
 
-    def _make_framebuffer(self):
-        """RGBA8 colour in a renderbuffer; depth and stencil in a GL_DEPTH24_STENCIL8 texture, which
-        custom passes can sample (see renderpass)."""
+    def _framebuffer_objects(self):
+        """(framebuffer, colour renderbuffer, depth texture) of a new framebuffer of this size: RGBA8
+        colour in a renderbuffer, depth and stencil in a GL_DEPTH24_STENCIL8 texture; left bound."""
         raw = self.raw
         color = ctypes.c_uint()
         raw.glGenRenderbuffers(1, ctypes.byref(color))
@@ -267,10 +267,16 @@ class Context:
         raw.glBindFramebuffer(c.GL_FRAMEBUFFER, fbo.value)
         raw.glFramebufferRenderbuffer(c.GL_FRAMEBUFFER, c.GL_COLOR_ATTACHMENT0, c.GL_RENDERBUFFER, color.value)
         raw.glFramebufferTexture2D(c.GL_FRAMEBUFFER, c.GL_DEPTH_STENCIL_ATTACHMENT, c.GL_TEXTURE_2D, depth, 0)
+        return fbo.value, color.value, depth
+
+    def _make_framebuffer(self):
+        """glcompat's framebuffer (see _framebuffer_objects): its depth texture is what custom passes
+        can sample (see renderpass)."""
+        raw = self.raw
+        self._fbo, self._color_rbo, self.depth_texture_glo = self._framebuffer_objects()
         status = raw.glCheckFramebufferStatus(c.GL_FRAMEBUFFER)
         if status != c.GL_FRAMEBUFFER_COMPLETE:
             raise ContextError(f"the offscreen framebuffer is incomplete (status 0x{status:04X})")
-        self._fbo, self._color_rbo, self.depth_texture_glo = fbo.value, color.value, depth
         self.rows_flipped = self.flip_y
         self._snapshot = None          # (framebuffer, depth texture) of depth_snapshot, made on demand
         self._flip_scratch = None      # (framebuffer, colour renderbuffer, depth texture) of flip_rows
@@ -472,16 +478,7 @@ class Context:
         framebuffer of the same formats): custom passes see GL's orientation in a flip_y context."""
         raw = self.raw
         if self._flip_scratch is None:
-            color, fbo = ctypes.c_uint(), ctypes.c_uint()
-            raw.glGenRenderbuffers(1, ctypes.byref(color))
-            raw.glBindRenderbuffer(c.GL_RENDERBUFFER, color.value)
-            raw.glRenderbufferStorage(c.GL_RENDERBUFFER, c.GL_RGBA8, self.width, self.height)
-            depth = self._depth_stencil_texture()
-            raw.glGenFramebuffers(1, ctypes.byref(fbo))
-            raw.glBindFramebuffer(c.GL_FRAMEBUFFER, fbo.value)
-            raw.glFramebufferRenderbuffer(c.GL_FRAMEBUFFER, c.GL_COLOR_ATTACHMENT0, c.GL_RENDERBUFFER, color.value)
-            raw.glFramebufferTexture2D(c.GL_FRAMEBUFFER, c.GL_DEPTH_STENCIL_ATTACHMENT, c.GL_TEXTURE_2D, depth, 0)
-            self._flip_scratch = (fbo.value, color.value, depth)
+            self._flip_scratch = self._framebuffer_objects()
         scratch = self._flip_scratch[0]
         w, h = self.width, self.height
         everything = c.GL_COLOR_BUFFER_BIT | c.GL_DEPTH_BUFFER_BIT | c.GL_STENCIL_BUFFER_BIT
