@@ -216,9 +216,9 @@ def replay_recorded(ctx, key, emit):
             return emit()
         seen.discard(key)
         dl = _record(ctx, emit)
+        while len(cache) >= RECORDED_SIZE or cache and sum(d.nbytes() for d in cache.values()) + dl.nbytes() > RECORDED_BYTES:
+            cache.pop(next(iter(cache))).release(ctx.renderer)   # (only a new recording grows the cache)
     cache[key] = dl   # the most recently drawn last
-    while len(cache) > RECORDED_SIZE or len(cache) > 1 and sum(d.nbytes() for d in cache.values()) > RECORDED_BYTES:
-        cache.pop(next(iter(cache))).release(ctx.renderer)
     _execute(ctx, dl)
 
 
