@@ -350,23 +350,32 @@ def direct(ctx, mode):
     return cls == POINT_CLASS or not state.enable.caps[c.GL_LINE_STIPPLE]
 
 
+def current_attributes(units):
+    """The current values by the name of the shader input they stand for (a_color, a_normal,
+    a_fogcoord, a_texcoord0 .. a_texcoord<units - 1>): what Renderer.draw_attributes gives where
+    no array or list column does."""
+    color, normal, tex0, fog, others = vertex.save_current()
+    current = {"a_color": color, "a_normal": normal, "a_fogcoord": (fog,)}
+    current.update((f"a_texcoord{i}", t) for i, t in enumerate([tex0, *others][:units]))
+    return current
+
+
 def _draw_direct(ctx, name, mode, rows, ranges):
     client = _client(ctx)
     units = ctx.renderer.texture_units()
-    color, normal, tex0, fog, others = vertex.save_current()
-    current_tex = [tex0] + list(others)
-    arrays = [("a_position", client.arrays["vertex"], False, None), ("a_color", client.arrays["color"], True, color),
-              ("a_normal", client.arrays["normal"], True, normal), ("a_fogcoord", client.arrays["fog"], False, (fog,))]
-    arrays += [(f"a_texcoord{i}", client.texcoords[i], False, current_tex[i]) for i in range(units)]
+    current = current_attributes(units)
+    arrays = [("a_position", client.arrays["vertex"], False), ("a_color", client.arrays["color"], True),
+              ("a_normal", client.arrays["normal"], True), ("a_fogcoord", client.arrays["fog"], False)]
+    arrays += [(f"a_texcoord{i}", client.texcoords[i], False) for i in range(units)]
     columns, constants = {}, {}
-    for attribute, p, normalized, current in arrays:
+    for attribute, p, normalized in arrays:
         if p.enabled:
             values = _read(ctx, name, p, rows, normalized)
             if values is None:
                 return None
             columns[attribute] = np.ascontiguousarray(values, np.float32)
         else:
-            constants[attribute] = current
+            constants[attribute] = current[attribute]
     _mode, first, count, *elements = ranges[0]
     flat = ctx.state.lighting.shade_model == c.GL_FLAT
     indices = assembly_indices(mode, first, count, flat, elements[0] if elements else None)

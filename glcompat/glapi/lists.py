@@ -159,7 +159,7 @@ class ListGeometry:
         values (the compile's where every vertex has the same, the call's where the list left them):
         what vertex arrays get (glapi.arrays.direct), for lists of triangles, strips, fans, lines or
         points drawn where no CPU pass needs glcompat's layout.  False where it cannot."""
-        from .arrays import direct
+        from .arrays import current_attributes, direct
 
         if self._plan is False:
             self._plan = _attribute_plan(self.vertices, self.ranges)
@@ -170,12 +170,10 @@ class ListGeometry:
         cls, columns, fixed, inherited, indices = plan
         if not len(indices):   # primitives too short to draw: nothing, as in GL
             return True
-        color, normal, tex0, fog, others = vertex.save_current()
-        current = {"a_color": color, "a_normal": normal, "a_fogcoord": (fog,), "a_texcoord0": tex0}
-        current.update((f"a_texcoord{i + 1}", t) for i, t in enumerate(others))
+        units = renderer.texture_units()
+        current = current_attributes(vertex.MAX_COLUMNS)   # every column a list may have left unset
         constants = dict(fixed)
         constants.update((name, current[name]) for name in inherited)
-        units = renderer.texture_units()
         constants.update((f"a_texcoord{i}", current[f"a_texcoord{i}"]) for i in range(units)
                          if f"a_texcoord{i}" not in columns and f"a_texcoord{i}" not in constants)
         renderer.draw_attributes(columns, constants, cls, indices, self.constant_color, kept=self._kept)
