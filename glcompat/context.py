@@ -151,6 +151,15 @@ def make_current(ctx):
     return ctx
 
 
+def orient(raw, flipped):
+    """Tell GL whether the bound framebuffer's rows are stored top first: clip control's origin
+    (where the driver has glClipControl), and the point sprites' (gl_PointCoord's t runs from GL's
+    top, whichever way the rows are kept)."""
+    if raw.glClipControl is not None:
+        raw.glClipControl(c.GL_UPPER_LEFT if flipped else c.GL_LOWER_LEFT, c.GL_NEGATIVE_ONE_TO_ONE)
+    raw.glPointParameteri(c.GL_POINT_SPRITE_COORD_ORIGIN, c.GL_LOWER_LEFT if flipped else c.GL_UPPER_LEFT)
+
+
 def create_context(width=256, height=256, backend="auto", loader=None, flip_y=False):
     """A new Context of ``width`` x ``height`` pixels, made current.  ``backend``: 'auto', 'egl'
     (moderngl on headless EGL) or 'osmesa' (Mesa's OSMesa through ctypes); 'window' with the
@@ -467,11 +476,8 @@ class Context:
         return out
 
     def orient(self):
-        """Tell GL how the rows are stored now: clip control's origin, and the point sprites'
-        (gl_PointCoord's t runs from GL's top, whichever way the rows are kept)."""
-        flipped = self.rows_flipped
-        self.raw.glClipControl(c.GL_UPPER_LEFT if flipped else c.GL_LOWER_LEFT, c.GL_NEGATIVE_ONE_TO_ONE)
-        self.raw.glPointParameteri(c.GL_POINT_SPRITE_COORD_ORIGIN, c.GL_LOWER_LEFT if flipped else c.GL_UPPER_LEFT)
+        """Tell GL how the rows are stored now (see orient)."""
+        orient(self.raw, self.rows_flipped)
 
     def flip_rows(self):
         """Turn the framebuffer's colour, depth and stencil upside down (through a scratch

@@ -200,6 +200,8 @@ _PIXEL_STORE = ((c.GL_UNPACK_ROW_LENGTH, 0), (c.GL_UNPACK_SKIP_ROWS, 0), (c.GL_U
 
 
 def _reset_foreign_state(ctx):
+    from .context import orient
+
     raw = ctx.raw
     ctx.mgl.wireframe = False
     for cap in _FOREIGN_CAPS:
@@ -212,9 +214,7 @@ def _reset_foreign_state(ctx):
     raw.glBindBuffer(c.GL_PIXEL_UNPACK_BUFFER, 0)
     for location in range(16):   # unbound inputs read the current generic values: GL's default
         raw.glVertexAttrib4f(location, 0.0, 0.0, 0.0, 1.0)
-    if raw.glClipControl is not None:   # a flip_y context's orientation (Context.orient) goes too
-        raw.glClipControl(c.GL_LOWER_LEFT, c.GL_NEGATIVE_ONE_TO_ONE)
-    raw.glPointParameteri(c.GL_POINT_SPRITE_COORD_ORIGIN, c.GL_UPPER_LEFT)
+    orient(raw, False)   # a flip_y context's orientation goes too
 
 
 def open_pass(ctx):
