@@ -483,6 +483,32 @@ def test_array_errors(ctx):
         gl.glEnableClientState(c.GL_EDGE_FLAG_ARRAY)
 
 
+def test_arrays_are_read_at_the_draw_not_at_the_pointer_call(differential):
+    """GL reads client memory when it draws: a float32 array changed after glVertexPointer /
+    glColorPointer draws its new contents (PyOpenGL passes such an array's own memory to Mesa); a
+    list converted at the call (float64 -> the declared float) is a copy and keeps its old ones."""
+    def scene(g, u):
+        g.glLoadIdentity()      # normalized device coordinates
+        g.glEnableClientState(g.GL_VERTEX_ARRAY)
+        g.glEnableClientState(g.GL_COLOR_ARRAY)
+        quad = np.array([(-0.9, -0.9), (0.0, -0.9), (0.0, 0.0), (-0.9, 0.0)], np.float32)
+        colors = np.array([(1, 0, 0)] * 4, np.float32)
+        g.glVertexPointer(2, g.GL_FLOAT, 0, quad)
+        g.glColorPointer(3, g.GL_FLOAT, 0, colors)
+        quad += 0.9            # moved to the upper right quadrant ...
+        colors[:] = (0, 0, 1)  # ... and blue, before the draw
+        g.glDrawArrays(g.GL_QUADS, 0, 4)
+        copied = [(-0.9, 0.1), (-0.1, 0.1), (-0.1, 0.9), (-0.9, 0.9)]
+        g.glVertexPointer(2, g.GL_FLOAT, 0, np.array(copied, np.float64))   # converted: a copy
+        g.glColorPointer(3, g.GL_FLOAT, 0, colors)
+        g.glDrawArrays(g.GL_QUADS, 0, 4)
+    got, expected, *_ = differential(scene)
+    # rows top first: the moved quad at the upper right, the copied one at the upper left, none where
+    # the first quad was given (lower left)
+    assert tuple(expected[16, 48]) == (0, 0, 255, 255) and tuple(expected[16, 16]) == (0, 0, 255, 255)
+    assert not expected[48, 16].any() and tuple(got[16, 48]) == (0, 0, 255, 255)
+
+
 def test_a_list_copies_ctypes_arrays_at_compile_time(differential):
     """A (GLfloat * 4) fog colour changed after glEndList: the list keeps the compile-time colour."""
     import ctypes

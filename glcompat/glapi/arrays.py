@@ -113,10 +113,19 @@ def _set_pointer(ctx, name, kind, size, gl_type, stride, pointer, unit=None):
     if client.array_buffer and _offset(pointer) is not None:
         p.buffer, p.offset, p.data = client.array_buffer, _offset(pointer), None
     else:
-        # like PyOpenGL: arrays and sequences become the declared type, bytes are taken as they are
         p.buffer, p.offset = None, 0
-        p.data = bytes(pointer) if isinstance(pointer, (bytes, bytearray, memoryview)) else \
-            np.ascontiguousarray(np.asarray(pointer).astype(_TYPES[gl_type], copy=False)).tobytes()
+        p.data = client_memory(pointer, _TYPES[gl_type])
+
+
+def client_memory(pointer, dtype):
+    """The bytes a client-memory pointer stands for, as PyOpenGL passes them: a contiguous array of
+    the declared type is the user's own memory (read at the draw, as GL reads a pointer: later
+    changes to it are drawn), other arrays and sequences a copy converted to that type, bytes as
+    they are.  A byte memoryview (its len() is its size in bytes)."""
+    if isinstance(pointer, (bytes, bytearray, memoryview)):
+        return memoryview(bytes(pointer))
+    array = np.ascontiguousarray(np.asarray(pointer).astype(dtype, copy=False))
+    return memoryview(array.reshape(-1)).cast("B")
 
 
 def glVertexPointer(size, type, stride, pointer):
@@ -203,8 +212,7 @@ def glInterleavedArrays(format, stride, pointer):
     client = _client(ctx)
     in_buffer = bool(client.array_buffer) and _offset(pointer) is not None
     base = _offset(pointer) if in_buffer else 0
-    raw = None if in_buffer else (bytes(pointer) if isinstance(pointer, (bytes, bytearray, memoryview))
-                                  else np.ascontiguousarray(np.asarray(pointer, dtype=np.float32)).tobytes())
+    raw = None if in_buffer else client_memory(pointer, np.float32)
     offset = 0
     unit = ctx.state.texture.client_active
 

@@ -8,7 +8,7 @@ from ..errors import record
 from . import vertex
 from .arrays import client_array_enabled
 from .common import NOTHING, RASTER, SHADER, UNIFORMS, assign, assign_fields, changing, check_enum, checked, commit, enum_name, \
-    finite_numbers, negative_size, no_string, real
+    finite_numbers, negative_size, no_string
 
 # Capabilities whose feature is not emulated yet: enabling one must not silently draw something else.
 NOT_EMULATED_CAPS = {
@@ -287,8 +287,10 @@ def glPushAttrib(mask):
         return
     if len(ctx.attrib_stack) >= MAX_ATTRIB_STACK_DEPTH:
         return record(ctx, c.GL_STACK_OVERFLOW, "glPushAttrib", f"the attribute stack is full ({MAX_ATTRIB_STACK_DEPTH})")
-    sync_current(ctx)
-    ctx.attrib_stack.append(st.push_groups(ctx.state, int(mask)))
+    mask = int(mask)
+    if mask & c.GL_CURRENT_BIT:
+        sync_current(ctx)
+    ctx.attrib_stack.append(st.push_groups(ctx.state, mask))
 
 
 def glPopAttrib():
@@ -308,9 +310,10 @@ def sync_current(ctx):
     """Copy the immediate-mode current values into the state (for glGet and glPushAttrib)."""
     cur = ctx.state.current
     color, normal, tex, fog, others = vertex.save_current()
-    cur.color, cur.normal, cur.texcoord = (tuple(real(x) for x in v) for v in (color, normal, tex))
-    cur.fog_coord = real(fog)
-    cur.multi_texcoords = tuple(tuple(real(x) for x in v) for v in others)
+    # the immediate-mode values were checked as numbers when they were given: float() only unboxes
+    cur.color, cur.normal, cur.texcoord = tuple(map(float, color)), tuple(map(float, normal)), tuple(map(float, tex))
+    cur.fog_coord = float(fog)
+    cur.multi_texcoords = tuple(tuple(map(float, v)) for v in others)
 
 
 __all__ = [n for n in globals() if n.startswith("gl")]

@@ -116,15 +116,27 @@ def _quad_points(particles, modelview, mode, axis, pattern, dtype):
     c, s = np.cos(particles.angle)[:, None] * half, np.sin(particles.angle)[:, None] * half
     right, up = c * right + s * up, c * up - s * right
     out = np.empty((len(right), len(pattern), 3), dtype)
+    position = particles.position
+    if pattern is CORNERS:   # (-1, -1), (1, -1), (1, 1), (-1, 1): two sums, four rows written in place
+        diagonal, other = right + up, right - up
+        np.subtract(position, diagonal, out=out[:, 0])
+        np.add(position, other, out=out[:, 1])
+        np.add(position, diagonal, out=out[:, 2])
+        np.subtract(position, other, out=out[:, 3])
+        return out
     for k, (a, b) in enumerate(pattern):
-        out[:, k] = particles.position + a * right + b * up
+        out[:, k] = position + a * right + b * up
     return out
 
 
 def back_to_front(positions, modelview):
     """The order that draws the farthest first: increasing eye-space z (stable for equal depths)."""
     depth = positions @ np.asarray(modelview, np.float64)[2, :3]
-    return np.argsort(depth, kind="stable")
+    order = np.argsort(depth)          # the faster unstable sort; a stable one only where depths tie
+    ordered = depth[order]
+    if len(ordered) > 1 and np.any(ordered[1:] == ordered[:-1]):
+        order = np.argsort(depth, kind="stable")
+    return order
 
 
 def vertex_arrays(particles, modelview, color=(1, 1, 1, 1), mode="spherical", axis=(0, 1, 0), sort=False):
@@ -139,11 +151,18 @@ def vertex_arrays(particles, modelview, color=(1, 1, 1, 1), mode="spherical", ax
         particles = particles.take(back_to_front(particles.position, modelview))
     n = len(particles)
     vertices = _quad_points(particles, modelview, mode, axis, CORNERS, np.float32).reshape(-1, 3)
-    texcoords = np.tile(TEXCOORDS.astype(np.float32), (n, 1))
     colors = np.empty((n, 4, 4), np.float32)
     colors[:, :, :3] = rgba[:3]
     colors[:, :, 3] = (rgba[3] * particles.opacity)[:, None]
-    return vertices, texcoords, colors.reshape(-1, 4), quad_indices(n)
+    return vertices, quad_texcoords(n), colors.reshape(-1, 4), quad_indices(n)
+
+
+@lru_cache(maxsize=8)
+def quad_texcoords(n):
+    """(0, 0), (1, 0), (1, 1), (0, 1) for each of n quads, float32 (4n, 2), read-only (kept)."""
+    texcoords = np.tile(TEXCOORDS.astype(np.float32), (n, 1))
+    texcoords.flags.writeable = False
+    return texcoords
 
 
 @lru_cache(maxsize=8)
