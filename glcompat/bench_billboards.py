@@ -81,12 +81,14 @@ def _setup(g, count):
 
 
 def old_demo_frame(g, puffs, style, modelview):
-    """Today's demos before this library: a Python object per puff, each quad's corners computed
-    with numpy inside the loop, one glColor4f and four glTexCoord2f + glVertex3f each."""
+    """The demos' loop before this library (demos/particles.py's draw_billboards): a Python object
+    per puff, sorted by its eye-space depth (the homogeneous position through the modelview, as it
+    did; here farthest first, where it sorted nearest first), each quad's corners computed with
+    numpy inside the loop, one glColor4f and four glTexCoord2f + glVertex3f each."""
     g.glClear(g.GL_COLOR_BUFFER_BIT | g.GL_DEPTH_BUFFER_BIT)
     right, up = modelview[0, :3], modelview[1, :3]
     g.glBegin(g.GL_QUADS)
-    for p in sorted(puffs, key=lambda q: float(modelview[2, :3] @ q.position)):
+    for p in sorted(puffs, key=lambda q: float((modelview @ np.append(q.position, 1))[2])):
         c, s = np.cos(p.angle), np.sin(p.angle)
         r, u = (right * c + up * s) * p.half, (up * c - right * s) * p.half
         g.glColor4f(*style.color[:3], style.color[3] * p.opacity)
