@@ -10,7 +10,7 @@ import numpy as np
 
 
 class Batch:
-    __slots__ = ("data", "ranges", "units", "fmt", "barrier")
+    __slots__ = ("data", "ranges", "units", "fmt", "barrier", "modelviews", "had_color")
 
     def __init__(self):
         self.data = []     # flat floats, BASE_FLOATS + 4 * units per vertex
@@ -21,12 +21,62 @@ class Batch:
         # offset into data) keeps glcompat from merging ranges across that point.
         self.fmt = [0] * 6
         self.barrier = 0
+        # Modelview changes carried across (Renderer.carry_modelview): (end vertex, matrix) -- the
+        # vertices before ``end`` (from the previous end on) were given under ``matrix``; those after
+        # the last end, under the current one.  Empty: every vertex under the current modelview.
+        self.modelviews = []
+        self.had_color = False   # a glColor before a carried change (fmt forgets it there, as Mesa does)
 
     def clear(self):
         self.data.clear()
         self.ranges.clear()
         self.fmt[:] = [0] * 6
         self.barrier = 0
+        self.modelviews.clear()
+        self.had_color = False
+
+    def carry(self, width, modelview):
+        """A modelview change with this batch pending: the vertices given so far keep ``modelview``
+        (the one they were given under).  Mesa draws at a matrix change, so no range is merged across
+        it and its vertex format starts again."""
+        end = len(self.data) // width
+        if not self.modelviews or self.modelviews[-1][0] != end:
+            self.modelviews.append((end, modelview))
+        self.barrier = len(self.data)
+        self.had_color = self.had_color or self.fmt[1] != 0
+        self.fmt[:] = [0] * 6
+
+    def constant_color(self):
+        """No vertex has a colour of its own: none was given while vertices were pending."""
+        return self.fmt[1] == 0 and not self.had_color
+
+    def only_modelview(self, count, current):
+        """The one modelview all ``count`` vertices were given under, or None if they were given
+        under several (``current``: the one of those after the last carried change)."""
+        start, only = 0, None
+        for end, matrix in self.modelviews + [(count, current)]:
+            if end > start:
+                if only is not None and only is not matrix and not np.array_equal(only, matrix):
+                    return None
+                only = matrix
+            start = end
+        return only
+
+    def eye_space(self, vertices, current):
+        """``vertices`` (float32 rows of this batch) with positions and normals through the modelview
+        each was given under (the last ones ``current``), in float64: what the vertex stage would
+        make of them, to be drawn under an identity modelview."""
+        from .renderpass import normal_matrix
+
+        ends = [end for end, _ in self.modelviews] + [len(vertices)]
+        matrices = np.array([m for _, m in self.modelviews] + [current], np.float64)
+        which = np.repeat(np.arange(len(ends)), np.diff([0] + ends))
+        normals = np.array([normal_matrix(m) for m in matrices])
+        out = vertices.copy()
+        position = vertices[:, :4].astype(np.float64)
+        out[:, :4] = np.einsum("nij,nj->ni", matrices[which], position)
+        out[:, 8:11] = np.einsum("nij,nj->ni", normals[which], vertices[:, 8:11].astype(np.float64))
+        return out
 
 
 class Geometry:

@@ -16,12 +16,28 @@ from .batch import Batch, as_vertices
 from .glapi.vertex import BASE_FLOATS
 from .mesacompat import MesaPasses
 from .shadergen import ProgramCache, key_for
-from .state import TEXTURE_TARGET_CAPS
+from .state import TEXGEN_CAPS, TEXTURE_TARGET_CAPS
 from .texunits import unit_texture
 
 _MODES = {TRIANGLE_CLASS: 0x0004, LINE_CLASS: 0x0001, POINT_CLASS: 0x0000}
 _ATTRS = ("a_position", "a_color", "a_normal", "a_fogcoord")
 _PROGRAM_POINT_SIZE = 0x8642
+
+
+_IDENTITY = np.eye(4)
+_IDENTITY.flags.writeable = False
+
+
+def _needs_object_space(ctx):
+    """Does a draw now use object-space coordinates beyond the modelview product (see
+    Renderer.carry_modelview)?"""
+    state = ctx.state
+    if ctx.hooks or state.enable.caps[c.GL_RESCALE_NORMAL]:
+        return True
+    for unit, enables in zip(state.texture.units, state.texture_enables.units):
+        if any(enables[cap] and mode == c.GL_OBJECT_LINEAR for cap, mode in zip(TEXGEN_CAPS, unit.texgen_mode)):
+            return True
+    return False
 
 
 class Renderer:
@@ -121,9 +137,48 @@ class Renderer:
         try:
             vertices = as_vertices(batch.data, BASE_FLOATS + 4 * batch.units)
             vertices = self.passes.reduce_texcoords(batch, vertices)
-            self._draw(vertices, runs(batch.ranges), constant_color=batch.fmt[1] == 0)
+            stack = self.ctx.stacks[c.GL_MODELVIEW]
+            current = stack.top
+            # carried modelview changes: the vertices' own modelview where they share one, else
+            # drawn in eye space under an identity
+            drawn_under = batch.only_modelview(len(vertices), current) if batch.modelviews else current
+            if drawn_under is None:
+                vertices = batch.eye_space(vertices, current).astype(np.float32)
+                drawn_under = _IDENTITY
+            if drawn_under is current:
+                self._draw(vertices, runs(batch.ranges), constant_color=batch.constant_color())
+            else:
+                stack.load(drawn_under)
+                try:
+                    self._draw(vertices, runs(batch.ranges), constant_color=batch.constant_color())
+                finally:
+                    stack.load(current)
         finally:
             batch.clear()
+
+    # Carried modelview changes a batch may hold before it is drawn (each keeps a 4 x 4 matrix).
+    MAX_CARRIED = 4096
+
+    def carry_modelview(self):
+        """Before a modelview change: may the pending immediate-mode primitives stay pending, to be
+        drawn with what follows in one draw call?  They may where nothing of the draw needs their
+        object-space coordinates -- no GLSL program, no object-linear texture generation, no
+        GL_RESCALE_NORMAL (its factor comes from the modelview), no shader hooks, GL_RENDER, no list
+        being compiled: the flush then takes each vertex through the modelview it was given under
+        (float64, as the vertex stage would in float32) and draws them all under an identity
+        modelview.  Lighting, fog, clip planes, eye-linear and sphere-map texture generation work in
+        eye space and see the same values.  True: the batch carries the change (the caller draws
+        nothing); False: the caller flushes."""
+        batch, ctx = self.batch, self.ctx
+        if not batch.ranges or ctx.in_begin or ctx.program is not None or ctx.compiling is not None \
+                or ctx.render_mode != c.GL_RENDER or len(batch.modelviews) >= self.MAX_CARRIED:
+            return False
+        eye_space = self.keys.get("eye space")
+        if eye_space is None:
+            eye_space = self.keys["eye space"] = not _needs_object_space(ctx)
+        if eye_space:
+            batch.carry(BASE_FLOATS + 4 * batch.units, ctx.stacks[c.GL_MODELVIEW].top)
+        return eye_space
 
     def draw(self, vertices, ranges, geometry=None, constant_color=False):
         """Draw ``vertices`` (float32, one row per vertex in the batch layout) as ``ranges`` now:

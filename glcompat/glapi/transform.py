@@ -4,13 +4,23 @@ import numpy as np
 from .. import constants as c
 from .. import matrix as m
 from ..errors import record
-from .common import NOTHING, RASTER, UNIFORMS, assign, changing, check_enum, checked, finite_numbers, number_array, real
+from .common import NOTHING, RASTER, UNIFORMS, assign, check_enum, checked, commit, finite_numbers, number_array, real
 
 MATRIX_MODES = (c.GL_MODELVIEW, c.GL_PROJECTION, c.GL_TEXTURE)
 
 
 def _stack(ctx):
     return ctx.stacks[ctx.state.transform.matrix_mode]
+
+
+def _changing_matrix(name):
+    """changing(name, NOTHING) for the calls that change the current matrix: a modelview change
+    between immediate-mode primitives lets them wait for the next flush where the renderer can
+    carry it (Renderer.carry_modelview); other matrices, or where it cannot, draw them first."""
+    ctx = checked(name)
+    if ctx is not None and not (ctx.state.transform.matrix_mode == c.GL_MODELVIEW and ctx.renderer.carry_modelview()):
+        commit(ctx, NOTHING)
+    return ctx
 
 
 def glMatrixMode(mode):
@@ -20,7 +30,7 @@ def glMatrixMode(mode):
 
 
 def glLoadIdentity():
-    ctx = changing("glLoadIdentity", NOTHING)
+    ctx = _changing_matrix("glLoadIdentity")
     if ctx:
         _stack(ctx).load(np.eye(4))
 
@@ -35,7 +45,7 @@ def _matrix_arg(name, values):
 def _matrix_call(name, op, transpose=False):
     """glLoadMatrix / glMultMatrix and their transpose forms: ``op`` is the stack's load or mult."""
     def call(matrix):
-        ctx = changing(name, NOTHING)
+        ctx = _changing_matrix(name)
         if ctx:
             mat = _matrix_arg(name, matrix)
             getattr(_stack(ctx), op)(mat.T.copy() if transpose else mat)
@@ -55,7 +65,7 @@ def _multiplier(name, build, nargs):
     def call(*args):
         if len(args) != nargs:
             raise TypeError(f"{name} takes {nargs} arguments, got {len(args)}")
-        ctx = changing(name, NOTHING)
+        ctx = _changing_matrix(name)
         if ctx:
             mat = build(*finite_numbers(ctx, name, args))
             if mat is not None:
@@ -74,7 +84,7 @@ glRotated = _multiplier("glRotated", m.rotate, 4)
 
 def _volume(name, build):
     def call(left, right, bottom, top, near, far):
-        ctx = changing(name, NOTHING)
+        ctx = _changing_matrix(name)
         if not ctx:
             return
         l, r, b, t, n, f = finite_numbers(ctx, name, (left, right, bottom, top, near, far))
@@ -92,14 +102,14 @@ glOrtho = _volume("glOrtho", m.ortho)
 
 
 def glPushMatrix():
-    ctx = changing("glPushMatrix", NOTHING)
+    ctx = _changing_matrix("glPushMatrix")
     if ctx and not _stack(ctx).push():
         record(ctx, c.GL_STACK_OVERFLOW, "glPushMatrix",
                f"the matrix stack is full ({_stack(ctx).max_depth} entries)")
 
 
 def glPopMatrix():
-    ctx = changing("glPopMatrix", NOTHING)
+    ctx = _changing_matrix("glPopMatrix")
     if ctx and not _stack(ctx).pop():
         record(ctx, c.GL_STACK_UNDERFLOW, "glPopMatrix", "the matrix stack holds only one matrix")
 

@@ -1,0 +1,247 @@
+"""Modelview changes between immediate-mode primitives are carried, not drawn at (see
+Renderer.carry_modelview): the pending vertices go through their own modelview on the CPU and all
+are drawn in one call.  Each case is drawn on Mesa (which draws at every matrix change) and on
+glcompat; the images must agree as any differential test's (BAR of the pixels within 1/255), the
+GL errors and the queried matrices must be the same, and the draw count says whether the change
+was carried."""
+import numpy as np
+import pytest
+
+import glcompat
+from conftest import BAR
+from oracle import agreement
+
+
+def _run(mesa, scene, size=64):
+    """(glcompat image, Mesa image, glcompat's value, Mesa's value, glcompat's draw calls)."""
+    expected, mesa_value = mesa.render(scene, size, size)
+    with glcompat.create_context(size, size) as context:
+        value = scene(glcompat.gl, glcompat.glu)
+        got = context.read_pixels()
+        draws = context.stats["draw_calls"]
+    share, worst = agreement(got, expected, 1)
+    assert expected.any(), "the Mesa image is blank: the scene draws nothing"
+    assert share >= BAR, f"only {share:.4%} of pixels within 1/255 of Mesa (max diff {worst})"
+    return got, expected, value, mesa_value, draws
+
+
+def _perspective(g, u):
+    g.glMatrixMode(g.GL_PROJECTION)
+    g.glLoadIdentity()
+    u.gluPerspective(50.0, 1.0, 0.5, 20.0)
+    g.glMatrixMode(g.GL_MODELVIEW)
+    g.glLoadIdentity()
+    u.gluLookAt(0.3, 0.5, 6.0, 0, 0, 0, 0, 1, 0)
+
+
+def _quad(g, size=0.6):
+    g.glBegin(g.GL_QUADS)
+    g.glNormal3f(0.2, 0.3, 1.0)
+    g.glTexCoord2f(0, 0); g.glVertex3f(-size, -size, 0)
+    g.glNormal3f(-0.2, 0.3, 1.0)
+    g.glTexCoord2f(1, 0); g.glVertex3f(size, -size, 0.1)
+    g.glNormal3f(0.0, -0.4, 1.0)
+    g.glTexCoord2f(1, 1); g.glVertex3f(size, size, 0)
+    g.glNormal3f(0.3, 0.0, 1.0)
+    g.glTexCoord2f(0, 1); g.glVertex3f(-size, size, -0.1)
+    g.glEnd()
+
+
+def _objects(g, count=9, scale=(1.0, 1.0, 1.0)):
+    """``count`` quads, each under its own pushed, rotated, scaled and translated modelview."""
+    for i in range(count):
+        g.glPushMatrix()
+        g.glTranslatef((i % 3) * 1.6 - 1.6, (i // 3) * 1.6 - 1.6, -0.3 * i)
+        g.glRotatef(25.0 * i, 0.3, 1.0, 0.2)
+        g.glScalef(*scale)
+        g.glColor3f(0.3 + 0.07 * i, 0.8 - 0.05 * i, 0.5)
+        _quad(g)
+        g.glPopMatrix()
+
+
+def _lights(g):
+    g.glEnable(g.GL_LIGHTING)
+    g.glEnable(g.GL_LIGHT0)
+    g.glLightfv(g.GL_LIGHT0, g.GL_POSITION, (1.0, 2.0, 3.0, 0.0))
+    g.glEnable(g.GL_LIGHT1)
+    g.glLightfv(g.GL_LIGHT1, g.GL_POSITION, (-2.0, 1.0, 1.0, 1.0))
+    g.glLightfv(g.GL_LIGHT1, g.GL_DIFFUSE, (0.4, 0.3, 0.9, 1.0))
+    g.glLightf(g.GL_LIGHT1, g.GL_LINEAR_ATTENUATION, 0.2)
+    g.glMaterialfv(g.GL_FRONT_AND_BACK, g.GL_SPECULAR, (0.8, 0.8, 0.8, 1.0))
+    g.glMaterialf(g.GL_FRONT_AND_BACK, g.GL_SHININESS, 20.0)
+    g.glEnable(g.GL_COLOR_MATERIAL)
+
+
+def test_unlit_objects_each_with_its_own_matrix_are_one_draw(mesa):
+    def scene(g, u):
+        _perspective(g, u)
+        _objects(g)
+    *_, draws = _run(mesa, scene)
+    assert draws == 1
+
+
+@pytest.mark.parametrize("normalize", [False, True])
+def test_lit_objects_take_their_normals_through_their_own_matrix(mesa, normalize):
+    """Per-vertex lighting in eye space, under rotations and a non-uniform scale (the normal matrix
+    is the inverse transpose); with and without GL_NORMALIZE, two-sided, a local viewer."""
+    def scene(g, u):
+        _perspective(g, u)
+        _lights(g)
+        g.glLightModeli(g.GL_LIGHT_MODEL_TWO_SIDE, 1)
+        g.glLightModeli(g.GL_LIGHT_MODEL_LOCAL_VIEWER, 1)
+        if normalize:
+            g.glEnable(g.GL_NORMALIZE)
+        _objects(g, scale=(1.3, 0.7, 2.0))
+    *_, draws = _run(mesa, scene)
+    assert draws == 1
+
+
+def test_fog_clip_planes_and_eye_space_texture_generation(mesa):
+    """What works in eye space sees the same values: EXP fog, a user clip plane, eye-linear and
+    sphere-map texture coordinates on a checker texture."""
+    def scene(g, u):
+        _perspective(g, u)
+        g.glClipPlane(g.GL_CLIP_PLANE0, (1.0, 0.3, 0.0, 1.2))   # eye space: given under the view
+        g.glEnable(g.GL_CLIP_PLANE0)
+        g.glEnable(g.GL_FOG)
+        g.glFogi(g.GL_FOG_MODE, g.GL_EXP)
+        g.glFogf(g.GL_FOG_DENSITY, 0.12)
+        g.glFogfv(g.GL_FOG_COLOR, (0.2, 0.3, 0.6, 1.0))
+        checker = ((np.indices((8, 8)).sum(axis=0) % 2) * 200 + 40).astype(np.uint8)
+        name = g.glGenTextures(1)
+        g.glBindTexture(g.GL_TEXTURE_2D, name)
+        for pname in (g.GL_TEXTURE_MIN_FILTER, g.GL_TEXTURE_MAG_FILTER):
+            g.glTexParameteri(g.GL_TEXTURE_2D, pname, g.GL_NEAREST)
+        g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 1)
+        g.glTexImage2D(g.GL_TEXTURE_2D, 0, g.GL_LUMINANCE, 8, 8, 0, g.GL_LUMINANCE, g.GL_UNSIGNED_BYTE, checker)
+        g.glEnable(g.GL_TEXTURE_2D)
+        g.glTexGeni(g.GL_S, g.GL_TEXTURE_GEN_MODE, g.GL_EYE_LINEAR)
+        g.glTexGenfv(g.GL_S, g.GL_EYE_PLANE, (0.5, 0.2, 0.0, 0.1))
+        g.glTexGeni(g.GL_T, g.GL_TEXTURE_GEN_MODE, g.GL_SPHERE_MAP)
+        g.glEnable(g.GL_TEXTURE_GEN_S)
+        g.glEnable(g.GL_TEXTURE_GEN_T)
+        _objects(g)
+    *_, draws = _run(mesa, scene)
+    assert draws == 1
+
+
+@pytest.mark.parametrize("case", ["object-linear texgen", "rescale normal"])
+def test_object_space_state_draws_at_every_change(mesa, case):
+    """Object-linear texture generation reads object coordinates, GL_RESCALE_NORMAL's factor comes
+    from the modelview: those draws are not carried (one draw per object), and equal to Mesa."""
+    def scene(g, u):
+        _perspective(g, u)
+        if case == "object-linear texgen":
+            name = g.glGenTextures(1)
+            g.glBindTexture(g.GL_TEXTURE_2D, name)
+            g.glTexParameteri(g.GL_TEXTURE_2D, g.GL_TEXTURE_MIN_FILTER, g.GL_NEAREST)
+            stripes = np.array([[30, 220] * 4] * 8, np.uint8)
+            g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 1)
+            g.glTexImage2D(g.GL_TEXTURE_2D, 0, g.GL_LUMINANCE, 8, 8, 0, g.GL_LUMINANCE, g.GL_UNSIGNED_BYTE, stripes)
+            g.glEnable(g.GL_TEXTURE_2D)
+            g.glTexGeni(g.GL_S, g.GL_TEXTURE_GEN_MODE, g.GL_OBJECT_LINEAR)
+            g.glTexGenfv(g.GL_S, g.GL_OBJECT_PLANE, (0.8, 0.3, 0.0, 0.0))
+            g.glEnable(g.GL_TEXTURE_GEN_S)
+        else:
+            _lights(g)
+            g.glEnable(g.GL_RESCALE_NORMAL)
+        _objects(g, scale=(0.7, 0.7, 0.7))
+    *_, draws = _run(mesa, scene)
+    assert draws == 9
+
+
+def test_quads_partly_outside_the_view_split_per_primitive_as_mesa(mesa):
+    """Mesa decides how to cut quads per draw (one per matrix change); some of these cross the view
+    volume's edge, others do not, under smooth colours that show the cut."""
+    def scene(g, u):
+        g.glMatrixMode(g.GL_PROJECTION)
+        g.glLoadIdentity()
+        g.glOrtho(-1, 1, -1, 1, -1, 1)
+        g.glMatrixMode(g.GL_MODELVIEW)
+        for i in range(6):
+            g.glLoadIdentity()
+            g.glTranslatef(-1.05 + 0.4 * i, 0.55 * (i % 2) - 0.3, 0)
+            g.glBegin(g.GL_QUADS)
+            g.glColor3f(1, 0, 0); g.glVertex2f(-0.3, -0.3)
+            g.glColor3f(0, 1, 0); g.glVertex2f(0.3, -0.35)
+            g.glColor3f(0, 0, 1); g.glVertex2f(0.25, 0.3)
+            g.glColor3f(1, 1, 1); g.glVertex2f(-0.35, 0.25)
+            g.glEnd()
+    *_, draws = _run(mesa, scene)
+    assert draws == 1
+
+
+@pytest.mark.parametrize("mode", ["GL_LINE", "GL_POINT"])
+def test_unfilled_and_stippled_primitives_across_matrix_changes(mesa, mode):
+    def scene(g, u):
+        _perspective(g, u)
+        g.glPolygonMode(g.GL_FRONT_AND_BACK, getattr(g, mode))
+        g.glPointSize(2.0)
+        _objects(g, count=4)
+        g.glPolygonMode(g.GL_FRONT_AND_BACK, g.GL_FILL)
+        g.glEnable(g.GL_LINE_STIPPLE)
+        g.glLineStipple(2, 0x3F0F)
+        for i in range(3):
+            g.glRotatef(30.0, 0, 0, 1)
+            g.glBegin(g.GL_LINE_STRIP)
+            g.glVertex2f(-2.0, -0.5); g.glVertex2f(0.5, 0.2); g.glVertex2f(2.0, 1.5)
+            g.glEnd()
+    _run(mesa, scene)
+
+
+def test_a_mirroring_matrix_keeps_culling_and_facing(mesa):
+    """A negative scale turns the winding on the screen: culled and lit back faces as in Mesa."""
+    def scene(g, u):
+        _perspective(g, u)
+        _lights(g)
+        g.glLightModeli(g.GL_LIGHT_MODEL_TWO_SIDE, 1)
+        g.glMaterialfv(g.GL_BACK, g.GL_DIFFUSE, (0.9, 0.2, 0.1, 1.0))
+        _objects(g, count=4, scale=(-1.0, 1.0, 1.0))
+        g.glEnable(g.GL_CULL_FACE)
+        g.glTranslatef(0.0, 0.0, 0.5)
+        _objects(g, count=6, scale=(1.0, -1.0, 1.0))
+    *_, draws = _run(mesa, scene)
+    assert draws <= 2   # the glEnable(GL_CULL_FACE) draws what came before it
+
+
+def _error_of(g, call, *args):
+    """The GL error ``call`` leaves (PyOpenGL raises Mesa's, with it; glcompat records it)."""
+    try:
+        call(*args)
+    except Exception as exc:   # OpenGL.error.GLError
+        return int(exc.err)
+    return int(g.glGetError())
+
+
+def test_errors_and_queries_inside_a_carried_batch_are_gl_s(mesa):
+    """A pop of an empty stack, an overflowing push and a matrix query between carried changes:
+    the same errors, the same matrices, the same image."""
+    def scene(g, u):
+        _perspective(g, u)
+        out = []
+        _objects(g, count=2)
+        out.append(_error_of(g, g.glPopMatrix))      # only the view on the stack: underflow
+        _quad(g, 0.3)
+        out.append([_error_of(g, g.glPushMatrix) for _ in range(40)])   # beyond the stack's 32
+        g.glTranslatef(0.5, 0.5, 0.0)
+        _quad(g, 0.2)
+        out.append(np.round(np.array(g.glGetFloatv(g.GL_MODELVIEW_MATRIX), np.float64).ravel(), 5).tolist())
+        out.append([_error_of(g, g.glPopMatrix) for _ in range(40)])
+        _quad(g, 0.25)
+        out.append(np.round(np.array(g.glGetFloatv(g.GL_MODELVIEW_MATRIX), np.float64).ravel(), 5).tolist())
+        return out
+    _got, _expected, value, mesa_value, _draws = _run(mesa, scene)
+    assert value == mesa_value
+    assert value[0] == 0x0504 and 0x0503 in value[1] and 0x0504 in value[3]   # underflow, overflow
+
+
+def test_reading_pixels_mid_batch_draws_what_is_pending(mesa):
+    """glReadPixels between carried changes sees every primitive given so far; the frame goes on."""
+    def scene(g, u):
+        _perspective(g, u)
+        _objects(g, count=3)
+        first = np.frombuffer(bytes(g.glReadPixels(0, 0, 64, 64, g.GL_RGBA, g.GL_UNSIGNED_BYTE)), np.uint8).reshape(64, 64, 4)
+        _objects(g, count=5)
+        return int(np.count_nonzero(first[..., :3].any(axis=-1)))
+    _got, _expected, value, mesa_value, _draws = _run(mesa, scene)
+    assert value > 0 and abs(value - mesa_value) <= 0.001 * 64 * 64
