@@ -10,7 +10,7 @@ import numpy as np
 
 
 class Batch:
-    __slots__ = ("data", "ranges", "units", "fmt", "barrier", "modelviews", "had_color")
+    __slots__ = ("data", "ranges", "units", "fmt", "barrier", "modelviews", "had_color", "textures", "texture_names")
 
     def __init__(self):
         self.data = []     # flat floats, BASE_FLOATS + 4 * units per vertex
@@ -26,6 +26,10 @@ class Batch:
         # the last end, under the current one.  Empty: every vertex under the current modelview.
         self.modelviews = []
         self.had_color = False   # a glColor before a carried change (fmt forgets it there, as Mesa does)
+        # 2-D texture binds of unit 0 carried across (Renderer.carry_texture), as modelviews: (end
+        # vertex, texture name) -- the vertices before ``end`` sampled that texture.
+        self.textures = []
+        self.texture_names = set()   # those names
 
     def clear(self):
         self.data.clear()
@@ -34,6 +38,8 @@ class Batch:
         self.barrier = 0
         self.modelviews.clear()
         self.had_color = False
+        self.textures.clear()
+        self.texture_names.clear()
 
     def carry(self, width, modelview):
         """A modelview change with this batch pending: the vertices given so far keep ``modelview``
@@ -45,6 +51,33 @@ class Batch:
         self.barrier = len(self.data)
         self.had_color = self.had_color or self.fmt[1] != 0
         self.fmt[:] = [0] * 6
+
+    def carry_texture(self, width, name):
+        """A glBindTexture with this batch pending: the vertices given so far sample texture
+        ``name``.  As at a matrix change, Mesa draws there."""
+        end = len(self.data) // width
+        if not self.textures or self.textures[-1][0] != end:
+            self.textures.append((end, name))
+            self.texture_names.add(name)
+        self.barrier = len(self.data)
+        self.had_color = self.had_color or self.fmt[1] != 0
+        self.fmt[:] = [0] * 6
+
+    def texture_choice(self, count, current):
+        """(the names of the textures other than ``current`` (the one bound now, sampled by the
+        vertices after the last carried bind) that some of ``count`` vertices sample, in order; the
+        float32 index of each vertex's texture in [current] + those), or None if all sample one."""
+        start, names, runs = 0, [], []
+        for end, name in self.textures + [(count, current)]:
+            if end > start:
+                if name != current and name not in names:
+                    names.append(name)
+                runs.append((end - start, 0 if name == current else 1 + names.index(name)))
+            start = end
+        if not names:
+            return None
+        lengths, which = zip(*runs)
+        return names, np.repeat(np.array(which, np.float32), lengths)
 
     def constant_color(self):
         """No vertex has a colour of its own: none was given while vertices were pending."""
@@ -71,7 +104,10 @@ class Batch:
         ends = [end for end, _ in self.modelviews] + [len(vertices)]
         matrices = np.array([m for _, m in self.modelviews] + [current], np.float64)
         which = np.repeat(np.arange(len(ends)), np.diff([0] + ends))
-        normals = np.array([normal_matrix(m) for m in matrices])
+        try:   # the inverse transposes of all at once; normal_matrix one by one if one is singular
+            normals = np.linalg.inv(matrices[:, :3, :3]).transpose(0, 2, 1)
+        except np.linalg.LinAlgError:
+            normals = np.array([normal_matrix(m) for m in matrices])
         out = vertices.copy()
         position = vertices[:, :4].astype(np.float64)
         out[:, :4] = np.einsum("nij,nj->ni", matrices[which], position)

@@ -7,10 +7,12 @@ how the ranges become pieces (mesacompat), the state applier gives GL the unifor
 state a piece needs (applier), and the batch types hold the vertices (batch).  ``keys`` caches what
 was derived from the state until a change of the group it depends on (see ``dirty``).
 """
+import dataclasses
+
 import numpy as np
 
 from . import constants as c
-from .applier import StateApplier
+from .applier import HOOK_TEXTURE_UNIT, StateApplier
 from .assembly import LINE_CLASS, POINT_CLASS, TRIANGLE_CLASS, runs
 from .batch import Batch, as_vertices
 from .glapi.vertex import BASE_FLOATS
@@ -40,6 +42,17 @@ def _needs_object_space(ctx):
     return False
 
 
+def _lod_free(tex):
+    """Is every texel this texture gives a fragment independent of the level of detail?"""
+    s = tex.sampler
+    return s.min_filter == s.mag_filter and s.min_filter in (c.GL_NEAREST, c.GL_LINEAR) and s.max_anisotropy <= 1.0
+
+
+def _wraps(tex):
+    s = tex.sampler
+    return s.wrap_s, s.wrap_t, s.wrap_r
+
+
 class Renderer:
     def __init__(self, ctx):
         self.ctx = ctx
@@ -54,6 +67,13 @@ class Renderer:
         self.applier = StateApplier(self)
         self.passes = MesaPasses(self)
         self.keys = {}   # what key_for and texture_units gave since the last key-relevant change
+        # While a flush draws primitives that sample several 2-D textures (carry_texture): (texture
+        # objects other than unit 0's, the per-vertex selector buffer); None otherwise.
+        self._selection = None
+        self._selbo = None
+        limit = int(ctx.mgl.info.get("GL_MAX_TEXTURE_IMAGE_UNITS", 0) or 0)
+        first = max(limit - self.MAX_SELECTED, HOOK_TEXTURE_UNIT + 8)
+        self._select_units = tuple(range(first, limit))[:self.MAX_SELECTED]   # GL units of the selected textures
 
     def begin_batch(self, units):
         """The batch to add a primitive with ``units`` texture coordinate sets to."""
@@ -72,10 +92,14 @@ class Renderer:
         return units
 
     def key(self, cls, facing, constant_color):
-        k = (cls, facing, constant_color)
+        select = len(self._selection[0]) if self._selection else 0
+        k = (cls, facing, constant_color, select)
         key = self.keys.get(k)
         if key is None:
-            key = self.keys[k] = key_for(self.ctx, cls, facing, constant_color)
+            key = key_for(self.ctx, cls, facing, constant_color)
+            if select:   # unit 0 samples one of 1 + select textures, per vertex
+                key = dataclasses.replace(key, units=(dataclasses.replace(key.units[0], select=select),) + key.units[1:])
+            self.keys[k] = key
             self.stats["keys_computed"] += 1
         return key
 
@@ -145,16 +169,27 @@ class Renderer:
             if drawn_under is None:
                 vertices = batch.eye_space(vertices, current).astype(np.float32)
                 drawn_under = _IDENTITY
-            if drawn_under is current:
-                self._draw(vertices, runs(batch.ranges), constant_color=batch.constant_color())
-            else:
+            choice = batch.texture_choice(len(vertices), self._unit0_name()) if batch.textures else None
+            if choice is not None:
+                names, which = choice
+                self._selbo = self._upload(self._selbo, which)
+                self._selection = ([self.ctx.textures.objects[n] for n in names], self._selbo)
+            if drawn_under is not current:
                 stack.load(drawn_under)
-                try:
-                    self._draw(vertices, runs(batch.ranges), constant_color=batch.constant_color())
-                finally:
+            try:
+                self._draw(vertices, runs(batch.ranges), constant_color=batch.constant_color())
+            finally:
+                if drawn_under is not current:
                     stack.load(current)
+                self._selection = None
         finally:
             batch.clear()
+
+    def _unit0_name(self):
+        return self.ctx.state.texture.units[0].bindings[c.GL_TEXTURE_2D]
+
+    # 2-D textures beyond unit 0's own one draw may sample (carry_texture).
+    MAX_SELECTED = 7
 
     # Carried modelview changes a batch may hold before it is drawn (each keeps a 4 x 4 matrix).
     MAX_CARRIED = 4096
@@ -169,16 +204,49 @@ class Renderer:
         modelview.  Lighting, fog, clip planes, eye-linear and sphere-map texture generation work in
         eye space and see the same values.  True: the batch carries the change (the caller draws
         nothing); False: the caller flushes."""
+        batch = self.batch
+        if len(batch.modelviews) >= self.MAX_CARRIED or not self._can_carry():
+            return False
+        batch.carry(BASE_FLOATS + 4 * batch.units, self.ctx.stacks[c.GL_MODELVIEW].top)
+        return True
+
+    def _can_carry(self):
         batch, ctx = self.batch, self.ctx
         if not batch.ranges or ctx.in_begin or ctx.program is not None or ctx.compiling is not None \
-                or ctx.render_mode != c.GL_RENDER or len(batch.modelviews) >= self.MAX_CARRIED:
+                or ctx.render_mode != c.GL_RENDER:
             return False
         eye_space = self.keys.get("eye space")
         if eye_space is None:
             eye_space = self.keys["eye space"] = not _needs_object_space(ctx)
-        if eye_space:
-            batch.carry(BASE_FLOATS + 4 * batch.units, ctx.stacks[c.GL_MODELVIEW].top)
         return eye_space
+
+    def carry_texture(self, old, new):
+        """Before glBindTexture(GL_TEXTURE_2D) on unit 0 replaces texture object ``old`` (sampled
+        now) by ``new``: may the pending primitives stay pending, to be drawn with what follows in
+        one call that samples both?  Where the change is the only texture unit's 2-D texture, the
+        two are alike for the shader (the caller checks their signature), their sampling needs no
+        level of detail (the same GL_NEAREST or GL_LINEAR for minification and magnification, no
+        anisotropy -- so each fragment's texel is the same whichever sampler a draw gives it), they
+        wrap alike, polygons are filled and lines unstippled (their vertices are drawn as given),
+        and the draw has at most 1 + MAX_SELECTED textures.  Each vertex then carries which texture
+        it samples (a_select, see texunits._selected).  True: carried; False: the caller flushes."""
+        ctx, batch = self.ctx, self.batch
+        if not self._select_units or ctx.state.texture.active != 0 or not self._can_carry():
+            return False
+        state = ctx.state
+        if (state.polygon.mode_front, state.polygon.mode_back) != (c.GL_FILL, c.GL_FILL) \
+                or state.enable.caps[c.GL_LINE_STIPPLE]:
+            return False
+        units = self.key(TRIANGLE_CLASS, None, False).units
+        if len(units) != 1 or units[0] is None or units[0].target != 2 or old is None or new is None or not old.name \
+                or old is not self.unit_texture(0) or not (_lod_free(old) and _lod_free(new)) \
+                or _wraps(old) != _wraps(new):
+            return False
+        names = batch.texture_names | {old.name, new.name}
+        if len(names) > 1 + min(self.MAX_SELECTED, len(self._select_units)):
+            return False
+        batch.carry_texture(BASE_FLOATS + 4 * batch.units, old.name)
+        return True
 
     def draw(self, vertices, ranges, geometry=None, constant_color=False):
         """Draw ``vertices`` (float32, one row per vertex in the batch layout) as ``ranges`` now:
@@ -237,7 +305,9 @@ class Renderer:
                     piece_dbo = self._sdbo = self._upload(self._sdbo, depth_shift[idx])
                 offset = 0
             program = self._use(cls, key, cpu_culled)
-            self._vao(program, piece_vbo, piece_ibo, sbo, piece_dbo, units, key.program).render(
+            selbo = self._selection[1] if self._selection and key.units and key.units[0] and key.units[0].select \
+                else None
+            self._vao(program, piece_vbo, piece_ibo, sbo, piece_dbo, units, key.program, selbo).render(
                 _MODES[cls], vertices=len(idx), first=int(offset))
             self.stats["draw_calls"] += 1
 
@@ -260,6 +330,8 @@ class Renderer:
         elif self.keys.get("bound") != (key.units, key.hooks):   # glBindTexture drops it
             self.applier.bind_textures(key)
             self.keys["bound"] = (key.units, key.hooks)
+        if key.units and key.units[0] is not None and key.units[0].select:
+            self._bind_selected(program)
         if cls == POINT_CLASS and self.ctx.rows_flipped:   # see shadergen.rows_top_first
             state = self.ctx.state
             x, y, w, h = state.scissor.box if state.enable.caps[c.GL_SCISSOR_TEST] else (-1 << 20, -1 << 20, 1 << 21, 1 << 21)
@@ -267,6 +339,18 @@ class Renderer:
             if member is not None:
                 member.value = (x, y, x + w, y + h)
         return program
+
+    def _bind_selected(self, program):
+        """The textures of a draw that samples several (carry_texture), on units of their own."""
+        raw, store = self.ctx.raw, self.ctx.textures
+        for k, (tex, unit) in enumerate(zip(self._selection[0], self._select_units), start=1):
+            raw.glActiveTexture(c.GL_TEXTURE0 + unit)
+            raw.glBindTexture(c.GL_TEXTURE_2D, store.gl_texture(tex))
+            store.apply_sampler(tex, self.core_wraps(tex))
+            sampler = program.get(f"u_select0_{k}", None)
+            if sampler is not None:
+                sampler.value = unit
+        raw.glActiveTexture(c.GL_TEXTURE0)
 
     def draw_attributes(self, columns, constants, cls, indices, constant_color, kept=None):
         """Vertex arrays drawn from buffers of their own: ``columns`` maps attribute names (a_position,
@@ -331,10 +415,11 @@ class Renderer:
         buf.write(data)  # no orphaning: on llvmpipe a new store costs more than waiting for the old
         return buf
 
-    def _vao(self, program, vbo, ibo, sbo, dbo, units, user=None):
+    def _vao(self, program, vbo, ibo, sbo, dbo, units, user=None, selbo=None):
         """The vertex array of ``program`` on these buffers; ``user``: the GLSL program object whose
-        variant ``program`` is (its attributes' names for the columns)."""
-        key = (id(program), id(vbo), id(ibo), id(sbo), id(dbo), units)
+        variant ``program`` is (its attributes' names for the columns); ``selbo``: the texture each
+        vertex samples (carry_texture)."""
+        key = (id(program), id(vbo), id(ibo), id(sbo), id(dbo), id(selbo), units)
         vaos = self._vaos if user is None else self._program_vaos
         vao = vaos.get(key)
         if vao is None:
@@ -345,6 +430,8 @@ class Renderer:
                 content.append((sbo, "4f 4f", "a_stipple", "a_stipple_end"))
             if dbo is not None:   # unbound, a_depth_offset reads GL's default 0
                 content.append((dbo, "1f", "a_depth_offset"))
+            if selbo is not None:
+                content.append((selbo, "1f", "a_select0"))
             vao = self.ctx.mgl.vertex_array(program, content, index_buffer=ibo, index_element_size=4,
                                             skip_errors=True)
             vaos[key] = vao
@@ -374,7 +461,7 @@ class Renderer:
                 vao.release()
             vaos.clear()
         for buf in (self._vbo, self._ibo, self._sbo, self._svbo, self._sibo, self._dbo, self._sdbo,
-                    self._attribute_ibo, *self._attribute_buffers):
+                    self._attribute_ibo, self._selbo, *self._attribute_buffers):
             if buf is not None:
                 buf.release()
         self.programs.release()

@@ -31,6 +31,9 @@ class UnitKey:
     texgen: tuple    # TEXGEN_CODES for S, T, R, Q (0: the vertex's own coordinate)
     clamp: int       # bit k: axis k wraps GL_CLAMP, so the coordinate is clamped to [0, 1]
     per_fragment: bool = False  # texgen from the interpolated eye position and normal (the hint)
+    # 2-D textures of one draw beyond the bound one (Renderer.carry_texture): each vertex's a_select
+    # says which it samples, 0 the unit's own, k > 0 sampler u_select<i>_<k>
+    select: int = 0
 
 
 def _classic(mode, base):
@@ -144,6 +147,8 @@ def vertex_declarations(units):
         if u is None:
             continue
         out.append(f"in vec4 a_texcoord{i};\nout vec4 v_tex{i};\nuniform mat4 u_texmat{i};")
+        if u.select:
+            out.append(f"in float a_select{i};\nflat out int v_select{i};")
         if any(g == 1 for g in u.texgen):
             out.append(f"uniform vec4 u_object_plane{i}[4];")
         if any(g == 2 for g in u.texgen):
@@ -181,6 +186,8 @@ def vertex_main(units):
         if u is None:
             continue
         out.append(f"    vec4 tc{i} = a_texcoord{i};")
+        if u.select:
+            out.append(f"    v_select{i} = int(a_select{i} + 0.5);")
         if u.per_fragment:   # object-linear coordinates are linear: exact when interpolated
             out += [line for line in _texgen(i, u, f"tc{i}", "eye") if "u_object_plane" in line]
             out.append(f"    v_tex{i} = tc{i};")
@@ -195,11 +202,24 @@ def fragment_declarations(units):
     for i, u in enumerate(units):
         if u is not None:
             out.append(f"in vec4 v_tex{i};\nuniform {_SAMPLERS[u.target]} u_sampler{i};\nuniform vec4 u_env_color{i};")
+            if u.select:
+                out.append(_selected(i, u.select))
             if u.per_fragment:
                 out.append(f"uniform mat4 u_texmat{i};")
                 if any(g == 2 for g in u.texgen):
                     out.append(f"uniform vec4 u_eye_plane{i}[4];")
     return "\n".join(out)
+
+
+def _selected(i, count):
+    """The declarations of a unit whose triangles sample one of 1 + ``count`` 2-D textures: the
+    choice is one per primitive (a flat input), so a quad of fragments never straddles two."""
+    lines = [f"flat in int v_select{i};"]
+    lines += [f"uniform sampler2D u_select{i}_{k};" for k in range(1, count + 1)]
+    lines.append(f"vec4 glc_select{i}(vec2 st) {{")
+    lines += [f"    if (v_select{i} == {k}) return texture(u_select{i}_{k}, st);" for k in range(1, count + 1)]
+    lines += [f"    return texture(u_sampler{i}, st);", "}"]
+    return "\n".join(lines)
 
 
 def _sample(i, u):
@@ -211,6 +231,8 @@ def _sample(i, u):
         return f"texture(u_sampler{i}, {tc}.stp)"
     swz = {1: "s", 2: "st", 3: "stp"}[u.target]
     coord = f"({tc}.{swz} / {tc}.q)"
+    if u.select:
+        return f"glc_select{i}({coord})"
     if not u.clamp:
         return f"texture(u_sampler{i}, {coord})"
     n = len(swz)

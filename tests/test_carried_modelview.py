@@ -245,3 +245,140 @@ def test_reading_pixels_mid_batch_draws_what_is_pending(mesa):
         return int(np.count_nonzero(first[..., :3].any(axis=-1)))
     _got, _expected, value, mesa_value, _draws = _run(mesa, scene)
     assert value > 0 and abs(value - mesa_value) <= 0.001 * 64 * 64
+
+
+# --- glBindTexture between primitives (Renderer.carry_texture) -------------------------------------
+
+def _textures(g, count, size=4, fmt="GL_RGB", min_filter="GL_LINEAR", mag_filter="GL_LINEAR", wrap="GL_REPEAT",
+              mipmaps=False):
+    """``count`` small textures of distinct patterns (a gradient and a checker, per texture)."""
+    names = [int(n) for n in np.atleast_1d(g.glGenTextures(count))]
+    comps = {"GL_RGB": 3, "GL_RGBA": 4, "GL_LUMINANCE": 1}[fmt]
+    for k, name in enumerate(names):
+        g.glBindTexture(g.GL_TEXTURE_2D, name)
+        g.glTexParameteri(g.GL_TEXTURE_2D, g.GL_TEXTURE_MIN_FILTER, getattr(g, min_filter))
+        g.glTexParameteri(g.GL_TEXTURE_2D, g.GL_TEXTURE_MAG_FILTER, getattr(g, mag_filter))
+        g.glTexParameteri(g.GL_TEXTURE_2D, g.GL_TEXTURE_WRAP_S, getattr(g, wrap))
+        y, x = np.indices((size, size))
+        texels = np.stack([(x * 255 // max(size - 1, 1) + 40 * k) % 256, ((x + y + k) % 2) * 200 + 30,
+                           (y * 60 + 90 * k) % 256, np.full_like(x, 255 - 20 * k)], -1)[..., :comps]
+        texels = np.ascontiguousarray(texels.astype(np.uint8))
+        g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 1)
+        g.glTexImage2D(g.GL_TEXTURE_2D, 0, getattr(g, fmt), size, size, 0, getattr(g, fmt), g.GL_UNSIGNED_BYTE, texels)
+        if mipmaps:
+            level, s = 1, size // 2
+            while s >= 1:
+                g.glTexImage2D(g.GL_TEXTURE_2D, level, getattr(g, fmt), s, s, 0, getattr(g, fmt), g.GL_UNSIGNED_BYTE,
+                               np.ascontiguousarray(texels[:s, :s]))
+                level, s = level + 1, s // 2
+    return names
+
+
+def _textured_objects(g, names, count=12, env="GL_MODULATE", between=None):
+    g.glEnable(g.GL_TEXTURE_2D)
+    g.glTexEnvi(g.GL_TEXTURE_ENV, g.GL_TEXTURE_ENV_MODE, getattr(g, env))
+    for i in range(count):
+        g.glPushMatrix()
+        g.glTranslatef((i % 4) * 1.1 - 1.65, (i // 4) * 1.1 - 1.1, 0.0)
+        g.glRotatef(15.0 * i, 0.2, 0.4, 1.0)
+        g.glBindTexture(g.GL_TEXTURE_2D, names[i % len(names)])
+        g.glColor4f(1.0, 0.6 + 0.03 * i, 0.8, 0.9)
+        _quad(g, 0.45)
+        g.glPopMatrix()
+        if between:
+            between(g, i)
+
+
+@pytest.mark.parametrize("fmt,env", [("GL_RGB", "GL_MODULATE"), ("GL_RGBA", "GL_DECAL"), ("GL_LUMINANCE", "GL_REPLACE")])
+@pytest.mark.parametrize("filtering", ["GL_LINEAR", "GL_NEAREST"])
+def test_objects_with_textures_of_their_own_are_one_draw(mesa, fmt, env, filtering):
+    def scene(g, u):
+        _perspective(g, u)
+        names = _textures(g, 5, fmt=fmt, min_filter=filtering, mag_filter=filtering)
+        _textured_objects(g, names, env=env)
+    *_, draws = _run(mesa, scene)
+    assert draws == 1
+
+
+def test_textured_objects_lit_and_fogged(mesa):
+    def scene(g, u):
+        _perspective(g, u)
+        _lights(g)
+        g.glEnable(g.GL_FOG)
+        g.glFogi(g.GL_FOG_MODE, g.GL_LINEAR)
+        g.glFogf(g.GL_FOG_START, 3.0)
+        g.glFogf(g.GL_FOG_END, 9.0)
+        names = _textures(g, 3, size=8)
+        _textured_objects(g, names)
+    *_, draws = _run(mesa, scene)
+    assert draws == 1
+
+
+@pytest.mark.parametrize("case", ["mipmapped", "minified unlike magnified", "wrapped unlike", "RGB and RGBA",
+                                  "second unit", "default texture"])
+def test_textures_unalike_for_a_draw_are_drawn_apart(mesa, case):
+    """Where the level of detail matters (mipmaps, GL_NEAREST minification under GL_LINEAR
+    magnification), the wrap modes or formats differ, a second unit is in use, or the default
+    texture takes part: a draw at each bind between unalike textures, as Mesa's images (with two
+    alike and one unalike texture in turn, a b c a b c: ab, c, ab, c)."""
+    def scene(g, u):
+        _perspective(g, u)
+        if case == "mipmapped":
+            names = _textures(g, 3, size=8, min_filter="GL_LINEAR_MIPMAP_LINEAR", mipmaps=True)
+        elif case == "minified unlike magnified":
+            names = _textures(g, 3, size=16, min_filter="GL_NEAREST")
+        elif case == "wrapped unlike":
+            names = _textures(g, 2) + _textures(g, 1, wrap="GL_CLAMP_TO_EDGE")
+        elif case == "RGB and RGBA":
+            names = _textures(g, 2) + _textures(g, 1, fmt="GL_RGBA")
+        elif case == "second unit":
+            names = _textures(g, 3)
+            g.glActiveTexture(g.GL_TEXTURE1)
+            g.glBindTexture(g.GL_TEXTURE_2D, _textures(g, 1, size=2)[0])
+            g.glEnable(g.GL_TEXTURE_2D)
+            g.glActiveTexture(g.GL_TEXTURE0)
+        else:
+            names = _textures(g, 2) + [0]
+        _textured_objects(g, names, count=6)
+    *_, draws = _run(mesa, scene)
+    assert draws == (4 if case in ("wrapped unlike", "RGB and RGBA", "default texture") else 6)
+
+
+def test_more_textures_than_a_draw_samples_start_a_new_draw(mesa):
+    from glcompat.renderer import Renderer
+
+    def scene(g, u):
+        _perspective(g, u)
+        _textured_objects(g, _textures(g, 12), count=12)
+    *_, draws = _run(mesa, scene)
+    assert draws == -(-12 // (1 + Renderer.MAX_SELECTED))
+
+
+@pytest.mark.parametrize("change", ["glTexSubImage2D", "glTexParameteri", "glDeleteTextures", "glCopyTexSubImage2D"])
+def test_a_texture_changed_while_its_primitives_are_pending(mesa, change):
+    """A texture the pending primitives sample changes after they were given (not bound at the
+    time): they are drawn with its old contents, as GL orders it."""
+    def between(g, i):
+        if i != 3:
+            return
+        if change == "glTexSubImage2D":
+            g.glBindTexture(g.GL_TEXTURE_2D, names[0])   # names[0] was sampled by objects 0 and 3
+            g.glTexSubImage2D(g.GL_TEXTURE_2D, 0, 0, 0, 2, 2, g.GL_RGB, g.GL_UNSIGNED_BYTE,
+                              np.full((2, 2, 3), 255, np.uint8))
+        elif change == "glTexParameteri":
+            g.glBindTexture(g.GL_TEXTURE_2D, names[1])
+            g.glTexParameteri(g.GL_TEXTURE_2D, g.GL_TEXTURE_MAG_FILTER, g.GL_NEAREST)
+            g.glTexParameteri(g.GL_TEXTURE_2D, g.GL_TEXTURE_MIN_FILTER, g.GL_NEAREST)
+        elif change == "glDeleteTextures":
+            g.glDeleteTextures([names[2]])
+        else:
+            g.glBindTexture(g.GL_TEXTURE_2D, names[0])
+            g.glCopyTexSubImage2D(g.GL_TEXTURE_2D, 0, 0, 0, 10, 10, 4, 4)
+
+    def scene(g, u):
+        nonlocal names
+        _perspective(g, u)
+        names = _textures(g, 3)
+        _textured_objects(g, names, count=9, between=between)
+    names = None
+    _run(mesa, scene)

@@ -63,10 +63,17 @@ def glBindTexture(target, texture):
         return
     if _unit(ctx).bindings[int(target)] == int(texture) and (int(texture) == 0 or int(texture) in ctx.textures.objects):
         return   # redundant: the batch goes on, as in Mesa
-    commit(ctx, NOTHING)
-    before = _signature(bound(ctx, target))
+    old = bound(ctx, target)
+    before = _signature(old)
+    new = ctx.textures.objects.get(int(texture)) if int(target) == c.GL_TEXTURE_2D and int(texture) else None
+    after = _signature(new) if new is not None and new.target == c.GL_TEXTURE_2D else None
+    # the pending primitives may go on sampling the old texture in a draw with the new one's
+    if not (after == before and not before[3] and ctx.renderer.carry_texture(old, new)):
+        commit(ctx, NOTHING)
     _bind(ctx, target, texture)
-    if _signature(bound(ctx, target)) != before:
+    if after is None:
+        after = _signature(bound(ctx, target))
+    if after != before:
         ctx.renderer.keys.clear()
     else:  # the key stands; only which texture is sampled changes
         ctx.renderer.keys.pop(("tex", ctx.state.texture.active), None)
