@@ -10,7 +10,7 @@ import numpy as np
 
 
 class Batch:
-    __slots__ = ("data", "ranges", "units", "fmt", "barrier", "modelviews", "had_color", "textures", "texture_names")
+    __slots__ = ("data", "ranges", "units", "fmt", "barrier", "modelviews", "had_color", "textures", "texture_names", "carried_at")
 
     def __init__(self):
         self.data = []     # flat floats, BASE_FLOATS + 4 * units per vertex
@@ -30,6 +30,7 @@ class Batch:
         # vertex, texture name) -- the vertices before ``end`` sampled that texture.
         self.textures = []
         self.texture_names = set()   # those names
+        self.carried_at = -1   # len(data) at the last carried modelview change
 
     def clear(self):
         self.data.clear()
@@ -40,6 +41,7 @@ class Batch:
         self.had_color = False
         self.textures.clear()
         self.texture_names.clear()
+        self.carried_at = -1
 
     def carry(self, width, modelview):
         """A modelview change with this batch pending: the vertices given so far keep ``modelview``
@@ -48,7 +50,7 @@ class Batch:
         end = len(self.data) // width
         if not self.modelviews or self.modelviews[-1][0] != end:
             self.modelviews.append((end, modelview))
-        self.barrier = len(self.data)
+        self.barrier = self.carried_at = len(self.data)
         self.had_color = self.had_color or self.fmt[1] != 0
         self.fmt[:] = [0] * 6
 

@@ -24,9 +24,12 @@ def to_gl(m):
     return np.ascontiguousarray(m.T)
 
 
+_EYE = np.eye(4)
+
+
 def translate(x, y, z):
-    m = np.eye(4)
-    m[:3, 3] = (x, y, z)
+    m = _EYE.copy()
+    m[0, 3], m[1, 3], m[2, 3] = x, y, z
     return m
 
 
@@ -162,7 +165,7 @@ class MatrixStack:
         self.serial += 1
 
     def mult(self, m):
-        self._stack[-1] = self._stack[-1] @ m
+        self._stack[-1] = np.dot(self._stack[-1], m)   # (np.dot: a third of @'s overhead on 4 x 4)
         self.serial += 1
 
     def push(self):

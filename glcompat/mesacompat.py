@@ -8,10 +8,28 @@ from typing import NamedTuple, Optional
 import numpy as np
 
 from . import constants as c
-from .assembly import LINE_CLASS, POINT_CLASS, TRIANGLE_CLASS, line_restarts, range_indices, run_indices
+from .assembly import _QUAD, _QUAD_FLAT, LINE_CLASS, POINT_CLASS, TRIANGLE_CLASS, line_restarts, range_indices, \
+    run_indices
 from .glapi.vertex import BASE_FLOATS
 from .state import CLIP_CAPS
 from .unfilled import unfilled
+
+
+# Beyond this many ranges in a flush, quads are assembled with array operations over all of them.
+_MANY = 8
+
+
+def _quad_ranges_indices(ranges, clipped, flat):
+    """range_indices of each GL_QUADS range [mode, first, count] (``clipped``: its flags, one for
+    all its quads), concatenated: built for all ranges at once."""
+    firsts = np.array([r[1] for r in ranges], np.int64)
+    quads = np.array([r[2] // 4 for r in ranges], np.int64)
+    split = np.array([f if type(f) is np.bool_ else f.any() for f in clipped], bool) | bool(flat)
+    owner = np.repeat(np.arange(len(ranges)), quads)
+    within = np.arange(int(quads.sum())) - np.repeat(np.cumsum(quads) - quads, quads)
+    base = firsts[owner] + 4 * within
+    pattern = np.where(split[owner][:, None], _QUAD_FLAT, _QUAD)
+    return (base[:, None] + pattern).ravel().astype(np.uint32)
 
 
 class Piece(NamedTuple):
@@ -62,8 +80,12 @@ class MesaPasses:
                     pieces.append(Piece(sub, idx, restart, True, facing, shift is not None))
             else:
                 # Mesa decides how to split quads per draw, that is per glBegin/glEnd range
-                idx = np.concatenate([range_indices(r, flat, f) for r, f in zip(ranges, group_clipped)]) \
-                    if cls == TRIANGLE_CLASS else run_indices(ranges, flat)
+                if cls == TRIANGLE_CLASS and len(ranges) > _MANY and all(r[0] == c.GL_QUADS and len(r) == 3 for r in ranges):
+                    idx = _quad_ranges_indices(ranges, group_clipped, flat)
+                elif cls == TRIANGLE_CLASS:
+                    idx = np.concatenate([range_indices(r, flat, f) for r, f in zip(ranges, group_clipped)])
+                else:
+                    idx = run_indices(ranges, flat)
                 restart = line_restarts(ranges) if cls == LINE_CLASS else None
                 pieces.append(Piece(cls, idx, restart, False, None, False))
         if extra:
@@ -125,6 +147,14 @@ class MesaPasses:
                        and not (in_list and r[0] == c.GL_QUADS)]
         many = len(quad_ranges) > 1 and 2 * sum(r[2] for r in quad_ranges) >= len(vertices)
         outside = self._outside(vertices[:, :4]) if many else None
+        if many and len(quad_ranges) > _MANY and all(r[0] == c.GL_QUADS and len(r) == 3 for _, rs in groups for r in rs):
+            # many glBegin(GL_QUADS) ranges of their own (objects with matrices of their own, see
+            # Renderer.carry_modelview): one flag a range from running sums, not one test a range
+            firsts = np.array([r[1] for r in quad_ranges], np.int64)
+            ends = firsts + np.array([r[2] - r[2] % 4 for r in quad_ranges], np.int64)
+            sums = np.concatenate(([0], np.cumsum(outside)))
+            hit = iter((sums[ends] > sums[firsts]).tolist())
+            return [[np.bool_(next(hit)) for _ in rs] for _, rs in groups]
         return [[self.quads_clipped(vertices, r, in_list, outside) for r in rs] for _, rs in groups]
 
     def quads_clipped(self, vertices, rng, in_list=False, outside=None):

@@ -205,6 +205,10 @@ class Renderer:
         eye space and see the same values.  True: the batch carries the change (the caller draws
         nothing); False: the caller flushes."""
         batch = self.batch
+        if batch.carried_at == len(batch.data) and batch.ranges:
+            # no vertex since the last carried change, which nothing could undo without drawing
+            # them: the vertices before it keep their matrices, none come under this one
+            return True
         if len(batch.modelviews) >= self.MAX_CARRIED or not self._can_carry():
             return False
         batch.carry(BASE_FLOATS + 4 * batch.units, self.ctx.stacks[c.GL_MODELVIEW].top)
@@ -237,9 +241,9 @@ class Renderer:
         if (state.polygon.mode_front, state.polygon.mode_back) != (c.GL_FILL, c.GL_FILL) \
                 or state.enable.caps[c.GL_LINE_STIPPLE]:
             return False
-        units = self.key(TRIANGLE_CLASS, None, False).units
+        units = self.key(TRIANGLE_CLASS, None, False).units   # unit 0 samples ``old`` (its 2-D binding) alone
         if len(units) != 1 or units[0] is None or units[0].target != 2 or old is None or new is None or not old.name \
-                or old is not self.unit_texture(0) or not (_lod_free(old) and _lod_free(new)) \
+                or not (_lod_free(old) and _lod_free(new)) \
                 or _wraps(old) != _wraps(new):
             return False
         names = batch.texture_names | {old.name, new.name}

@@ -288,7 +288,7 @@ class TextureObject:
             return False
         for face in self.faces:
             level = self.levels.get((face, s.base_level))
-            if level != first:
+            if level is not first and level != first:
                 return False
         if self.target == c.GL_TEXTURE_CUBE_MAP and first.width != first.height:
             return False

@@ -382,3 +382,19 @@ def test_a_texture_changed_while_its_primitives_are_pending(mesa, change):
         _textured_objects(g, names, count=9, between=between)
     names = None
     _run(mesa, scene)
+
+
+def test_a_bind_then_a_matrix_change_keeps_each_primitive_under_its_own_matrix(mesa):
+    """Primitives, then a carried glBindTexture, then glTranslatef with no glPushMatrix: the
+    primitives before the bind keep the matrix they were given under."""
+    def scene(g, u):
+        _perspective(g, u)
+        names = _textures(g, 3)
+        g.glEnable(g.GL_TEXTURE_2D)
+        g.glTranslatef(-2.0, -1.2, 0.0)
+        for i in range(9):
+            g.glBindTexture(g.GL_TEXTURE_2D, names[i % 3])
+            g.glTranslatef(0.45, 0.3, -0.1)
+            _quad(g, 0.3)
+    *_, draws = _run(mesa, scene)
+    assert draws == 1
