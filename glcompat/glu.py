@@ -10,7 +10,7 @@ from . import matrix as m
 from . import pixels as px
 from .errors import DESCRIPTIONS
 from .glapi import transform as _t
-from .glapi.common import changing, finite_numbers
+from .glapi.common import finite_numbers
 from .glapi.query import glGetDoublev, glGetIntegerv
 from .glu_constants import *  # noqa: F401,F403
 from .glu_nurbs import (gluBeginCurve, gluBeginSurface, gluBeginTrim, gluDeleteNurbsRenderer,  # noqa: F401
@@ -26,7 +26,7 @@ from .glapi.lists import compilable, replay_recorded  # noqa: E402
 
 @compilable
 def gluPerspective(fovy, aspect, zNear, zFar):
-    ctx = changing("gluPerspective")
+    ctx = _t._changing_matrix("gluPerspective")
     if ctx:
         mat = m.perspective(*finite_numbers(ctx, "gluPerspective", (fovy, aspect, zNear, zFar)))
         if mat is not None:
@@ -44,8 +44,9 @@ def gluPickMatrix(x, y, delX, delY, viewport):
     _t.glScalef(vw / delX, vh / delY, 1.0)
 
 
+@compilable
 def gluLookAt(eyeX, eyeY, eyeZ, centerX, centerY, centerZ, upX, upY, upZ):
-    ctx = changing("gluLookAt")
+    ctx = _t._changing_matrix("gluLookAt")   # a matrix call: recorded in a list, as libGLU's glMultMatrix
     if ctx:
         v = finite_numbers(ctx, "gluLookAt", (eyeX, eyeY, eyeZ, centerX, centerY, centerZ, upX, upY, upZ))
         _t._stack(ctx).mult(m.look_at(v[0:3], v[3:6], v[6:9]))

@@ -108,13 +108,18 @@ def look_at(eye, center, up):
     fwd = np.asarray(center, dtype=np.float64) - eye
     up = np.asarray(up, dtype=np.float64)
     fwd = _normalized(fwd)
-    side = _normalized(np.cross(fwd, up))
-    up2 = np.cross(side, fwd)
+    side = _normalized(_cross(fwd, up))
+    up2 = _cross(side, fwd)
     m = np.eye(4)
     m[0, :3] = side
     m[1, :3] = up2
     m[2, :3] = -fwd
     return m @ translate(*(-eye))
+
+
+def _cross(a, b):
+    """a x b of two 3-vectors (np.cross without its overhead)."""
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
 
 
 def _normalized(v):

@@ -246,8 +246,9 @@ class Renderer:
                 or not (_lod_free(old) and _lod_free(new)) \
                 or _wraps(old) != _wraps(new):
             return False
-        names = batch.texture_names | {old.name, new.name}
-        if len(names) > 1 + min(self.MAX_SELECTED, len(self._select_units)):
+        names = batch.texture_names
+        count = len(names) + (old.name not in names) + (new.name not in names and new.name != old.name)
+        if count > 1 + min(self.MAX_SELECTED, len(self._select_units)):
             return False
         batch.carry_texture(BASE_FLOATS + 4 * batch.units, old.name)
         return True

@@ -274,7 +274,8 @@ class TextureObject:
         return CUBE_FACES if self.target == c.GL_TEXTURE_CUBE_MAP else (self.target,)
 
     def base(self):
-        return self.levels.get((self.faces[0], self.sampler.base_level))
+        face = CUBE_FACES[0] if self.target == c.GL_TEXTURE_CUBE_MAP else self.target
+        return self.levels.get((face, self.sampler.base_level))
 
     def base_format(self):
         level = self.base()

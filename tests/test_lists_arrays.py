@@ -509,6 +509,33 @@ def test_arrays_are_read_at_the_draw_not_at_the_pointer_call(differential):
     assert not expected[48, 16].any() and tuple(got[16, 48]) == (0, 0, 255, 255)
 
 
+def test_glu_look_at_and_perspective_in_a_list_are_recorded_not_applied(mesa):
+    """libGLU's gluLookAt and gluPerspective are glMultMatrix calls: GL_COMPILE records them (the
+    matrices stay as they are) and each glCallList applies them again."""
+    def scene(g, u):
+        n = g.glGenLists(1)
+        g.glNewList(n, g.GL_COMPILE)
+        g.glMatrixMode(g.GL_PROJECTION)
+        u.gluPerspective(50.0, 1.0, 0.5, 20.0)
+        g.glMatrixMode(g.GL_MODELVIEW)
+        u.gluLookAt(0.5, 0.5, 4.0, 0, 0, 0, 0, 1, 0)
+        g.glEndList()
+        matrices = [np.round(np.array(g.glGetFloatv(p), np.float64).ravel(), 5).tolist()
+                    for p in (g.GL_MODELVIEW_MATRIX, g.GL_PROJECTION_MATRIX)]
+        g.glCallList(n)
+        g.glBegin(g.GL_TRIANGLES)
+        g.glColor3f(1, 1, 0); g.glVertex3f(-1, -1, 0); g.glVertex3f(1, -1, 0); g.glVertex3f(0, 1, 0)
+        g.glEnd()
+        return matrices
+    expected, mesa_matrices = mesa.render(scene, 64, 64)
+    with glcompat.create_context(64, 64) as context:
+        matrices = scene(glcompat.gl, glcompat.glu)
+        got = context.read_pixels()
+    identity = np.eye(4).ravel().tolist()
+    assert mesa_matrices == [identity, identity] and matrices == mesa_matrices
+    assert expected.any() and np.array_equal(got, expected)
+
+
 def test_a_list_copies_ctypes_arrays_at_compile_time(differential):
     """A (GLfloat * 4) fog colour changed after glEndList: the list keeps the compile-time colour."""
     import ctypes

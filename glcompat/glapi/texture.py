@@ -53,8 +53,9 @@ def glGenTextures(n):
 
 def _signature(tex):
     """What of a bound texture the shader key sees: switching between textures alike keeps the key."""
-    s = tex.sampler
-    return tex.target, tex.base_format(), tex.complete(), c.GL_CLAMP in (s.wrap_s, s.wrap_t, s.wrap_r)
+    s, first = tex.sampler, tex.base()
+    return tex.target, INTERNAL_FORMATS[first.internal][0] if first else None, tex.complete(), \
+        c.GL_CLAMP in (s.wrap_s, s.wrap_t, s.wrap_r)
 
 
 def glBindTexture(target, texture):
