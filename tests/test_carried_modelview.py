@@ -10,6 +10,7 @@ import pytest
 import glcompat
 from conftest import BAR
 from oracle import agreement
+from scenes import perspective
 
 
 def _run(mesa, scene, size=64):
@@ -26,12 +27,7 @@ def _run(mesa, scene, size=64):
 
 
 def _perspective(g, u):
-    g.glMatrixMode(g.GL_PROJECTION)
-    g.glLoadIdentity()
-    u.gluPerspective(50.0, 1.0, 0.5, 20.0)
-    g.glMatrixMode(g.GL_MODELVIEW)
-    g.glLoadIdentity()
-    u.gluLookAt(0.3, 0.5, 6.0, 0, 0, 0, 0, 1, 0)
+    perspective(g, u, eye=(0.3, 0.5, 7.0))
 
 
 def _quad(g, size=0.6):
