@@ -43,15 +43,20 @@ class StateApplier:
             self._mvp_serials = serials
         return self._mvp
 
-    def set_uniforms(self, program, cls, key):
-        """The matrix uniforms every draw (matrix calls keep the keys); the rest once a program
-        until the next change that drops the cached keys."""
-        state = self.ctx.state
+    def set_modelview_uniforms(self, program, key):
+        """The uniforms made from the modelview (and the projection): the matrix product, the
+        modelview where eye coordinates are used, the normal matrix where normals are."""
         program["u_mvp"].write(self._mvp_matrix())
         if needs_eye(key):
             _write(program, "u_modelview", self.ctx.stacks[c.GL_MODELVIEW].top.T)
         if needs_normal(key):
             self._set_normal_matrix(program)
+
+    def set_uniforms(self, program, cls, key):
+        """The matrix uniforms every draw (matrix calls keep the keys); the rest once a program
+        until the next change that drops the cached keys."""
+        state = self.ctx.state
+        self.set_modelview_uniforms(program, key)
         for i, unit in enumerate(key.units):
             if unit is not None:
                 _write(program, f"u_texmat{i}", self.ctx.texture_stacks[i].top.T)

@@ -10,7 +10,7 @@ import numpy as np
 
 
 class Batch:
-    __slots__ = ("data", "ranges", "units", "fmt", "barrier", "modelviews", "had_color", "textures", "texture_names", "carried_at")
+    __slots__ = ("data", "ranges", "units", "fmt", "barrier", "modelviews", "textures", "texture_names", "carried_at", "drawn_at")
 
     def __init__(self):
         self.data = []     # flat floats, BASE_FLOATS + 4 * units per vertex
@@ -25,12 +25,12 @@ class Batch:
         # vertices before ``end`` (from the previous end on) were given under ``matrix``; those after
         # the last end, under the current one.  Empty: every vertex under the current modelview.
         self.modelviews = []
-        self.had_color = False   # a glColor before a carried change (fmt forgets it there, as Mesa does)
         # 2-D texture binds of unit 0 carried across (Renderer.carry_texture), as modelviews: (end
         # vertex, texture name) -- the vertices before ``end`` sampled that texture.
         self.textures = []
         self.texture_names = set()   # those names
         self.carried_at = -1   # len(data) at the last carried modelview change
+        self.drawn_at = 0      # len(data) at the last carried change of either kind: where Mesa drew
 
     def clear(self):
         self.data.clear()
@@ -38,10 +38,10 @@ class Batch:
         self.fmt[:] = [0] * 6
         self.barrier = 0
         self.modelviews.clear()
-        self.had_color = False
         self.textures.clear()
         self.texture_names.clear()
         self.carried_at = -1
+        self.drawn_at = 0
 
     def carry(self, width, modelview):
         """A modelview change with this batch pending: the vertices given so far keep ``modelview``
@@ -50,8 +50,7 @@ class Batch:
         end = len(self.data) // width
         if not self.modelviews or self.modelviews[-1][0] != end:
             self.modelviews.append((end, modelview))
-        self.barrier = self.carried_at = len(self.data)
-        self.had_color = self.had_color or self.fmt[1] != 0
+        self.barrier = self.carried_at = self.drawn_at = len(self.data)
         self.fmt[:] = [0] * 6
 
     def carry_texture(self, width, name):
@@ -61,8 +60,7 @@ class Batch:
         if not self.textures or self.textures[-1][0] != end:
             self.textures.append((end, name))
             self.texture_names.add(name)
-        self.barrier = len(self.data)
-        self.had_color = self.had_color or self.fmt[1] != 0
+        self.barrier = self.drawn_at = len(self.data)
         self.fmt[:] = [0] * 6
 
     def texture_choice(self, count, current):
@@ -82,38 +80,35 @@ class Batch:
         return names, np.repeat(np.array(which, np.float32), lengths)
 
     def constant_color(self):
-        """No vertex has a colour of its own: none was given while vertices were pending."""
-        return self.fmt[1] == 0 and not self.had_color
+        """No vertex has a colour of its own: none was given while vertices were pending (a
+        carried change closes only such stretches, see Renderer.carry_modelview)."""
+        return self.fmt[1] == 0
 
-    def only_modelview(self, count, current):
-        """The one modelview all ``count`` vertices were given under, or None if they were given
-        under several (``current``: the one of those after the last carried change)."""
-        start, only = 0, None
+    def modelview_runs(self, count, current):
+        """[(end, matrix)]: the ``count`` vertices in runs of the modelview they were given under
+        (``current`` after the last carried change), each run ending at vertex ``end``; runs of
+        equal matrices merged, empty ones dropped."""
+        runs, start = [], 0
         for end, matrix in self.modelviews + [(count, current)]:
             if end > start:
-                if only is not None and only is not matrix and not np.array_equal(only, matrix):
-                    return None
-                only = matrix
+                if runs and (runs[-1][1] is matrix or np.array_equal(runs[-1][1], matrix)):
+                    runs[-1] = (end, runs[-1][1])
+                else:
+                    runs.append((end, matrix))
             start = end
-        return only
+        return runs
 
-    def eye_space(self, vertices, current):
-        """``vertices`` (float32 rows of this batch) with positions and normals through the modelview
-        each was given under (the last ones ``current``), in float64: what the vertex stage would
-        make of them, to be drawn under an identity modelview."""
-        from .renderpass import normal_matrix
-
-        ends = [end for end, _ in self.modelviews] + [len(vertices)]
-        matrices = np.array([m for _, m in self.modelviews] + [current], np.float64)
+    @staticmethod
+    def eye_positions(vertices, runs):
+        """``vertices`` with positions through the modelview of their run (float64, then float32):
+        what the CPU passes (Mesa's clip test for quads) test under an identity modelview.  The GPU
+        draws the vertices as given, run by run under each run's own matrix (Renderer._draw), so
+        that a carried draw makes the very fragments an uncarried one does (GL's invariance)."""
+        ends = [end for end, _ in runs]
+        matrices = np.array([m for _, m in runs], np.float64)
         which = np.repeat(np.arange(len(ends)), np.diff([0] + ends))
-        try:   # the inverse transposes of all at once; normal_matrix one by one if one is singular
-            normals = np.linalg.inv(matrices[:, :3, :3]).transpose(0, 2, 1)
-        except np.linalg.LinAlgError:
-            normals = np.array([normal_matrix(m) for m in matrices])
         out = vertices.copy()
-        position = vertices[:, :4].astype(np.float64)
-        out[:, :4] = np.einsum("nij,nj->ni", matrices[which], position)
-        out[:, 8:11] = np.einsum("nij,nj->ni", normals[which], vertices[:, 8:11].astype(np.float64))
+        out[:, :4] = np.einsum("nij,nj->ni", matrices[which], vertices[:, :4].astype(np.float64))
         return out
 
 

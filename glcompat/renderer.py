@@ -71,6 +71,9 @@ class Renderer:
         # objects other than unit 0's, the per-vertex selector buffer); None otherwise.
         self._selection = None
         self._selbo = None
+        # While a flush draws vertices given under several modelviews: (Batch.modelview_runs, the
+        # vertices as given); None otherwise.
+        self._matrix_runs = None
         limit = int(ctx.mgl.info.get("GL_MAX_TEXTURE_IMAGE_UNITS", 0) or 0)
         first = max(limit - self.MAX_SELECTED, HOOK_TEXTURE_UNIT + 8)
         self._select_units = tuple(range(first, limit))[:self.MAX_SELECTED]   # GL units of the selected textures
@@ -163,12 +166,16 @@ class Renderer:
             vertices = self.passes.reduce_texcoords(batch, vertices)
             stack = self.ctx.stacks[c.GL_MODELVIEW]
             current = stack.top
-            # carried modelview changes: the vertices' own modelview where they share one, else
-            # drawn in eye space under an identity
-            drawn_under = batch.only_modelview(len(vertices), current) if batch.modelviews else current
-            if drawn_under is None:
-                vertices = batch.eye_space(vertices, current).astype(np.float32)
-                drawn_under = _IDENTITY
+            # carried modelview changes: the vertices' own modelview where they share one, else run
+            # by run under each one's (_draw), the CPU passes seeing eye positions under an identity
+            drawn_under = current
+            if batch.modelviews:
+                matrix_runs = batch.modelview_runs(len(vertices), current)
+                drawn_under = matrix_runs[0][1]
+                if len(matrix_runs) > 1:
+                    self._matrix_runs = (matrix_runs, vertices)
+                    vertices = batch.eye_positions(vertices, matrix_runs)
+                    drawn_under = _IDENTITY
             choice = batch.texture_choice(len(vertices), self._unit0_name()) if batch.textures else None
             if choice is not None:
                 names, which = choice
@@ -181,9 +188,27 @@ class Renderer:
             finally:
                 if drawn_under is not current:
                     stack.load(current)
-                self._selection = None
+                self._selection = self._matrix_runs = None
         finally:
             batch.clear()
+
+    def flush_before_primitive(self):
+        """Inside glBegin/glEnd: draw the primitives pending before the current one, which goes on
+        (its vertices and Mesa's vertex format kept)."""
+        ctx, batch = self.ctx, self.batch
+        start = ctx.begin_start
+        if not batch.ranges or start == 0:
+            return
+        current, fmt = batch.data[start:], list(batch.fmt)
+        del batch.data[start:]
+        ctx.in_begin = False
+        try:
+            self.flush()
+        finally:
+            ctx.in_begin = True
+            batch.data.extend(current)   # the same list: glVertex extends it
+            batch.fmt[:] = fmt
+            ctx.begin_start = 0
 
     def _unit0_name(self):
         return self.ctx.state.texture.units[0].bindings[c.GL_TEXTURE_2D]
@@ -204,7 +229,12 @@ class Renderer:
         modelview.  Lighting, fog, clip planes, eye-linear and sphere-map texture generation work in
         eye space and see the same values.  True: the batch carries the change (the caller draws
         nothing); False: the caller flushes."""
-        batch = self.batch
+        batch, state = self.batch, self.ctx.state
+        if (state.polygon.mode_front, state.polygon.mode_back) != (c.GL_FILL, c.GL_FILL) \
+                or state.enable.caps[c.GL_LINE_STIPPLE]:
+            return False   # unfilled polygons and stippled lines draw vertices of their own making
+        if batch.fmt[1]:
+            return False   # colours of their own: Mesa's draw interpolates them, a carried one could not tell
         if batch.carried_at == len(batch.data) and batch.ranges:
             # no vertex since the last carried change, which nothing could undo without drawing
             # them: the vertices before it keep their matrices, none come under this one
@@ -235,7 +265,7 @@ class Renderer:
         and the draw has at most 1 + MAX_SELECTED textures.  Each vertex then carries which texture
         it samples (a_select, see texunits._selected).  True: carried; False: the caller flushes."""
         ctx, batch = self.ctx, self.batch
-        if not self._select_units or ctx.state.texture.active != 0 or not self._can_carry():
+        if not self._select_units or ctx.state.texture.active != 0 or batch.fmt[1] or not self._can_carry():
             return False
         state = ctx.state
         if (state.polygon.mode_front, state.polygon.mode_back) != (c.GL_FILL, c.GL_FILL) \
@@ -291,8 +321,8 @@ class Renderer:
             return
         if geometry is not None and filled:
             vbo, ibo = geometry.buffers(self.ctx.mgl, vertices, all_idx, layout)
-        else:
-            vbo = self._vbo = self._upload(self._vbo, drawn)
+        else:   # a draw of several modelviews' vertices: the vertices as given (carry_modelview)
+            vbo = self._vbo = self._upload(self._vbo, self._matrix_runs[1] if self._matrix_runs else drawn)
             ibo = self._ibo = self._upload(self._ibo, all_idx)
         units = drawn.shape[1] // 4 - 3
         offsets = (0,) if len(pieces) == 1 else np.cumsum([0] + [len(p.indices) for p in pieces])
@@ -312,9 +342,32 @@ class Renderer:
             program = self._use(cls, key, cpu_culled)
             selbo = self._selection[1] if self._selection and key.units and key.units[0] and key.units[0].select \
                 else None
-            self._vao(program, piece_vbo, piece_ibo, sbo, piece_dbo, units, key.program, selbo).render(
-                _MODES[cls], vertices=len(idx), first=int(offset))
+            vao = self._vao(program, piece_vbo, piece_ibo, sbo, piece_dbo, units, key.program, selbo)
+            if self._matrix_runs:
+                self._render_runs(vao, program, cls, key, idx, int(offset))
+                continue
+            vao.render(_MODES[cls], vertices=len(idx), first=int(offset))
             self.stats["draw_calls"] += 1
+
+    def _render_runs(self, vao, program, cls, key, idx, offset):
+        """A piece of a draw whose vertices came under several modelviews: one draw call per run of
+        them, each under its own matrix -- the uniforms an uncarried draw would have -- from the one
+        vertex and index buffer."""
+        runs, _ = self._matrix_runs
+        stack = self.ctx.stacks[c.GL_MODELVIEW]
+        ends = np.array([end for end, _ in runs])
+        which = np.searchsorted(ends, idx, side="right")   # each index's run (ranges come in order)
+        cuts = np.flatnonzero(np.diff(which)) + 1
+        starts = np.concatenate(([0], cuts)).tolist()
+        stops = np.concatenate((cuts, [len(idx)])).tolist()
+        try:
+            for start, stop, run in zip(starts, stops, which[starts].tolist()):
+                stack.load(runs[run][1])
+                self.applier.set_modelview_uniforms(program, key)
+                vao.render(_MODES[cls], vertices=stop - start, first=offset + start)
+                self.stats["draw_calls"] += 1
+        finally:
+            stack.load(_IDENTITY)
 
     def _use(self, cls, key, cpu_culled=False):
         """The program of ``key``, with its uniforms, the raster state and its textures applied."""
@@ -351,6 +404,7 @@ class Renderer:
         for k, (tex, unit) in enumerate(zip(self._selection[0], self._select_units), start=1):
             raw.glActiveTexture(c.GL_TEXTURE0 + unit)
             raw.glBindTexture(c.GL_TEXTURE_2D, store.gl_texture(tex))
+            raw.glBindSampler(unit, 0)   # a custom pass's sampler object would override the texture's state
             store.apply_sampler(tex, self.core_wraps(tex))
             sampler = program.get(f"u_select0_{k}", None)
             if sampler is not None:

@@ -1,6 +1,6 @@
 """Modelview changes between immediate-mode primitives are carried, not drawn at (see
-Renderer.carry_modelview): the pending vertices go through their own modelview on the CPU and all
-are drawn in one call.  Each case is drawn on Mesa (which draws at every matrix change) and on
+Renderer.carry_modelview): the pending primitives are drawn together at the next flush, from one
+vertex buffer, each under its own modelview.  Each case is drawn on Mesa (which draws at every matrix change) and on
 glcompat; the images must agree as any differential test's (BAR of the pixels within 1/255), the
 GL errors and the queried matrices must be the same, and the draw count says whether the change
 was carried."""
@@ -14,12 +14,13 @@ from scenes import perspective
 
 
 def _run(mesa, scene, size=64):
-    """(glcompat image, Mesa image, glcompat's value, Mesa's value, glcompat's draw calls)."""
+    """(glcompat image, Mesa image, glcompat's value, Mesa's value, how many times glcompat drew
+    its pending primitives -- its flushes; a carried flush makes a draw call per modelview)."""
     expected, mesa_value = mesa.render(scene, size, size)
     with glcompat.create_context(size, size) as context:
         value = scene(glcompat.gl, glcompat.glu)
         got = context.read_pixels()
-        draws = context.stats["draw_calls"]
+        draws = context.stats["flushes"]
     share, worst = agreement(got, expected, 1)
     assert expected.any(), "the Mesa image is blank: the scene draws nothing"
     assert share >= BAR, f"only {share:.4%} of pixels within 1/255 of Mesa (max diff {worst})"
@@ -146,25 +147,49 @@ def test_object_space_state_draws_at_every_change(mesa, case):
     assert draws == 9
 
 
-def test_quads_partly_outside_the_view_split_per_primitive_as_mesa(mesa):
+@pytest.mark.parametrize("count", [6, 14])
+def test_quads_partly_outside_the_view_split_per_primitive_as_mesa(mesa, count):
     """Mesa decides how to cut quads per draw (one per matrix change); some of these cross the view
-    volume's edge, others do not, under smooth colours that show the cut."""
+    volume's edge, others do not, lit from normals that differ per vertex, so the cut shows (14:
+    past the many-ranges assembly of mesacompat)."""
     def scene(g, u):
         g.glMatrixMode(g.GL_PROJECTION)
         g.glLoadIdentity()
         g.glOrtho(-1, 1, -1, 1, -1, 1)
         g.glMatrixMode(g.GL_MODELVIEW)
-        for i in range(6):
+        g.glEnable(g.GL_LIGHTING)
+        g.glEnable(g.GL_LIGHT0)
+        g.glLightfv(g.GL_LIGHT0, g.GL_POSITION, (0.3, 0.5, 1.0, 0.0))
+        for i in range(count):
             g.glLoadIdentity()
-            g.glTranslatef(-1.05 + 0.4 * i, 0.55 * (i % 2) - 0.3, 0)
-            g.glBegin(g.GL_QUADS)
-            g.glColor3f(1, 0, 0); g.glVertex2f(-0.3, -0.3)
-            g.glColor3f(0, 1, 0); g.glVertex2f(0.3, -0.35)
-            g.glColor3f(0, 0, 1); g.glVertex2f(0.25, 0.3)
-            g.glColor3f(1, 1, 1); g.glVertex2f(-0.35, 0.25)
-            g.glEnd()
+            g.glTranslatef(-1.05 + 2.1 * i / (count - 1), 0.55 * (i % 2) - 0.3 + 0.1 * (i % 3), 0)
+            _quad(g, 0.3)
     *_, draws = _run(mesa, scene)
     assert draws == 1
+
+
+def test_colours_given_inside_primitives_are_drawn_at_each_change(mesa):
+    """A colour given per vertex is interpolated by Mesa's draw, a constant one (given between
+    primitives) is not: a change after primitives with colours of their own is not carried, and
+    a colour given after constant-coloured primitives draws them first, as Mesa does."""
+    def scene(g, u):
+        _perspective(g, u)
+        g.glEnable(g.GL_BLEND)
+        g.glBlendFunc(g.GL_SRC_ALPHA, g.GL_ONE_MINUS_SRC_ALPHA)
+        for i in range(6):
+            g.glPushMatrix()
+            g.glTranslatef((i % 3) * 1.5 - 1.5, (i // 3) * 1.5 - 0.75, 0.0)
+            if i % 3 == 2:   # per vertex, inside the primitive
+                g.glBegin(g.GL_TRIANGLES)
+                g.glColor4f(0.9, 0.5, 0.3, 0.7); g.glVertex2f(-0.5, -0.5)
+                g.glColor4f(0.3, 0.9, 0.5, 0.9); g.glVertex2f(0.5, -0.5)
+                g.glColor4f(0.5, 0.3, 0.9, 0.7); g.glVertex2f(0.0, 0.5)
+                g.glEnd()
+            else:            # one colour between primitives, on .5 boundaries (178.5, 229.5)
+                g.glColor4f(1.0, 0.7, 0.9, 0.7)
+                _quad(g, 0.5)
+            g.glPopMatrix()
+    _run(mesa, scene)
 
 
 @pytest.mark.parametrize("mode", ["GL_LINE", "GL_POINT"])
@@ -394,3 +419,117 @@ def test_a_bind_then_a_matrix_change_keeps_each_primitive_under_its_own_matrix(m
             _quad(g, 0.3)
     *_, draws = _run(mesa, scene)
     assert draws == 1
+
+
+# --- what an independent review found -----------------------------------------------------------
+
+def _place(g, i):
+    g.glTranslatef((i % 3) * 1.6 - 1.6, (i // 3) * 1.6 - 1.6, -0.3 * i)
+    g.glRotatef(25.0 * i, 0.3, 1.0, 0.2)
+
+
+def test_a_carried_draw_makes_the_fragments_an_uncarried_one_does(mesa):
+    """GL's invariance, which multipass rendering relies on: a depth pre-pass drawn at one flush
+    (carried changes) and a shading pass drawn object by object (a glMaterial between objects)
+    under GL_EQUAL -- every fragment of the second pass passes, as in Mesa."""
+    def scene(g, u):
+        _perspective(g, u)
+        g.glEnable(g.GL_DEPTH_TEST)
+        g.glColorMask(False, False, False, False)
+        for i in range(9):
+            g.glPushMatrix(); _place(g, i); _quad(g); g.glPopMatrix()
+        g.glColorMask(True, True, True, True)
+        g.glDepthFunc(g.GL_EQUAL)
+        g.glEnable(g.GL_LIGHTING)
+        g.glEnable(g.GL_LIGHT0)
+        for i in range(9):
+            g.glMaterialfv(g.GL_FRONT_AND_BACK, g.GL_DIFFUSE, (0.2 + 0.08 * i, 0.9 - 0.08 * i, 0.5, 1.0))
+            g.glPushMatrix(); _place(g, i); _quad(g); g.glPopMatrix()
+    got, expected, *_ = _run(mesa, scene)
+    lit = got[..., :3].any(axis=-1).sum()
+    assert lit == expected[..., :3].any(axis=-1).sum() and lit > 500
+
+
+def test_huge_coordinates_under_carried_changes_are_float32_as_mesa(mesa):
+    """Vertices near -1e6 under glTranslatef(1e6 ...): the vertex stage's float32 product, as
+    Mesa's, not a more exact float64 one (thin shapes would move)."""
+    def scene(g, u):
+        g.glMatrixMode(g.GL_PROJECTION)
+        g.glLoadIdentity()
+        g.glOrtho(-1, 1, -1, 1, -1, 1)
+        g.glMatrixMode(g.GL_MODELVIEW)
+        for i in range(6):
+            g.glLoadIdentity()
+            g.glTranslatef(1e6 + 0.3 * i, 1e6, 0)
+            g.glColor3f(1, 0.2 * i, 0)
+            g.glBegin(g.GL_TRIANGLES)
+            g.glVertex2f(-1e6 - 0.9, -1e6 - 0.9); g.glVertex2f(-1e6 - 0.75, -1e6 - 0.9); g.glVertex2f(-1e6 - 0.8, -1e6 + 0.9)
+            g.glEnd()
+    *_, draws = _run(mesa, scene)
+    assert draws == 1
+
+
+def test_a_colour_per_object_stays_a_constant_under_blending(mesa):
+    """One glColor4f per object with alpha 0.7 (178.5 in 8 bits), blended: Mesa draws each colour
+    as a constant, and so must the carried draw (an interpolated one is off by one there)."""
+    def scene(g, u):
+        _perspective(g, u)
+        g.glEnable(g.GL_BLEND)
+        g.glBlendFunc(g.GL_SRC_ALPHA, g.GL_ONE_MINUS_SRC_ALPHA)
+        for i in range(12):
+            g.glPushMatrix()
+            g.glTranslatef((i % 4) * 1.1 - 1.65, (i // 4) * 1.1 - 1.1, 0.0)
+            g.glRotatef(15.0 * i, 0.2, 0.4, 1.0)
+            g.glColor4f(1.0, 0.6 + 0.03 * i, 0.8, 0.7)
+            _quad(g, 0.45)
+            g.glPopMatrix()
+    got, expected, *_, draws = _run(mesa, scene)
+    assert draws == 1 and np.array_equal(got, expected)
+
+
+def test_a_custom_pass_sampler_object_does_not_reach_carried_textures(mesa):
+    import moderngl
+
+    def scene(g, u):
+        _perspective(g, u)
+        _textured_objects(g, _textures(g, 2), count=8)
+    expected, _ = mesa.render(scene, 64, 64)
+    with glcompat.create_context(64, 64) as ctx:
+        with ctx.custom_pass() as p:   # leaves a GL_NEAREST sampler object on a unit of the carry's
+            p.mgl.sampler(filter=(moderngl.NEAREST, moderngl.NEAREST)).use(location=ctx.renderer._select_units[0])
+        scene(glcompat.gl, glcompat.glu)
+        got = ctx.read_pixels()
+    assert agreement(got, expected, 1)[0] >= BAR
+
+
+@pytest.mark.parametrize("between", ["push", "push and pop", "underflowing pop"])
+def test_a_push_or_a_pop_that_changes_nothing_keeps_mesa_s_draw(mesa, between):
+    """Mesa draws at a pop only where the matrix changes: quads on both sides of a glPushMatrix, of
+    a push and a pop, or of a pop of an empty stack are one draw, cut as one (one of them lies
+    partly outside the view)."""
+    def quad(g, x, y):
+        g.glBegin(g.GL_QUADS)
+        g.glColor3f(1, 0, 0); g.glVertex2f(x - 0.3, y - 0.3)
+        g.glColor3f(0, 1, 0); g.glVertex2f(x + 0.3, y - 0.35)
+        g.glColor3f(0, 0, 1); g.glVertex2f(x + 0.25, y + 0.3)
+        g.glColor3f(1, 1, 1); g.glVertex2f(x - 0.35, y + 0.25)
+        g.glEnd()
+
+    def scene(g, u):
+        g.glMatrixMode(g.GL_PROJECTION)
+        g.glLoadIdentity()
+        g.glOrtho(-1, 1, -1, 1, -1, 1)
+        g.glMatrixMode(g.GL_MODELVIEW)
+        errors = []
+        for x, y in ((-0.9, 0.0), (0.0, 0.3), (0.5, -0.4)):
+            quad(g, x, y)
+            if between == "push":
+                g.glPushMatrix()
+            elif between == "push and pop":
+                g.glPushMatrix()
+                g.glPopMatrix()
+            else:
+                errors.append(_error_of(g, g.glPopMatrix))
+        return errors
+    _got, _expected, value, mesa_value, draws = _run(mesa, scene)
+    assert value == mesa_value and draws == 1

@@ -142,18 +142,19 @@ def test_state_change_splits_batches(differential):
 
 
 def test_modelview_changes_between_primitives_are_carried_into_one_draw(differential):
-    """glTranslatef between primitives: the renderer takes the earlier vertices through their own
-    modelview on the CPU and draws all four triangles at once, equal to Mesa's four draws."""
+    """glTranslatef between primitives (a colour between them too): the renderer draws all four
+    triangles at the next flush, from one vertex buffer, a draw call per matrix; equal to Mesa's
+    four draws."""
     def scene(gl, glu):
         _projection(gl)
         for i in range(4):
             gl.glTranslatef(1.5, 2.5, 0)
-            gl.glBegin(gl.GL_TRIANGLES)
             gl.glColor3f(0.2 * i, 0.5, 0.9)
+            gl.glBegin(gl.GL_TRIANGLES)
             gl.glVertex2f(3.3, 3.1); gl.glVertex2f(30.2, 3.4); gl.glVertex2f(15.7, 30.2)
             gl.glEnd()
     *_, stats = differential(scene)
-    assert stats["draw_calls"] == 1, stats
+    assert stats["flushes"] == 1 and stats["draw_calls"] == 4, stats
 
 
 def test_too_few_vertices_draw_nothing(ctx):

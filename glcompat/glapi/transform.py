@@ -84,7 +84,7 @@ glRotated = _multiplier("glRotated", m.rotate, 4)
 
 def _volume(name, build):
     def call(left, right, bottom, top, near, far):
-        ctx = _changing_matrix(name)
+        ctx = checked(name)
         if not ctx:
             return
         l, r, b, t, n, f = finite_numbers(ctx, name, (left, right, bottom, top, near, far))
@@ -92,6 +92,7 @@ def _volume(name, build):
             return record(ctx, c.GL_INVALID_VALUE, name,
                           f"needs left != right, bottom != top, near != far"
                           f"{' and near, far > 0' if build is m.frustum else ''}; got {l, r, b, t, n, f}")
+        _changing_matrix(name)   # the arguments are good: the matrix changes
         _stack(ctx).mult(build(l, r, b, t, n, f))
     call.__name__ = call.__qualname__ = name
     return call
@@ -102,16 +103,23 @@ glOrtho = _volume("glOrtho", m.ortho)
 
 
 def glPushMatrix():
-    ctx = _changing_matrix("glPushMatrix")
+    ctx = checked("glPushMatrix")   # the current matrix stays what it is: Mesa draws nothing here
     if ctx and not _stack(ctx).push():
         record(ctx, c.GL_STACK_OVERFLOW, "glPushMatrix",
                f"the matrix stack is full ({_stack(ctx).max_depth} entries)")
 
 
 def glPopMatrix():
-    ctx = _changing_matrix("glPopMatrix")
-    if ctx and not _stack(ctx).pop():
-        record(ctx, c.GL_STACK_UNDERFLOW, "glPopMatrix", "the matrix stack holds only one matrix")
+    ctx = checked("glPopMatrix")
+    if not ctx:
+        return
+    stack = _stack(ctx)
+    if stack.depth <= 1:
+        return record(ctx, c.GL_STACK_UNDERFLOW, "glPopMatrix", "the matrix stack holds only one matrix")
+    below = stack._stack[-2]
+    if below is not stack.top and not np.array_equal(below, stack.top):   # as Mesa: a draw only where it changes
+        _changing_matrix("glPopMatrix")
+    stack.pop()
 
 
 def glViewport(x, y, width, height):

@@ -216,8 +216,16 @@ def _grow(im, attr, size):
     fmt = im.fmt = batch.fmt
     if fmt[attr] >= size:
         return
-    if not batch.data and not ctx.in_begin:
-        return   # with no vertices pending, Mesa only sets the current value
+    if not ctx.in_begin and len(batch.data) == batch.drawn_at:
+        return   # with no vertices pending (since a carried change, where Mesa drew), it only sets the current value
+    if attr == 1 and not fmt[1] and batch.ranges:
+        # the colour joins the format: Mesa draws what is pending with the constant colour it had
+        # (the current primitive's vertices go on), which one draw of both could not reproduce
+        if ctx.in_begin:
+            ctx.renderer.flush_before_primitive()
+        else:
+            ctx.renderer.flush()
+            return
     fmt[attr] = size
     if not batch.data:
         return
