@@ -155,6 +155,7 @@ class MatrixStack:
     def __init__(self, depth):
         self.max_depth = depth
         self._stack = [np.eye(4)]
+        self._touched = [False]   # per entry: has a load or mult reached it since its push?
         self.serial = 0  # bumped on every change, so renderers can cache derived matrices
 
     @property
@@ -165,23 +166,38 @@ class MatrixStack:
     def depth(self):
         return len(self._stack)
 
+    @property
+    def touched(self):
+        """Has a matrix call reached the top since it was pushed (even one that left it equal)?"""
+        return self._touched[-1]
+
     def load(self, m):
+        self._stack[-1] = m
+        self._touched[-1] = True
+        self.serial += 1
+
+    def stand_in(self, m):
+        """Put ``m`` on top for a while (a renderer drawing under another matrix, then putting the
+        top back): as load, but no matrix call has reached the top."""
         self._stack[-1] = m
         self.serial += 1
 
     def mult(self, m):
         self._stack[-1] = np.dot(self._stack[-1], m)   # (np.dot: a third of @'s overhead on 4 x 4)
+        self._touched[-1] = True
         self.serial += 1
 
     def push(self):
         if len(self._stack) >= self.max_depth:
             return False
         self._stack.append(self._stack[-1].copy())
+        self._touched.append(False)
         return True
 
     def pop(self):
         if len(self._stack) <= 1:
             return False
         self._stack.pop()
+        self._touched.pop()
         self.serial += 1
         return True

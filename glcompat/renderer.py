@@ -18,7 +18,7 @@ from .batch import Batch, as_vertices
 from .glapi.vertex import BASE_FLOATS
 from .mesacompat import MesaPasses
 from .shadergen import ProgramCache, key_for
-from .state import TEXGEN_CAPS, TEXTURE_TARGET_CAPS
+from .state import TEXTURE_TARGET_CAPS
 from .texunits import unit_texture
 
 _MODES = {TRIANGLE_CLASS: 0x0004, LINE_CLASS: 0x0001, POINT_CLASS: 0x0000}
@@ -31,15 +31,9 @@ _IDENTITY.flags.writeable = False
 
 
 def _needs_object_space(ctx):
-    """Does a draw now use object-space coordinates beyond the modelview product (see
-    Renderer.carry_modelview)?"""
-    state = ctx.state
-    if ctx.hooks or state.enable.caps[c.GL_RESCALE_NORMAL]:
-        return True
-    for unit, enables in zip(state.texture.units, state.texture_enables.units):
-        if any(enables[cap] and mode == c.GL_OBJECT_LINEAR for cap, mode in zip(TEXGEN_CAPS, unit.texgen_mode)):
-            return True
-    return False
+    """Does a draw now take uniforms of the modelview beyond those Renderer._render_runs gives each
+    run (applier.set_modelview_uniforms)?  Shader hooks may."""
+    return bool(ctx.hooks)
 
 
 def _lod_free(tex):
@@ -182,12 +176,12 @@ class Renderer:
                 self._selbo = self._upload(self._selbo, which)
                 self._selection = ([self.ctx.textures.objects[n] for n in names], self._selbo)
             if drawn_under is not current:
-                stack.load(drawn_under)
+                stack.stand_in(drawn_under)
             try:
                 self._draw(vertices, runs(batch.ranges), constant_color=batch.constant_color())
             finally:
                 if drawn_under is not current:
-                    stack.load(current)
+                    stack.stand_in(current)
                 self._selection = self._matrix_runs = None
         finally:
             batch.clear()
@@ -199,8 +193,12 @@ class Renderer:
         start = ctx.begin_start
         if not batch.ranges or start == 0:
             return
+        # a quad strip cut where the format grew shares its last edge with the current primitive:
+        # the ranges may reach past begin_start
+        width = BASE_FLOATS + 4 * batch.units
+        end = max(start, max(r[1] + r[2] for r in batch.ranges) * width)
         current, fmt = batch.data[start:], list(batch.fmt)
-        del batch.data[start:]
+        del batch.data[end:]
         ctx.in_begin = False
         try:
             self.flush()
@@ -221,14 +219,13 @@ class Renderer:
 
     def carry_modelview(self):
         """Before a modelview change: may the pending immediate-mode primitives stay pending, to be
-        drawn with what follows in one draw call?  They may where nothing of the draw needs their
-        object-space coordinates -- no GLSL program, no object-linear texture generation, no
-        GL_RESCALE_NORMAL (its factor comes from the modelview), no shader hooks, GL_RENDER, no list
-        being compiled: the flush then takes each vertex through the modelview it was given under
-        (float64, as the vertex stage would in float32) and draws them all under an identity
-        modelview.  Lighting, fog, clip planes, eye-linear and sphere-map texture generation work in
-        eye space and see the same values.  True: the batch carries the change (the caller draws
-        nothing); False: the caller flushes."""
+        drawn at the next flush with what follows?  They are then drawn from one vertex buffer, a
+        draw call per run of one modelview with the uniforms an uncarried draw has (_render_runs):
+        the same fragments, GL's invariance kept.  Not with a GLSL program, shader hooks, a list
+        being compiled, selection or feedback, unfilled polygons or stippled lines (their vertices
+        are made on the CPU), nor after vertices with colours of their own (Mesa's draw interpolates
+        those, and one draw call gives all its vertices one kind).  True: the batch carries the
+        change (the caller draws nothing); False: the caller flushes."""
         batch, state = self.batch, self.ctx.state
         if (state.polygon.mode_front, state.polygon.mode_back) != (c.GL_FILL, c.GL_FILL) \
                 or state.enable.caps[c.GL_LINE_STIPPLE]:
@@ -362,12 +359,12 @@ class Renderer:
         stops = np.concatenate((cuts, [len(idx)])).tolist()
         try:
             for start, stop, run in zip(starts, stops, which[starts].tolist()):
-                stack.load(runs[run][1])
+                stack.stand_in(runs[run][1])
                 self.applier.set_modelview_uniforms(program, key)
                 vao.render(_MODES[cls], vertices=stop - start, first=offset + start)
                 self.stats["draw_calls"] += 1
         finally:
-            stack.load(_IDENTITY)
+            stack.stand_in(_IDENTITY)
 
     def _use(self, cls, key, cpu_culled=False):
         """The program of ``key``, with its uniforms, the raster state and its textures applied."""

@@ -123,9 +123,10 @@ def test_fog_clip_planes_and_eye_space_texture_generation(mesa):
 
 
 @pytest.mark.parametrize("case", ["object-linear texgen", "rescale normal"])
-def test_object_space_state_draws_at_every_change(mesa, case):
+def test_object_space_state_is_carried_too(mesa, case):
     """Object-linear texture generation reads object coordinates, GL_RESCALE_NORMAL's factor comes
-    from the modelview: those draws are not carried (one draw per object), and equal to Mesa."""
+    from the modelview: each run of a carried draw has its own uniforms and the vertices as given,
+    so those are carried too, and equal to Mesa."""
     def scene(g, u):
         _perspective(g, u)
         if case == "object-linear texgen":
@@ -144,7 +145,7 @@ def test_object_space_state_draws_at_every_change(mesa, case):
             g.glEnable(g.GL_RESCALE_NORMAL)
         _objects(g, scale=(0.7, 0.7, 0.7))
     *_, draws = _run(mesa, scene)
-    assert draws == 9
+    assert draws == 1
 
 
 @pytest.mark.parametrize("count", [6, 14])
@@ -533,3 +534,73 @@ def test_a_push_or_a_pop_that_changes_nothing_keeps_mesa_s_draw(mesa, between):
         return errors
     _got, _expected, value, mesa_value, draws = _run(mesa, scene)
     assert value == mesa_value and draws == 1
+
+
+def test_a_colour_inside_a_quad_strip_cut_where_its_format_grew(mesa):
+    """A glNormal after the strip's first quad cuts it (Mesa draws there, the last edge going on);
+    a glColor later in the strip draws the quads before it: the cut quad still has its edge."""
+    def scene(g, u):
+        g.glMatrixMode(g.GL_PROJECTION)
+        g.glLoadIdentity()
+        g.glOrtho(-1, 1, -1, 1, -1, 1)
+        g.glMatrixMode(g.GL_MODELVIEW)
+        g.glLoadIdentity()
+        g.glEnable(g.GL_LIGHTING)
+        g.glEnable(g.GL_LIGHT0)
+        g.glEnable(g.GL_COLOR_MATERIAL)
+        g.glColor3f(0.5, 0.6, 0.9)
+        g.glBegin(g.GL_QUAD_STRIP)
+        g.glVertex2f(-0.8, -0.3); g.glVertex2f(-0.8, 0.3)
+        g.glVertex2f(-0.4, -0.3); g.glVertex2f(-0.4, 0.3)
+        g.glNormal3f(0.3, 0.2, 1)
+        g.glColor3f(0.9, 0.2, 0.3)
+        g.glVertex2f(0.0, -0.3); g.glVertex2f(0.0, 0.3)
+        g.glVertex2f(0.4, -0.3); g.glVertex2f(0.4, 0.3)
+        g.glEnd()
+    got, expected, *_ = _run(mesa, scene)
+    assert np.array_equal(got, expected)
+
+
+@pytest.mark.parametrize("calls", ["translate by 0", "scale by 1", "projection reloaded alike", "texture matrix",
+                                   "nothing"])
+def test_a_pop_draws_where_a_matrix_call_reached_the_top(mesa, calls):
+    """Mesa draws at glPopMatrix where a call reached the top since its push, even one that left it
+    as it was (its matrices carry flags); not where none did.  A quad partly outside the view
+    before the pop and a lit one inside after it: their cut shows which.  (Two cases still differ:
+    a translation too small for float32, and T(x); push; T(0); pop -- Mesa's flags equal there.)"""
+    def setup(g):
+        if calls == "translate by 0":
+            g.glPushMatrix(); g.glTranslatef(0, 0, 0)
+        elif calls == "scale by 1":
+            g.glPushMatrix(); g.glScalef(1, 1, 1)
+        elif calls == "projection reloaded alike":
+            g.glMatrixMode(g.GL_PROJECTION); g.glPushMatrix(); g.glLoadIdentity(); g.glOrtho(-1, 1, -1, 1, -1, 1)
+        elif calls == "texture matrix":
+            g.glMatrixMode(g.GL_TEXTURE); g.glPushMatrix(); g.glTranslatef(0, 0, 0)
+        else:
+            g.glPushMatrix()
+
+    def scene(g, u):
+        g.glMatrixMode(g.GL_PROJECTION)
+        g.glLoadIdentity()
+        g.glOrtho(-1, 1, -1, 1, -1, 1)
+        g.glMatrixMode(g.GL_MODELVIEW)
+        g.glEnable(g.GL_LIGHTING)
+        g.glEnable(g.GL_LIGHT0)
+        g.glLightfv(g.GL_LIGHT0, g.GL_POSITION, (0.3, 0.5, 1.0, 0.0))
+        setup(g)
+        _lit_quad_at(g, -0.85, -0.5)   # partly outside the view: Mesa cuts all of its draw's quads so
+        g.glPopMatrix()
+        g.glMatrixMode(g.GL_MODELVIEW)
+        _lit_quad_at(g, 0.0, 0.1)
+    _run(mesa, scene)
+
+
+def _lit_quad_at(g, x, y, size=0.3):
+    """A non-planar quad about (x, y) with a normal per vertex (given as vertices, no matrix call)."""
+    g.glBegin(g.GL_QUADS)
+    for (a, b, z), n in zip(((-1, -1, 0.0), (1, -1, 0.1), (1, 1, 0.0), (-1, 1, -0.1)),
+                            ((0.2, 0.3, 1.0), (-0.2, 0.3, 1.0), (0.0, -0.4, 1.0), (0.3, 0.0, 1.0))):
+        g.glNormal3f(*n)
+        g.glVertex3f(x + a * size, y + b * size, z)
+    g.glEnd()

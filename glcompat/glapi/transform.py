@@ -116,8 +116,7 @@ def glPopMatrix():
     stack = _stack(ctx)
     if stack.depth <= 1:
         return record(ctx, c.GL_STACK_UNDERFLOW, "glPopMatrix", "the matrix stack holds only one matrix")
-    below = stack._stack[-2]
-    if below is not stack.top and not np.array_equal(below, stack.top):   # as Mesa: a draw only where it changes
+    if stack.touched:   # Mesa draws at a pop where a matrix call reached the top since its push
         _changing_matrix("glPopMatrix")
     stack.pop()
 
