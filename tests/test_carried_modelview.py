@@ -604,3 +604,21 @@ def _lit_quad_at(g, x, y, size=0.3):
         g.glNormal3f(*n)
         g.glVertex3f(x + a * size, y + b * size, z)
     g.glEnd()
+
+
+def test_colours_between_primitives_of_one_state_are_two_draws_as_mesa(mesa):
+    """glColor between primitives with nothing else changing: Mesa draws the first primitive with a
+    constant colour where the colour joins its vertex format, and the rest in one draw with colours
+    of their own (its format keeps the colour).  (Blended, eight such quads over each other differ
+    from Mesa by up to 3 levels on 4% of the pixels whichever way glcompat draws them -- one draw, two,
+    or one per quad: a divergence of its own, left.)"""
+    def scene(g, u):
+        _perspective(g, u)
+        for k in range(8):
+            g.glColor4f(0.9, 0.3 + 0.05 * k, 0.2, 0.7)
+            g.glBegin(g.GL_QUADS)
+            for x, y in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+                g.glVertex3f(0.4 * x - 1.4 + 0.4 * k, 0.6 * y, -0.3 * k)
+            g.glEnd()
+    *_, draws = _run(mesa, scene)
+    assert draws == 2

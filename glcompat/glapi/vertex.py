@@ -220,12 +220,14 @@ def _grow(im, attr, size):
         return   # with no vertices pending (since a carried change, where Mesa drew), it only sets the current value
     if attr == 1 and not fmt[1] and batch.ranges:
         # the colour joins the format: Mesa draws what is pending with the constant colour it had
-        # (the current primitive's vertices go on), which one draw of both could not reproduce
+        # (the current primitive's vertices go on), which one draw of both could not reproduce; its
+        # format keeps the colour, so what follows has colours of its own until its next draw
         if ctx.in_begin:
             ctx.renderer.flush_before_primitive()
         else:
+            kept = list(fmt)
             ctx.renderer.flush()
-            return
+            fmt[:] = kept
     fmt[attr] = size
     if not batch.data:
         return
