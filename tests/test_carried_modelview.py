@@ -27,8 +27,23 @@ def _run(mesa, scene, size=64):
     return got, expected, value, mesa_value, draws
 
 
-def _perspective(g, u):
+def _perspective(g, u, blend=False):
     perspective(g, u, eye=(0.3, 0.5, 7.0))
+    if blend:
+        g.glEnable(g.GL_BLEND)
+        g.glBlendFunc(g.GL_SRC_ALPHA, g.GL_ONE_MINUS_SRC_ALPHA)
+
+
+def _ortho(g, lit=False):
+    """The unit view volume (glOrtho(-1, 1, ...)), modelview mode; ``lit``: one directional light."""
+    g.glMatrixMode(g.GL_PROJECTION)
+    g.glLoadIdentity()
+    g.glOrtho(-1, 1, -1, 1, -1, 1)
+    g.glMatrixMode(g.GL_MODELVIEW)
+    if lit:
+        g.glEnable(g.GL_LIGHTING)
+        g.glEnable(g.GL_LIGHT0)
+        g.glLightfv(g.GL_LIGHT0, g.GL_POSITION, (0.3, 0.5, 1.0, 0.0))
 
 
 def _quad(g, size=0.6):
@@ -154,13 +169,7 @@ def test_quads_partly_outside_the_view_split_per_primitive_as_mesa(mesa, count):
     volume's edge, others do not, lit from normals that differ per vertex, so the cut shows (14:
     past the many-ranges assembly of mesacompat)."""
     def scene(g, u):
-        g.glMatrixMode(g.GL_PROJECTION)
-        g.glLoadIdentity()
-        g.glOrtho(-1, 1, -1, 1, -1, 1)
-        g.glMatrixMode(g.GL_MODELVIEW)
-        g.glEnable(g.GL_LIGHTING)
-        g.glEnable(g.GL_LIGHT0)
-        g.glLightfv(g.GL_LIGHT0, g.GL_POSITION, (0.3, 0.5, 1.0, 0.0))
+        _ortho(g, lit=True)
         for i in range(count):
             g.glLoadIdentity()
             g.glTranslatef(-1.05 + 2.1 * i / (count - 1), 0.55 * (i % 2) - 0.3 + 0.1 * (i % 3), 0)
@@ -174,9 +183,7 @@ def test_colours_given_inside_primitives_are_drawn_at_each_change(mesa):
     primitives) is not: a change after primitives with colours of their own is not carried, and
     a colour given after constant-coloured primitives draws them first, as Mesa does."""
     def scene(g, u):
-        _perspective(g, u)
-        g.glEnable(g.GL_BLEND)
-        g.glBlendFunc(g.GL_SRC_ALPHA, g.GL_ONE_MINUS_SRC_ALPHA)
+        _perspective(g, u, blend=True)
         for i in range(6):
             g.glPushMatrix()
             g.glTranslatef((i % 3) * 1.5 - 1.5, (i // 3) * 1.5 - 0.75, 0.0)
@@ -455,10 +462,7 @@ def test_huge_coordinates_under_carried_changes_are_float32_as_mesa(mesa):
     """Vertices near -1e6 under glTranslatef(1e6 ...): the vertex stage's float32 product, as
     Mesa's, not a more exact float64 one (thin shapes would move)."""
     def scene(g, u):
-        g.glMatrixMode(g.GL_PROJECTION)
-        g.glLoadIdentity()
-        g.glOrtho(-1, 1, -1, 1, -1, 1)
-        g.glMatrixMode(g.GL_MODELVIEW)
+        _ortho(g)
         for i in range(6):
             g.glLoadIdentity()
             g.glTranslatef(1e6 + 0.3 * i, 1e6, 0)
@@ -474,9 +478,7 @@ def test_a_colour_per_object_stays_a_constant_under_blending(mesa):
     """One glColor4f per object with alpha 0.7 (178.5 in 8 bits), blended: Mesa draws each colour
     as a constant, and so must the carried draw (an interpolated one is off by one there)."""
     def scene(g, u):
-        _perspective(g, u)
-        g.glEnable(g.GL_BLEND)
-        g.glBlendFunc(g.GL_SRC_ALPHA, g.GL_ONE_MINUS_SRC_ALPHA)
+        _perspective(g, u, blend=True)
         for i in range(12):
             g.glPushMatrix()
             g.glTranslatef((i % 4) * 1.1 - 1.65, (i // 4) * 1.1 - 1.1, 0.0)
@@ -517,10 +519,7 @@ def test_a_push_or_a_pop_that_changes_nothing_keeps_mesa_s_draw(mesa, between):
         g.glEnd()
 
     def scene(g, u):
-        g.glMatrixMode(g.GL_PROJECTION)
-        g.glLoadIdentity()
-        g.glOrtho(-1, 1, -1, 1, -1, 1)
-        g.glMatrixMode(g.GL_MODELVIEW)
+        _ortho(g)
         errors = []
         for x, y in ((-0.9, 0.0), (0.0, 0.3), (0.5, -0.4)):
             quad(g, x, y)
@@ -540,10 +539,7 @@ def test_a_colour_inside_a_quad_strip_cut_where_its_format_grew(mesa):
     """A glNormal after the strip's first quad cuts it (Mesa draws there, the last edge going on);
     a glColor later in the strip draws the quads before it: the cut quad still has its edge."""
     def scene(g, u):
-        g.glMatrixMode(g.GL_PROJECTION)
-        g.glLoadIdentity()
-        g.glOrtho(-1, 1, -1, 1, -1, 1)
-        g.glMatrixMode(g.GL_MODELVIEW)
+        _ortho(g)
         g.glLoadIdentity()
         g.glEnable(g.GL_LIGHTING)
         g.glEnable(g.GL_LIGHT0)
@@ -581,13 +577,7 @@ def test_a_pop_draws_where_a_matrix_call_reached_the_top(mesa, calls):
             g.glPushMatrix()
 
     def scene(g, u):
-        g.glMatrixMode(g.GL_PROJECTION)
-        g.glLoadIdentity()
-        g.glOrtho(-1, 1, -1, 1, -1, 1)
-        g.glMatrixMode(g.GL_MODELVIEW)
-        g.glEnable(g.GL_LIGHTING)
-        g.glEnable(g.GL_LIGHT0)
-        g.glLightfv(g.GL_LIGHT0, g.GL_POSITION, (0.3, 0.5, 1.0, 0.0))
+        _ortho(g, lit=True)
         setup(g)
         _lit_quad_at(g, -0.85, -0.5)   # partly outside the view: Mesa cuts all of its draw's quads so
         g.glPopMatrix()
