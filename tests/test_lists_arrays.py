@@ -509,6 +509,27 @@ def test_arrays_are_read_at_the_draw_not_at_the_pointer_call(differential):
     assert not expected[48, 16].any() and tuple(got[16, 48]) == (0, 0, 255, 255)
 
 
+@pytest.mark.parametrize("kind", ["bytearray", "memoryview"])
+def test_buffers_of_the_user_are_read_at_the_draw_too(differential, kind):
+    """A bytearray, or a memoryview of an array, given to glVertexPointer and changed before the
+    draw: the draw shows the change, as Mesa reads the memory then (bytes cannot change)."""
+    def scene(g, u):
+        g.glLoadIdentity()
+        g.glEnableClientState(g.GL_VERTEX_ARRAY)
+        quad = np.array([(-0.9, -0.9), (0.0, -0.9), (0.0, 0.0), (-0.9, 0.0)], np.float32)
+        if kind == "bytearray":
+            memory = bytearray(quad.tobytes())
+            g.glVertexPointer(2, g.GL_FLOAT, 0, memory)
+            memory[:] = (quad + 0.9).tobytes()
+        else:
+            g.glVertexPointer(2, g.GL_FLOAT, 0, memoryview(quad))
+            quad += 0.9
+        g.glColor3f(0.2, 0.8, 0.4)
+        g.glDrawArrays(g.GL_QUADS, 0, 4)
+    got, expected, *_ = differential(scene)
+    assert expected[16, 48].any() and not expected[48, 16].any()   # rows top first: the moved quad
+
+
 def test_glu_look_at_and_perspective_in_a_list_are_recorded_not_applied(mesa):
     """libGLU's gluLookAt and gluPerspective are glMultMatrix calls: GL_COMPILE records them (the
     matrices stay as they are) and each glCallList applies them again."""

@@ -119,11 +119,14 @@ def _set_pointer(ctx, name, kind, size, gl_type, stride, pointer, unit=None):
 
 def client_memory(pointer, dtype):
     """The bytes a client-memory pointer stands for, as PyOpenGL passes them: a contiguous array of
-    the declared type is the user's own memory (read at the draw, as GL reads a pointer: later
-    changes to it are drawn), other arrays and sequences a copy converted to that type, bytes as
-    they are.  A byte memoryview (its len() is its size in bytes)."""
-    if isinstance(pointer, (bytes, bytearray, memoryview)):
-        return memoryview(bytes(pointer))
+    the declared type, a bytearray or a memoryview is the user's own memory (read at the draw, as GL
+    reads a pointer: later changes to it are drawn), other arrays and sequences a copy converted to
+    that type, bytes as they are.  A byte memoryview (its len() is its size in bytes)."""
+    if isinstance(pointer, bytes):
+        return memoryview(pointer)
+    if isinstance(pointer, (bytearray, memoryview)):   # writable memory of the user's: read at the draw too
+        view = memoryview(pointer)
+        return view.cast("B") if view.c_contiguous else memoryview(view.tobytes())
     array = np.ascontiguousarray(np.asarray(pointer).astype(dtype, copy=False))
     return memoryview(array.reshape(-1)).cast("B")
 

@@ -132,10 +132,10 @@ def _quad_points(particles, modelview, mode, axis, pattern, dtype):
 def back_to_front(positions, modelview):
     """The order that draws the farthest first: increasing eye-space z (stable for equal depths)."""
     depth = positions @ np.asarray(modelview, np.float64)[2, :3]
-    order = np.argsort(depth)          # the faster unstable sort; a stable one only where depths tie
+    order = np.argsort(depth)          # the faster unstable sort; a stable one where depths tie
     ordered = depth[order]
-    if len(ordered) > 1 and np.any(ordered[1:] == ordered[:-1]):
-        order = np.argsort(depth, kind="stable")
+    if len(ordered) > 1 and (np.any(ordered[1:] == ordered[:-1]) or np.isnan(ordered[-1])):
+        order = np.argsort(depth, kind="stable")   # (NaN depths, sorted last, tie too)
     return order
 
 
