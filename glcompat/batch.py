@@ -10,7 +10,8 @@ import numpy as np
 
 
 class Batch:
-    __slots__ = ("data", "ranges", "units", "fmt", "barrier", "modelviews", "textures", "texture_names", "carried_at", "drawn_at")
+    __slots__ = ("data", "ranges", "units", "fmt", "barrier", "modelviews", "textures", "texture_names", "carried_at", "drawn_at",
+                 "colors")
 
     def __init__(self):
         self.data = []     # flat floats, BASE_FLOATS + 4 * units per vertex
@@ -25,6 +26,9 @@ class Batch:
         # vertices before ``end`` (from the previous end on) were given under ``matrix``; those after
         # the last end, under the current one.  Empty: every vertex under the current modelview.
         self.modelviews = []
+        # Carried changes of either kind close a stretch of vertices that Mesa draws on its own:
+        # (end vertex, whether the stretch's vertices have colours of their own -- fmt[1] then)
+        self.colors = []
         # 2-D texture binds of unit 0 carried across (Renderer.carry_texture), as modelviews: (end
         # vertex, texture name) -- the vertices before ``end`` sampled that texture.
         self.textures = []
@@ -38,6 +42,7 @@ class Batch:
         self.fmt[:] = [0] * 6
         self.barrier = 0
         self.modelviews.clear()
+        self.colors.clear()
         self.textures.clear()
         self.texture_names.clear()
         self.carried_at = -1
@@ -50,8 +55,13 @@ class Batch:
         end = len(self.data) // width
         if not self.modelviews or self.modelviews[-1][0] != end:
             self.modelviews.append((end, modelview))
+        self._close_stretch(end)
         self.barrier = self.carried_at = self.drawn_at = len(self.data)
         self.fmt[:] = [0] * 6
+
+    def _close_stretch(self, end):
+        if end > (self.colors[-1][0] if self.colors else 0):
+            self.colors.append((end, self.fmt[1] != 0))
 
     def carry_texture(self, width, name):
         """A glBindTexture with this batch pending: the vertices given so far sample texture
@@ -60,6 +70,7 @@ class Batch:
         if not self.textures or self.textures[-1][0] != end:
             self.textures.append((end, name))
             self.texture_names.add(name)
+        self._close_stretch(end)
         self.barrier = self.drawn_at = len(self.data)
         self.fmt[:] = [0] * 6
 
@@ -80,21 +91,30 @@ class Batch:
         return names, np.repeat(np.array(which, np.float32), lengths)
 
     def constant_color(self):
-        """No vertex has a colour of its own: none was given while vertices were pending (a
-        carried change closes only such stretches, see Renderer.carry_modelview)."""
-        return self.fmt[1] == 0
+        """No vertex has a colour of its own: none was given while vertices were pending, in the
+        stretch since the last carried change and in every one before it."""
+        return self.fmt[1] == 0 and not any(own for _, own in self.colors)
 
-    def modelview_runs(self, count, current):
-        """[(end, matrix)]: the ``count`` vertices in runs of the modelview they were given under
-        (``current`` after the last carried change), each run ending at vertex ``end``; runs of
-        equal matrices merged, empty ones dropped."""
-        runs, start = [], 0
-        for end, matrix in self.modelviews + [(count, current)]:
-            if end > start:
-                if runs and (runs[-1][1] is matrix or np.array_equal(runs[-1][1], matrix)):
-                    runs[-1] = (end, runs[-1][1])
-                else:
-                    runs.append((end, matrix))
+    def draw_runs(self, count, current):
+        """[(end, matrix, per-vertex colours)]: the ``count`` vertices in runs of the modelview they
+        were given under (``current`` after the last carried change) and of whether their colours are
+        their own (Mesa interpolates those) or the stretch's constant one; each run ends at vertex
+        ``end``; alike neighbours merged, empty runs dropped."""
+        matrices = self.modelviews + [(count, current)]
+        colors = self.colors + [(count, self.fmt[1] != 0)]
+        runs, start, i, j = [], 0, 0, 0
+        for end in sorted({e for e, _ in matrices} | {e for e, _ in colors}):
+            if end <= start:
+                continue
+            while matrices[i][0] < end:
+                i += 1
+            while colors[j][0] < end:
+                j += 1
+            matrix, own = matrices[i][1], colors[j][1]
+            if runs and runs[-1][2] == own and (runs[-1][1] is matrix or np.array_equal(runs[-1][1], matrix)):
+                runs[-1] = (end, runs[-1][1], own)
+            else:
+                runs.append((end, matrix, own))
             start = end
         return runs
 
@@ -104,8 +124,8 @@ class Batch:
         what the CPU passes (Mesa's clip test for quads) test under an identity modelview.  The GPU
         draws the vertices as given, run by run under each run's own matrix (Renderer._draw), so
         that a carried draw makes the very fragments an uncarried one does (GL's invariance)."""
-        ends = [end for end, _ in runs]
-        matrices = np.array([m for _, m in runs], np.float64)
+        ends = [end for end, *_ in runs]
+        matrices = np.array([m for _, m, _ in runs], np.float64)
         which = np.repeat(np.arange(len(ends)), np.diff([0] + ends))
         out = vertices.copy()
         out[:, :4] = np.einsum("nij,nj->ni", matrices[which], vertices[:, :4].astype(np.float64))

@@ -65,8 +65,8 @@ class Renderer:
         # objects other than unit 0's, the per-vertex selector buffer); None otherwise.
         self._selection = None
         self._selbo = None
-        # While a flush draws vertices given under several modelviews: (Batch.modelview_runs, the
-        # vertices as given); None otherwise.
+        # While a flush draws runs of vertices given under several modelviews, or with colours of
+        # their own and constant ones: (Batch.draw_runs, the vertices as given); None otherwise.
         self._matrix_runs = None
         limit = int(ctx.mgl.info.get("GL_MAX_TEXTURE_IMAGE_UNITS", 0) or 0)
         first = max(limit - self.MAX_SELECTED, HOOK_TEXTURE_UNIT + 8)
@@ -163,13 +163,14 @@ class Renderer:
             # carried modelview changes: the vertices' own modelview where they share one, else run
             # by run under each one's (_draw), the CPU passes seeing eye positions under an identity
             drawn_under = current
-            if batch.modelviews:
-                matrix_runs = batch.modelview_runs(len(vertices), current)
-                drawn_under = matrix_runs[0][1]
-                if len(matrix_runs) > 1:
-                    self._matrix_runs = (matrix_runs, vertices)
-                    vertices = batch.eye_positions(vertices, matrix_runs)
-                    drawn_under = _IDENTITY
+            if batch.modelviews or batch.colors:
+                draw_runs = batch.draw_runs(len(vertices), current)
+                drawn_under = draw_runs[0][1]
+                if len(draw_runs) > 1:
+                    self._matrix_runs = (draw_runs, vertices)
+                    if any(m is not drawn_under and not np.array_equal(m, drawn_under) for _, m, _ in draw_runs):
+                        vertices = batch.eye_positions(vertices, draw_runs)
+                        drawn_under = _IDENTITY
             choice = batch.texture_choice(len(vertices), self._unit0_name()) if batch.textures else None
             if choice is not None:
                 names, which = choice
@@ -223,15 +224,14 @@ class Renderer:
         draw call per run of one modelview with the uniforms an uncarried draw has (_render_runs):
         the same fragments, GL's invariance kept.  Not with a GLSL program, shader hooks, a list
         being compiled, selection or feedback, unfilled polygons or stippled lines (their vertices
-        are made on the CPU), nor after vertices with colours of their own (Mesa's draw interpolates
-        those, and one draw call gives all its vertices one kind).  True: the batch carries the
-        change (the caller draws nothing); False: the caller flushes."""
+        are made on the CPU).  A run whose vertices have colours of their own (Mesa's draw
+        interpolates those) gets the program that interpolates them, one of constant colours the one
+        that keeps them.  True: the batch carries the change (the caller draws nothing); False: the
+        caller flushes."""
         batch, state = self.batch, self.ctx.state
         if (state.polygon.mode_front, state.polygon.mode_back) != (c.GL_FILL, c.GL_FILL) \
                 or state.enable.caps[c.GL_LINE_STIPPLE]:
             return False   # unfilled polygons and stippled lines draw vertices of their own making
-        if batch.fmt[1]:
-            return False   # colours of their own: Mesa's draw interpolates them, a carried one could not tell
         if batch.carried_at == len(batch.data) and batch.ranges:
             # no vertex since the last carried change, which nothing could undo without drawing
             # them: the vertices before it keep their matrices, none come under this one
@@ -262,7 +262,7 @@ class Renderer:
         and the draw has at most 1 + MAX_SELECTED textures.  Each vertex then carries which texture
         it samples (a_select, see texunits._selected).  True: carried; False: the caller flushes."""
         ctx, batch = self.ctx, self.batch
-        if not self._select_units or ctx.state.texture.active != 0 or batch.fmt[1] or not self._can_carry():
+        if not self._select_units or ctx.state.texture.active != 0 or not self._can_carry():
             return False
         state = ctx.state
         if (state.polygon.mode_front, state.polygon.mode_back) != (c.GL_FILL, c.GL_FILL) \
@@ -341,30 +341,43 @@ class Renderer:
                 else None
             vao = self._vao(program, piece_vbo, piece_ibo, sbo, piece_dbo, units, key.program, selbo)
             if self._matrix_runs:
-                self._render_runs(vao, program, cls, key, idx, int(offset))
+                def program_of(constant, key=key, cpu_culled=cpu_culled, facing=facing, buffers=(
+                        piece_vbo, piece_ibo, sbo, piece_dbo, units, key.program, selbo)):
+                    run_key = self.key(key.prim, facing, constant)
+                    run_program = self._use(cls, run_key, cpu_culled)
+                    return run_key, run_program, self._vao(run_program, *buffers)
+                self._render_runs(cls, (key, program, vao), program_of, idx, int(offset), constant_color)
                 continue
             vao.render(_MODES[cls], vertices=len(idx), first=int(offset))
             self.stats["draw_calls"] += 1
 
-    def _render_runs(self, vao, program, cls, key, idx, offset):
-        """A piece of a draw whose vertices came under several modelviews: one draw call per run of
-        them, each under its own matrix -- the uniforms an uncarried draw would have -- from the one
-        vertex and index buffer."""
+    def _render_runs(self, cls, drawn, program_of, idx, offset, constant_color):
+        """A piece of a draw whose vertices came in runs (Batch.draw_runs): one draw call per run,
+        each under its own matrix -- the uniforms an uncarried draw would have -- and with the
+        program of its colours (constant or their own), from the one vertex and index buffer.
+        ``drawn``: (key, program, vertex array) of ``constant_color``; ``program_of(constant)``
+        gives the others."""
         runs, _ = self._matrix_runs
         stack = self.ctx.stacks[c.GL_MODELVIEW]
-        ends = np.array([end for end, _ in runs])
+        saved = stack.top
+        ends = np.array([end for end, *_ in runs])
         which = np.searchsorted(ends, idx, side="right")   # each index's run (ranges come in order)
         cuts = np.flatnonzero(np.diff(which)) + 1
         starts = np.concatenate(([0], cuts)).tolist()
         stops = np.concatenate((cuts, [len(idx)])).tolist()
+        programs = {constant_color: drawn}
         try:
             for start, stop, run in zip(starts, stops, which[starts].tolist()):
-                stack.stand_in(runs[run][1])
+                _end, matrix, own = runs[run]
+                if (not own) not in programs:
+                    programs[not own] = program_of(not own)
+                key, program, vao = programs[not own]
+                stack.stand_in(matrix)
                 self.applier.set_modelview_uniforms(program, key)
                 vao.render(_MODES[cls], vertices=stop - start, first=offset + start)
                 self.stats["draw_calls"] += 1
         finally:
-            stack.stand_in(_IDENTITY)
+            stack.stand_in(saved)
 
     def _use(self, cls, key, cpu_culled=False):
         """The program of ``key``, with its uniforms, the raster state and its textures applied."""

@@ -178,10 +178,10 @@ def test_quads_partly_outside_the_view_split_per_primitive_as_mesa(mesa, count):
     assert draws == 1
 
 
-def test_colours_given_inside_primitives_are_drawn_at_each_change(mesa):
+def test_colours_of_their_own_and_constant_ones_in_one_flush(mesa):
     """A colour given per vertex is interpolated by Mesa's draw, a constant one (given between
-    primitives) is not: a change after primitives with colours of their own is not carried, and
-    a colour given after constant-coloured primitives draws them first, as Mesa does."""
+    primitives) is not: the carried runs of each kind get the program of their kind, all at one
+    flush (with the constant colours on .5 boundaries under blending, as Mesa's)."""
     def scene(g, u):
         _perspective(g, u, blend=True)
         for i in range(6):
@@ -197,7 +197,8 @@ def test_colours_given_inside_primitives_are_drawn_at_each_change(mesa):
                 g.glColor4f(1.0, 0.7, 0.9, 0.7)
                 _quad(g, 0.5)
             g.glPopMatrix()
-    _run(mesa, scene)
+    *_, draws = _run(mesa, scene)
+    assert draws == 1
 
 
 @pytest.mark.parametrize("mode", ["GL_LINE", "GL_POINT"])
@@ -612,3 +613,34 @@ def test_colours_between_primitives_of_one_state_are_two_draws_as_mesa(mesa):
             g.glEnd()
     *_, draws = _run(mesa, scene)
     assert draws == 2
+
+
+def test_a_colour_inside_a_primitive_right_after_a_carried_change_draws_nothing_more(mesa):
+    """Objects whose colour is given inside their glBegin, each under its own matrix: Mesa drew at
+    each change, so the colour joining the format draws nothing more -- one flush here, a draw call
+    per object, interpolated colours (and equal to the same scene with the changes drawn at)."""
+    def scene(g, u):
+        _perspective(g, u)
+        _lights(g)
+        for i in range(9):
+            g.glPushMatrix()
+            _place(g, i)
+            g.glBegin(g.GL_QUADS)
+            g.glColor3f(0.3 + 0.07 * i, 0.8, 0.5)
+            for (a, b), n in zip(((-1, -1), (1, -1), (1, 1), (-1, 1)), ((0.2, 0.3, 1), (-0.2, 0.3, 1), (0, -0.4, 1), (0.3, 0, 1))):
+                g.glNormal3f(*n)
+                g.glVertex3f(0.6 * a, 0.6 * b, 0.05 * a)
+            g.glEnd()
+            g.glPopMatrix()
+    got, _expected, _v, _mv, draws = _run(mesa, scene)
+    assert draws == 1
+    from glcompat.renderer import Renderer
+    carry = Renderer.carry_modelview
+    Renderer.carry_modelview = lambda self: False
+    try:
+        with glcompat.create_context(64, 64) as context:
+            scene(glcompat.gl, glcompat.glu)
+            uncarried = context.read_pixels()
+    finally:
+        Renderer.carry_modelview = carry
+    assert np.array_equal(got, uncarried)

@@ -223,7 +223,8 @@ def _grow(im, attr, size):
         # (the current primitive's vertices go on), which one draw of both could not reproduce; its
         # format keeps the colour, so what follows has colours of its own until its next draw
         if ctx.in_begin:
-            ctx.renderer.flush_before_primitive()
+            if ctx.begin_start > batch.drawn_at:   # primitives since Mesa last drew (a carried change)
+                ctx.renderer.flush_before_primitive()
         else:
             kept = list(fmt)
             ctx.renderer.flush()
