@@ -128,6 +128,19 @@ def range_indices(rng, flat=False, clipped=False):
     return indices(rng[0], rng[1], rng[2], flat, rng[3] if len(rng) > 3 else None, clipped)
 
 
+def quad_ranges_indices(ranges, clipped, flat):
+    """range_indices of each GL_QUADS range [mode, first, count] (``clipped``: its flags, one for
+    all its quads), concatenated: built for all ranges at once."""
+    firsts = np.array([r[1] for r in ranges], np.int64)
+    quads = np.array([r[2] // 4 for r in ranges], np.int64)
+    split = np.array([f if type(f) is np.bool_ else f.any() for f in clipped], bool) | bool(flat)
+    owner = np.repeat(np.arange(len(ranges)), quads)
+    within = np.arange(int(quads.sum())) - np.repeat(np.cumsum(quads) - quads, quads)
+    base = firsts[owner] + 4 * within
+    pattern = np.where(split[owner][:, None], _QUAD_FLAT, _QUAD)
+    return (base[:, None] + pattern).ravel().astype(np.uint32)
+
+
 def run_indices(ranges, flat=False, clipped=False):
     if len(ranges) == 1:
         return range_indices(ranges[0], flat, clipped)

@@ -55,13 +55,16 @@ class Batch:
         end = len(self.data) // width
         if not self.modelviews or self.modelviews[-1][0] != end:
             self.modelviews.append((end, modelview))
-        self._close_stretch(end)
-        self.barrier = self.carried_at = self.drawn_at = len(self.data)
-        self.fmt[:] = [0] * 6
+        self._mesa_drew(end)
+        self.carried_at = len(self.data)
 
-    def _close_stretch(self, end):
+    def _mesa_drew(self, end):
+        """Where Mesa draws: the stretch up to vertex ``end`` closes (with whether its vertices have
+        colours of their own), no range merges across, the vertex format starts again."""
         if end > (self.colors[-1][0] if self.colors else 0):
             self.colors.append((end, self.fmt[1] != 0))
+        self.barrier = self.drawn_at = len(self.data)
+        self.fmt[:] = [0] * 6
 
     def carry_texture(self, width, name):
         """A glBindTexture with this batch pending: the vertices given so far sample texture
@@ -70,9 +73,7 @@ class Batch:
         if not self.textures or self.textures[-1][0] != end:
             self.textures.append((end, name))
             self.texture_names.add(name)
-        self._close_stretch(end)
-        self.barrier = self.drawn_at = len(self.data)
-        self.fmt[:] = [0] * 6
+        self._mesa_drew(end)
 
     def texture_choice(self, count, current):
         """(the names of the textures other than ``current`` (the one bound now, sampled by the

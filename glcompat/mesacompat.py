@@ -8,7 +8,7 @@ from typing import NamedTuple, Optional
 import numpy as np
 
 from . import constants as c
-from .assembly import _QUAD, _QUAD_FLAT, LINE_CLASS, POINT_CLASS, TRIANGLE_CLASS, line_restarts, range_indices, \
+from .assembly import LINE_CLASS, POINT_CLASS, TRIANGLE_CLASS, line_restarts, quad_ranges_indices, range_indices, \
     run_indices
 from .glapi.vertex import BASE_FLOATS
 from .state import CLIP_CAPS
@@ -17,19 +17,6 @@ from .unfilled import unfilled
 
 # Beyond this many ranges in a flush, quads are assembled with array operations over all of them.
 _MANY = 8
-
-
-def _quad_ranges_indices(ranges, clipped, flat):
-    """range_indices of each GL_QUADS range [mode, first, count] (``clipped``: its flags, one for
-    all its quads), concatenated: built for all ranges at once."""
-    firsts = np.array([r[1] for r in ranges], np.int64)
-    quads = np.array([r[2] // 4 for r in ranges], np.int64)
-    split = np.array([f if type(f) is np.bool_ else f.any() for f in clipped], bool) | bool(flat)
-    owner = np.repeat(np.arange(len(ranges)), quads)
-    within = np.arange(int(quads.sum())) - np.repeat(np.cumsum(quads) - quads, quads)
-    base = firsts[owner] + 4 * within
-    pattern = np.where(split[owner][:, None], _QUAD_FLAT, _QUAD)
-    return (base[:, None] + pattern).ravel().astype(np.uint32)
 
 
 class Piece(NamedTuple):
@@ -81,7 +68,7 @@ class MesaPasses:
             else:
                 # Mesa decides how to split quads per draw, that is per glBegin/glEnd range
                 if cls == TRIANGLE_CLASS and len(ranges) > _MANY and all(r[0] == c.GL_QUADS and len(r) == 3 for r in ranges):
-                    idx = _quad_ranges_indices(ranges, group_clipped, flat)
+                    idx = quad_ranges_indices(ranges, group_clipped, flat)
                 elif cls == TRIANGLE_CLASS:
                     idx = np.concatenate([range_indices(r, flat, f) for r, f in zip(ranges, group_clipped)])
                 else:

@@ -30,12 +30,6 @@ _IDENTITY = np.eye(4)
 _IDENTITY.flags.writeable = False
 
 
-def _needs_object_space(ctx):
-    """Does a draw now take uniforms of the modelview beyond those Renderer._render_runs gives each
-    run (applier.set_modelview_uniforms)?  Shader hooks may."""
-    return bool(ctx.hooks)
-
-
 def _lod_free(tex):
     """Is every texel this texture gives a fragment independent of the level of detail?"""
     s = tex.sampler
@@ -163,7 +157,7 @@ class Renderer:
             # carried modelview changes: the vertices' own modelview where they share one, else run
             # by run under each one's (_draw), the CPU passes seeing eye positions under an identity
             drawn_under = current
-            if batch.modelviews or batch.colors:
+            if batch.colors:   # carried changes closed stretches (of either kind)
                 draw_runs = batch.draw_runs(len(vertices), current)
                 drawn_under = draw_runs[0][1]
                 if len(draw_runs) > 1:
@@ -228,10 +222,7 @@ class Renderer:
         interpolates those) gets the program that interpolates them, one of constant colours the one
         that keeps them.  True: the batch carries the change (the caller draws nothing); False: the
         caller flushes."""
-        batch, state = self.batch, self.ctx.state
-        if (state.polygon.mode_front, state.polygon.mode_back) != (c.GL_FILL, c.GL_FILL) \
-                or state.enable.caps[c.GL_LINE_STIPPLE]:
-            return False   # unfilled polygons and stippled lines draw vertices of their own making
+        batch = self.batch
         if batch.carried_at == len(batch.data) and batch.ranges:
             # no vertex since the last carried change, which nothing could undo without drawing
             # them: the vertices before it keep their matrices, none come under this one
@@ -242,14 +233,16 @@ class Renderer:
         return True
 
     def _can_carry(self):
+        """What both kinds of carried change need: primitives pending and drawn as given -- no GLSL
+        program, no shader hooks (they may take uniforms of the modelview beyond those each run gets,
+        applier.set_modelview_uniforms), no list being compiled, GL_RENDER, filled polygons and
+        unstippled lines (unfilled polygons and stippled lines draw vertices of their own making)."""
         batch, ctx = self.batch, self.ctx
-        if not batch.ranges or ctx.in_begin or ctx.program is not None or ctx.compiling is not None \
-                or ctx.render_mode != c.GL_RENDER:
-            return False
-        eye_space = self.keys.get("eye space")
-        if eye_space is None:
-            eye_space = self.keys["eye space"] = not _needs_object_space(ctx)
-        return eye_space
+        state = ctx.state
+        return bool(batch.ranges) and not ctx.in_begin and ctx.program is None and ctx.compiling is None \
+            and ctx.render_mode == c.GL_RENDER and not ctx.hooks \
+            and (state.polygon.mode_front, state.polygon.mode_back) == (c.GL_FILL, c.GL_FILL) \
+            and not state.enable.caps[c.GL_LINE_STIPPLE]
 
     def carry_texture(self, old, new):
         """Before glBindTexture(GL_TEXTURE_2D) on unit 0 replaces texture object ``old`` (sampled
@@ -263,10 +256,6 @@ class Renderer:
         it samples (a_select, see texunits._selected).  True: carried; False: the caller flushes."""
         ctx, batch = self.ctx, self.batch
         if not self._select_units or ctx.state.texture.active != 0 or not self._can_carry():
-            return False
-        state = ctx.state
-        if (state.polygon.mode_front, state.polygon.mode_back) != (c.GL_FILL, c.GL_FILL) \
-                or state.enable.caps[c.GL_LINE_STIPPLE]:
             return False
         units = self.key(TRIANGLE_CLASS, None, False).units   # unit 0 samples ``old`` (its 2-D binding) alone
         if len(units) != 1 or units[0] is None or units[0].target != 2 or old is None or new is None or not old.name \

@@ -9,6 +9,7 @@ import pytest
 
 import glcompat
 from conftest import BAR
+from error_sequences import run_sequence
 from oracle import agreement
 from scenes import perspective
 
@@ -234,15 +235,6 @@ def test_a_mirroring_matrix_keeps_culling_and_facing(mesa):
     assert draws <= 2   # the glEnable(GL_CULL_FACE) draws what came before it
 
 
-def _error_of(g, call, *args):
-    """The GL error ``call`` leaves (PyOpenGL raises Mesa's, with it; glcompat records it)."""
-    try:
-        call(*args)
-    except Exception as exc:   # OpenGL.error.GLError
-        return int(exc.err)
-    return int(g.glGetError())
-
-
 def test_errors_and_queries_inside_a_carried_batch_are_gl_s(mesa):
     """A pop of an empty stack, an overflowing push and a matrix query between carried changes:
     the same errors, the same matrices, the same image."""
@@ -250,13 +242,13 @@ def test_errors_and_queries_inside_a_carried_batch_are_gl_s(mesa):
         _perspective(g, u)
         out = []
         _objects(g, count=2)
-        out.append(_error_of(g, g.glPopMatrix))      # only the view on the stack: underflow
+        out += run_sequence(g, u, [("glPopMatrix", ())])   # only the view on the stack: underflow
         _quad(g, 0.3)
-        out.append([_error_of(g, g.glPushMatrix) for _ in range(40)])   # beyond the stack's 32
+        out.append(run_sequence(g, u, [("glPushMatrix", ())] * 40))   # beyond the stack's 32
         g.glTranslatef(0.5, 0.5, 0.0)
         _quad(g, 0.2)
         out.append(np.round(np.array(g.glGetFloatv(g.GL_MODELVIEW_MATRIX), np.float64).ravel(), 5).tolist())
-        out.append([_error_of(g, g.glPopMatrix) for _ in range(40)])
+        out.append(run_sequence(g, u, [("glPopMatrix", ())] * 40))
         _quad(g, 0.25)
         out.append(np.round(np.array(g.glGetFloatv(g.GL_MODELVIEW_MATRIX), np.float64).ravel(), 5).tolist())
         return out
@@ -530,7 +522,7 @@ def test_a_push_or_a_pop_that_changes_nothing_keeps_mesa_s_draw(mesa, between):
                 g.glPushMatrix()
                 g.glPopMatrix()
             else:
-                errors.append(_error_of(g, g.glPopMatrix))
+                errors += run_sequence(g, u, [("glPopMatrix", ())])
         return errors
     _got, _expected, value, mesa_value, draws = _run(mesa, scene)
     assert value == mesa_value and draws == 1

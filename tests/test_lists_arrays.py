@@ -267,6 +267,16 @@ def test_draw_elements_with_types_and_strides(differential, index_type):
     differential(scene)
 
 
+def _lit_and_textured(g, u, cap, seed):
+    """The perspective view, GL_LIGHT0 lighting with ``cap`` enabled too, a 4 x 4 texture on."""
+    perspective(g, u)
+    g.glEnable(g.GL_LIGHTING)
+    g.glEnable(g.GL_LIGHT0)
+    g.glEnable(cap)
+    make_texture(g, texels(4, 4, 3, seed=seed))
+    g.glEnable(g.GL_TEXTURE_2D)
+
+
 # GL_QUADS go through glcompat's vertex layout (Mesa's split of a quad depends on its clipping);
 # GL_TRIANGLE_FAN goes from the arrays to GL as they are (glapi.arrays.direct).
 @pytest.mark.parametrize("mode", ["GL_QUADS", "GL_TRIANGLE_FAN"])
@@ -276,12 +286,7 @@ def test_texture_normal_and_fog_arrays_with_lighting(differential, mode):
     tcs = np.array([(0, 0), (1, 0), (1, 1), (0, 1)], np.int16)
 
     def scene(g, u):
-        perspective(g, u)
-        g.glEnable(g.GL_LIGHTING)
-        g.glEnable(g.GL_LIGHT0)
-        g.glEnable(g.GL_NORMALIZE)
-        make_texture(g, texels(4, 4, 3, seed=80))
-        g.glEnable(g.GL_TEXTURE_2D)
+        _lit_and_textured(g, u, g.GL_NORMALIZE, seed=80)
         g.glEnableClientState(g.GL_VERTEX_ARRAY)
         g.glEnableClientState(g.GL_NORMAL_ARRAY)
         g.glEnableClientState(g.GL_TEXTURE_COORD_ARRAY)
@@ -670,12 +675,7 @@ def test_arrays_leave_the_current_generic_attributes_as_gl_starts_them():
 def _strips_list(g, u):
     """Two triangle strips in a list: colours per vertex, one normal for all (set before glBegin),
     texture coordinates left to the call; called twice with other current coordinates."""
-    perspective(g, u)
-    g.glEnable(g.GL_LIGHTING)
-    g.glEnable(g.GL_LIGHT0)
-    g.glEnable(g.GL_COLOR_MATERIAL)
-    make_texture(g, texels(4, 4, 3, seed=85))
-    g.glEnable(g.GL_TEXTURE_2D)
+    _lit_and_textured(g, u, g.GL_COLOR_MATERIAL, seed=85)
     name = g.glGenLists(1)
     g.glNewList(name, g.GL_COMPILE)
     g.glNormal3f(0.2, 0.3, 0.9)
