@@ -21,7 +21,7 @@ class StateApplier:
         self.ctx = renderer.ctx
         self._applied = {}          # raw GL state name -> the value last given to GL
         self._mvp_serials = None
-        self._mvp = None
+        self._mvp = self._mvp64 = None
 
     def forget(self, *names):
         """Raw state set behind the applier's back (a blit's scissor): applied again next time;
@@ -33,14 +33,21 @@ class StateApplier:
         for name in names:
             self._applied.pop(name, None)
 
-    def _mvp_matrix(self):
+    def mvp64(self):
+        """projection @ modelview in float64, computed once per change of either."""
         stacks = self.ctx.stacks
         serials = (stacks[c.GL_PROJECTION].serial, stacks[c.GL_MODELVIEW].serial,
                    id(stacks[c.GL_PROJECTION].top), id(stacks[c.GL_MODELVIEW].top))
         if serials != self._mvp_serials:
-            mvp = stacks[c.GL_PROJECTION].top @ stacks[c.GL_MODELVIEW].top
-            self._mvp = mvp.T.astype(np.float32).tobytes()  # column-major for GLSL
+            self._mvp64 = stacks[c.GL_PROJECTION].top @ stacks[c.GL_MODELVIEW].top
+            self._mvp = None
             self._mvp_serials = serials
+        return self._mvp64
+
+    def _mvp_matrix(self):
+        mvp = self.mvp64()
+        if self._mvp is None:
+            self._mvp = mvp.T.astype(np.float32).tobytes()  # column-major for GLSL
         return self._mvp
 
     def set_modelview_uniforms(self, program, key):
@@ -190,15 +197,6 @@ class StateApplier:
                     value = 128.0   # Mesa's LIT clamps the exponent by min and max, which drop a NaN: 128
                 _write(program, f"{prefix}.{f}", value)
 
-    def _set(self, name, value, apply):
-        if self._applied.get(name) != value:
-            apply(value)
-            self._applied[name] = value
-
-    def _enable(self, cap, on):
-        raw = self.ctx.raw
-        self._set(cap, on, lambda v: (raw.glEnable if v else raw.glDisable)(cap))
-
     def _stored_rows(self, box):
         """A window rectangle (x, y, w, h) in the framebuffer's stored rows: the same, or for a
         framebuffer kept top row first (Context.flip_y) mirrored, y = H - y - h."""
@@ -209,78 +207,113 @@ class StateApplier:
 
     def apply_clear_state(self):
         """What glClear obeys: scissor box and masks."""
-        s, raw = self.ctx.state, self.ctx.raw
-        self._enable(c.GL_SCISSOR_TEST, s.enable.caps[c.GL_SCISSOR_TEST])
-        self._set("scissor", self._stored_rows(s.scissor.box), lambda v: raw.glScissor(*v))
-        self._set("color_mask", s.color.mask, lambda v: raw.glColorMask(*map(int, v)))
-        self._set("depth_mask", s.depth.mask, lambda v: raw.glDepthMask(int(v)))
-        self._set("stencil_mask", s.stencil.writemask, lambda v: raw.glStencilMask(v))
+        self._apply(self._clear_values())
 
-    def apply_raster(self, cls, cpu_culled=False):
-        """GL's raster state for a draw of class ``cls``, a group of GL calls at a time: each
-        group's values are compared with the ones it last gave GL, and given again only if they
-        differ."""
-        s, raw, caps, applied = self.ctx.state, self.ctx.raw, self.ctx.state.enable.caps, self._applied
-        self.apply_clear_state()
+    def _clear_values(self):
+        s = self.ctx.state
+        return [("scissor_test", s.enable.caps[c.GL_SCISSOR_TEST]), ("scissor", self._stored_rows(s.scissor.box)),
+                ("color_mask", s.color.mask), ("depth_mask", s.depth.mask), ("stencil_mask", s.stencil.writemask)]
+
+    def raster_values(self, cls, cpu_culled=False):
+        """The raw GL state a draw of class ``cls`` gets, as (group, value) pairs: what apply_raster
+        gives GL now, or later for primitives given under this state (Renderer.carry_raster)."""
+        s = self.ctx.state
+        caps = s.enable.caps
         b, st, p = s.blend, s.stencil, s.polygon
-        blend = (True, b.src_rgb, b.dst_rgb, b.src_alpha, b.dst_alpha, b.eq_rgb, b.eq_alpha, b.color) \
-            if caps[c.GL_BLEND] else (False,)
-        if applied.get("blend") != blend:
-            if blend[0]:
-                raw.glEnable(c.GL_BLEND)
-                raw.glBlendFuncSeparate(*blend[1:5])
-                raw.glBlendEquationSeparate(*blend[5:7])
-                raw.glBlendColor(*blend[7])
-            else:
-                raw.glDisable(c.GL_BLEND)
-            applied["blend"] = blend
-        logic = (True, b.logic_op) if caps[c.GL_COLOR_LOGIC_OP] else (False,)
-        if applied.get("logic") != logic:
-            (raw.glEnable if logic[0] else raw.glDisable)(c.GL_COLOR_LOGIC_OP)
-            if logic[0]:
-                raw.glLogicOp(logic[1])
-            applied["logic"] = logic
-        stencil = (True, st.func, st.ref, st.value_mask, st.fail, st.zfail, st.zpass) \
-            if caps[c.GL_STENCIL_TEST] else (False,)
-        if applied.get("stencil") != stencil:
-            (raw.glEnable if stencil[0] else raw.glDisable)(c.GL_STENCIL_TEST)
-            if stencil[0]:
-                raw.glStencilFunc(*stencil[1:4])
-                raw.glStencilOp(*stencil[4:7])
-            applied["stencil"] = stencil
-        clip = tuple(caps[cap] for cap in CLIP_CAPS)   # GL_CLIP_DISTANCEi has GL_CLIP_PLANEi's value
-        if applied.get("clip") != clip:
-            for cap, on in zip(CLIP_CAPS, clip):
-                (raw.glEnable if on else raw.glDisable)(cap)
-            applied["clip"] = clip
+        values = self._clear_values()
+        values.append(("blend", (True, b.src_rgb, b.dst_rgb, b.src_alpha, b.dst_alpha, b.eq_rgb, b.eq_alpha, b.color)
+                       if caps[c.GL_BLEND] else (False,)))
+        values.append(("logic", (True, b.logic_op) if caps[c.GL_COLOR_LOGIC_OP] else (False,)))
+        values.append(("stencil", (True, st.func, st.ref, st.value_mask, st.fail, st.zfail, st.zpass)
+                       if caps[c.GL_STENCIL_TEST] else (False,)))
+        values.append(("clip", tuple(caps[cap] for cap in CLIP_CAPS)))   # GL_CLIP_DISTANCEi is GL_CLIP_PLANEi
         x, y, w, h = s.viewport.viewport
         if cls == POINT_CLASS:   # points are clipped in the vertex stage (see ffp.vert)
             m = point_viewport_margin(s.viewport.viewport)
             x, y, w, h = x - m, y - m, w + 2 * m, h + 2 * m
-        view = (self._stored_rows((x, y, w, h)), s.viewport.depth_range)
-        if applied.get("viewport") != view:
-            raw.glViewport(*view[0])
-            raw.glDepthRange(*view[1])
-            applied["viewport"] = view
-        depth = (caps[c.GL_DEPTH_TEST], s.depth.func)
-        if applied.get("depth") != depth:
-            (raw.glEnable if depth[0] else raw.glDisable)(c.GL_DEPTH_TEST)
-            raw.glDepthFunc(depth[1])
-            applied["depth"] = depth
+        values.append(("viewport", (self._stored_rows((x, y, w, h)), s.viewport.depth_range)))
+        values.append(("depth", (caps[c.GL_DEPTH_TEST], s.depth.func)))
         # Unfilled polygons arrive here as lines and points (see unfilled.py), so the core profile
         # always fills; their GL_POLYGON_OFFSET_LINE / _POINT shift travels with their vertices.
         fill = cls == TRIANGLE_CLASS
-        faces = (caps[c.GL_CULL_FACE] and fill and not cpu_culled, p.cull_face, p.front_face,
-                 fill and caps[c.GL_POLYGON_OFFSET_FILL], p.offset_factor, p.offset_units)
-        if applied.get("faces") != faces:
-            (raw.glEnable if faces[0] else raw.glDisable)(c.GL_CULL_FACE)
-            raw.glCullFace(faces[1])
-            raw.glFrontFace(faces[2])
-            (raw.glEnable if faces[3] else raw.glDisable)(c.GL_POLYGON_OFFSET_FILL)
-            raw.glPolygonOffset(*faces[4:6])
-            applied["faces"] = faces
+        values.append(("faces", (caps[c.GL_CULL_FACE] and fill and not cpu_culled, p.cull_face, p.front_face,
+                                 fill and caps[c.GL_POLYGON_OFFSET_FILL], p.offset_factor, p.offset_units)))
         if cls == LINE_CLASS:
-            self._set("line_width", rasterized_width(s.line.width), raw.glLineWidth)
+            values.append(("line_width", rasterized_width(s.line.width)))
+        return values
+
+    def apply_raster(self, cls, cpu_culled=False, values=None):
+        """GL's raster state for a draw of class ``cls`` (or ``values`` of raster_values), a group
+        of GL calls at a time: each group's value is compared with the one it last gave GL, and
+        given again only if they differ."""
+        self._apply(self.raster_values(cls, cpu_culled) if values is None else values)
+
+    def _apply(self, values):
+        applied, raw = self._applied, self.ctx.raw
+        for name, value in values:
+            if applied.get(name) != value:
+                _RASTER_CALLS[name](raw, value)
+                applied[name] = value
+
+
+def _toggle(raw, cap, on):
+    (raw.glEnable if on else raw.glDisable)(cap)
+
+
+def _blend(raw, v):
+    _toggle(raw, c.GL_BLEND, v[0])
+    if v[0]:
+        raw.glBlendFuncSeparate(*v[1:5])
+        raw.glBlendEquationSeparate(*v[5:7])
+        raw.glBlendColor(*v[7])
+
+
+def _logic(raw, v):
+    _toggle(raw, c.GL_COLOR_LOGIC_OP, v[0])
+    if v[0]:
+        raw.glLogicOp(v[1])
+
+
+def _stencil(raw, v):
+    _toggle(raw, c.GL_STENCIL_TEST, v[0])
+    if v[0]:
+        raw.glStencilFunc(*v[1:4])
+        raw.glStencilOp(*v[4:7])
+
+
+def _clip(raw, v):
+    for cap, on in zip(CLIP_CAPS, v):
+        _toggle(raw, cap, on)
+
+
+def _viewport(raw, v):
+    raw.glViewport(*v[0])
+    raw.glDepthRange(*v[1])
+
+
+def _depth(raw, v):
+    _toggle(raw, c.GL_DEPTH_TEST, v[0])
+    raw.glDepthFunc(v[1])
+
+
+def _faces(raw, v):
+    _toggle(raw, c.GL_CULL_FACE, v[0])
+    raw.glCullFace(v[1])
+    raw.glFrontFace(v[2])
+    _toggle(raw, c.GL_POLYGON_OFFSET_FILL, v[3])
+    raw.glPolygonOffset(*v[4:6])
+
+
+# How each group of raster_values reaches GL.
+_RASTER_CALLS = {
+    "scissor_test": lambda raw, on: _toggle(raw, c.GL_SCISSOR_TEST, on),
+    "scissor": lambda raw, box: raw.glScissor(*box),
+    "color_mask": lambda raw, mask: raw.glColorMask(*map(int, mask)),
+    "depth_mask": lambda raw, mask: raw.glDepthMask(int(mask)),
+    "stencil_mask": lambda raw, mask: raw.glStencilMask(mask),
+    "blend": _blend, "logic": _logic, "stencil": _stencil, "clip": _clip, "viewport": _viewport, "depth": _depth,
+    "faces": _faces, "line_width": lambda raw, width: raw.glLineWidth(width),
+}
 
 
 def _write(program, name, value):

@@ -11,7 +11,7 @@ import numpy as np
 
 class Batch:
     __slots__ = ("data", "ranges", "units", "fmt", "barrier", "modelviews", "textures", "texture_names", "carried_at", "drawn_at",
-                 "colors")
+                 "colors", "rasters", "triangles_upto")
 
     def __init__(self):
         self.data = []     # flat floats, BASE_FLOATS + 4 * units per vertex
@@ -33,8 +33,12 @@ class Batch:
         # vertex, texture name) -- the vertices before ``end`` sampled that texture.
         self.textures = []
         self.texture_names = set()   # those names
+        # Raster state changes carried across (Renderer.carry_raster), as modelviews: (end vertex, the
+        # applier's raster_values the vertices before ``end`` were given under).
+        self.rasters = []
+        self.triangles_upto = 0   # ranges[:triangles_upto] are known to be of the triangle class
         self.carried_at = -1   # len(data) at the last carried modelview change
-        self.drawn_at = 0      # len(data) at the last carried change of either kind: where Mesa drew
+        self.drawn_at = 0      # len(data) at the last carried change of any kind: where Mesa drew
 
     def clear(self):
         self.data.clear()
@@ -45,6 +49,8 @@ class Batch:
         self.colors.clear()
         self.textures.clear()
         self.texture_names.clear()
+        self.rasters.clear()
+        self.triangles_upto = 0
         self.carried_at = -1
         self.drawn_at = 0
 
@@ -75,6 +81,15 @@ class Batch:
             self.texture_names.add(name)
         self._mesa_drew(end)
 
+    def carry_raster(self, width, values):
+        """A raster state change with this batch pending: the vertices given so far keep ``values``
+        (the state they were given under; a second change with no vertex since keeps the first's).
+        Mesa draws there, as at a matrix change."""
+        end = len(self.data) // width
+        if not self.rasters or self.rasters[-1][0] != end:
+            self.rasters.append((end, values))
+        self._mesa_drew(end)
+
     def texture_choice(self, count, current):
         """(the names of the textures other than ``current`` (the one bound now, sampled by the
         vertices after the last carried bind) that some of ``count`` vertices sample, in order; the
@@ -97,25 +112,30 @@ class Batch:
         return self.fmt[1] == 0 and not any(own for _, own in self.colors)
 
     def draw_runs(self, count, current):
-        """[(end, matrix, per-vertex colours)]: the ``count`` vertices in runs of the modelview they
-        were given under (``current`` after the last carried change) and of whether their colours are
-        their own (Mesa interpolates those) or the stretch's constant one; each run ends at vertex
+        """[(end, matrix, per-vertex colours, raster values)]: the ``count`` vertices in runs of the
+        modelview they were given under (``current`` after the last carried change), of whether
+        their colours are their own (Mesa interpolates those) or the stretch's constant one, and of
+        the raster state they were given under (None: the current one); each run ends at vertex
         ``end``; alike neighbours merged, empty runs dropped."""
         matrices = self.modelviews + [(count, current)]
         colors = self.colors + [(count, self.fmt[1] != 0)]
-        runs, start, i, j = [], 0, 0, 0
-        for end in sorted({e for e, _ in matrices} | {e for e, _ in colors}):
+        rasters = self.rasters + [(count, None)]
+        runs, start, i, j, k = [], 0, 0, 0, 0
+        for end in sorted({e for e, _ in matrices} | {e for e, _ in colors} | {e for e, _ in rasters}):
             if end <= start:
                 continue
             while matrices[i][0] < end:
                 i += 1
             while colors[j][0] < end:
                 j += 1
-            matrix, own = matrices[i][1], colors[j][1]
-            if runs and runs[-1][2] == own and (runs[-1][1] is matrix or np.array_equal(runs[-1][1], matrix)):
-                runs[-1] = (end, runs[-1][1], own)
+            while rasters[k][0] < end:
+                k += 1
+            matrix, own, raster = matrices[i][1], colors[j][1], rasters[k][1]
+            if runs and runs[-1][2] == own and runs[-1][3] is raster \
+                    and (runs[-1][1] is matrix or np.array_equal(runs[-1][1], matrix)):
+                runs[-1] = (end, runs[-1][1], own, raster)
             else:
-                runs.append((end, matrix, own))
+                runs.append((end, matrix, own, raster))
             start = end
         return runs
 
@@ -126,7 +146,7 @@ class Batch:
         draws the vertices as given, run by run under each run's own matrix (Renderer._draw), so
         that a carried draw makes the very fragments an uncarried one does (GL's invariance)."""
         ends = [end for end, *_ in runs]
-        matrices = np.array([m for _, m, _ in runs], np.float64)
+        matrices = np.array([m for _, m, *_ in runs], np.float64)
         which = np.repeat(np.arange(len(ends)), np.diff([0] + ends))
         out = vertices.copy()
         out[:, :4] = np.einsum("nij,nj->ni", matrices[which], vertices[:, :4].astype(np.float64))
@@ -142,6 +162,9 @@ class Geometry:
         self._vbo = None
         self._ibos = {}
         self.pieces = {}   # quad layout (flat, clipped) -> what MesaPasses.pieces made of the ranges
+        # MesaPasses.clip_key -> (its clipped flags, their bytes): the positions never change
+        # (a call's current values fill colours, normals and coordinates alone)
+        self.clip_flags = {}
 
     def buffers(self, mgl, vertices, indices, layout):
         """The vertex buffer, and the index buffer for filled polygons in ``layout`` (how quads are

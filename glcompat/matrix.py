@@ -103,28 +103,28 @@ def perspective(fovy, aspect, n, f):
 
 
 def look_at(eye, center, up):
-    """gluLookAt: forward and side normalized, up recomputed, then a translation by -eye."""
-    eye = np.asarray(eye, dtype=np.float64)
-    fwd = np.asarray(center, dtype=np.float64) - eye
-    up = np.asarray(up, dtype=np.float64)
-    fwd = _normalized(fwd)
-    side = _normalized(_cross(fwd, up))
-    up2 = _cross(side, fwd)
-    m = np.eye(4)
-    m[0, :3] = side
-    m[1, :3] = up2
-    m[2, :3] = -fwd
-    return m @ translate(*(-eye))
-
-
-def _cross(a, b):
-    """a x b of two 3-vectors (np.cross without its overhead)."""
-    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+    """gluLookAt: forward and side normalized, up recomputed, then a translation by -eye (in Python
+    floats: a 4 x 4 of numpy calls costs several times more here)."""
+    ex, ey, ez = (float(v) for v in eye)
+    fx, fy, fz = _normalized((float(center[0]) - ex, float(center[1]) - ey, float(center[2]) - ez))
+    ux, uy, uz = (float(v) for v in up)
+    sx, sy, sz = _normalized((fy * uz - fz * uy, fz * ux - fx * uz, fx * uy - fy * ux))
+    vx, vy, vz = sy * fz - sz * fy, sz * fx - sx * fz, sx * fy - sy * fx
+    return np.array(((sx, sy, sz, -sx * ex - sy * ey - sz * ez),
+                     (vx, vy, vz, -vx * ex - vy * ey - vz * ez),
+                     (-fx, -fy, -fz, fx * ex + fy * ey + fz * ez),
+                     (0.0, 0.0, 0.0, 1.0)))
 
 
 def _normalized(v):
-    n = math.sqrt(float(v @ v))
-    return v / n if n else v
+    """A 3-vector (a tuple) over its length; the zero vector as it is."""
+    n = math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
+    return (v[0] / n, v[1] / n, v[2] / n) if n else tuple(v)
+
+
+def identity():
+    """A new 4 x 4 identity (a copy: cheaper than np.eye)."""
+    return _EYE.copy()
 
 
 def project(obj, model, proj, viewport):

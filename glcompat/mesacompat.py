@@ -69,6 +69,8 @@ class MesaPasses:
                 # Mesa decides how to split quads per draw, that is per glBegin/glEnd range
                 if cls == TRIANGLE_CLASS and len(ranges) > _MANY and all(r[0] == c.GL_QUADS and len(r) == 3 for r in ranges):
                     idx = quad_ranges_indices(ranges, group_clipped, flat)
+                elif cls == TRIANGLE_CLASS and len(ranges) == 1:
+                    idx = range_indices(ranges[0], flat, group_clipped[0])
                 elif cls == TRIANGLE_CLASS:
                     idx = np.concatenate([range_indices(r, flat, f) for r, f in zip(ranges, group_clipped)])
                 else:
@@ -99,7 +101,8 @@ class MesaPasses:
         an axis, takes the coordinate as given (no texgen) and has an identity texture matrix, each
         glBegin/glEnd range is shifted by a whole number of periods (an even one for mirrored
         repeat) computed in float64 from the Python floats, so that only the fraction reaches GL."""
-        if self.ctx.program is not None or np.abs(vertices[:, BASE_FLOATS:]).max(initial=0.0) <= self._REDUCE_ABOVE:
+        if self.ctx.program is not None or all(self.renderer.unit_texture(i) is None for i in range(batch.units)) \
+                or np.abs(vertices[:, BASE_FLOATS:]).max(initial=0.0) <= self._REDUCE_ABOVE:
             return vertices   # (a GLSL program's coordinates are its own to interpret)
         axes = []
         for i in range(batch.units):
@@ -128,21 +131,37 @@ class MesaPasses:
 
     def clipped(self, vertices, groups, in_list=False):
         """quads_clipped of each range of ``groups`` ([(class, ranges)]), group by group.  Where
-        several ranges of consecutive vertices ask, every vertex is tested once (one matrix product
-        for the flush, not one per glBegin/glEnd)."""
+        several ranges ask, every vertex is tested once (one matrix product for the flush, not one
+        per glBegin/glEnd), and a range of consecutive vertices reads its flag from running sums."""
         quad_ranges = [r for _, rs in groups for r in rs if r[0] in (c.GL_QUADS, c.GL_QUAD_STRIP)
                        and not (in_list and r[0] == c.GL_QUADS)]
-        many = len(quad_ranges) > 1 and 2 * sum(r[2] for r in quad_ranges) >= len(vertices)
-        outside = self._outside(vertices[:, :4]) if many else None
-        if many and len(quad_ranges) > _MANY and all(r[0] == c.GL_QUADS and len(r) == 3 for _, rs in groups for r in rs):
-            # many glBegin(GL_QUADS) ranges of their own (objects with matrices of their own, see
-            # Renderer.carry_modelview): one flag a range from running sums, not one test a range
-            firsts = np.array([r[1] for r in quad_ranges], np.int64)
-            ends = firsts + np.array([r[2] - r[2] % 4 for r in quad_ranges], np.int64)
-            sums = np.concatenate(([0], np.cumsum(outside)))
-            hit = iter((sums[ends] > sums[firsts]).tolist())
-            return [[np.bool_(next(hit)) for _ in rs] for _, rs in groups]
-        return [[self.quads_clipped(vertices, r, in_list, outside) for r in rs] for _, rs in groups]
+        if not (len(quad_ranges) > 1 and 2 * sum(r[2] for r in quad_ranges) >= len(vertices)):
+            return [[self.quads_clipped(vertices, r, in_list) for r in rs] for _, rs in groups]
+        outside = self._outside(vertices[:, :4])
+        sums = np.concatenate(([0], np.cumsum(outside))).tolist()
+        out = []
+        for _, rs in groups:
+            flags = []
+            for r in rs:
+                mode = r[0]
+                if len(r) == 3 and (mode == c.GL_QUAD_STRIP or mode == c.GL_QUADS and not in_list):
+                    first, count = r[1], r[2]
+                    used = count - count % 4 if mode == c.GL_QUADS else max((count - 2) // 2, 0) * 2 + 2
+                    flags.append(np.True_ if sums[min(first + used, len(vertices))] > sums[first] else np.False_)
+                else:
+                    flags.append(self.quads_clipped(vertices, r, in_list, outside))
+            out.append(flags)
+        return out
+
+    def clip_key(self):
+        """What clipped() depends on besides the vertices: the matrices and the enabled user clip
+        planes (bytes, for a cache of a display list's flags)."""
+        caps = self.ctx.state.enable.caps
+        planes = [self.ctx.state.transform.clip_planes[i] for i, cap in enumerate(CLIP_CAPS) if caps[cap]]
+        key = self.renderer.applier.mvp64().tobytes()
+        if planes:
+            key += np.array(planes, np.float64).tobytes() + self.ctx.stacks[c.GL_MODELVIEW].top.tobytes()
+        return key
 
     def quads_clipped(self, vertices, rng, in_list=False, outside=None):
         """Does Mesa split the quads of a GL_QUADS or GL_QUAD_STRIP range as its clipping pipeline
@@ -153,8 +172,8 @@ class MesaPasses:
         ends glcompat's ranges there too) -- when one of its vertices lies outside the view volume or
         outside an enabled user clip plane.  It then splits quads (0,1,3)(1,2,3), otherwise
         (0,1,2)(0,2,3) (quad strips likewise change their triangles' order), which shows in smooth
-        shading and where quads are not convex; see assembly.  False for other ranges.
-        ``outside``: _outside of every vertex, when the caller has it."""
+        shading and where quads are not convex; see assembly.  False for other ranges; a numpy bool
+        for the range, or (in a list) one per quad.  ``outside``: _outside of every vertex, when the caller has it."""
         mode, first, count = rng[0], rng[1], rng[2]
         if mode not in (c.GL_QUADS, c.GL_QUAD_STRIP):
             return False
@@ -169,17 +188,17 @@ class MesaPasses:
             outside = (self._outside(vertices[:, :4]) if outside is None else outside)[np.asarray(rng[3])[:used]]
         else:
             outside = self._outside(vertices[np.asarray(rng[3])[:used], :4])
-        return np.full(quads, bool(outside.any()))
+        return np.bool_(outside.any())   # one flag for all its quads
 
     def _outside(self, position):
         """Per vertex: outside the view volume or an enabled user clip plane (float64; the caller
         silences non-finite warnings)."""
         stacks = self.ctx.stacks
-        position = position.astype(np.float64)
-        clip = position @ (stacks[c.GL_PROJECTION].top @ stacks[c.GL_MODELVIEW].top).T
+        position = position.astype(np.float64, copy=False)
+        clip = position @ self.renderer.applier.mvp64().T
         outside = (np.abs(clip[:, :3]) > clip[:, 3:4]).any(axis=1)
-        planes = [self.ctx.state.transform.clip_planes[i] for i, cap in enumerate(CLIP_CAPS)
-                  if self.ctx.state.enable.caps[cap]]
+        caps = self.ctx.state.enable.caps
+        planes = [self.ctx.state.transform.clip_planes[i] for i, cap in enumerate(CLIP_CAPS) if caps[cap]]
         if planes:   # eye-space planes: a vertex with a negative distance is outside
             eye = position @ stacks[c.GL_MODELVIEW].top.T
             outside |= (eye @ np.array(planes, np.float64).T < 0.0).any(axis=1)

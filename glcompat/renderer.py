@@ -160,9 +160,9 @@ class Renderer:
             if batch.colors:   # carried changes closed stretches (of either kind)
                 draw_runs = batch.draw_runs(len(vertices), current)
                 drawn_under = draw_runs[0][1]
-                if len(draw_runs) > 1:
+                if len(draw_runs) > 1 or draw_runs[0][3] is not None:   # (one run of an earlier raster state)
                     self._matrix_runs = (draw_runs, vertices)
-                    if any(m is not drawn_under and not np.array_equal(m, drawn_under) for _, m, _ in draw_runs):
+                    if any(m is not drawn_under and not np.array_equal(m, drawn_under) for _, m, *_ in draw_runs):
                         vertices = batch.eye_positions(vertices, draw_runs)
                         drawn_under = _IDENTITY
             choice = batch.texture_choice(len(vertices), self._unit0_name()) if batch.textures else None
@@ -232,6 +232,23 @@ class Renderer:
         batch.carry(BASE_FLOATS + 4 * batch.units, self.ctx.stacks[c.GL_MODELVIEW].top)
         return True
 
+    def carry_raster(self):
+        """Before a change of raster state alone (glBlendFunc, glDepthMask, glEnable(GL_BLEND), ...:
+        the calls whose dirty group is RASTER, see glapi.common.commit): may the pending primitives
+        stay pending, to be drawn at the next flush, each run under the raster state it was given
+        under (_render_runs applies it)?  As carry_modelview, and only while every pending primitive
+        is of the triangle class (the state is taken as a triangle draw gets it).  True: carried."""
+        batch = self.batch
+        if len(batch.rasters) >= self.MAX_CARRIED or not self._can_carry():
+            return False
+        ranges = batch.ranges
+        for r in ranges[batch.triangles_upto:]:
+            if r[0] < c.GL_TRIANGLES:
+                return False
+        batch.triangles_upto = len(ranges)
+        batch.carry_raster(BASE_FLOATS + 4 * batch.units, self.applier.raster_values(TRIANGLE_CLASS))
+        return True
+
     def _can_carry(self):
         """What both kinds of carried change need: primitives pending and drawn as given -- no GLSL
         program, no shader hooks (they may take uniforms of the modelview beyond those each run gets,
@@ -288,11 +305,22 @@ class Renderer:
         p = state.polygon
         filled = (p.mode_front, p.mode_back) == (c.GL_FILL, c.GL_FILL)
         flat = state.lighting.shade_model == c.GL_FLAT
-        with np.errstate(invalid="ignore", over="ignore"):   # non-finite vertices: Mesa drops them
-            in_list = geometry is not None   # kept geometry is a display list's
-            clipped = self.passes.clipped(vertices, groups, in_list)
-        layout = (flat, b"".join(np.asarray(flags).tobytes() for group in clipped for flags in group))
-        cached = geometry.pieces.get(layout) if geometry is not None and filled else None
+        if geometry is None:
+            with np.errstate(invalid="ignore", over="ignore"):   # non-finite vertices: Mesa drops them
+                clipped = self.passes.clipped(vertices, groups)
+            cached = None
+        else:   # kept geometry is a display list's: its flags and pieces kept by what they depend on
+            clip_key = self.passes.clip_key()
+            flags = geometry.clip_flags.get(clip_key)
+            if flags is None:
+                with np.errstate(invalid="ignore", over="ignore"):
+                    clipped = self.passes.clipped(vertices, groups, True)
+                if len(geometry.clip_flags) >= 16:
+                    geometry.clip_flags.clear()
+                flags = geometry.clip_flags[clip_key] = (
+                    clipped, b"".join(np.asarray(f).tobytes() for group in clipped for f in group))
+            clipped, layout = flags[0], (flat, flags[1])
+            cached = geometry.pieces.get(layout) if filled else None
         depth_shift = None
         if cached is None:
             drawn, pieces, depth_shift = self.passes.pieces(vertices, groups, clipped)
@@ -335,12 +363,12 @@ class Renderer:
                     run_key = self.key(key.prim, facing, constant)
                     run_program = self._use(cls, run_key, cpu_culled)
                     return run_key, run_program, self._vao(run_program, *buffers)
-                self._render_runs(cls, (key, program, vao), program_of, idx, int(offset), constant_color)
+                self._render_runs(cls, (key, program, vao), program_of, idx, int(offset), constant_color, cpu_culled)
                 continue
             vao.render(_MODES[cls], vertices=len(idx), first=int(offset))
             self.stats["draw_calls"] += 1
 
-    def _render_runs(self, cls, drawn, program_of, idx, offset, constant_color):
+    def _render_runs(self, cls, drawn, program_of, idx, offset, constant_color, cpu_culled=False):
         """A piece of a draw whose vertices came in runs (Batch.draw_runs): one draw call per run,
         each under its own matrix -- the uniforms an uncarried draw would have -- and with the
         program of its colours (constant or their own), from the one vertex and index buffer.
@@ -355,18 +383,26 @@ class Renderer:
         starts = np.concatenate(([0], cuts)).tolist()
         stops = np.concatenate((cuts, [len(idx)])).tolist()
         programs = {constant_color: drawn}
+        rastered = False   # has a run had raster state of its own (carry_raster)?
         try:
             for start, stop, run in zip(starts, stops, which[starts].tolist()):
-                _end, matrix, own = runs[run]
+                _end, matrix, own, raster = runs[run]
                 if (not own) not in programs:
                     programs[not own] = program_of(not own)
                 key, program, vao = programs[not own]
                 stack.stand_in(matrix)
                 self.applier.set_modelview_uniforms(program, key)
+                if raster is not None:   # given under an earlier state: only triangles are carried so
+                    self.applier.apply_raster(cls, False, raster)
+                    rastered = True
+                elif rastered:
+                    self.applier.apply_raster(cls, cpu_culled)
                 vao.render(_MODES[cls], vertices=stop - start, first=offset + start)
                 self.stats["draw_calls"] += 1
         finally:
             stack.stand_in(saved)
+            if rastered:   # the next draw applies the current state again
+                self.keys.pop("raster", None)
 
     def _use(self, cls, key, cpu_culled=False):
         """The program of ``key``, with its uniforms, the raster state and its textures applied."""

@@ -334,7 +334,7 @@ class ProgramCache:
         self._last = None
 
     def get(self, key):
-        if key == self._last_key:
+        if key is self._last_key or key == self._last_key:   # (the renderer's keys are cached: mostly the same object)
             self._stats["cache_hits"] += 1
             return self._last
         program = self._programs.get(key)

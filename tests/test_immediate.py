@@ -131,14 +131,30 @@ def test_state_change_splits_batches(differential):
     def scene(gl, glu):
         _projection(gl)
         for i in range(4):
+            gl.glLineWidth((1.0, 2.0)[i % 2])   # a change of state (no line is drawn)
+            gl.glBegin(gl.GL_TRIANGLES)
+            gl.glColor3f(0.2 * i, 0.5, 0.9)
+            gl.glVertex2f(3.3 + 6 * i, 3.1); gl.glVertex2f(30.2 + 6 * i, 3.4); gl.glVertex2f(15.7, 30.2 + 6 * i)
+            gl.glEnd()
+    *_, stats = differential(scene)
+    assert stats["draw_calls"] == 4 and stats["flushes"] == 4, stats
+    assert stats["programs_compiled"] == 1 and stats["cache_hits"] == 3, stats
+
+
+def test_raster_state_changes_between_triangles_are_carried(differential):
+    """A change of raster state alone (here the depth function) between triangles leaves them
+    pending: one flush, a draw call per state, as Mesa's four draws."""
+    def scene(gl, glu):
+        _projection(gl)
+        for i in range(4):
             gl.glDepthFunc((gl.GL_LESS, gl.GL_ALWAYS)[i % 2])   # a change of state (the depth test is off)
             gl.glBegin(gl.GL_TRIANGLES)
             gl.glColor3f(0.2 * i, 0.5, 0.9)
             gl.glVertex2f(3.3 + 6 * i, 3.1); gl.glVertex2f(30.2 + 6 * i, 3.4); gl.glVertex2f(15.7, 30.2 + 6 * i)
             gl.glEnd()
     *_, stats = differential(scene)
-    assert stats["draw_calls"] == 4, stats
-    assert stats["programs_compiled"] == 1 and stats["cache_hits"] == 3, stats
+    assert stats["draw_calls"] == 4 and stats["flushes"] == 1, stats
+    assert stats["programs_compiled"] == 1, stats
 
 
 def test_modelview_changes_between_primitives_are_carried_into_one_draw(differential):

@@ -33,9 +33,12 @@ def checked(name):
 
 def commit(ctx, dirty=SHADER):
     """Before state changes: pending geometry is drawn with the old state, and the renderer drops
-    what it cached for the ``dirty`` group."""
-    ctx.renderer.flush()
-    ctx.renderer.dirty(dirty)
+    what it cached for the ``dirty`` group.  A change of raster state alone may leave the pending
+    primitives pending, to be drawn with that old state later (Renderer.carry_raster)."""
+    renderer = ctx.renderer
+    if not (dirty == RASTER and renderer.batch.ranges and renderer.carry_raster()):
+        renderer.flush()
+    renderer.dirty(dirty)
 
 
 def changing(name, dirty=SHADER):

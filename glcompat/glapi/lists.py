@@ -132,9 +132,7 @@ class ListGeometry:
         if not self.inherited and own >= width:
             return renderer.draw(self.vertices, self.ranges, self.geometry, self.constant_color)
         color, normal, tex0, fog, others = vertex.save_current()
-        current = np.array(tuple(color) + tuple(normal) + (fog,) + tuple(tex0)
-                           + tuple(x for t in others for x in t), dtype=np.float32)[: max(width, own) - 4]
-        key = current.tobytes()
+        key = (color, normal, fog, tex0, others[:(max(width, own) - 16) // 4])   # the columns drawn
         filled = self._filled
         if filled is None or filled[0] != width:
             if filled is not None:
@@ -145,6 +143,8 @@ class ListGeometry:
             filled = self._filled = [width, None, Geometry(v.copy(), self.ranges)]
         geometry = filled[2]
         if filled[1] != key:   # the new current values, written over the old ones in place
+            current = np.array(tuple(color) + tuple(normal) + (fog,) + tuple(tex0) + sum(map(tuple, key[4]), ()),
+                               dtype=np.float32)
             v = geometry.vertices
             for a, b in self.inherited:
                 v[self._rows[a], a:b] = current[a - 4:b - 4]

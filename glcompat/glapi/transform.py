@@ -32,7 +32,7 @@ def glMatrixMode(mode):
 def glLoadIdentity():
     ctx = _changing_matrix("glLoadIdentity")
     if ctx:
-        _stack(ctx).load(np.eye(4))
+        _stack(ctx).load(m.identity())
 
 
 def _matrix_arg(name, values):
