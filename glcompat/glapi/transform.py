@@ -1,5 +1,4 @@
 """Matrix stacks and coordinate transformation: glMatrixMode ... glViewport, glDepthRange."""
-import numpy as np
 
 from .. import constants as c
 from .. import matrix as m
