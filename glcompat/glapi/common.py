@@ -1,13 +1,11 @@
 """Helpers shared by the GL entry points: the current context, the glBegin/glEnd rule, enum checks."""
 from contextlib import contextmanager
-from dataclasses import fields
 
 import numpy as np
 
 from .. import constants as c
 from .. import context as _context
 from ..errors import ShortArrayWarning, record, warn_at_caller
-from ..state import clone
 
 
 # What a state change makes the renderer recompute (Renderer.dirty): like Mesa's _NEW_* bits, each
@@ -67,15 +65,15 @@ def assign_fields(ctx, obj, dirty=SHADER, **values):
 
 @contextmanager
 def staged(ctx, obj, dirty=SHADER):
-    """``with staged(ctx, obj) as new:`` change a copy of state object ``obj``; on leaving, if it
-    differs, commit and copy it over -- for setters with many branches (glTexEnv, glTexGen).  An
-    exception inside leaves ``obj`` as it was."""
-    new = clone(obj)
+    """``with staged(ctx, obj) as new:`` change a copy of state object ``obj``, whose fields hold
+    immutable values (numbers, tuples); on leaving, if it differs, commit and copy it over -- for
+    setters with many branches (glTexEnv).  An exception inside leaves ``obj`` as it was."""
+    new = object.__new__(type(obj))
+    new.__dict__.update(obj.__dict__)   # a shallow copy: the fields are replaced, never changed in place
     yield new
-    if new != obj:
+    if new.__dict__ != obj.__dict__:
         commit(ctx, dirty)
-        for f in fields(obj):
-            setattr(obj, f.name, getattr(new, f.name))
+        obj.__dict__.update(new.__dict__)
 
 
 def enum_name(value):
