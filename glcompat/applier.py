@@ -8,9 +8,12 @@ import numpy as np
 
 from . import constants as c
 from .assembly import LINE_CLASS, POINT_CLASS, TRIANGLE_CLASS
+from .matrix import gl_bytes
 from .renderpass import enabled_lights, fog_values, material_values, normal_matrix, normal_scale
 from .shadergen import needs_eye, needs_normal
 from .state import CLIP_CAPS, MAX_TEXTURE_UNITS
+
+_TEXMAT = tuple(f"u_texmat{i}" for i in range(MAX_TEXTURE_UNITS))
 
 HOOK_TEXTURE_UNIT = MAX_TEXTURE_UNITS   # hook snippets' textures go to the units after GL's own
 
@@ -55,7 +58,9 @@ class StateApplier:
         modelview where eye coordinates are used, the normal matrix where normals are."""
         program["u_mvp"].write(self._mvp_matrix())
         if needs_eye(key):
-            _write(program, "u_modelview", self.ctx.stacks[c.GL_MODELVIEW].top.T)
+            member = program.get("u_modelview", None)
+            if member is not None:
+                member.write(self.ctx.stacks[c.GL_MODELVIEW].derived("gl", gl_bytes))
         if needs_normal(key):
             self._set_normal_matrix(program)
 
@@ -66,7 +71,9 @@ class StateApplier:
         self.set_modelview_uniforms(program, key)
         for i, unit in enumerate(key.units):
             if unit is not None:
-                _write(program, f"u_texmat{i}", self.ctx.texture_stacks[i].top.T)
+                member = program.get(_TEXMAT[i], None)
+                if member is not None:
+                    member.write(self.ctx.texture_stacks[i].derived("gl", gl_bytes))
         done = ("uniforms", id(program))
         if done in self.renderer.keys:
             return
@@ -145,9 +152,9 @@ class StateApplier:
                 sampler.value = HOOK_TEXTURE_UNIT + k
 
     def _set_normal_matrix(self, program):
-        inv_t = normal_matrix(self.ctx.stacks[c.GL_MODELVIEW].top)
-        _write(program, "u_normal_matrix", inv_t.T)  # column-major bytes of the inverse transpose
-        _write(program, "u_rescale", normal_scale(inv_t))
+        matrix, rescale = self.ctx.stacks[c.GL_MODELVIEW].derived("normal", _normal_uniforms)
+        _write(program, "u_normal_matrix", matrix)
+        _write(program, "u_rescale", rescale)
 
     def _set_unit(self, program, i):
         unit = self.ctx.state.texture.units[i]
@@ -314,6 +321,12 @@ _RASTER_CALLS = {
     "blend": _blend, "logic": _logic, "stencil": _stencil, "clip": _clip, "viewport": _viewport, "depth": _depth,
     "faces": _faces, "line_width": lambda raw, width: raw.glLineWidth(width),
 }
+
+
+def _normal_uniforms(modelview):
+    """(u_normal_matrix: the inverse transpose, column-major; u_rescale: GL_RESCALE_NORMAL's factor)."""
+    inv_t = normal_matrix(modelview)
+    return np.ascontiguousarray(inv_t.T, np.float32), normal_scale(inv_t)
 
 
 def _write(program, name, value):

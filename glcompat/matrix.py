@@ -127,6 +127,15 @@ def identity():
     return _EYE.copy()
 
 
+def gl_bytes(m):
+    """A matrix as GLSL takes it: float32, column-major bytes."""
+    return m.T.astype(np.float32).tobytes()
+
+
+def is_identity(m):
+    return bool(np.array_equal(m, _EYE))
+
+
 def project(obj, model, proj, viewport):
     """gluProject; None where the point is at w == 0 (GLU returns GL_FALSE)."""
     v = proj @ (model @ np.array([obj[0], obj[1], obj[2], 1.0]))
@@ -157,6 +166,7 @@ class MatrixStack:
         self._stack = [np.eye(4)]
         self._touched = [False]   # per entry: has a load or mult reached it since its push?
         self.serial = 0  # bumped on every change, so renderers can cache derived matrices
+        self._derived = {}   # name -> (serial, what derived() made of the top then)
 
     @property
     def top(self):
@@ -170,6 +180,13 @@ class MatrixStack:
     def touched(self):
         """Has a matrix call reached the top since it was pushed (even one that left it equal)?"""
         return self._touched[-1]
+
+    def derived(self, name, make):
+        """``make(top)``, made once per change of the top (a uniform's bytes, a test of the matrix)."""
+        entry = self._derived.get(name)
+        if entry is None or entry[0] != self.serial:
+            entry = self._derived[name] = (self.serial, make(self._stack[-1]))
+        return entry[1]
 
     def load(self, m):
         self._stack[-1] = m

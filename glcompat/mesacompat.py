@@ -11,6 +11,7 @@ from . import constants as c
 from .assembly import LINE_CLASS, POINT_CLASS, TRIANGLE_CLASS, line_restarts, quad_ranges_indices, range_indices, \
     run_indices
 from .glapi.vertex import BASE_FLOATS
+from .matrix import is_identity
 from .state import CLIP_CAPS
 from .unfilled import unfilled
 
@@ -107,7 +108,7 @@ class MesaPasses:
         axes = []
         for i in range(batch.units):
             tex = self.renderer.unit_texture(i)
-            if tex is None or not np.array_equal(self.ctx.texture_stacks[i].top, np.eye(4)):
+            if tex is None or not self.ctx.texture_stacks[i].derived("identity", is_identity):
                 continue
             enables = self.ctx.state.texture_enables.units[i]
             s = tex.sampler

@@ -51,11 +51,16 @@ def glGenTextures(n):
     return names[0] if int(n) == 1 else np.array(names, dtype=np.uint32)
 
 
-def _signature(tex):
-    """What of a bound texture the shader key sees: switching between textures alike keeps the key."""
-    s, first = tex.sampler, tex.base()
-    return tex.target, INTERNAL_FORMATS[first.internal][0] if first else None, tex.complete(), \
-        c.GL_CLAMP in (s.wrap_s, s.wrap_t, s.wrap_r)
+def _signature(ctx, tex):
+    """What of a bound texture the shader key sees: switching between textures alike keeps the key.
+    Kept with the renderer's keys: a change of a texture's images or parameters drops them all."""
+    k = ("signature", id(tex))
+    signature = ctx.renderer.keys.get(k)
+    if signature is None:
+        s, first = tex.sampler, tex.base()
+        signature = ctx.renderer.keys[k] = (tex.target, INTERNAL_FORMATS[first.internal][0] if first else None,
+                                            tex.complete(), c.GL_CLAMP in (s.wrap_s, s.wrap_t, s.wrap_r))
+    return signature
 
 
 def glBindTexture(target, texture):
@@ -65,15 +70,15 @@ def glBindTexture(target, texture):
     if _unit(ctx).bindings[int(target)] == int(texture) and (int(texture) == 0 or int(texture) in ctx.textures.objects):
         return   # redundant: the batch goes on, as in Mesa
     old = bound(ctx, target)
-    before = _signature(old)
+    before = _signature(ctx, old)
     new = ctx.textures.objects.get(int(texture)) if int(target) == c.GL_TEXTURE_2D and int(texture) else None
-    after = _signature(new) if new is not None and new.target == c.GL_TEXTURE_2D else None
+    after = _signature(ctx, new) if new is not None and new.target == c.GL_TEXTURE_2D else None
     # the pending primitives may go on sampling the old texture in a draw with the new one's
     if not (after == before and not before[3] and ctx.renderer.carry_texture(old, new)):
         commit(ctx, NOTHING)
     _bind(ctx, target, texture)
     if after is None:
-        after = _signature(bound(ctx, target))
+        after = _signature(ctx, bound(ctx, target))
     if after != before:
         ctx.renderer.keys.clear()
     else:  # the key stands; only which texture is sampled changes
