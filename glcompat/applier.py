@@ -24,7 +24,7 @@ class StateApplier:
         self.ctx = renderer.ctx
         self._applied = {}          # raw GL state name -> the value last given to GL
         self._mvp_serials = None
-        self._mvp = self._mvp64 = None
+        self._mvp = self._mvp64 = self._mvp_rows = None
 
     def forget(self, *names):
         """Raw state set behind the applier's back (a blit's scissor): applied again next time;
@@ -43,9 +43,16 @@ class StateApplier:
                    id(stacks[c.GL_PROJECTION].top), id(stacks[c.GL_MODELVIEW].top))
         if serials != self._mvp_serials:
             self._mvp64 = stacks[c.GL_PROJECTION].top @ stacks[c.GL_MODELVIEW].top
-            self._mvp = None
+            self._mvp = self._mvp_rows = None
             self._mvp_serials = serials
         return self._mvp64
+
+    def mvp64_rows(self):
+        """mvp64 as four rows of Python floats."""
+        mvp = self.mvp64()
+        if self._mvp_rows is None:
+            self._mvp_rows = mvp.tolist()
+        return self._mvp_rows
 
     def _mvp_matrix(self):
         mvp = self.mvp64()

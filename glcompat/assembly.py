@@ -49,7 +49,7 @@ def indices(mode, first, count, flat=False, elements=None, clipped=False):
     local = _cached_local_indices(mode, count, flat, clipped)
     if elements is not None:
         return np.asarray(elements, dtype=np.uint32)[local]
-    return local + np.uint32(first)
+    return local if first == 0 else local + np.uint32(first)   # (the cached array is read-only)
 
 
 _LOCAL = {}   # (mode, count, flat, clipped) -> uint32 local indices: the same strips come every frame

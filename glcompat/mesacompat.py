@@ -18,6 +18,8 @@ from .unfilled import unfilled
 
 # Beyond this many ranges in a flush, quads are assembled with array operations over all of them.
 _MANY = 8
+# Up to this many vertices, a range's clip test is made in Python (MesaPasses._few_outside).
+_FEW = 16
 
 
 class Piece(NamedTuple):
@@ -102,9 +104,14 @@ class MesaPasses:
         an axis, takes the coordinate as given (no texgen) and has an identity texture matrix, each
         glBegin/glEnd range is shifted by a whole number of periods (an even one for mirrored
         repeat) computed in float64 from the Python floats, so that only the fraction reaches GL."""
-        if self.ctx.program is not None or all(self.renderer.unit_texture(i) is None for i in range(batch.units)) \
-                or np.abs(vertices[:, BASE_FLOATS:]).max(initial=0.0) <= self._REDUCE_ABOVE:
+        if self.ctx.program is not None or all(self.renderer.unit_texture(i) is None for i in range(batch.units)):
             return vertices   # (a GLSL program's coordinates are its own to interpret)
+        limit, width, data = self._REDUCE_ABOVE, vertices.shape[1], batch.data
+        if 0 < len(vertices) <= 256:   # a small batch: its Python floats column by column, no array calls
+            if all(max(col) <= limit and min(col) >= -limit for col in (data[k::width] for k in range(BASE_FLOATS, width))):
+                return vertices   # (a NaN passes either way: it is never shifted)
+        elif np.abs(vertices[:, BASE_FLOATS:]).max(initial=0.0) <= limit:
+            return vertices
         axes = []
         for i in range(batch.units):
             tex = self.renderer.unit_texture(i)
@@ -182,6 +189,8 @@ class MesaPasses:
         if in_list and mode == c.GL_QUADS:
             return np.ones(quads, bool)
         used = quads * 4 if mode == c.GL_QUADS else quads * 2 + 2
+        if len(rng) < 4 and outside is None and used <= _FEW and not self._planes():
+            return np.True_ if self._few_outside(vertices[first:first + used, :4].tolist()) else np.False_
         if len(rng) < 4:          # consecutive vertices: a slice, no gather
             outside = self._outside(vertices[first:first + used, :4]) if outside is None else \
                 outside[first:first + used]
@@ -191,6 +200,25 @@ class MesaPasses:
             outside = self._outside(vertices[np.asarray(rng[3])[:used], :4])
         return np.bool_(outside.any())   # one flag for all its quads
 
+    def _planes(self):
+        """The enabled user clip planes (eye space)."""
+        caps = self.ctx.state.enable.caps
+        return [self.ctx.state.transform.clip_planes[i] for i, cap in enumerate(CLIP_CAPS) if caps[cap]]
+
+    def _few_outside(self, positions):
+        """Is one of a few vertices' ``positions`` (lists of 4 floats, float32 values) outside the
+        view volume?  _outside's test in float64, in Python: for a handful of vertices the array
+        calls cost several times more.  (A NaN compares false: inside, as in _outside.)"""
+        (a0, a1, a2, a3), (b0, b1, b2, b3), (c0, c1, c2, c3), (d0, d1, d2, d3) = self.renderer.applier.mvp64_rows()
+        for x, y, z, w in positions:
+            cw = d0 * x + d1 * y + d2 * z + d3 * w
+            cx = a0 * x + a1 * y + a2 * z + a3 * w
+            cy = b0 * x + b1 * y + b2 * z + b3 * w
+            cz = c0 * x + c1 * y + c2 * z + c3 * w
+            if abs(cx) > cw or abs(cy) > cw or abs(cz) > cw:
+                return True
+        return False
+
     def _outside(self, position):
         """Per vertex: outside the view volume or an enabled user clip plane (float64; the caller
         silences non-finite warnings)."""
@@ -198,8 +226,7 @@ class MesaPasses:
         position = position.astype(np.float64, copy=False)
         clip = position @ self.renderer.applier.mvp64().T
         outside = (np.abs(clip[:, :3]) > clip[:, 3:4]).any(axis=1)
-        caps = self.ctx.state.enable.caps
-        planes = [self.ctx.state.transform.clip_planes[i] for i, cap in enumerate(CLIP_CAPS) if caps[cap]]
+        planes = self._planes()
         if planes:   # eye-space planes: a vertex with a negative distance is outside
             eye = position @ stacks[c.GL_MODELVIEW].top.T
             outside |= (eye @ np.array(planes, np.float64).T < 0.0).any(axis=1)

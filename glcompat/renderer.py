@@ -49,6 +49,7 @@ class Renderer:
                       "keys_computed": 0}
         self.programs = ProgramCache(ctx.mgl, self.stats, ctx.flip_y)
         self._vbo = self._ibo = self._sbo = self._svbo = self._sibo = self._dbo = self._sdbo = None
+        self._ibo_content = None   # the read-only index array _ibo holds, if it holds one
         self._vaos = {}
         self._attribute_buffers, self._attribute_ibo = [], None   # draw_attributes' buffers, one per column
         self._program_vaos = {}   # those of GLSL programs' variants (see forget_programs)
@@ -337,7 +338,10 @@ class Renderer:
             vbo, ibo = geometry.buffers(self.ctx.mgl, vertices, all_idx, layout)
         else:   # a draw of several modelviews' vertices: the vertices as given (carry_modelview)
             vbo = self._vbo = self._upload(self._vbo, self._matrix_runs[1] if self._matrix_runs else drawn)
-            ibo = self._ibo = self._upload(self._ibo, all_idx)
+            if all_idx is not self._ibo_content:   # the same cached indices as the last draw's: in the buffer
+                ibo = self._ibo = self._upload(self._ibo, all_idx)
+                self._ibo_content = all_idx if not all_idx.flags.writeable else None
+            ibo = self._ibo
         units = drawn.shape[1] // 4 - 3
         offsets = (0,) if len(pieces) == 1 else np.cumsum([0] + [len(p.indices) for p in pieces])
         self.passes.stipple_carry = 0.0  # the stipple counter runs on across the pieces of one flush
