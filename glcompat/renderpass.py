@@ -14,6 +14,8 @@ takes), lights, material, fog as dicts of tuples.  On exit glcompat forgets the 
 applied -- raw state, framebuffer and texture bindings, the sampler state of the textures the pass was
 handed -- and applies it again at its next draw; its programs and buffers are untouched.
 """
+import math
+
 import numpy as np
 
 from . import constants as c
@@ -43,16 +45,22 @@ def normal_matrix(modelview):
     """The 3x3 matrix GL transforms normals with: the inverse transpose of the modelview's upper
     left (a singular one's pseudo-inverse; GL leaves those normals undefined)."""
     mv3 = np.asarray(modelview, np.float64)[:3, :3]
-    try:
-        return np.linalg.inv(mv3).T
-    except np.linalg.LinAlgError:
+    (a, b, c_), (d, e, f), (g, h, i) = mv3.tolist()
+    # the cofactors over the determinant (as Mesa inverts a 3-D matrix): cheaper than a general inverse
+    cof = ((e * i - f * h, f * g - d * i, d * h - e * g),
+           (c_ * h - b * i, a * i - c_ * g, b * g - a * h),
+           (b * f - c_ * e, c_ * d - a * f, a * e - b * d))
+    det = a * cof[0][0] + b * cof[0][1] + c_ * cof[0][2]
+    if det == 0.0:
         return np.linalg.pinv(mv3).T
+    return np.array(cof) / det
 
 
 def normal_scale(inv_t):
     """GL_RESCALE_NORMAL's factor (gl_NormalScale) for the normal matrix ``inv_t``: one over the
     length of its third column, 1 for a degenerate one."""
-    norm = float(np.linalg.norm(np.asarray(inv_t)[:, 2]))
+    x, y, z = np.asarray(inv_t, np.float64)[:, 2].tolist()
+    norm = math.sqrt(x * x + y * y + z * z)
     return 1.0 / norm if norm else 1.0
 
 

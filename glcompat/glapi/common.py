@@ -6,6 +6,7 @@ import numpy as np
 from .. import constants as c
 from .. import context as _context
 from ..errors import ShortArrayWarning, record, warn_at_caller
+from ..state import MAX_TEXTURE_UNITS
 
 
 # What a state change makes the renderer recompute (Renderer.dirty): like Mesa's _NEW_* bits, each
@@ -109,8 +110,6 @@ def negative_size(ctx, name, width, height):
 
 def texture_unit(ctx, name, value, what="texture"):
     """The unit index of ``value`` (GL_TEXTURE0 + i), or None after GL_INVALID_ENUM."""
-    from ..state import MAX_TEXTURE_UNITS
-
     unit = int(value) - c.GL_TEXTURE0
     if 0 <= unit < MAX_TEXTURE_UNITS:
         return unit

@@ -118,7 +118,9 @@ class ListGeometry:
         blocks = [(4, 8), (8, 11), (11, 12)] + [(12 + 4 * i, 16 + 4 * i) for i in range((vertices.shape[1] - 12) // 4)]
         self.inherited = [(a, b) for a, b in blocks if nan[:, a].any()]
         self.geometry = Geometry(vertices, ranges)
+        # the rows of each inherited block that take the call's value; every row: a slice (cheaper)
         self._rows = {a: np.isnan(vertices[:, a]) for a, _ in self.inherited}
+        self._rows = {a: slice(None) if rows.all() else rows for a, rows in self._rows.items()}
         self._filled = None  # (width, current values, geometry with them filled in)
         self._plan = False   # the columns for Renderer.draw_attributes, None where it cannot serve
         self._kept = {}      # their buffers
