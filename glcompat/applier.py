@@ -200,7 +200,8 @@ class StateApplier:
             columns = {"u_light_ambient": [lt["ambient"] for lt in lights],
                        "u_light_diffuse": [lt["diffuse"] for lt in lights],
                        "u_light_specular": [lt["specular"] for lt in lights],
-                       "u_light_position": [lt["position"] for lt in lights],
+                       "u_light_position": [_light_direction(lt["position"]) for lt in lights],
+                       "u_light_half": [_infinite_half(lt["position"]) for lt in lights],
                        "u_light_spot": [lt["spot_direction"] + (lt["spot_cos_cutoff"],) for lt in lights],
                        "u_light_params": [lt["attenuation"] + (lt["spot_exponent"],) for lt in lights]}
             for name, values in columns.items():
@@ -328,6 +329,26 @@ _RASTER_CALLS = {
     "blend": _blend, "logic": _logic, "stencil": _stencil, "clip": _clip, "viewport": _viewport, "depth": _depth,
     "faces": _faces, "line_width": lambda raw, width: raw.glLineWidth(width),
 }
+
+
+def _unit(v):
+    n = math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
+    return (v[0] / n, v[1] / n, v[2] / n) if n else (math.nan,) * 3   # (GLSL's normalize of zero: NaN)
+
+
+def _light_direction(position):
+    """u_light_position: a positional light's eye position; a directional light's unit direction,
+    normalized here once, as Mesa's fixed-function state does (its VP_inf_norm)."""
+    return position if position[3] != 0.0 else _unit(position) + (0.0,)
+
+
+def _infinite_half(position):
+    """u_light_half: a directional light's half vector for an infinite viewer (Mesa's h_inf_norm),
+    normalize(direction + (0, 0, 1)); unused for positional lights."""
+    if position[3] != 0.0:
+        return (0.0, 0.0, 0.0, 0.0)
+    d = _unit(position)
+    return _unit((d[0], d[1], d[2] + 1.0)) + (0.0,)
 
 
 def _normal_uniforms(modelview):

@@ -6,7 +6,8 @@ uniform vec4 u_model_ambient;
 uniform vec4 u_light_ambient[NUM_LIGHTS];
 uniform vec4 u_light_diffuse[NUM_LIGHTS];
 uniform vec4 u_light_specular[NUM_LIGHTS];
-uniform vec4 u_light_position[NUM_LIGHTS];   // eye space; positional lights divided by w
+uniform vec4 u_light_position[NUM_LIGHTS];   // eye space; positional lights divided by w, directions unit
+uniform vec4 u_light_half[NUM_LIGHTS];       // directional lights: the half vector for an infinite viewer
 uniform vec4 u_light_spot[NUM_LIGHTS];       // normalized direction, cos(cutoff)
 uniform vec4 u_light_params[NUM_LIGHTS];     // attenuation k0, k1, k2, spot exponent
 
@@ -48,7 +49,7 @@ void light(int i, bool positional, bool spot, bool attenuated, vec3 eye, vec3 n,
             att = 1.0 / (k.x + k.y * dist + k.z * dist * dist);
         }
     } else {
-        vp = normalize(u_light_position[i].xyz);
+        vp = u_light_position[i].xyz;   // normalized on the CPU, as Mesa does
     }
     if (spot) {
         float s = dot(-vp, u_light_spot[i].xyz);
@@ -62,7 +63,7 @@ void light(int i, bool positional, bool spot, bool attenuated, vec3 eye, vec3 n,
 #if LOCAL_VIEWER
         vec3 h = normalize(vp + normalize(-eye));
 #else
-        vec3 h = normalize(vp + vec3(0.0, 0.0, 1.0));
+        vec3 h = positional ? normalize(vp + vec3(0.0, 0.0, 1.0)) : u_light_half[i].xyz;
 #endif
         float ndoth = max(dot(n, h), 0.0);
         // Shininess 0: GL's factor is 1.  Mesa's fixed-function vertex program gives that for a light
