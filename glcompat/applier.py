@@ -25,6 +25,7 @@ class StateApplier:
         self._applied = {}          # raw GL state name -> the value last given to GL
         self._mvp_serials = None
         self._mvp = self._mvp64 = self._mvp_rows = None
+        self._needs = {}   # id(key) -> (key, needs_eye, needs_normal)
 
     def forget(self, *names):
         """Raw state set behind the applier's back (a blit's scissor): applied again next time;
@@ -60,15 +61,21 @@ class StateApplier:
             self._mvp = mvp.T.astype(np.float32).tobytes()  # column-major for GLSL
         return self._mvp
 
-    def set_modelview_uniforms(self, program, key):
-        """The uniforms made from the modelview (and the projection): the matrix product, the
-        modelview where eye coordinates are used, the normal matrix where normals are."""
-        program["u_mvp"].write(self._mvp_matrix())
-        if needs_eye(key):
+    def set_modelview_uniforms(self, program, key, mvp=None):
+        """The uniforms made from the modelview (and the projection): the matrix product (``mvp``:
+        its float32 column-major values, where the caller has them), the modelview where eye
+        coordinates are used, the normal matrix where normals are."""
+        program["u_mvp"].write(self._mvp_matrix() if mvp is None else mvp)
+        needs = self._needs.get(id(key))
+        if needs is None or needs[0] is not key:   # (the key itself kept: an id is reused only after it goes)
+            needs = self._needs[id(key)] = (key, needs_eye(key), needs_normal(key))
+            if len(self._needs) > 256:
+                self._needs = {id(key): needs}
+        if needs[1]:
             member = program.get("u_modelview", None)
             if member is not None:
                 member.write(self.ctx.stacks[c.GL_MODELVIEW].derived("gl", gl_bytes))
-        if needs_normal(key):
+        if needs[2]:
             self._set_normal_matrix(program)
 
     def set_uniforms(self, program, cls, key):

@@ -132,7 +132,7 @@ class Batch:
                 k += 1
             matrix, own, raster = matrices[i][1], colors[j][1], rasters[k][1]
             if runs and runs[-1][2] == own and runs[-1][3] is raster \
-                    and (runs[-1][1] is matrix or np.array_equal(runs[-1][1], matrix)):
+                    and (runs[-1][1] is matrix or runs[-1][1].tobytes() == matrix.tobytes()):   # (the same bits)
                 runs[-1] = (end, runs[-1][1], own, raster)
             else:
                 runs.append((end, matrix, own, raster))

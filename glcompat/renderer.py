@@ -386,6 +386,10 @@ class Renderer:
         cuts = np.flatnonzero(np.diff(which)) + 1
         starts = np.concatenate(([0], cuts)).tolist()
         stops = np.concatenate((cuts, [len(idx)])).tolist()
+        # each run's u_mvp: projection @ its modelview for all runs in one product (per run the
+        # same float64 product mvp64 makes, so the same float32 uniform), column-major float32
+        mvps = np.matmul(self.ctx.stacks[c.GL_PROJECTION].top, np.array([m for _, m, *_ in runs]))
+        mvps = np.ascontiguousarray(mvps.transpose(0, 2, 1), np.float32)
         programs = {constant_color: drawn}
         rastered = False   # has a run had raster state of its own (carry_raster)?
         try:
@@ -395,7 +399,7 @@ class Renderer:
                     programs[not own] = program_of(not own)
                 key, program, vao = programs[not own]
                 stack.stand_in(matrix)
-                self.applier.set_modelview_uniforms(program, key)
+                self.applier.set_modelview_uniforms(program, key, mvps[run])
                 if raster is not None:   # given under an earlier state: only triangles are carried so
                     self.applier.apply_raster(cls, False, raster)
                     rastered = True
