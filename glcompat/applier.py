@@ -338,24 +338,31 @@ _RASTER_CALLS = {
 }
 
 
-def _unit(v):
-    n = math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
-    return (v[0] / n, v[1] / n, v[2] / n) if n else (math.nan,) * 3   # (GLSL's normalize of zero: NaN)
+def _normalized32(v):
+    """Mesa's NORMALIZE_3FV in float32: v / sqrt(v . v), a vector whose squared length is 0 left as
+    it is, one whose squared length overflows (1 / sqrt(inf) = 0) made zero."""
+    x, y, z = np.float32(v[0]), np.float32(v[1]), np.float32(v[2])
+    with np.errstate(over="ignore", invalid="ignore"):
+        length = x * x + y * y + z * z
+        if not length:
+            return float(x), float(y), float(z)
+        scale = np.float32(1.0) / np.sqrt(length)
+        return float(x * scale), float(y * scale), float(z * scale)
 
 
 def _light_direction(position):
     """u_light_position: a positional light's eye position; a directional light's unit direction,
-    normalized here once, as Mesa's fixed-function state does (its VP_inf_norm)."""
-    return position if position[3] != 0.0 else _unit(position) + (0.0,)
+    normalized here once, in float32, as Mesa's fixed-function state does (its VP_inf_norm)."""
+    return position if position[3] != 0.0 else _normalized32(position) + (0.0,)
 
 
 def _infinite_half(position):
     """u_light_half: a directional light's half vector for an infinite viewer (Mesa's h_inf_norm),
-    normalize(direction + (0, 0, 1)); unused for positional lights."""
+    normalize(normalize(direction) + (0, 0, 1)) in float32; unused for positional lights."""
     if position[3] != 0.0:
         return (0.0, 0.0, 0.0, 0.0)
-    d = _unit(position)
-    return _unit((d[0], d[1], d[2] + 1.0)) + (0.0,)
+    d = _normalized32(position)
+    return _normalized32((d[0], d[1], np.float32(d[2]) + np.float32(1.0))) + (0.0,)
 
 
 def _normal_uniforms(modelview):

@@ -22,7 +22,7 @@ def _run(mesa, scene, size=64):
         got = context.read_pixels()
         stats = dict(context.stats)
     share, worst = agreement(got, expected, 1)
-    assert expected[..., :3].any(), "the Mesa image is blank: the scene draws nothing"
+    assert (expected[..., :3] != expected[:1, :1, :3]).any(), "the Mesa image is one colour: the scene draws nothing"
     assert share >= BAR, f"only {share:.4%} of pixels within 1/255 of Mesa (max diff {worst})"
     return value, mesa_value, stats
 
@@ -122,8 +122,9 @@ _CASES = {
 @pytest.mark.parametrize("per_vertex", [False, True], ids=["a colour a quad", "colours of their own"])
 @pytest.mark.parametrize("case", sorted(_CASES))
 def test_each_raster_change_between_quads_is_carried(mesa, case, per_vertex):
-    """Every quad after a change (none redundant: a colour given after pending vertices with no
-    change between would make Mesa draw, see glapi.vertex._grow, and glcompat too)."""
+    """Every quad after a change (each change after the first is a real one: a colour given after
+    pending vertices with no change between would make Mesa draw, see glapi.vertex._grow, and
+    glcompat too)."""
     preamble, change = _CASES[case]
 
     def scene(g, u):
@@ -194,26 +195,52 @@ def test_carried_raster_modelview_texture_and_colour_changes_together(mesa):
     assert stats["flushes"] == 1, stats
 
 
-def test_lines_and_points_pending_are_drawn_at_a_raster_change(mesa):
+@pytest.mark.parametrize("mode", ["GL_LINES", "GL_LINE_STRIP", "GL_POINTS"])
+def test_lines_and_points_pending_are_drawn_at_a_raster_change(mesa, mode):
     """Only triangles are carried (their state is taken as a triangle draw gets it): with lines or
-    points pending the change draws them first; lines after a carried change are drawn under the
-    current state."""
+    points pending a raster change draws them first (six changes, each after a quad and a line or
+    point primitive: six flushes and the last); lines and points after a carried change are drawn
+    under the current state."""
     def scene(g, u):
         _view(g, depth=False)
         g.glEnable(g.GL_BLEND)
         g.glLineWidth(3.0)
         g.glPointSize(4.0)
-        for i in range(6):
+        for i in range(7):
             g.glBlendFunc(getattr(g, _FACTORS[i % 6]), getattr(g, _FACTORS[(i + 2) % 6]))
             g.glColor4f(0.8, 0.3 + 0.1 * i, 0.4, 0.5)
             _quad(g, 0.5 * i, 0.3 * i, 1.5)
-            g.glBegin((g.GL_LINES, g.GL_POINTS, g.GL_TRIANGLES)[i % 3])
+            g.glBegin(getattr(g, mode))
             g.glVertex2f(0.2 + 0.5 * i, 3.5)
             g.glVertex2f(3.5, 0.2 + 0.5 * i)
-            g.glVertex2f(2.0, 2.0 + 0.2 * i)
             g.glEnd()
     _value, _mesa_value, stats = _run(mesa, scene)
-    assert stats["flushes"] > 1, stats
+    assert stats["flushes"] == 7, stats
+
+
+def test_lines_after_a_carried_change_take_the_current_state(mesa):
+    """Triangles, a carried change, then lines: the triangles under the old state, the lines (one
+    flush with them) under the new."""
+    def scene(g, u):
+        _view(g, depth=False)
+        g.glEnable(g.GL_BLEND)
+        g.glLineWidth(5.0)
+        g.glBlendFunc(g.GL_ONE, g.GL_ZERO)
+        g.glColor4f(0.8, 0.3, 0.4, 0.5)
+        _quad(g, 0.3, 0.3, 2.5)
+        g.glBlendFunc(g.GL_ZERO, g.GL_ONE)   # the lines leave the framebuffer as it is
+        g.glColor4f(0.1, 0.9, 0.2, 1.0)
+        g.glBegin(g.GL_LINES)
+        g.glVertex2f(0.1, 2.0)
+        g.glVertex2f(3.9, 2.0)
+        g.glEnd()
+        g.glBlendFunc(g.GL_ONE, g.GL_ZERO)
+        g.glBegin(g.GL_LINES)
+        g.glVertex2f(2.0, 0.1)
+        g.glVertex2f(2.0, 3.9)
+        g.glEnd()
+    _value, _mesa_value, stats = _run(mesa, scene)
+    assert stats["flushes"] == 2, stats
 
 
 def test_quads_partly_outside_the_view_split_per_draw_as_mesa(mesa):

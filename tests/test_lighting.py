@@ -94,6 +94,19 @@ def test_lighting_matches_mesa(differential, name):
     differential(_lit_scene(SETUPS[name]), width=72, height=72)
 
 
+@pytest.mark.parametrize("shininess", [0.0, 20.0])
+@pytest.mark.parametrize("direction", [(1.0, 1.0, 0.0), (2e19, 2e19, 0.0), (1e-30, 0.0, 0.0), (0.0, 0.0, -5.0)],
+                         ids=["unit scale", "squared length overflows float32", "tiny", "behind"])
+def test_directional_light_directions_normalized_as_mesa(differential, direction, shininess):
+    """Mesa normalizes a directional light's direction and half vector once, in float32: a
+    direction whose squared length overflows float32 becomes zero (no diffuse, no highlight), a
+    tiny one still normalizes.  glcompat does the same on the CPU."""
+    def setup(g, u):
+        _light(g, position=direction + (0.0,))
+        _material(g, shininess=shininess)
+    differential(_lit_scene(setup))
+
+
 def test_flat_lit_sphere(differential):
     differential(_lit_scene(SETUPS["directional"], shade="GL_FLAT"), width=72, height=72)
 
