@@ -273,8 +273,12 @@ class StateApplier:
     def _apply(self, values):
         applied, raw = self._applied, self.ctx.raw
         for name, value in values:
-            if applied.get(name) != value:
-                _RASTER_CALLS[name](raw, value)
+            old = applied.get(name)
+            if old != value:
+                if name == "blend" and old is not None and old[0] and value[0]:
+                    _blend_changes(raw, old, value)   # (blending stays on: only what differs)
+                else:
+                    _RASTER_CALLS[name](raw, value)
                 applied[name] = value
 
 
@@ -287,6 +291,15 @@ def _blend(raw, v):
     if v[0]:
         raw.glBlendFuncSeparate(*v[1:5])
         raw.glBlendEquationSeparate(*v[5:7])
+        raw.glBlendColor(*v[7])
+
+
+def _blend_changes(raw, old, v):
+    if old[1:5] != v[1:5]:
+        raw.glBlendFuncSeparate(*v[1:5])
+    if old[5:7] != v[5:7]:
+        raw.glBlendEquationSeparate(*v[5:7])
+    if old[7] != v[7]:
         raw.glBlendColor(*v[7])
 
 

@@ -391,6 +391,7 @@ class Renderer:
         mvps = np.matmul(self.ctx.stacks[c.GL_PROJECTION].top, np.array([m for _, m, *_ in runs]))
         mvps = np.ascontiguousarray(mvps.transpose(0, 2, 1), np.float32)
         programs = {constant_color: drawn}
+        last = (None, None)   # the matrix and program whose uniforms were given last
         rastered = False   # has a run had raster state of its own (carry_raster)?
         try:
             for start, stop, run in zip(starts, stops, which[starts].tolist()):
@@ -398,8 +399,10 @@ class Renderer:
                 if (not own) not in programs:
                     programs[not own] = program_of(not own)
                 key, program, vao = programs[not own]
-                stack.stand_in(matrix)
-                self.applier.set_modelview_uniforms(program, key, mvps[run])
+                if matrix is not last[0] or program is not last[1]:   # (runs cut by other changes share one)
+                    stack.stand_in(matrix)
+                    self.applier.set_modelview_uniforms(program, key, mvps[run])
+                    last = (matrix, program)
                 if raster is not None:   # given under an earlier state: only triangles are carried so
                     self.applier.apply_raster(cls, False, raster)
                     rastered = True
