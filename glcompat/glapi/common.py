@@ -1,6 +1,4 @@
 """Helpers shared by the GL entry points: the current context, the glBegin/glEnd rule, enum checks."""
-from contextlib import contextmanager
-
 import numpy as np
 
 from .. import constants as c
@@ -62,19 +60,6 @@ def assign_fields(ctx, obj, dirty=SHADER, **values):
     for f, v in values.items():
         setattr(obj, f, v)
     return True
-
-
-@contextmanager
-def staged(ctx, obj, dirty=SHADER):
-    """``with staged(ctx, obj) as new:`` change a copy of state object ``obj``, whose fields hold
-    immutable values (numbers, tuples); on leaving, if it differs, commit and copy it over -- for
-    setters with many branches (glTexEnv).  An exception inside leaves ``obj`` as it was."""
-    new = object.__new__(type(obj))
-    new.__dict__.update(obj.__dict__)   # a shallow copy: the fields are replaced, never changed in place
-    yield new
-    if new.__dict__ != obj.__dict__:
-        commit(ctx, dirty)
-        obj.__dict__.update(new.__dict__)
 
 
 def enum_name(value):

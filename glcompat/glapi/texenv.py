@@ -5,8 +5,8 @@ import numpy as np
 from .. import constants as c
 from .. import state as st
 from ..errors import record
-from .common import NOTHING, SHADER, UNIFORMS, changing, check_enum, checked, completed, enum_name, \
-    finite_numbers, integer_query, number_array, staged
+from .common import NOTHING, SHADER, UNIFORMS, changing, check_enum, checked, commit, completed, enum_name, \
+    finite_numbers, integer_query, number_array
 
 ENV_MODES = (c.GL_MODULATE, c.GL_REPLACE, c.GL_DECAL, c.GL_BLEND, c.GL_ADD, c.GL_COMBINE)
 COMBINE_RGB = (c.GL_REPLACE, c.GL_MODULATE, c.GL_ADD, c.GL_ADD_SIGNED, c.GL_INTERPOLATE, c.GL_SUBTRACT,
@@ -74,9 +74,15 @@ def _tex_env(name, vector):
             return
         values = finite_numbers(ctx, name, number_array(name, param)
                                 if vector else [param])
-        dirty = UNIFORMS if pname == c.GL_TEXTURE_ENV_COLOR else SHADER
-        with staged(ctx, _env(ctx), dirty) as env:
-            _set_env(ctx, name, vector, env, pname, values)
+        # a copy changed (its fields hold immutable values: a shallow copy), committed if it differs;
+        # a bad argument raises with the environment as it was
+        env = _env(ctx)
+        new = object.__new__(type(env))
+        new.__dict__.update(env.__dict__)
+        _set_env(ctx, name, vector, new, pname, values)
+        if new.__dict__ != env.__dict__:
+            commit(ctx, UNIFORMS if pname == c.GL_TEXTURE_ENV_COLOR else SHADER)
+            env.__dict__.update(new.__dict__)
     call.__name__ = call.__qualname__ = name
     return call
 

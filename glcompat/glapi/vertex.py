@@ -81,8 +81,10 @@ class Immediate:
             self.tex = stqr + self.tex_rest
         else:
             self.multi[unit] = stqr
-            if unit < self.units:
-                self.set_layout(self.units)
+            if unit < self.units:   # its four floats in the layout replaced (tex holds every unit's)
+                tex = self.tex
+                self.tex = tex = tex[:4 * unit] + tuple(stqr) + tex[4 * unit + 4:]
+                self.tex_rest = tex[4:]
 
 
 class _ThreadCurrent(threading.local):
