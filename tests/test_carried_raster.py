@@ -12,6 +12,7 @@ import glcompat
 from conftest import BAR
 from error_sequences import run_sequence
 from oracle import agreement
+from scenes import ortho
 
 
 def _run(mesa, scene, size=64):
@@ -28,11 +29,7 @@ def _run(mesa, scene, size=64):
 
 
 def _view(g, depth=True):
-    g.glMatrixMode(g.GL_PROJECTION)
-    g.glLoadIdentity()
-    g.glOrtho(0, 4, 0, 4, -2, 2)
-    g.glMatrixMode(g.GL_MODELVIEW)
-    g.glLoadIdentity()
+    ortho(g, 4, 4)
     g.glClearColor(0.1, 0.2, 0.3, 1.0)
     g.glClearStencil(0)
     g.glClear(g.GL_COLOR_BUFFER_BIT | g.GL_DEPTH_BUFFER_BIT | g.GL_STENCIL_BUFFER_BIT)
