@@ -50,6 +50,9 @@ class Renderer:
         self.programs = ProgramCache(ctx.mgl, self.stats, ctx.flip_y)
         self._vbo = self._ibo = self._sbo = self._svbo = self._sibo = self._dbo = self._sdbo = None
         self._ibo_content = None   # the read-only index array _ibo holds, if it holds one
+        # While glEndList runs a GL_COMPILE_AND_EXECUTE list: Mesa executed its calls as they came, so
+        # its quads split as immediate mode's do (see MesaPasses.quads_clipped), not as a list's.
+        self.executing_compiled = False
         self._vaos = {}
         self._attribute_buffers, self._attribute_ibo = [], None   # draw_attributes' buffers, one per column
         self._program_vaos = {}   # those of GLSL programs' variants (see forget_programs)
@@ -311,11 +314,12 @@ class Renderer:
                 clipped = self.passes.clipped(vertices, groups)
             cached = None
         else:   # kept geometry is a display list's: its flags and pieces kept by what they depend on
-            clip_key = self.passes.clip_key()
+            in_list = not self.executing_compiled   # (GL_COMPILE_AND_EXECUTE: split as immediate mode)
+            clip_key = self.passes.clip_key() + bytes((in_list,))
             flags = geometry.clip_flags.get(clip_key)
             if flags is None:
                 with np.errstate(invalid="ignore", over="ignore"):
-                    clipped = self.passes.clipped(vertices, groups, True)
+                    clipped = self.passes.clipped(vertices, groups, in_list)
                 if len(geometry.clip_flags) >= 16:
                     geometry.clip_flags.clear()
                 flags = geometry.clip_flags[clip_key] = (

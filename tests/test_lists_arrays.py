@@ -90,6 +90,39 @@ def test_compile_and_execute_nesting_and_call_lists(differential):
     differential(scene)
 
 
+def _smooth_quads(g, x, y):
+    """Two quads, not planar in colour: which diagonal a quad is split along shows."""
+    g.glBegin(g.GL_QUADS)
+    for dx in (0.0, 30.0):
+        for k, (px, py) in enumerate(((0, 0), (26, 2), (24, 28), (1, 25))):
+            g.glColor4f(*((1, 0, 0, 0.6), (0, 1, 0, 0.7), (0, 0, 1, 0.8), (1, 1, 1, 0.5))[k])
+            g.glVertex2f(x + dx + px, y + py)
+    g.glEnd()
+
+
+def test_compile_and_execute_quads_split_as_immediate_mode_lists_as_lists(differential):
+    """Mesa executes a GL_COMPILE_AND_EXECUTE list's calls as they come: its quads split as
+    immediate mode's ((0,1,2)(0,2,3) inside the view); the same list called later, and a list called
+    inside it, split as a list's ((0,1,3)(1,2,3))."""
+    def scene(g, u):
+        ortho(g)
+        inner = g.glGenLists(2)
+        outer = inner + 1
+        g.glNewList(inner, g.GL_COMPILE)
+        _smooth_quads(g, 2, 34)
+        g.glEndList()
+        g.glNewList(outer, g.GL_COMPILE_AND_EXECUTE)
+        _smooth_quads(g, 2, 2)
+        g.glCallList(inner)
+        g.glEndList()
+        g.glTranslatef(0, 0, 0.5)
+        g.glColor4f(1, 1, 1, 1)
+        g.glEnable(g.GL_SCISSOR_TEST)
+        g.glScissor(0, 20, 64, 12)   # a band of the first quads again, as the list draws them
+        g.glCallList(outer)
+    differential(scene)
+
+
 def test_current_values_around_a_nested_call(differential):
     """A colour set in a list before it calls another list is the one the called list draws with,
     a primitive after the call inherits what the called list left current, and a nested call in a

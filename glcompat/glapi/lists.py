@@ -344,7 +344,11 @@ def glEndList():
         dl.record_current()
         _define(ctx, dl)
     if ctx.compile_mode == c.GL_COMPILE_AND_EXECUTE:
-        _execute(ctx, dl)
+        ctx.renderer.executing_compiled = True
+        try:
+            _execute(ctx, dl)
+        finally:
+            ctx.renderer.executing_compiled = False
 
 
 def _define(ctx, dl):
@@ -390,7 +394,12 @@ def _execute(ctx, dl):
 def call_list(ctx, name):
     dl = ctx.lists.get(int(name))
     if dl is not None:
-        _execute(ctx, dl)
+        renderer = ctx.renderer
+        saved, renderer.executing_compiled = renderer.executing_compiled, False   # a list called: a list's draws
+        try:
+            _execute(ctx, dl)
+        finally:
+            renderer.executing_compiled = saved
 
 
 def glCallList(list):
