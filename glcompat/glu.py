@@ -1,5 +1,7 @@
 """``from glcompat.glu import *``: the GLU calls glcompat implements, computed in float64 as SGI's
 libGLU does, and the GLU constants."""
+import math
+
 import numpy as np
 
 from . import constants as c
@@ -217,7 +219,7 @@ def _quadric(draw, quadric, *args):
     """``draw(quadric, *args)``, recorded at the first call with these arguments and settings and
     replayed after (glapi.lists.replay_recorded): the same primitives without Python per vertex."""
     ctx = _context.current()
-    if not all(np.isfinite(a) for a in args) or not quad.valid(draw, *args):
+    if not all(math.isfinite(a) for a in args) or not quad.valid(draw, *args):
         return draw(quadric, *args)   # (an error goes to the callback from here, not from a recording)
     key = (draw.__name__, *args, quadric.normals, quadric.texture, quadric.orientation, quadric.draw_style)
     replay_recorded(ctx, key, lambda: draw(quadric, *args))

@@ -82,8 +82,9 @@ class DisplayList:
         """Keep the current values the list has set so far: the next op must see them."""
         current = vertex.save_current()
         if any(not _unset(v) for v in current):   # with which of them the list set (for the call)
+            set_units = tuple(not _unset(v) for v in current[4])
             self.ops.append(("current", current, tuple(not _unset(v) for v in current[:4]),
-                             tuple(not _unset(v) for v in current[4])))
+                             set_units if any(set_units) else None))
 
     def call_nested(self, name):
         """A glCallList inside the list: it sees the current values set before it, and what it
@@ -383,9 +384,10 @@ def _execute(ctx, dl):
             elif kind == "list":
                 call_list(ctx, op[1])
             else:  # the current values the list set, merged with the ones it left alone
-                _, values, set_values, set_units = op
+                _, values, set_values, set_units = op   # (set_units None: the list set no other unit's)
                 now = vertex.save_current()
                 vertex.restore_current((*(new if s else old for new, old, s in zip(values, now, set_values)),
+                                        now[4] if set_units is None else
                                         tuple(new if s else old for new, old, s in zip(values[4], now[4], set_units))))
     finally:
         ctx.list_depth -= 1
