@@ -108,7 +108,8 @@ class MesaPasses:
             return vertices   # (a GLSL program's coordinates are its own to interpret)
         limit, width, data = self._REDUCE_ABOVE, vertices.shape[1], batch.data
         if 0 < len(vertices) <= 256:   # a small batch: its Python floats column by column, no array calls
-            if all(max(col) <= limit and min(col) >= -limit for col in (data[k::width] for k in range(BASE_FLOATS, width))):
+            columns = (data[k::width] for k in range(BASE_FLOATS, width))
+            if all(max(col) <= limit and min(col) >= -limit for col in columns):
                 return vertices   # (a NaN passes either way: it is never shifted)
         elif np.abs(vertices[:, BASE_FLOATS:]).max(initial=0.0) <= limit:
             return vertices
@@ -164,8 +165,7 @@ class MesaPasses:
     def clip_key(self):
         """What clipped() depends on besides the vertices: the matrices and the enabled user clip
         planes (bytes, for a cache of a display list's flags)."""
-        caps = self.ctx.state.enable.caps
-        planes = [self.ctx.state.transform.clip_planes[i] for i, cap in enumerate(CLIP_CAPS) if caps[cap]]
+        planes = self._planes()
         key = self.renderer.applier.mvp64().tobytes()
         if planes:
             key += np.array(planes, np.float64).tobytes() + self.ctx.stacks[c.GL_MODELVIEW].top.tobytes()
@@ -181,7 +181,8 @@ class MesaPasses:
         outside an enabled user clip plane.  It then splits quads (0,1,3)(1,2,3), otherwise
         (0,1,2)(0,2,3) (quad strips likewise change their triangles' order), which shows in smooth
         shading and where quads are not convex; see assembly.  False for other ranges; a numpy bool
-        for the range, or (in a list) one per quad.  ``outside``: _outside of every vertex, when the caller has it."""
+        for the range, or (in a list) one per quad.  ``outside``: _outside of every vertex, when the
+        caller has it."""
         mode, first, count = rng[0], rng[1], rng[2]
         if mode not in (c.GL_QUADS, c.GL_QUAD_STRIP):
             return False
