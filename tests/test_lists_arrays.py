@@ -5,8 +5,10 @@ import numpy as np
 import pytest
 
 import glcompat
+from conftest import BAR
 from glcompat import constants as c
 from glcompat import gl
+from oracle import agreement
 from scenes import ortho, perspective
 from test_immediate import COLORS, PRIMITIVES, RING
 from test_textures import make_texture, texels
@@ -121,6 +123,39 @@ def test_compile_and_execute_quads_split_as_immediate_mode_lists_as_lists(differ
         g.glScissor(0, 20, 64, 12)   # a band of the first quads again, as the list draws them
         g.glCallList(outer)
     differential(scene)
+
+
+@pytest.mark.parametrize("mode", ["GL_COMPILE", "GL_COMPILE_AND_EXECUTE"])
+@pytest.mark.parametrize("set_before", [False, True], ids=["colour unset before the push", "colour set before it"])
+def test_push_and_pop_of_the_current_values_inside_a_list(mesa, mode, set_before):
+    """glPushAttrib(GL_CURRENT_BIT) ... glPopAttrib inside a list: after the pop, a primitive with
+    no colour of its own and the current colour after the list are what the pop restored (the
+    call's colour, or the one the list set before the push), as in Mesa."""
+    def scene(g, u):
+        ortho(g)
+        g.glColor4f(0.7, 0.1, 0.1, 1.0)
+        name = g.glGenLists(1)
+        g.glNewList(name, getattr(g, mode))
+        if set_before:
+            g.glColor4f(0.2, 0.3, 0.9, 1.0)
+        g.glPushAttrib(g.GL_CURRENT_BIT)
+        g.glColor4f(0.1, 0.8, 0.2, 1.0)
+        g.glBegin(g.GL_TRIANGLES); g.glVertex2f(2, 2); g.glVertex2f(30, 3); g.glVertex2f(12, 30); g.glEnd()
+        g.glPopAttrib()
+        g.glBegin(g.GL_TRIANGLES); g.glVertex2f(34, 2); g.glVertex2f(62, 3); g.glVertex2f(44, 30); g.glEnd()
+        g.glEndList()
+        if mode == "GL_COMPILE":
+            g.glCallList(name)
+        after = [round(float(x), 4) for x in np.ravel(g.glGetFloatv(g.GL_CURRENT_COLOR))]
+        g.glBegin(g.GL_TRIANGLES); g.glVertex2f(20, 34); g.glVertex2f(50, 36); g.glVertex2f(34, 62); g.glEnd()
+        return after
+    expected, mesa_after = mesa.render(scene, 64, 64)
+    with glcompat.create_context(64, 64) as context:
+        after = scene(glcompat.gl, glcompat.glu)
+        got = context.read_pixels()
+    assert after == mesa_after == ([0.2, 0.3, 0.9, 1.0] if set_before else [0.7, 0.1, 0.1, 1.0])
+    share, worst = agreement(got, expected, 1)
+    assert share >= BAR, f"only {share:.4%} of pixels within 1/255 of Mesa (max diff {worst})"
 
 
 def test_current_values_around_a_nested_call(differential):

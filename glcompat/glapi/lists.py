@@ -31,6 +31,7 @@ class DisplayList:
         self.batch = Batch()
         self.colour_per_vertex = False   # a primitive of the pending batch set its colour
         self.evaluated = None   # glEvalCoord/glEvalPoint in the open primitive: [(vertices before it, args)]
+        self.attrib_current = []   # per glPushAttrib compiled: the current values it keeps, or None
 
     # compiling
     def begin_batch(self, units):
@@ -57,6 +58,24 @@ class DisplayList:
     def record(self, fn, args):
         self.close_batch()
         self.ops.append(("call", fn, args))
+        name = getattr(fn, "__name__", "")
+        if name in ("glPushAttrib", "glPopAttrib"):
+            self._attrib_current(name, args)
+
+    def _attrib_current(self, name, args):
+        """glPushAttrib/glPopAttrib of GL_CURRENT_BIT while compiling: the list's current values go
+        back at the pop to what they were at the push (values it had not set yet are unset again),
+        as the call's pop will make them, so that what follows inherits what GL then has."""
+        if name == "glPushAttrib":
+            try:
+                current = int(args[0]) & c.GL_CURRENT_BIT
+            except (TypeError, ValueError):
+                current = False   # (the call reports the bad mask)
+            self.attrib_current.append(vertex.save_current() if current else None)
+        elif self.attrib_current:
+            saved = self.attrib_current.pop()
+            if saved is not None:
+                vertex.restore_current(saved)
 
     def defer_evaluation(self, ctx, emit, args):
         """glEvalCoord or glEvalPoint while compiling: GL evaluates it with the maps of the call, so
