@@ -58,7 +58,7 @@ class StateApplier:
     def _mvp_matrix(self):
         mvp = self.mvp64()
         if self._mvp is None:
-            self._mvp = mvp.T.astype(np.float32).tobytes()  # column-major for GLSL
+            self._mvp = gl_bytes(mvp)
         return self._mvp
 
     def set_modelview_uniforms(self, program, key, mvp=None):

@@ -26,7 +26,7 @@ class Batch:
         # vertices before ``end`` (from the previous end on) were given under ``matrix``; those after
         # the last end, under the current one.  Empty: every vertex under the current modelview.
         self.modelviews = []
-        # Carried changes of either kind close a stretch of vertices that Mesa draws on its own:
+        # Carried changes of any kind close a stretch of vertices that Mesa draws on its own:
         # (end vertex, whether the stretch's vertices have colours of their own -- fmt[1] then)
         self.colors = []
         # 2-D texture binds of unit 0 carried across (Renderer.carry_texture), as modelviews: (end
@@ -58,11 +58,19 @@ class Batch:
         """A modelview change with this batch pending: the vertices given so far keep ``modelview``
         (the one they were given under).  Mesa draws at a matrix change, so no range is merged across
         it and its vertex format starts again."""
-        end = len(self.data) // width
-        if not self.modelviews or self.modelviews[-1][0] != end:
-            self.modelviews.append((end, modelview))
-        self._mesa_drew(end)
+        self._carried(self.modelviews, width, modelview)
         self.carried_at = len(self.data)
+
+    def _carried(self, changes, width, value):
+        """A carried change: (end vertex, ``value``) joins ``changes`` -- unless one was kept at this
+        vertex already, whose value the vertices before it keep -- and Mesa's draw closes there.
+        True if it joined."""
+        end = len(self.data) // width
+        joined = not changes or changes[-1][0] != end
+        if joined:
+            changes.append((end, value))
+        self._mesa_drew(end)
+        return joined
 
     def _mesa_drew(self, end):
         """Where Mesa draws: the stretch up to vertex ``end`` closes (with whether its vertices have
@@ -75,20 +83,14 @@ class Batch:
     def carry_texture(self, width, name):
         """A glBindTexture with this batch pending: the vertices given so far sample texture
         ``name``.  As at a matrix change, Mesa draws there."""
-        end = len(self.data) // width
-        if not self.textures or self.textures[-1][0] != end:
-            self.textures.append((end, name))
+        if self._carried(self.textures, width, name):
             self.texture_names.add(name)
-        self._mesa_drew(end)
 
     def carry_raster(self, width, values):
         """A raster state change with this batch pending: the vertices given so far keep ``values``
         (the state they were given under; a second change with no vertex since keeps the first's).
         Mesa draws there, as at a matrix change."""
-        end = len(self.data) // width
-        if not self.rasters or self.rasters[-1][0] != end:
-            self.rasters.append((end, values))
-        self._mesa_drew(end)
+        self._carried(self.rasters, width, values)
 
     def texture_choice(self, count, current):
         """(the names of the textures other than ``current`` (the one bound now, sampled by the

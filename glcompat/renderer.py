@@ -161,7 +161,7 @@ class Renderer:
             # carried modelview changes: the vertices' own modelview where they share one, else run
             # by run under each one's (_draw), the CPU passes seeing eye positions under an identity
             drawn_under = current
-            if batch.colors:   # carried changes closed stretches (of either kind)
+            if batch.colors:   # carried changes (of any kind) closed stretches
                 draw_runs = batch.draw_runs(len(vertices), current)
                 drawn_under = draw_runs[0][1]
                 if len(draw_runs) > 1 or draw_runs[0][3] is not None:   # (one run of an earlier raster state)
@@ -254,7 +254,7 @@ class Renderer:
         return True
 
     def _can_carry(self):
-        """What both kinds of carried change need: primitives pending and drawn as given -- no GLSL
+        """What every kind of carried change needs: primitives pending and drawn as given -- no GLSL
         program, no shader hooks (they may take uniforms of the modelview beyond those each run gets,
         applier.set_modelview_uniforms), no list being compiled, GL_RENDER, filled polygons and
         unstippled lines (unfilled polygons and stippled lines draw vertices of their own making)."""
@@ -378,8 +378,9 @@ class Renderer:
 
     def _render_runs(self, cls, drawn, program_of, idx, offset, constant_color, cpu_culled=False):
         """A piece of a draw whose vertices came in runs (Batch.draw_runs): one draw call per run,
-        each under its own matrix -- the uniforms an uncarried draw would have -- and with the
-        program of its colours (constant or their own), from the one vertex and index buffer.
+        each under its own matrix -- the uniforms an uncarried draw would have -- with the program
+        of its colours (constant or their own) and the raster state it was given under, from the one
+        vertex and index buffer.
         ``drawn``: (key, program, vertex array) of ``constant_color``; ``program_of(constant)``
         gives the others."""
         runs, _ = self._matrix_runs

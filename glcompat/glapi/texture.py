@@ -57,9 +57,9 @@ def _signature(ctx, tex):
     k = ("signature", id(tex))
     signature = ctx.renderer.keys.get(k)
     if signature is None:
-        s, first = tex.sampler, tex.base()
-        signature = ctx.renderer.keys[k] = (tex.target, INTERNAL_FORMATS[first.internal][0] if first else None,
-                                            tex.complete(), c.GL_CLAMP in (s.wrap_s, s.wrap_t, s.wrap_r))
+        s = tex.sampler
+        signature = ctx.renderer.keys[k] = (tex.target, tex.base_format(), tex.complete(),
+                                            c.GL_CLAMP in (s.wrap_s, s.wrap_t, s.wrap_r))
     return signature
 
 
