@@ -17,7 +17,7 @@ from .assembly import LINE_CLASS, POINT_CLASS, TRIANGLE_CLASS, runs
 from .batch import Batch, as_vertices
 from .glapi.vertex import BASE_FLOATS
 from .mesacompat import MesaPasses
-from .shadergen import ProgramCache, key_for
+from .shadergen import ProgramCache, key_for, needs_eye, needs_normal
 from .state import TEXTURE_TARGET_CAPS
 from .texunits import unit_texture
 
@@ -69,6 +69,13 @@ class Renderer:
         limit = int(ctx.mgl.info.get("GL_MAX_TEXTURE_IMAGE_UNITS", 0) or 0)
         first = max(limit - self.MAX_SELECTED, HOOK_TEXTURE_UNIT + 8)
         self._select_units = tuple(range(first, limit))[:self.MAX_SELECTED]   # GL units of the selected textures
+        # Such a flush's runs drawn in one call (ShaderKey.matrix_runs): each vertex's run (a
+        # float buffer), the runs' u_mvp (a float texture, 4 texels a row), on a unit of its own
+        # below the selected textures' -- where the vertex stage can sample it.
+        vertex_units = int(ctx.mgl.info.get("GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS", 0) or 0)
+        self._runs_unit = first - 1 if HOOK_TEXTURE_UNIT + 8 <= first - 1 < min(limit, vertex_units) else None
+        self._runbo = self._runs_texture = None
+        self._merge_runs = False   # while drawing a flush whose runs may be drawn in one call
 
     def begin_batch(self, units):
         """The batch to add a primitive with ``units`` texture coordinate sets to."""
@@ -88,12 +95,16 @@ class Renderer:
 
     def key(self, cls, facing, constant_color):
         select = len(self._selection[0]) if self._selection else 0
-        k = (cls, facing, constant_color, select)
+        merge = self._merge_runs
+        k = (cls, facing, constant_color, select, merge)
         key = self.keys.get(k)
         if key is None:
             key = key_for(self.ctx, cls, facing, constant_color)
             if select:   # unit 0 samples one of 1 + select textures, per vertex
                 key = dataclasses.replace(key, units=(dataclasses.replace(key.units[0], select=select),) + key.units[1:])
+            if merge and key.program is None and not key.hooks and not key.line_stipple \
+                    and not needs_eye(key) and not needs_normal(key):   # u_mvp the only uniform of the modelview
+                key = dataclasses.replace(key, matrix_runs=True)
             self.keys[k] = key
             self.stats["keys_computed"] += 1
         return key
@@ -167,6 +178,12 @@ class Renderer:
                 if len(draw_runs) > 1 or draw_runs[0][3] is not None:   # (one run of an earlier raster state)
                     self._matrix_runs = (draw_runs, vertices)
                     if any(m is not drawn_under and not np.array_equal(m, drawn_under) for _, m, *_ in draw_runs):
+                        if self._runs_unit is not None:   # runs of several matrices: drawn in one call where they can
+                            ends = [end for end, *_ in draw_runs]
+                            which = np.repeat(np.arange(len(ends), dtype=np.float32), np.diff([0] + ends))
+                            self._runbo = self._upload(self._runbo, which)
+                            self._write_run_mvps(draw_runs)
+                            self._merge_runs = True
                         vertices = batch.eye_positions(vertices, draw_runs)
                         drawn_under = _IDENTITY
             choice = batch.texture_choice(len(vertices), self._unit0_name()) if batch.textures else None
@@ -182,6 +199,7 @@ class Renderer:
                 if drawn_under is not current:
                     stack.stand_in(current)
                 self._selection = self._matrix_runs = None
+                self._merge_runs = False
         finally:
             batch.clear()
 
@@ -364,10 +382,11 @@ class Renderer:
             program = self._use(cls, key, cpu_culled)
             selbo = self._selection[1] if self._selection and key.units and key.units[0] and key.units[0].select \
                 else None
-            vao = self._vao(program, piece_vbo, piece_ibo, sbo, piece_dbo, units, key.program, selbo)
+            runbo = self._runbo if key.matrix_runs else None
+            vao = self._vao(program, piece_vbo, piece_ibo, sbo, piece_dbo, units, key.program, selbo, runbo)
             if self._matrix_runs:
                 def program_of(constant, key=key, cpu_culled=cpu_culled, facing=facing, buffers=(
-                        piece_vbo, piece_ibo, sbo, piece_dbo, units, key.program, selbo)):
+                        piece_vbo, piece_ibo, sbo, piece_dbo, units, key.program, selbo, runbo)):
                     run_key = self.key(key.prim, facing, constant)
                     run_program = self._use(cls, run_key, cpu_culled)
                     return run_key, run_program, self._vao(run_program, *buffers)
@@ -391,10 +410,10 @@ class Renderer:
         cuts = np.flatnonzero(np.diff(which)) + 1
         starts = np.concatenate(([0], cuts)).tolist()
         stops = np.concatenate((cuts, [len(idx)])).tolist()
-        # each run's u_mvp: projection @ its modelview for all runs in one product (per run the
-        # same float64 product mvp64 makes, so the same float32 uniform), column-major float32
-        mvps = np.matmul(self.ctx.stacks[c.GL_PROJECTION].top, np.array([m for _, m, *_ in runs]))
-        mvps = np.ascontiguousarray(mvps.transpose(0, 2, 1), np.float32)
+        if drawn[0].matrix_runs:
+            return self._render_merged(cls, drawn, program_of, which, starts, stops, offset, constant_color,
+                                       cpu_culled)
+        mvps = self._run_mvps(runs)
         programs = {constant_color: drawn}
         last = (None, None)   # the matrix and program whose uniforms were given last
         rastered = False   # has a run had raster state of its own (carry_raster)?
@@ -448,6 +467,61 @@ class Renderer:
             if member is not None:
                 member.value = (x, y, x + w, y + h)
         return program
+
+    def _run_mvps(self, runs):
+        """Each run's u_mvp: projection @ its modelview for all runs in one product (per run the
+        same float64 product mvp64 makes, so the same float32 uniform), column-major float32."""
+        mvps = np.matmul(self.ctx.stacks[c.GL_PROJECTION].top, np.array([m for _, m, *_ in runs]))
+        return np.ascontiguousarray(mvps.transpose(0, 2, 1), np.float32)
+
+    def _write_run_mvps(self, runs):
+        """The runs' u_mvp into the texture ShaderKey.matrix_runs programs read (a row each), bound
+        on its unit -- before the draw's textures are bound: moderngl uploads through a unit of the
+        selected textures'."""
+        tex = self._runs_texture
+        if tex is None or tex.height < len(runs):
+            if tex is not None:
+                tex.release()
+            tex = self._runs_texture = self.ctx.mgl.texture((4, max(64, 1 << (len(runs) - 1).bit_length())), 4,
+                                                            dtype="f4")
+            tex.filter = (self.ctx.mgl.NEAREST, self.ctx.mgl.NEAREST)
+        tex.write(self._run_mvps(runs).tobytes(), viewport=(0, 0, 4, len(runs)))
+        tex.use(self._runs_unit)
+        self.ctx.raw.glActiveTexture(c.GL_TEXTURE0)
+
+    def _render_merged(self, cls, drawn, program_of, which, starts, stops, offset, constant_color, cpu_culled):
+        """_render_runs where the programs read each vertex's u_mvp from its run (ShaderKey.matrix_runs,
+        the texture _write_run_mvps filled): one draw call for each stretch of runs alike in their
+        colours and raster state -- the same float32 values the runs' own draws give u_mvp, so the
+        same fragments."""
+        runs, _ = self._matrix_runs
+        programs = {constant_color: drawn}
+        stretches = []   # [first index, end index, own colours, raster values]
+        for start, stop, run in zip(starts, stops, which[starts].tolist()):
+            _end, _matrix, own, raster = runs[run]
+            if stretches and stretches[-1][2] == own and stretches[-1][3] is raster:
+                stretches[-1][1] = stop
+            else:
+                stretches.append([start, stop, own, raster])
+        rastered = False
+        try:
+            for start, stop, own, raster in stretches:
+                if (not own) not in programs:
+                    programs[not own] = program_of(not own)
+                _key, program, vao = programs[not own]
+                sampler = program.get("u_run_mvps", None)
+                if sampler is not None:
+                    sampler.value = self._runs_unit
+                if raster is not None:
+                    self.applier.apply_raster(cls, False, raster)
+                    rastered = True
+                elif rastered:
+                    self.applier.apply_raster(cls, cpu_culled)
+                vao.render(_MODES[cls], vertices=stop - start, first=offset + start)
+                self.stats["draw_calls"] += 1
+        finally:
+            if rastered:
+                self.keys.pop("raster", None)
 
     def _bind_selected(self, program):
         """The textures of a draw that samples several (carry_texture), on units of their own."""
@@ -525,11 +599,11 @@ class Renderer:
         buf.write(data)  # no orphaning: on llvmpipe a new store costs more than waiting for the old
         return buf
 
-    def _vao(self, program, vbo, ibo, sbo, dbo, units, user=None, selbo=None):
+    def _vao(self, program, vbo, ibo, sbo, dbo, units, user=None, selbo=None, runbo=None):
         """The vertex array of ``program`` on these buffers; ``user``: the GLSL program object whose
         variant ``program`` is (its attributes' names for the columns); ``selbo``: the texture each
-        vertex samples (carry_texture)."""
-        key = (id(program), id(vbo), id(ibo), id(sbo), id(dbo), id(selbo), units)
+        vertex samples (carry_texture); ``runbo``: each vertex's run (ShaderKey.matrix_runs)."""
+        key = (id(program), id(vbo), id(ibo), id(sbo), id(dbo), id(selbo), id(runbo), units)
         vaos = self._vaos if user is None else self._program_vaos
         vao = vaos.get(key)
         if vao is None:
@@ -542,6 +616,8 @@ class Renderer:
                 content.append((dbo, "1f", "a_depth_offset"))
             if selbo is not None:
                 content.append((selbo, "1f", "a_select0"))
+            if runbo is not None:
+                content.append((runbo, "1f", "a_run"))
             vao = self.ctx.mgl.vertex_array(program, content, index_buffer=ibo, index_element_size=4,
                                             skip_errors=True)
             vaos[key] = vao
@@ -571,7 +647,7 @@ class Renderer:
                 vao.release()
             vaos.clear()
         for buf in (self._vbo, self._ibo, self._sbo, self._svbo, self._sibo, self._dbo, self._sdbo,
-                    self._attribute_ibo, self._selbo, *self._attribute_buffers):
+                    self._attribute_ibo, self._selbo, self._runbo, self._runs_texture, *self._attribute_buffers):
             if buf is not None:
                 buf.release()
         self.programs.release()

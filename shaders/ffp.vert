@@ -8,7 +8,14 @@ in vec4 a_color;
 in vec3 a_normal;
 in float a_fogcoord;
 
+#if MATRIX_RUNS
+// A draw of runs of vertices given under several modelviews (carried changes): each vertex's run,
+// and each run's u_mvp as four texels (its columns) of a row -- the uniform a draw of its own has.
+in float a_run;
+uniform sampler2D u_run_mvps;
+#else
 uniform mat4 u_mvp;
+#endif
 
 #if NEEDS_EYE
 uniform mat4 u_modelview;
@@ -74,7 +81,14 @@ uniform float u_rescale;
 //@HOOK_DECL
 
 void main() {
+#if MATRIX_RUNS
+    int run = int(a_run);
+    mat4 mvp = mat4(texelFetch(u_run_mvps, ivec2(0, run), 0), texelFetch(u_run_mvps, ivec2(1, run), 0),
+                    texelFetch(u_run_mvps, ivec2(2, run), 0), texelFetch(u_run_mvps, ivec2(3, run), 0));
+    gl_Position = mvp * a_position;
+#else
     gl_Position = u_mvp * a_position;
+#endif
 #if PRIM != PRIM_TRIANGLES
     gl_Position.z += a_depth_offset * gl_Position.w;
 #endif

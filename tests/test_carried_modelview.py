@@ -636,3 +636,97 @@ def test_a_colour_inside_a_primitive_right_after_a_carried_change_draws_nothing_
     finally:
         Renderer.carry_modelview = carry
     assert np.array_equal(got, uncarried)
+
+
+# --- the runs of a flush in one draw call (ShaderKey.matrix_runs) ------------------------------------
+
+def _merged_and_apart(scene, size=64):
+    """[(image, draw calls)] of ``scene`` with a flush's runs drawn in one call (each vertex reading
+    its run's u_mvp) and with a call per run (Renderer._runs_unit None turns the first off)."""
+    out = []
+    for merge in (True, False):
+        with glcompat.create_context(size, size) as context:
+            if not merge:
+                context.renderer._runs_unit = None
+            scene(glcompat.gl, glcompat.glu)
+            out.append((context.read_pixels(), context.stats["draw_calls"]))
+    return out
+
+
+def _primitive_objects(g, mode, count=9):
+    """``count`` objects of ``mode`` (lines, points, triangles) under their own matrices."""
+    g.glPointSize(3.0)
+    g.glLineWidth(2.0)
+    for i in range(count):
+        g.glPushMatrix()
+        _place(g, i)
+        g.glColor3f(0.3 + 0.07 * i, 0.8 - 0.05 * i, 0.5)
+        g.glBegin(getattr(g, mode))
+        for x, y in ((-0.6, -0.5), (0.6, -0.4), (0.5, 0.6), (-0.4, 0.5)):
+            g.glVertex3f(x, y, 0.1 * x)
+        g.glEnd()
+        g.glPopMatrix()
+
+
+def _raster_objects(g):
+    """Blend functions and depth masks changing between objects under their own matrices: the
+    runs' raster states cut the call into stretches."""
+    g.glEnable(g.GL_BLEND)
+    for i in range(12):
+        g.glPushMatrix()
+        _place(g, i % 9)
+        if i % 4 == 0:
+            g.glBlendFunc(g.GL_SRC_ALPHA, (g.GL_ONE_MINUS_SRC_ALPHA, g.GL_ONE)[i // 4 % 2])
+        g.glDepthMask(i % 3 != 0)
+        g.glColor4f(0.9, 0.3 + 0.05 * i, 0.2, 0.6)
+        _quad(g, 0.5)
+        g.glPopMatrix()
+
+
+def _own_and_constant_colours(g):
+    """An object with colours of its own, then eight of the current colour: a flush of two
+    stretches (a colour given inside a later primitive would make Mesa draw there, and glcompat)."""
+    for i in range(9):
+        g.glPushMatrix()
+        _place(g, i)
+        if i:
+            g.glColor3f(0.3 + 0.07 * i, 0.8 - 0.05 * i, 0.5)
+            _quad(g, 0.5)   # the current colour: constant
+        else:
+            g.glBegin(g.GL_TRIANGLES)
+            for k, (x, y) in enumerate(((-0.6, -0.5), (0.6, -0.4), (0.0, 0.6))):
+                g.glColor3f(0.2 + 0.3 * k, 0.9 - 0.3 * k, 0.1 * i)
+                g.glVertex3f(x, y, 0.0)
+            g.glEnd()
+        g.glPopMatrix()
+
+
+_MERGED_CASES = {
+    "objects": lambda g: _objects(g),
+    "outside the view": lambda g: _objects(g, scale=(2.2, 2.2, 1.0)),
+    "textured": lambda g: _textured_objects(g, _textures(g, 6)),
+    "colours": _own_and_constant_colours,
+    "raster": _raster_objects,
+    "lines": lambda g: _primitive_objects(g, "GL_LINE_LOOP"),
+    "points": lambda g: _primitive_objects(g, "GL_POINTS"),
+    "many": lambda g: _objects(g, count=300, scale=(0.3, 0.3, 0.3)),
+}
+
+
+@pytest.mark.parametrize("case", sorted(_MERGED_CASES))
+def test_runs_drawn_in_one_call_make_the_fragments_of_a_call_each(mesa, case):
+    """A flush of primitives given under many modelviews, unlit and unfogged (u_mvp all that the
+    matrix gives the shader): one draw call per stretch of runs alike in colours and raster state,
+    each vertex reading its run's float32 u_mvp from a texture row -- pixel for pixel the image of a
+    draw call per run (the same products, so GL's invariance holds between the two), equal to
+    Mesa's; 300 runs outgrow the texture's first 64 rows."""
+    def scene(g, u):
+        _perspective(g, u)
+        g.glEnable(g.GL_DEPTH_TEST)
+        _MERGED_CASES[case](g)
+    (merged, merged_calls), (apart, apart_calls) = _merged_and_apart(scene)
+    _run(mesa, scene)
+    assert np.array_equal(merged, apart), f"{(merged != apart).any(axis=-1).sum()} pixels differ"
+    assert merged_calls < apart_calls, (merged_calls, apart_calls)
+    if case != "raster":   # (there: a call per stretch of one raster state)
+        assert merged_calls == (2 if case == "colours" else 1), merged_calls

@@ -157,12 +157,20 @@ def test_raster_state_changes_between_triangles_are_carried(differential):
     assert stats["programs_compiled"] == 1, stats
 
 
-def test_modelview_changes_between_primitives_are_carried_into_one_draw(differential):
+@pytest.mark.parametrize("lit", [False, True])
+def test_modelview_changes_between_primitives_are_carried_into_one_draw(differential, lit):
     """glTranslatef between primitives (a colour between them too): the renderer draws all four
-    triangles at the next flush, from one vertex buffer, a draw call per matrix; equal to Mesa's
+    triangles at the next flush, from one vertex buffer -- in one draw call, each vertex reading
+    its matrix's u_mvp (ShaderKey.matrix_runs), where u_mvp is all the matrix gives the shader;
+    lit (the normal matrix and the eye position too), a draw call per matrix.  Equal to Mesa's
     four draws."""
     def scene(gl, glu):
         _projection(gl)
+        if lit:
+            gl.glEnable(gl.GL_LIGHTING)
+            gl.glEnable(gl.GL_LIGHT0)
+            gl.glEnable(gl.GL_COLOR_MATERIAL)
+            gl.glNormal3f(0.3, 0.2, 0.9)
         for i in range(4):
             gl.glTranslatef(1.5, 2.5, 0)
             gl.glColor3f(0.2 * i, 0.5, 0.9)
@@ -170,7 +178,7 @@ def test_modelview_changes_between_primitives_are_carried_into_one_draw(differen
             gl.glVertex2f(3.3, 3.1); gl.glVertex2f(30.2, 3.4); gl.glVertex2f(15.7, 30.2)
             gl.glEnd()
     *_, stats = differential(scene)
-    assert stats["flushes"] == 1 and stats["draw_calls"] == 4, stats
+    assert stats["flushes"] == 1 and stats["draw_calls"] == (4 if lit else 1), stats
 
 
 def test_too_few_vertices_draw_nothing(ctx):
