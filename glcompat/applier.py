@@ -89,10 +89,13 @@ class StateApplier:
                 member = program.get(_TEXMAT[i], None)
                 if member is not None:
                     member.write(self.ctx.texture_stacks[i].derived("gl", gl_bytes))
-        done = ("uniforms", id(program))
-        if done in self.renderer.keys:
+        keys = self.renderer.keys
+        done = keys.get("uniforms")
+        if done is None:
+            done = keys["uniforms"] = set()
+        elif id(program) in done:
             return
-        self.renderer.keys[done] = True
+        done.add(id(program))
         if cls == POINT_CLASS:
             program["u_point_size"].value = rasterized_point_size(state.point.size)
             _write(program, "u_viewport_size", state.viewport.viewport[2:])

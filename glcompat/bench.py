@@ -113,6 +113,35 @@ def mesh_frame_arrays(g, mesh):
     g.glFinish()
 
 
+def mesh_buffers(g, mesh):
+    """The mesh in buffer objects: positions then normals in one array buffer, the faces in an
+    element buffer; the arrays point into them (offsets as PyOpenGL passes them)."""
+    positions, normals, faces = mesh
+    vbo, ebo = g.glGenBuffers(2)
+    g.glBindBuffer(g.GL_ARRAY_BUFFER, vbo)
+    data = np.concatenate([positions.ravel(), normals.ravel()])
+    g.glBufferData(g.GL_ARRAY_BUFFER, data.nbytes, data, g.GL_STATIC_DRAW)
+    g.glBindBuffer(g.GL_ELEMENT_ARRAY_BUFFER, ebo)
+    g.glBufferData(g.GL_ELEMENT_ARRAY_BUFFER, faces.nbytes, faces, g.GL_STATIC_DRAW)
+    g.glEnableClientState(g.GL_VERTEX_ARRAY)
+    g.glEnableClientState(g.GL_NORMAL_ARRAY)
+    g.glVertexPointer(3, g.GL_FLOAT, 0, ctypes.c_void_p(0))
+    g.glNormalPointer(g.GL_FLOAT, 0, ctypes.c_void_p(positions.nbytes))
+    return vbo, ebo
+
+
+def mesh_frame_buffers(g, mesh):
+    g.glClear(g.GL_COLOR_BUFFER_BIT | g.GL_DEPTH_BUFFER_BIT)
+    g.glDrawElements(g.GL_TRIANGLES, len(mesh[2]), g.GL_UNSIGNED_INT, ctypes.c_void_p(0))
+    g.glFinish()
+
+
+def mesh_unbind(g, buffers):
+    g.glBindBuffer(g.GL_ARRAY_BUFFER, 0)
+    g.glBindBuffer(g.GL_ELEMENT_ARRAY_BUFFER, 0)
+    g.glDeleteBuffers(2, buffers)
+
+
 def mesh_frame_list(g, name):
     g.glClear(g.GL_COLOR_BUFFER_BIT | g.GL_DEPTH_BUFFER_BIT)
     g.glCallList(name)
@@ -230,9 +259,15 @@ def run(quick=False):
             compile_time = time.perf_counter() - t
             mesh_frame_list(g, name)
             listed = _best(lambda: mesh_frame_list(g, name), repeat)
-            results[label] = (arrays, listed, compile_time)
+            buffers = mesh_buffers(g, mesh)
+            mesh_frame_buffers(g, mesh)
+            bound = _best(lambda: mesh_frame_buffers(g, mesh), repeat)
+            mesh_unbind(g, buffers)
+            results[label] = (arrays, listed, compile_time, bound)
     rows.append((f"{tris:,} triangles from vertex arrays, ms per frame", results["mesa"][0] * 1e3,
                  results["glcompat"][0] * 1e3, ""))
+    rows.append((f"{tris:,} triangles from buffer objects, ms per frame", results["mesa"][3] * 1e3,
+                 results["glcompat"][3] * 1e3, ""))
     rows.append((f"{tris:,} triangles from a display list, ms per frame", results["mesa"][1] * 1e3,
                  results["glcompat"][1] * 1e3,
                  f"compile: Mesa {results['mesa'][2] * 1e3:.0f} ms, glcompat {results['glcompat'][2] * 1e3:.0f} ms"))

@@ -75,6 +75,7 @@ class Renderer:
         vertex_units = int(ctx.mgl.info.get("GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS", 0) or 0)
         self._runs_unit = first - 1 if HOOK_TEXTURE_UNIT + 8 <= first - 1 < min(limit, vertex_units) else None
         self._runbo = self._runs_texture = None
+        self._gpu_buffers = {}   # buffer object name -> (its version, the GPU copy): see gpu_buffer
         self._merge_runs = False   # while drawing a flush whose runs may be drawn in one call
 
     def begin_batch(self, units):
@@ -133,6 +134,9 @@ class Renderer:
         self.applier.forget()
         self.keys.clear()
         self.ctx.raw.glEnable(_PROGRAM_POINT_SIZE)
+        # moderngl turns primitive restart on (index 0xFFFFFFFF); GL 1.x has none, glcompat draws
+        # independent primitives, and llvmpipe's indexed draws run about a quarter longer with it
+        self.ctx.raw.glDisable(c.GL_PRIMITIVE_RESTART)
         if self.ctx.flip_y:   # its rows are stored top first: window y = H - GL's (see Context.flip_rows)
             self.ctx.orient()
         # moderngl turns seamless cube-map filtering on; GL 1.x filters each face on its own
@@ -150,8 +154,9 @@ class Renderer:
         if group == "shader":
             self.keys.clear()
             return
-        for k in [k for k in self.keys if k == group or isinstance(k, tuple) and k[0] == group]:
-            del self.keys[k]
+        # each other group caches one entry under its own name: "raster" (the state applied) and
+        # "uniforms" (the programs whose uniforms were given, see StateApplier.set_uniforms)
+        self.keys.pop(group, None)
 
     # --- drawing -------------------------------------------------------------------------------
 
@@ -589,6 +594,71 @@ class Renderer:
                 raw.glVertexAttrib4f(location, 0.0, 0.0, 0.0, 1.0)
         self.stats["draw_calls"] += 1
 
+    def gpu_buffer(self, client, name):
+        """The GPU copy of buffer object ``name`` of ``client`` (glapi.arrays.ClientState), made or
+        written again when its version moved since; None for an empty buffer (GL has no store)."""
+        version = client.versions.get(name)
+        kept = self._gpu_buffers.get(name)
+        if kept is not None and kept[0] == version:
+            return kept[1]
+        data = client.buffers[name]
+        if not len(data):
+            return None
+        buf = kept[1] if kept is not None else None
+        if buf is not None and buf.size != len(data):
+            self.forget(buf)
+            buf.release()
+            buf = None
+        if buf is None:
+            buf = self.ctx.mgl.buffer(bytes(data))
+        else:
+            buf.write(bytes(data))
+        self._gpu_buffers[name] = (version, buf)
+        return buf
+
+    def drop_gpu_buffer(self, name):
+        """glDeleteBuffers: the GPU copy goes, and the vertex arrays that use it."""
+        kept = self._gpu_buffers.pop(name, None)
+        if kept is not None:
+            self.forget(kept[1])
+            kept[1].release()
+
+    def draw_bound(self, columns, constants, cls, ebo, first, count, constant_color):
+        """A draw from buffer objects (glapi.arrays._draw_bound): ``columns`` maps attribute names to
+        (GPU buffer, format, offset, stride) -- bound as they are, no copy --, ``constants`` the
+        others to current values; ``ebo``: (GPU buffer of the indices, index size, first index), or
+        None to draw ``count`` vertices from ``first``."""
+        self.flush()
+        self.ctx.activate()
+        self.stats["flushes"] += 1
+        self.stats["vertices"] += count
+        key = self.key(cls, None, constant_color)
+        program = self._use(cls, key)
+        used = [(name, column) for name, column in columns.items() if program.get(name, None) is not None]
+        # (the buffers' ids right after the program's, as forget looks for them)
+        vao_key = (id(program), id(ebo[0]) if ebo is not None else None, *(id(col[0]) for _, col in used), "bound",
+                   ebo[1] if ebo is not None else 0, tuple((name, fmt, offset, stride) for name, (_, fmt, offset, stride) in used))
+        vao = self._vaos.get(vao_key)
+        if vao is None:
+            vao = self.ctx.mgl.vertex_array(program, [], index_buffer=None if ebo is None else ebo[0],
+                                            index_element_size=4 if ebo is None else ebo[1], skip_errors=True)
+            for name, (buf, fmt, offset, stride) in used:
+                vao.bind(program[name].location, "f", buf, fmt, offset=offset, stride=stride)
+            self._vaos[vao_key] = vao
+        raw = self.ctx.raw
+        locations = []
+        for name, value in constants.items():
+            member = program.get(name, None)
+            if member is not None:
+                locations.append(member.location)
+                raw.glVertexAttrib4f(member.location, *(tuple(value) + (0.0, 0.0, 0.0, 1.0)[len(value):]))
+        try:
+            vao.render(_MODES[cls], vertices=count, first=ebo[2] if ebo is not None else first)
+        finally:
+            for location in locations:
+                raw.glVertexAttrib4f(location, 0.0, 0.0, 0.0, 1.0)
+        self.stats["draw_calls"] += 1
+
     def _upload(self, buf, array):
         data = np.ascontiguousarray(array)
         if buf is None or buf.size < data.nbytes:
@@ -647,7 +717,8 @@ class Renderer:
                 vao.release()
             vaos.clear()
         for buf in (self._vbo, self._ibo, self._sbo, self._svbo, self._sibo, self._dbo, self._sdbo,
-                    self._attribute_ibo, self._selbo, self._runbo, self._runs_texture, *self._attribute_buffers):
+                    self._attribute_ibo, self._selbo, self._runbo, self._runs_texture, *self._attribute_buffers,
+                    *(kept for _, kept in self._gpu_buffers.values())):
             if buf is not None:
                 buf.release()
         self.programs.release()

@@ -58,20 +58,22 @@ void light(int i, bool positional, bool spot, bool attenuated, vec3 eye, vec3 n,
     }
     color += att * m.ambient.rgb * u_light_ambient[i].rgb;
     float ndotl = dot(n, vp);
-    if (ndotl > 0.0) {
-        color += att * ndotl * m.diffuse.rgb * u_light_diffuse[i].rgb;
+    // Lit from the front (n.l > 0): diffuse and specular terms; selects, not a branch, which
+    // llvmpipe runs as masked code at about twice the cost.  (The unselected terms are dropped,
+    // whatever they hold: a NaN of pow(n.l, n.l) at n.l < 0 never reaches the colour.)
+    bool front_lit = ndotl > 0.0;
+    color += front_lit ? att * ndotl * m.diffuse.rgb * u_light_diffuse[i].rgb : vec3(0.0);
 #if LOCAL_VIEWER
-        vec3 h = normalize(vp + normalize(-eye));
+    vec3 h = normalize(vp + normalize(-eye));
 #else
-        vec3 h = positional ? normalize(vp + vec3(0.0, 0.0, 1.0)) : u_light_half[i].xyz;
+    vec3 h = positional ? normalize(vp + vec3(0.0, 0.0, 1.0)) : u_light_half[i].xyz;
 #endif
-        float ndoth = max(dot(n, h), 0.0);
-        // Shininess 0: GL's factor is 1.  Mesa's fixed-function vertex program gives that for a light
-        // without a spot cone or distance attenuation, but with either it runs LIT on (n.l, n.l, -, n.l):
-        // a factor of (n.l)^(n.l), measured against Mesa at several normals (n.l = 0.97 gives 0.97).
-        float f = m.shininess != 0.0 ? pow(ndoth, m.shininess) : ((spot || attenuated) ? pow(ndotl, ndotl) : 1.0);
-        specular += att * f * m.specular.rgb * u_light_specular[i].rgb;
-    }
+    float ndoth = max(dot(n, h), 0.0);
+    // Shininess 0: GL's factor is 1.  Mesa's fixed-function vertex program gives that for a light
+    // without a spot cone or distance attenuation, but with either it runs LIT on (n.l, n.l, -, n.l):
+    // a factor of (n.l)^(n.l), measured against Mesa at several normals (n.l = 0.97 gives 0.97).
+    float f = m.shininess != 0.0 ? pow(ndoth, m.shininess) : ((spot || attenuated) ? pow(ndotl, ndotl) : 1.0);
+    specular += front_lit ? att * f * m.specular.rgb * u_light_specular[i].rgb : vec3(0.0);
 }
 
 // Clamped to [0, 1] as Mesa clamps lit colours, which takes NaN (from a NaN spot exponent) to 1.

@@ -902,3 +902,111 @@ def test_growing_draws_release_the_vertex_arrays_of_the_buffers_they_outgrow(ctx
     ours, driver = counts()
     assert ours <= ours0 + 4
     assert driver - driver0 == ours - ours0
+
+
+# --- draws straight from buffer objects (glapi.arrays._draw_bound) ------------------------------------
+
+def _interleaved(n=6, seed=3):
+    """``n`` triangles' vertices as rows of position (3 floats), colour (4 floats), texture
+    coordinate (2 floats): 36-byte rows, in [-0.9, 0.9]."""
+    rng = np.random.default_rng(seed)
+    rows = np.zeros((3 * n, 9), np.float32)
+    rows[:, :2] = rng.uniform(-0.9, 0.9, (3 * n, 2))
+    rows[:, 2] = rng.uniform(-0.5, 0.5, 3 * n)
+    rows[:, 3:7] = rng.uniform(0.1, 1.0, (3 * n, 4))
+    rows[:, 7:9] = rng.uniform(0, 2, (3 * n, 2))
+    return rows
+
+
+def _bound_scene(case, calls):
+    rows = _interleaved()
+    stride = rows.itemsize * rows.shape[1]
+
+    def scene(g, u):
+        g.glLoadIdentity()
+        g.glEnable(g.GL_DEPTH_TEST)
+        vbo, ebo = g.glGenBuffers(2)
+        g.glBindBuffer(g.GL_ARRAY_BUFFER, vbo)
+        lead = 64   # the rows start after some bytes of something else
+        g.glBufferData(g.GL_ARRAY_BUFFER, lead + rows.nbytes, None, g.GL_STATIC_DRAW)
+        g.glBufferSubData(g.GL_ARRAY_BUFFER, lead, rows.nbytes, rows)
+        g.glEnableClientState(g.GL_VERTEX_ARRAY)
+        g.glEnableClientState(g.GL_COLOR_ARRAY)
+        g.glVertexPointer(3, g.GL_FLOAT, stride, ctypes.c_void_p(lead))
+        g.glColorPointer(4, g.GL_FLOAT, stride, ctypes.c_void_p(lead + 12))
+        if case == "textured":
+            make_texture(g, texels(8, 8, 4))
+            g.glEnable(g.GL_TEXTURE_2D)
+            g.glEnableClientState(g.GL_TEXTURE_COORD_ARRAY)
+            g.glTexCoordPointer(2, g.GL_FLOAT, stride, ctypes.c_void_p(lead + 28))
+        if case in ("elements", "textured", "updated"):
+            kind, dtype = {"elements": (g.GL_UNSIGNED_SHORT, np.uint16), "textured": (g.GL_UNSIGNED_BYTE, np.uint8),
+                           "updated": (g.GL_UNSIGNED_INT, np.uint32)}[case]
+            elements = np.array([5, 4, 3] + list(range(len(rows)))[::-1], dtype)
+            g.glBindBuffer(g.GL_ELEMENT_ARRAY_BUFFER, ebo)
+            g.glBufferData(g.GL_ELEMENT_ARRAY_BUFFER, elements.nbytes, elements, g.GL_STATIC_DRAW)
+            g.glDrawElements(g.GL_TRIANGLES, 9, kind, ctypes.c_void_p(3 * elements.itemsize))   # into the buffer
+            if case == "updated":   # new positions for the rows the next draw reads: its copy is written again
+                moved = rows.copy()
+                moved[:, :2] = -moved[:, :2]
+                g.glBufferSubData(g.GL_ARRAY_BUFFER, lead, moved.nbytes, moved)
+                g.glDrawElements(g.GL_TRIANGLES, 6, kind, ctypes.c_void_p(0))
+            g.glBindBuffer(g.GL_ELEMENT_ARRAY_BUFFER, 0)
+        elif case == "lines and points":
+            g.glLineWidth(2.0)
+            g.glPointSize(3.0)
+            g.glDrawArrays(g.GL_LINES, 1, 8)
+            g.glDrawArrays(g.GL_POINTS, 9, 9)
+        else:   # "arrays"
+            g.glDrawArrays(g.GL_TRIANGLES, 3, 12)
+        g.glBindBuffer(g.GL_ARRAY_BUFFER, 0)
+    return scene
+
+
+@pytest.mark.parametrize("case", ["arrays", "elements", "textured", "updated", "lines and points"])
+def test_draws_from_buffer_objects_bind_the_buffers_as_they_are(differential, monkeypatch, case):
+    """Triangles, lines and points whose arrays all come from buffer objects as floats -- rows of
+    position, colour and texture coordinate with their stride, after 64 bytes of something else,
+    indices from the element buffer at an offset, of every index type -- are drawn from the
+    renderer's GPU copies of the buffers (Renderer.draw_bound: nothing read or uploaded at the draw);
+    a glBufferSubData between two draws reaches the second.  Equal to Mesa."""
+    from glcompat.renderer import Renderer
+
+    calls = []
+    original = Renderer.draw_bound
+    monkeypatch.setattr(Renderer, "draw_bound", lambda self, *a: (calls.append(a[2]), original(self, *a))[1])
+    differential(_bound_scene(case, calls))
+    assert len(calls) == {"updated": 2, "lines and points": 2}.get(case, 1)
+
+
+def test_buffer_object_draws_check_their_vertices_fit(ctx):
+    """Elements past the arrays' end are GL_INVALID_OPERATION, as for client arrays; an emptied,
+    deleted or renamed buffer is read again (no stale GPU copy)."""
+    rows = _interleaved(2)
+    vbo, ebo = gl.glGenBuffers(2)
+    gl.glBindBuffer(c.GL_ARRAY_BUFFER, vbo)
+    gl.glBufferData(c.GL_ARRAY_BUFFER, rows.nbytes, rows, c.GL_STATIC_DRAW)
+    gl.glEnableClientState(c.GL_VERTEX_ARRAY)
+    gl.glVertexPointer(3, c.GL_FLOAT, 36, None)
+    gl.glBindBuffer(c.GL_ELEMENT_ARRAY_BUFFER, ebo)
+    gl.glBufferData(c.GL_ELEMENT_ARRAY_BUFFER, 12, np.array([0, 1, 6], np.uint32), c.GL_STATIC_DRAW)
+    with pytest.raises(glcompat.GLError, match="element 6 needs") as info:
+        gl.glDrawElements(c.GL_TRIANGLES, 3, c.GL_UNSIGNED_INT, None)
+    assert info.value.err == c.GL_INVALID_OPERATION
+    with pytest.raises(glcompat.GLError, match="element 6 needs"):
+        gl.glDrawArrays(c.GL_TRIANGLES, 4, 3)
+    gl.glBufferData(c.GL_ELEMENT_ARRAY_BUFFER, 12, np.array([0, 1, 2], np.uint32), c.GL_STATIC_DRAW)
+    gl.glColor3f(1, 0, 0)
+    gl.glDrawElements(c.GL_TRIANGLES, 3, c.GL_UNSIGNED_INT, None)
+    red = ctx.read_pixels()
+    gl.glClear(c.GL_COLOR_BUFFER_BIT)
+    gl.glDeleteBuffers(1, [vbo])   # the array's buffer is gone: a buffer of that name made again, of other data
+    gl.glBindBuffer(c.GL_ARRAY_BUFFER, vbo)
+    flipped = rows.copy()
+    flipped[:, :2] = -flipped[:, :2]
+    gl.glBufferData(c.GL_ARRAY_BUFFER, flipped.nbytes, flipped, c.GL_STATIC_DRAW)
+    gl.glVertexPointer(3, c.GL_FLOAT, 36, None)
+    gl.glDrawElements(c.GL_TRIANGLES, 3, c.GL_UNSIGNED_INT, None)
+    again = ctx.read_pixels()
+    assert red[..., 0].any() and again[..., 0].any()
+    assert np.array_equal(again[..., 0] > 0, (red[..., 0] > 0)[::-1, ::-1])   # the triangle turned about the centre

@@ -5,12 +5,13 @@ with numpy -- colour and normal integers normalized as GL says, the current valu
 is off -- and hands vertices and ranges to the renderer, or to the display list being compiled.
 """
 import ctypes
+import itertools
 
 import numpy as np
 
 from .. import constants as c
 from .. import context as _context
-from ..assembly import POINT_CLASS, PRIMITIVE_CLASS, TRIANGLE_CLASS, indices as assembly_indices
+from ..assembly import INDEPENDENT_SIZE, POINT_CLASS, PRIMITIVE_CLASS, TRIANGLE_CLASS, indices as assembly_indices
 from ..errors import record
 from . import vertex
 from .common import NOTHING, changing, enum_name
@@ -51,6 +52,12 @@ class ClientState:
         self.texcoords = [ArrayPointer(4) for _ in range(vertex.MAX_TEXTURE_UNITS)]
         self.generic = [ArrayPointer(4) for _ in range(MAX_VERTEX_ATTRIBS)]   # glVertexAttribPointer
         self.buffers = {}          # name -> bytearray
+        # name -> a number that changes with every change of its data: the renderer keeps a copy
+        # of each buffer on the GPU and uploads it again when the number moved (Renderer.gpu_buffer)
+        self.versions = {}
+        # (element buffer, its version, offset, count, type) -> (lowest, highest) element: a draw from
+        # buffer objects checks its vertices fit the arrays without reading the indices every frame
+        self.element_spans = {}
         self.next_buffer = 1
         self.array_buffer = 0      # GL_ARRAY_BUFFER binding
         self.element_buffer = 0    # GL_ELEMENT_ARRAY_BUFFER binding
@@ -446,6 +453,8 @@ def glDrawArrays(mode, first, count):
         return
     if first < 0:
         return record(ctx, c.GL_INVALID_VALUE, "glDrawArrays", f"first must be >= 0, got {first}")
+    if _draw_bound(ctx, "glDrawArrays", mode, first, count):
+        return
     _draw(ctx, "glDrawArrays", mode, np.arange(first, first + count), [[int(mode), 0, count]])
 
 
@@ -491,6 +500,8 @@ def glDrawElements(mode, count, type, indices):
     count = int(count)
     if not _check_draw(ctx, "glDrawElements", mode, count) or count == 0:
         return
+    if _draw_bound(ctx, "glDrawElements", mode, 0, count, type, indices):
+        return
     elements = _element_indices(ctx, "glDrawElements", count, type, indices)
     if elements is None:
         return
@@ -500,6 +511,72 @@ def glDrawElements(mode, count, type, indices):
     else:
         rows, local = np.unique(elements, return_inverse=True)
     _draw(ctx, "glDrawElements", mode, rows, [[int(mode), 0, count, np.asarray(local, np.uint32)]])
+
+
+_BOUND_MODES = (c.GL_TRIANGLES, c.GL_LINES, c.GL_POINTS)   # independent primitives: the elements as given
+
+
+def _draw_bound(ctx, name, mode, first, count, gl_type=None, indices=None):
+    """A draw of GL_TRIANGLES, GL_LINES or GL_POINTS whose enabled arrays all come from buffer
+    objects as floats -- and, for glDrawElements (``gl_type`` given), whose indices come from the
+    element buffer: drawn from the renderer's GPU copies of the buffers, each array bound with its
+    own offset and stride, the element buffer as the index buffer (Renderer.draw_bound): nothing
+    read or uploaded per draw once the copies are made.  The vertices must fit the arrays, as
+    _read checks them (the elements' span is found once per element buffer version).  True when
+    the draw was made here (or refused with a GL error); False: the general path draws it."""
+    if mode not in _BOUND_MODES or not direct(ctx, mode):
+        return False
+    client = _client(ctx)
+    units = ctx.renderer.texture_units()
+    arrays = [("a_position", client.arrays["vertex"]), ("a_color", client.arrays["color"]),
+              ("a_normal", client.arrays["normal"]), ("a_fogcoord", client.arrays["fog"])]
+    arrays += [(f"a_texcoord{i}", client.texcoords[i]) for i in range(units)]
+    enabled = [(attribute, p) for attribute, p in arrays if p.enabled]
+    if not client.arrays["vertex"].enabled or \
+            any(not p.buffer or p.type != c.GL_FLOAT or p.buffer not in client.buffers for _, p in enabled):
+        return False
+    size = INDEPENDENT_SIZE[mode]
+    if gl_type is None:
+        lo, hi, ebo = first, first + count - 1, None
+    else:
+        offset = _offset(indices)
+        if gl_type not in _INDEX_TYPES or not client.element_buffer or offset is None:
+            return False
+        itemsize = np.dtype(_INDEX_TYPES[gl_type]).itemsize
+        raw = client.buffers.get(client.element_buffer, b"")
+        if offset % itemsize or offset + count * itemsize > len(raw):
+            return False   # (the general path says what is wrong)
+        key = (client.element_buffer, client.versions.get(client.element_buffer), offset, count, gl_type)
+        span = client.element_spans.get(key)
+        if span is None:
+            elements = np.frombuffer(raw, _INDEX_TYPES[gl_type], count, offset)
+            if len(client.element_spans) >= 64:
+                client.element_spans.clear()
+            span = client.element_spans[key] = (int(elements.min()), int(elements.max()))
+        lo, hi = span
+        ebo = (ctx.renderer.gpu_buffer(client, client.element_buffer), itemsize, offset // itemsize)
+        if ebo[0] is None:
+            return False
+    columns = {}
+    for attribute, p in enabled:
+        element = 4 * p.size
+        stride = p.stride or element
+        needed = p.offset + hi * stride + element
+        if needed > len(client.buffers[p.buffer]):
+            record(ctx, c.GL_INVALID_OPERATION, name,
+                   f"the arrays hold {len(client.buffers[p.buffer])} bytes but element {hi} needs {needed}")
+            return True
+        buf = ctx.renderer.gpu_buffer(client, p.buffer)
+        if buf is None:
+            return False
+        columns[attribute] = (buf, f"{p.size}f", p.offset, stride)
+    used = count - count % size
+    if used:
+        current = current_attributes(units)
+        constants = {attribute: current[attribute] for attribute, p in arrays if not p.enabled}
+        ctx.renderer.draw_bound(columns, constants, PRIMITIVE_CLASS[mode], ebo, first, used,
+                                not client.arrays["color"].enabled)
+    return True
 
 
 def glDrawRangeElements(mode, start, end, count, type, indices):
@@ -535,6 +612,7 @@ def glArrayElement(i):
 # --- buffer objects (GL 1.5) ------------------------------------------------------------------------------
 
 _BUFFER_TARGETS = (c.GL_ARRAY_BUFFER, c.GL_ELEMENT_ARRAY_BUFFER)
+_VERSIONS = itertools.count(1)
 _USAGES = (c.GL_STREAM_DRAW, c.GL_STREAM_READ, c.GL_STREAM_COPY, c.GL_STATIC_DRAW, c.GL_STATIC_READ,
            c.GL_STATIC_COPY, c.GL_DYNAMIC_DRAW, c.GL_DYNAMIC_READ, c.GL_DYNAMIC_COPY)
 
@@ -568,6 +646,7 @@ def glBindBuffer(target, buffer):
         name = int(buffer)
         if name and name not in client.buffers:
             client.buffers[name] = bytearray()
+            client.versions[name] = next(_VERSIONS)
             client.next_buffer = max(client.next_buffer, name + 1)
         setattr(client, field, name)
 
@@ -602,7 +681,9 @@ def glBufferData(target, size, data=None, usage=c.GL_STATIC_DRAW):
         return record(ctx, c.GL_INVALID_VALUE, "glBufferData", f"size must be >= 0, got {size}")
     if data is not None and len(raw) < size:
         return record(ctx, c.GL_INVALID_VALUE, "glBufferData", f"data holds {len(raw)} bytes, size is {size}")
-    _client(ctx).buffers[name] = bytearray(raw[:size]) if data is not None else bytearray(size)
+    client = _client(ctx)
+    client.buffers[name] = bytearray(raw[:size]) if data is not None else bytearray(size)
+    client.versions[name] = next(_VERSIONS)
 
 
 def glBufferSubData(target, offset, size, data=None):
@@ -621,6 +702,7 @@ def glBufferSubData(target, offset, size, data=None):
         return record(ctx, c.GL_INVALID_VALUE, "glBufferSubData",
                       f"bytes {offset}..{offset + size} do not fit the buffer's {len(buf)} (or the data's {len(raw)})")
     buf[offset:offset + size] = raw[:size]
+    _client(ctx).versions[name] = next(_VERSIONS)
 
 
 def glDeleteBuffers(n, buffers=None):
@@ -631,6 +713,8 @@ def glDeleteBuffers(n, buffers=None):
     client = _client(ctx)
     for name in (int(x) for x in names):
         if name and client.buffers.pop(name, None) is not None:
+            client.versions.pop(name, None)
+            ctx.renderer.drop_gpu_buffer(name)
             if client.array_buffer == name:
                 client.array_buffer = 0
             if client.element_buffer == name:
