@@ -133,8 +133,7 @@ def quad_ranges_indices(ranges, clipped, flat):
     all its quads), concatenated: built for all ranges at once."""
     firsts = np.array([r[1] for r in ranges], np.int64)
     quads = np.array([r[2] // 4 for r in ranges], np.int64)
-    split = (clipped if isinstance(clipped, np.ndarray) else
-             np.array([f if type(f) is np.bool_ else f.any() for f in clipped], bool)) | bool(flat)
+    split = np.array([f if type(f) is np.bool_ else f.any() for f in clipped], bool) | bool(flat)
     owner = np.repeat(np.arange(len(ranges)), quads)
     within = np.arange(int(quads.sum())) - np.repeat(np.cumsum(quads) - quads, quads)
     base = firsts[owner] + 4 * within

@@ -96,8 +96,17 @@ class Batch:
         """(the names of the textures other than ``current`` (the one bound now, sampled by the
         vertices after the last carried bind) that some of ``count`` vertices sample, in order; the
         float32 index of each vertex's texture in [current] + those), or None if all sample one."""
-        changes = self.textures + [(count, current)]
-        return (_texture_choice_at_once if len(changes) > _AT_ONCE else _texture_choice)(changes, current)
+        start, names, runs = 0, [], []
+        for end, name in self.textures + [(count, current)]:
+            if end > start:
+                if name != current and name not in names:
+                    names.append(name)
+                runs.append((end - start, 0 if name == current else 1 + names.index(name)))
+            start = end
+        if not names:
+            return None
+        lengths, which = zip(*runs)
+        return names, np.repeat(np.array(which, np.float32), lengths)
 
     def constant_color(self):
         """No vertex has a colour of its own: none was given while vertices were pending, in the
@@ -113,8 +122,24 @@ class Batch:
         matrices = self.modelviews + [(count, current)]
         colors = self.colors + [(count, self.fmt[1] != 0)]
         rasters = self.rasters + [(count, None)]
-        at_once = len(matrices) + len(colors) + len(rasters) > _AT_ONCE
-        return (_runs_at_once if at_once else _runs_one_by_one)(matrices, colors, rasters)
+        runs, start, i, j, k = [], 0, 0, 0, 0
+        for end in sorted({e for e, _ in matrices} | {e for e, _ in colors} | {e for e, _ in rasters}):
+            if end <= start:
+                continue
+            while matrices[i][0] < end:
+                i += 1
+            while colors[j][0] < end:
+                j += 1
+            while rasters[k][0] < end:
+                k += 1
+            matrix, own, raster = matrices[i][1], colors[j][1], rasters[k][1]
+            if runs and runs[-1][2] == own and runs[-1][3] is raster \
+                    and (runs[-1][1] is matrix or runs[-1][1].tobytes() == matrix.tobytes()):   # (the same bits)
+                runs[-1] = (end, runs[-1][1], own, raster)
+            else:
+                runs.append((end, matrix, own, raster))
+            start = end
+        return runs
 
     @staticmethod
     def eye_positions(vertices, runs):
@@ -128,90 +153,6 @@ class Batch:
         out = vertices.copy()
         out[:, :4] = np.einsum("nij,nj->ni", matrices[which], vertices[:, :4].astype(np.float64))
         return out
-
-
-# Beyond this many carried changes, a flush's runs and texture choice are found with numpy.
-_AT_ONCE = 48
-
-
-def _texture_choice(changes, current):
-    """Batch.texture_choice from its carried binds ``changes`` ((end vertex, name), the last one
-    ``current``'s), one by one."""
-    start, names, runs = 0, [], []
-    for end, name in changes:
-        if end > start:
-            if name != current and name not in names:
-                names.append(name)
-            runs.append((end - start, 0 if name == current else 1 + names.index(name)))
-        start = end
-    if not names:
-        return None
-    lengths, which = zip(*runs)
-    return names, np.repeat(np.array(which, np.float32), lengths)
-
-
-def _runs_one_by_one(matrices, colors, rasters):
-    """Batch.draw_runs from the carried changes of each kind ((end vertex, value), the last of
-    each the current value's), one run at a time."""
-    runs, start, i, j, k = [], 0, 0, 0, 0
-    for end in sorted({e for e, _ in matrices} | {e for e, _ in colors} | {e for e, _ in rasters}):
-        if end <= start:
-            continue
-        while matrices[i][0] < end:
-            i += 1
-        while colors[j][0] < end:
-            j += 1
-        while rasters[k][0] < end:
-            k += 1
-        matrix, own, raster = matrices[i][1], colors[j][1], rasters[k][1]
-        if runs and runs[-1][2] == own and runs[-1][3] is raster \
-                and (runs[-1][1] is matrix or runs[-1][1].tobytes() == matrix.tobytes()):   # (the same bits)
-            runs[-1] = (end, runs[-1][1], own, raster)
-        else:
-            runs.append((end, matrix, own, raster))
-        start = end
-    return runs
-
-
-def _runs_at_once(matrices, colors, rasters):
-    """_runs_one_by_one of many carried changes, with numpy: each run's (matrix, colours, raster)
-    index found by a search, alike neighbours (the same matrix bits and colours, the very same
-    raster values) merged."""
-    ends = [np.array([e for e, _ in changes], np.int64) for changes in (matrices, colors, rasters)]
-    cuts = np.unique(np.concatenate(ends))
-    cuts = cuts[cuts > 0]
-    i, j, k = (np.searchsorted(e, cuts, side="left") for e in ends)   # the first change ending at or after
-    bits = np.array([m for _, m in matrices], np.float64).reshape(len(matrices), 16).view(np.uint64)
-    own = np.array([o for _, o in colors], bool)[j]
-    same = np.ones(len(cuts), bool)
-    same[0] = False
-    raster = np.array([id(v) for _, v in rasters], np.int64)[k]   # (merged where the very same values)
-    same[1:] = (own[1:] == own[:-1]) & (raster[1:] == raster[:-1]) & (bits[i[1:]] == bits[i[:-1]]).all(axis=1)
-    # a merged run keeps its first part's matrix and ends where its last part ends
-    starts = np.flatnonzero(~same)
-    last = np.append(starts[1:], len(cuts)) - 1
-    return [(end, matrices[a][1], bool(o), rasters[r][1]) for end, a, o, r in
-            zip(cuts[last].tolist(), i[starts].tolist(), own[starts].tolist(), k[starts].tolist())]
-
-
-def _texture_choice_at_once(changes, current):
-    """_texture_choice of many carried binds, with numpy: the names in order of first use, each
-    vertex's index from its stretch's name."""
-    ends = np.array([e for e, _ in changes], np.int64)
-    names = np.array([n for _, n in changes], np.int64)
-    lengths = np.diff(np.concatenate(([0], ends)))
-    keep = lengths > 0
-    lengths, names = lengths[keep], names[keep]
-    others = names != current
-    if not others.any():
-        return None
-    unique, first = np.unique(names[others], return_index=True)   # (sorted, where each is first used)
-    by_use = np.argsort(first)
-    position = np.empty(len(unique), np.int64)
-    position[by_use] = np.arange(len(unique))                      # each sorted name's place by first use
-    which = np.zeros(len(names), np.float32)
-    which[others] = 1 + position[np.searchsorted(unique, names[others])]
-    return unique[by_use].tolist(), np.repeat(which, lengths)
 
 
 class Geometry:

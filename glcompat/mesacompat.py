@@ -147,27 +147,16 @@ class MesaPasses:
         if not (len(quad_ranges) > 1 and 2 * sum(r[2] for r in quad_ranges) >= len(vertices)):
             return [[self.quads_clipped(vertices, r, in_list) for r in rs] for _, rs in groups]
         outside = self._outside(vertices[:, :4])
-        sums = np.concatenate(([0], np.cumsum(outside)))
-        sums_list = None
+        sums = np.concatenate(([0], np.cumsum(outside))).tolist()
         out = []
         for _, rs in groups:
-            if not in_list and len(rs) > _MANY and all(len(r) == 3 for r in rs):
-                # every range of consecutive vertices: all flags from the running sums at once (a
-                # numpy bool array, one flag a range; False for ranges of other modes)
-                mode, first, count = np.array(rs, np.int64).T
-                quads, strip = mode == c.GL_QUADS, mode == c.GL_QUAD_STRIP
-                used = np.where(quads, count - count % 4, np.maximum((count - 2) // 2, 0) * 2 + 2)
-                out.append((quads | strip) & (sums[np.minimum(first + used, len(vertices))] > sums[first]))
-                continue
-            if sums_list is None:
-                sums_list = sums.tolist()
             flags = []
             for r in rs:
                 mode = r[0]
                 if len(r) == 3 and (mode == c.GL_QUAD_STRIP or mode == c.GL_QUADS and not in_list):
                     first, count = r[1], r[2]
                     used = count - count % 4 if mode == c.GL_QUADS else max((count - 2) // 2, 0) * 2 + 2
-                    flags.append(np.True_ if sums_list[min(first + used, len(vertices))] > sums_list[first] else np.False_)
+                    flags.append(np.True_ if sums[min(first + used, len(vertices))] > sums[first] else np.False_)
                 else:
                     flags.append(self.quads_clipped(vertices, r, in_list, outside))
             out.append(flags)
