@@ -432,11 +432,7 @@ class Renderer:
                     stack.stand_in(matrix)
                     self.applier.set_modelview_uniforms(program, key, mvps[run])
                     last = (matrix, program)
-                if raster is not None:   # given under an earlier state: only triangles are carried so
-                    self.applier.apply_raster(cls, False, raster)
-                    rastered = True
-                elif rastered:
-                    self.applier.apply_raster(cls, cpu_culled)
+                rastered = self._run_raster(cls, raster, rastered, cpu_culled)
                 vao.render(_MODES[cls], vertices=stop - start, first=offset + start)
                 self.stats["draw_calls"] += 1
         finally:
@@ -472,6 +468,16 @@ class Renderer:
             if member is not None:
                 member.value = (x, y, x + w, y + h)
         return program
+
+    def _run_raster(self, cls, raster, rastered, cpu_culled):
+        """A run's raster state: the values it was given under (only triangles are carried so), or
+        the current state again after runs that had their own; True once any run had its own."""
+        if raster is not None:
+            self.applier.apply_raster(cls, False, raster)
+            return True
+        if rastered:
+            self.applier.apply_raster(cls, cpu_culled)
+        return rastered
 
     def _run_mvps(self, runs):
         """Each run's u_mvp: projection @ its modelview for all runs in one product (per run the
@@ -517,11 +523,7 @@ class Renderer:
                 sampler = program.get("u_run_mvps", None)
                 if sampler is not None:
                     sampler.value = self._runs_unit
-                if raster is not None:
-                    self.applier.apply_raster(cls, False, raster)
-                    rastered = True
-                elif rastered:
-                    self.applier.apply_raster(cls, cpu_culled)
+                rastered = self._run_raster(cls, raster, rastered, cpu_culled)
                 vao.render(_MODES[cls], vertices=stop - start, first=offset + start)
                 self.stats["draw_calls"] += 1
         finally:
@@ -580,6 +582,12 @@ class Renderer:
         if vao is None:
             vao = self._vaos[vao_key] = self.ctx.mgl.vertex_array(program, content, index_buffer=ibo,
                                                                    index_element_size=4, skip_errors=True)
+        self._render_with(program, vao, constants, _MODES[cls], len(indices), 0)
+
+    def _render_with(self, program, vao, constants, mode, count, first):
+        """``vao``'s draw with the inputs of ``constants`` (name -> current value) set as GL's
+        current generic attribute values for it, GL's default (0, 0, 0, 1) again after: other
+        vertex arrays leave inputs unbound (a_depth_offset)."""
         raw = self.ctx.raw
         locations = []
         for name, value in constants.items():
@@ -588,9 +596,9 @@ class Renderer:
                 locations.append(member.location)
                 raw.glVertexAttrib4f(member.location, *(tuple(value) + (0.0, 0.0, 0.0, 1.0)[len(value):]))
         try:
-            vao.render(_MODES[cls], vertices=len(indices))
+            vao.render(mode, vertices=count, first=first)
         finally:
-            for location in locations:   # GL's default again: other vertex arrays leave inputs unbound (a_depth_offset)
+            for location in locations:
                 raw.glVertexAttrib4f(location, 0.0, 0.0, 0.0, 1.0)
         self.stats["draw_calls"] += 1
 
@@ -645,19 +653,7 @@ class Renderer:
             for name, (buf, fmt, offset, stride) in used:
                 vao.bind(program[name].location, "f", buf, fmt, offset=offset, stride=stride)
             self._vaos[vao_key] = vao
-        raw = self.ctx.raw
-        locations = []
-        for name, value in constants.items():
-            member = program.get(name, None)
-            if member is not None:
-                locations.append(member.location)
-                raw.glVertexAttrib4f(member.location, *(tuple(value) + (0.0, 0.0, 0.0, 1.0)[len(value):]))
-        try:
-            vao.render(_MODES[cls], vertices=count, first=ebo[2] if ebo is not None else first)
-        finally:
-            for location in locations:
-                raw.glVertexAttrib4f(location, 0.0, 0.0, 0.0, 1.0)
-        self.stats["draw_calls"] += 1
+        self._render_with(program, vao, constants, _MODES[cls], count, ebo[2] if ebo is not None else first)
 
     def _upload(self, buf, array):
         data = np.ascontiguousarray(array)
