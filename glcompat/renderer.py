@@ -604,9 +604,11 @@ class Renderer:
 
     def gpu_buffer(self, client, name):
         """The GPU copy of buffer object ``name`` of ``client`` (glapi.arrays.ClientState), made or
-        written again when its version moved since; None for an empty buffer (GL has no store)."""
+        written again when its version moved since -- only the span glBufferSubData wrote, where
+        that was all -- ; None for an empty buffer (GL has no store)."""
         version = client.versions.get(name)
         kept = self._gpu_buffers.get(name)
+        written = client.written.pop(name, None)
         if kept is not None and kept[0] == version:
             return kept[1]
         data = client.buffers[name]
@@ -619,6 +621,9 @@ class Renderer:
             buf = None
         if buf is None:
             buf = self.ctx.mgl.buffer(bytes(data))
+        elif written is not None:
+            first, end = written
+            buf.write(bytes(data[first:end]), offset=first)
         else:
             buf.write(bytes(data))
         self._gpu_buffers[name] = (version, buf)

@@ -951,6 +951,11 @@ def _bound_scene(case, calls):
                 moved[:, :2] = -moved[:, :2]
                 g.glBufferSubData(g.GL_ARRAY_BUFFER, lead, moved.nbytes, moved)
                 g.glDrawElements(g.GL_TRIANGLES, 6, kind, ctypes.c_void_p(0))
+                # two small patches far apart (the copy takes the span that covers both): a
+                # colour of row 4, the position of row 16
+                g.glBufferSubData(g.GL_ARRAY_BUFFER, lead + 4 * stride + 12, 16, np.array([1, 0, 1, 1], np.float32))
+                g.glBufferSubData(g.GL_ARRAY_BUFFER, lead + 16 * stride, 8, np.array([0.9, -0.9], np.float32))
+                g.glDrawElements(g.GL_TRIANGLES, 6, kind, ctypes.c_void_p(0))
             g.glBindBuffer(g.GL_ELEMENT_ARRAY_BUFFER, 0)
         elif case == "lines and points":
             g.glLineWidth(2.0)
@@ -969,14 +974,15 @@ def test_draws_from_buffer_objects_bind_the_buffers_as_they_are(differential, mo
     position, colour and texture coordinate with their stride, after 64 bytes of something else,
     indices from the element buffer at an offset, of every index type -- are drawn from the
     renderer's GPU copies of the buffers (Renderer.draw_bound: nothing read or uploaded at the draw);
-    a glBufferSubData between two draws reaches the second.  Equal to Mesa."""
+    glBufferSubData between draws -- all the rows, or two small patches -- reaches the next.  Equal
+    to Mesa."""
     from glcompat.renderer import Renderer
 
     calls = []
     original = Renderer.draw_bound
     monkeypatch.setattr(Renderer, "draw_bound", lambda self, *a: (calls.append(a[2]), original(self, *a))[1])
     differential(_bound_scene(case, calls))
-    assert len(calls) == {"updated": 2, "lines and points": 2}.get(case, 1)
+    assert len(calls) == {"updated": 3, "lines and points": 2}.get(case, 1)
 
 
 def test_buffer_object_draws_check_their_vertices_fit(ctx):

@@ -55,6 +55,7 @@ class ClientState:
         # name -> a number that changes with every change of its data: the renderer keeps a copy
         # of each buffer on the GPU and uploads it again when the number moved (Renderer.gpu_buffer)
         self.versions = {}
+        self.written = {}          # name -> the byte span (first, end) changed since the renderer last wrote its copy
         # (element buffer, its version, offset, count, type) -> (lowest, highest) element: a draw from
         # buffer objects checks its vertices fit the arrays without reading the indices every frame
         self.element_spans = {}
@@ -684,6 +685,7 @@ def glBufferData(target, size, data=None, usage=c.GL_STATIC_DRAW):
     client = _client(ctx)
     client.buffers[name] = bytearray(raw[:size]) if data is not None else bytearray(size)
     client.versions[name] = next(_VERSIONS)
+    client.written[name] = (0, size)   # all of it (a GPU copy of another size is made anew)
 
 
 def glBufferSubData(target, offset, size, data=None):
@@ -702,7 +704,10 @@ def glBufferSubData(target, offset, size, data=None):
         return record(ctx, c.GL_INVALID_VALUE, "glBufferSubData",
                       f"bytes {offset}..{offset + size} do not fit the buffer's {len(buf)} (or the data's {len(raw)})")
     buf[offset:offset + size] = raw[:size]
-    _client(ctx).versions[name] = next(_VERSIONS)
+    client = _client(ctx)
+    client.versions[name] = next(_VERSIONS)
+    first, end = client.written.get(name, (offset, offset + size))
+    client.written[name] = (min(first, offset), max(end, offset + size))
 
 
 def glDeleteBuffers(n, buffers=None):
@@ -714,6 +719,7 @@ def glDeleteBuffers(n, buffers=None):
     for name in (int(x) for x in names):
         if name and client.buffers.pop(name, None) is not None:
             client.versions.pop(name, None)
+            client.written.pop(name, None)
             ctx.renderer.drop_gpu_buffer(name)
             if client.array_buffer == name:
                 client.array_buffer = 0
