@@ -24,6 +24,9 @@ _SOURCE_PNAMES = {c.GL_SOURCE0_RGB: ("source_rgb", 0), c.GL_SOURCE1_RGB: ("sourc
                   c.GL_OPERAND1_ALPHA: ("operand_alpha", 1), c.GL_OPERAND2_ALPHA: ("operand_alpha", 2)}
 
 
+_PNAME_WORDS = {pname: enum_name(pname).split(" ")[0] for pname in _SOURCE_PNAMES}   # for messages
+
+
 def _env(ctx):
     return ctx.state.texture.units[ctx.state.texture.active].env
 
@@ -55,7 +58,7 @@ def _set_env(ctx, name, vector, env, pname, values):
         field, i = _SOURCE_PNAMES[pname]
         allowed = SOURCES if field.startswith("source") else (
             OPERANDS_RGB if field == "operand_rgb" else OPERANDS_ALPHA)
-        if check_enum(ctx, name, int(v), allowed, enum_name(pname).split(" ")[0]):
+        if check_enum(ctx, name, int(v), allowed, _PNAME_WORDS[pname]):
             values3 = list(getattr(env, field))
             values3[i] = int(v)
             setattr(env, field, tuple(values3))
