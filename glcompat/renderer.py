@@ -75,6 +75,7 @@ class Renderer:
         vertex_units = int(ctx.mgl.info.get("GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS", 0) or 0)
         self._runs_unit = first - 1 if HOOK_TEXTURE_UNIT + 8 <= first - 1 < min(limit, vertex_units) else None
         self._runbo = self._runs_texture = None
+        self._max_runs = int(ctx.mgl.info.get("GL_MAX_TEXTURE_SIZE", 0) or 0)   # the texture's rows
         self._gpu_buffers = {}   # buffer object name -> (its version, the GPU copy): see gpu_buffer
         self._merge_runs = False   # while drawing a flush whose runs may be drawn in one call
 
@@ -183,7 +184,8 @@ class Renderer:
                 if len(draw_runs) > 1 or draw_runs[0][3] is not None:   # (one run of an earlier raster state)
                     self._matrix_runs = (draw_runs, vertices)
                     if any(m is not drawn_under and not np.array_equal(m, drawn_under) for _, m, *_ in draw_runs):
-                        if self._runs_unit is not None:   # runs of several matrices: drawn in one call where they can
+                        # runs of several matrices: drawn in one call where they can (a texture row each)
+                        if self._runs_unit is not None and len(draw_runs) <= self._max_runs:
                             ends = [end for end, *_ in draw_runs]
                             which = np.repeat(np.arange(len(ends), dtype=np.float32), np.diff([0] + ends))
                             self._runbo = self._upload(self._runbo, which)
@@ -242,8 +244,9 @@ class Renderer:
     def carry_modelview(self):
         """Before a modelview change: may the pending immediate-mode primitives stay pending, to be
         drawn at the next flush with what follows?  They are then drawn from one vertex buffer, a
-        draw call per run of one modelview with the uniforms an uncarried draw has (_render_runs):
-        the same fragments, GL's invariance kept.  Not with a GLSL program, shader hooks, a list
+        draw call per run of one modelview with the uniforms an uncarried draw has (_render_runs),
+        or one call for runs alike in all but their u_mvp, each vertex reading its own
+        (_render_merged): the same fragments, GL's invariance kept.  Not with a GLSL program, shader hooks, a list
         being compiled, selection or feedback, unfilled polygons or stippled lines (their vertices
         are made on the CPU).  A run whose vertices have colours of their own (Mesa's draw
         interpolates those) gets the program that interpolates them, one of constant colours the one
@@ -498,6 +501,7 @@ class Renderer:
             tex.filter = (self.ctx.mgl.NEAREST, self.ctx.mgl.NEAREST)
         tex.write(self._run_mvps(runs).tobytes(), viewport=(0, 0, 4, len(runs)))
         tex.use(self._runs_unit)
+        self.ctx.raw.glBindSampler(self._runs_unit, 0)   # a custom pass's sampler object (mipmapping) would leave it incomplete
         self.ctx.raw.glActiveTexture(c.GL_TEXTURE0)
 
     def _render_merged(self, cls, drawn, program_of, which, starts, stops, offset, constant_color, cpu_culled):

@@ -709,7 +709,7 @@ _MERGED_CASES = {
     "raster": _raster_objects,
     "lines": lambda g: _primitive_objects(g, "GL_LINE_LOOP"),
     "points": lambda g: _primitive_objects(g, "GL_POINTS"),
-    "many": lambda g: _objects(g, count=300, scale=(0.3, 0.3, 0.3)),
+    "many": lambda g: (_objects(g, count=5), g.glFinish(), _objects(g, count=300, scale=(0.3, 0.3, 0.3))),
 }
 
 
@@ -719,7 +719,7 @@ def test_runs_drawn_in_one_call_make_the_fragments_of_a_call_each(mesa, case):
     matrix gives the shader): one draw call per stretch of runs alike in colours and raster state,
     each vertex reading its run's float32 u_mvp from a texture row -- pixel for pixel the image of a
     draw call per run (the same products, so GL's invariance holds between the two), equal to
-    Mesa's; 300 runs outgrow the texture's first 64 rows."""
+    Mesa's; a flush of 5 runs, then one of 300 that outgrows the texture's first 64 rows."""
     def scene(g, u):
         _perspective(g, u)
         g.glEnable(g.GL_DEPTH_TEST)
@@ -729,4 +729,48 @@ def test_runs_drawn_in_one_call_make_the_fragments_of_a_call_each(mesa, case):
     assert np.array_equal(merged, apart), f"{(merged != apart).any(axis=-1).sum()} pixels differ"
     assert merged_calls < apart_calls, (merged_calls, apart_calls)
     if case != "raster":   # (there: a call per stretch of one raster state)
-        assert merged_calls == (2 if case == "colours" else 1), merged_calls
+        assert merged_calls == (2 if case in ("colours", "many") else 1), merged_calls
+
+
+def test_more_runs_than_the_texture_has_rows_are_drawn_a_call_each(mesa, monkeypatch):
+    """A flush of more runs than GL_MAX_TEXTURE_SIZE rows (16384 on llvmpipe; carried texture binds
+    have no cap of their own) draws a call per run; here the limit is made 8 to see it with 9 runs."""
+    from glcompat.renderer import Renderer
+
+    original = Renderer.__init__
+
+    def small(self, ctx):
+        original(self, ctx)
+        self._max_runs = 8
+    monkeypatch.setattr(Renderer, "__init__", small)
+
+    def scene(g, u):
+        _perspective(g, u)
+        _objects(g)
+    (merged, merged_calls), (apart, apart_calls) = _merged_and_apart(scene)
+    _run(mesa, scene)
+    assert np.array_equal(merged, apart) and merged_calls == apart_calls == 9
+
+
+def test_a_sampler_object_a_pass_leaves_on_the_runs_unit_is_not_used(mesa):
+    """A custom pass that leaves a mipmapping sampler object bound on the unit the runs' matrices
+    are read from (and so, through the pooled native context, in the next context too): the merged
+    draw binds no sampler there, its texture stays complete, the image is Mesa's."""
+    import moderngl
+
+    def scene(g, u):
+        _perspective(g, u)
+        g.glEnable(g.GL_DEPTH_TEST)
+        _objects(g)
+    expected, _ = mesa.render(scene, 64, 64)
+    for with_pass in (True, False):
+        with glcompat.create_context(64, 64) as context:
+            unit = context.renderer._runs_unit
+            if with_pass:
+                with context.custom_pass() as p:
+                    p.mgl.sampler(filter=(moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR)).use(unit)
+            scene(glcompat.gl, glcompat.glu)
+            got = context.read_pixels()
+            assert context.stats["draw_calls"] == 1
+        share, worst = agreement(got, expected, 1)
+        assert share >= BAR, (with_pass, share, worst)

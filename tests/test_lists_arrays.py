@@ -918,7 +918,7 @@ def _interleaved(n=6, seed=3):
     return rows
 
 
-def _bound_scene(case, calls):
+def _bound_scene(case):
     rows = _interleaved()
     stride = rows.itemsize * rows.shape[1]
 
@@ -981,14 +981,17 @@ def test_draws_from_buffer_objects_bind_the_buffers_as_they_are(differential, mo
     calls = []
     original = Renderer.draw_bound
     monkeypatch.setattr(Renderer, "draw_bound", lambda self, *a: (calls.append(a[2]), original(self, *a))[1])
-    differential(_bound_scene(case, calls))
+    differential(_bound_scene(case))
     assert len(calls) == {"updated": 3, "lines and points": 2}.get(case, 1)
 
 
 def test_buffer_object_draws_check_their_vertices_fit(ctx):
-    """Elements past the arrays' end are GL_INVALID_OPERATION, as for client arrays; an emptied,
-    deleted or renamed buffer is read again (no stale GPU copy)."""
+    """Elements past the arrays' end are GL_INVALID_OPERATION, as for client arrays (Mesa draws
+    what it reads there); an emptied buffer draws nothing but the same error; a deleted buffer's GPU
+    copy is released with its vertex arrays, the arrays' bindings to it go to 0 (GL 2.1, 2.9: a
+    draw then names what is missing), and a buffer of that name made again is read anew."""
     rows = _interleaved(2)
+    renderer = ctx.renderer
     vbo, ebo = gl.glGenBuffers(2)
     gl.glBindBuffer(c.GL_ARRAY_BUFFER, vbo)
     gl.glBufferData(c.GL_ARRAY_BUFFER, rows.nbytes, rows, c.GL_STATIC_DRAW)
@@ -1005,14 +1008,59 @@ def test_buffer_object_draws_check_their_vertices_fit(ctx):
     gl.glColor3f(1, 0, 0)
     gl.glDrawElements(c.GL_TRIANGLES, 3, c.GL_UNSIGNED_INT, None)
     red = ctx.read_pixels()
+    copy = renderer._gpu_buffers[vbo][1]
+    arrays = [k for k in renderer._vaos if id(copy) in k[1:]]
+    assert arrays
     gl.glClear(c.GL_COLOR_BUFFER_BIT)
-    gl.glDeleteBuffers(1, [vbo])   # the array's buffer is gone: a buffer of that name made again, of other data
-    gl.glBindBuffer(c.GL_ARRAY_BUFFER, vbo)
+    gl.glDeleteBuffers(1, [vbo])
+    assert vbo not in renderer._gpu_buffers and not any(id(copy) in k[1:] for k in renderer._vaos)
+    with pytest.raises(glcompat.GLError, match="no data") as info:
+        gl.glDrawElements(c.GL_TRIANGLES, 3, c.GL_UNSIGNED_INT, None)   # the vertex array's binding is 0
+    assert info.value.err == c.GL_INVALID_OPERATION
+    gl.glBindBuffer(c.GL_ARRAY_BUFFER, vbo)   # a buffer of that name made again, of other data
     flipped = rows.copy()
     flipped[:, :2] = -flipped[:, :2]
     gl.glBufferData(c.GL_ARRAY_BUFFER, flipped.nbytes, flipped, c.GL_STATIC_DRAW)
+    with pytest.raises(glcompat.GLError, match="no data"):   # the array is not bound to the new buffer
+        gl.glDrawElements(c.GL_TRIANGLES, 3, c.GL_UNSIGNED_INT, None)
     gl.glVertexPointer(3, c.GL_FLOAT, 36, None)
     gl.glDrawElements(c.GL_TRIANGLES, 3, c.GL_UNSIGNED_INT, None)
     again = ctx.read_pixels()
     assert red[..., 0].any() and again[..., 0].any()
     assert np.array_equal(again[..., 0] > 0, (red[..., 0] > 0)[::-1, ::-1])   # the triangle turned about the centre
+    gl.glClear(c.GL_COLOR_BUFFER_BIT)
+    gl.glBufferData(c.GL_ARRAY_BUFFER, 0, None, c.GL_STATIC_DRAW)   # emptied
+    with pytest.raises(glcompat.GLError, match="hold 0 bytes"):
+        gl.glDrawElements(c.GL_TRIANGLES, 3, c.GL_UNSIGNED_INT, None)
+    assert not ctx.read_pixels()[..., 0].any()
+
+
+def test_pop_client_attrib_puts_the_element_buffer_back(mesa, differential):
+    """GL_ELEMENT_ARRAY_BUFFER_BINDING is vertex-array state: glPopClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT)
+    restores it (as Mesa does), and a glDrawElements with an offset then reads the element buffer."""
+    rows = np.array([[-0.8, -0.8, 0, 1, 0, 0, 1], [0.8, -0.8, 0, 0, 1, 0, 1], [0, 0.8, 0, 0, 0, 1, 1]], np.float32)
+
+    def scene(g, u):
+        g.glLoadIdentity()
+        vbo, ebo = g.glGenBuffers(2)
+        g.glBindBuffer(g.GL_ARRAY_BUFFER, vbo)
+        g.glBufferData(g.GL_ARRAY_BUFFER, rows.nbytes, rows, g.GL_STATIC_DRAW)
+        g.glEnableClientState(g.GL_VERTEX_ARRAY)
+        g.glEnableClientState(g.GL_COLOR_ARRAY)
+        g.glVertexPointer(3, g.GL_FLOAT, 28, ctypes.c_void_p(0))
+        g.glColorPointer(4, g.GL_FLOAT, 28, ctypes.c_void_p(12))
+        g.glBindBuffer(g.GL_ELEMENT_ARRAY_BUFFER, ebo)
+        g.glBufferData(g.GL_ELEMENT_ARRAY_BUFFER, 12, np.array([0, 1, 2], np.uint32), g.GL_STATIC_DRAW)
+        g.glPushClientAttrib(g.GL_CLIENT_VERTEX_ARRAY_BIT)
+        g.glBindBuffer(g.GL_ELEMENT_ARRAY_BUFFER, 0)
+        g.glPopClientAttrib()
+        binding = int(np.ravel(g.glGetIntegerv(g.GL_ELEMENT_ARRAY_BUFFER_BINDING))[0])
+        g.glDrawElements(g.GL_TRIANGLES, 3, g.GL_UNSIGNED_INT, ctypes.c_void_p(0))
+        g.glBindBuffer(g.GL_ARRAY_BUFFER, 0)
+        g.glBindBuffer(g.GL_ELEMENT_ARRAY_BUFFER, 0)
+        return binding
+    got, expected, *_ = differential(scene)
+    _, mesa_binding = mesa.render(scene, 64, 64)
+    with glcompat.create_context(64, 64):
+        binding = scene(gl, glcompat.glu)
+    assert binding == mesa_binding != 0

@@ -725,6 +725,9 @@ def glDeleteBuffers(n, buffers=None):
                 client.array_buffer = 0
             if client.element_buffer == name:
                 client.element_buffer = 0
+            for p in (*client.arrays.values(), *client.texcoords, *client.generic):
+                if p.buffer == name:   # the arrays' bindings to it go to 0 too (GL 2.1, 2.9)
+                    p.buffer = 0
 
 
 def glIsBuffer(buffer):
@@ -746,7 +749,8 @@ def _copy_pointer(p):
 
 def glPushClientAttrib(mask):
     """Save the pixel-store state (GL_CLIENT_PIXEL_STORE_BIT) and the vertex arrays
-    (GL_CLIENT_VERTEX_ARRAY_BIT: pointers, enables, the client-active unit, the array buffer)."""
+    (GL_CLIENT_VERTEX_ARRAY_BIT: pointers, enables, the client-active unit, the array and element
+    buffer bindings)."""
     import copy
 
     ctx = changing("glPushClientAttrib", NOTHING)
@@ -763,7 +767,7 @@ def glPushClientAttrib(mask):
         client = _client(ctx)
         saved["arrays"] = ({k: _copy_pointer(p) for k, p in client.arrays.items()},
                            [_copy_pointer(p) for p in client.texcoords], ctx.state.texture.client_active,
-                           client.array_buffer, [_copy_pointer(p) for p in client.generic])
+                           client.array_buffer, [_copy_pointer(p) for p in client.generic], client.element_buffer)
     stack.append(saved)
 
 
@@ -780,7 +784,7 @@ def glPopClientAttrib():
     if "arrays" in saved:
         client = _client(ctx)
         (client.arrays, client.texcoords, ctx.state.texture.client_active, client.array_buffer,
-         client.generic) = saved["arrays"]
+         client.generic, client.element_buffer) = saved["arrays"]
 
 
 __all__ = [n for n in globals() if n.startswith("gl")]
