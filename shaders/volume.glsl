@@ -6,6 +6,8 @@
 
 uniform vec3 vol_lo;              // the world box mapped to the unit cube
 uniform vec3 vol_hi;
+uniform vec3 vol_support_lo;      // the world box outside which the density is 0 (a padded bound: the
+uniform vec3 vol_support_hi;      // samples outside it are skipped, which changes no sum)
 uniform float vol_tau;
 uniform float vol_step;
 uniform float vol_early_stop;
@@ -32,14 +34,14 @@ float vol_density(vec3 x) { return max(density(vol_unit(x)), 0.0); }
 // checks the settings against that); more copies of the density would cost seconds of compiling.
 const int VOL_CHUNK = 64;
 
-// [near, far] of the ray inside the box (faces included), near >= 0; far <= near: a miss.
-vec2 vol_clip(vec3 o, vec3 d, float far) {
+// [near, far] of the ray inside the box lo..hi (faces included), near >= 0; far <= near: a miss.
+vec2 vol_clip_to(vec3 o, vec3 d, float far, vec3 lo, vec3 hi) {
     float enter = 0.0, leave = far;
     for (int a = 0; a < 3; ++a) {
         if (d[a] == 0.0) {
-            if (o[a] < vol_lo[a] || o[a] > vol_hi[a]) return vec2(0.0, -1.0);
+            if (o[a] < lo[a] || o[a] > hi[a]) return vec2(0.0, -1.0);
         } else {
-            float t0 = (vol_lo[a] - o[a]) / d[a], t1 = (vol_hi[a] - o[a]) / d[a];
+            float t0 = (lo[a] - o[a]) / d[a], t1 = (hi[a] - o[a]) / d[a];
             enter = max(enter, min(t0, t1));
             leave = min(leave, max(t0, t1));
         }
@@ -47,18 +49,31 @@ vec2 vol_clip(vec3 o, vec3 d, float far) {
     return vec2(enter, leave);
 }
 
+vec2 vol_clip(vec3 o, vec3 d, float far) { return vol_clip_to(o, d, far, vol_lo, vol_hi); }
+
 int vol_segments(vec2 span) {
     return span.y > span.x ? min(int(ceil((span.y - span.x) / vol_step)), VOL_MAX_STEPS) : 0;
+}
+
+// The steps [first, last) of a ray's n steps from span.x that can reach the density's support (a
+// step of margin each side): the others sample a density of exactly 0, and skipping them leaves
+// every chunk's sum as it is (a zero term adds nothing).
+ivec2 vol_support_steps(vec3 o, vec3 d, vec2 span, int n) {
+    vec2 inner = vol_clip_to(o, d, span.y, vol_support_lo, vol_support_hi);
+    if (!(inner.y > inner.x) || n == 0) return ivec2(0, 0);
+    int first = clamp(int(floor((inner.x - span.x) / vol_step)) - 1, 0, n);
+    int last = clamp(int(ceil((inner.y - span.x) / vol_step)) + 1, 0, n);
+    return ivec2(first, last);
 }
 
 // sum rho l from x along dir up to reach inside the box, midpoint samples (the shadow rays)
 float vol_optical_depth(vec3 x, vec3 dir, float reach) {
     vec2 span = vol_clip(x, dir, reach);
-    int n = vol_segments(span);
+    ivec2 steps = vol_support_steps(x, dir, span, vol_segments(span));
     float depth = 0.0;
-    for (int c = 0; c < n; c += VOL_CHUNK) {
+    for (int c = steps.x - steps.x % VOL_CHUNK; c < steps.y; c += VOL_CHUNK) {   // (chunks as from step 0)
         float chunk = 0.0;
-        for (int i = c; i < min(c + VOL_CHUNK, n); ++i) {
+        for (int i = max(c, steps.x); i < min(c + VOL_CHUNK, steps.y); ++i) {
             float start = span.x + float(i) * vol_step;
             float len = clamp(span.y - start, 0.0, vol_step);
             chunk += vol_density(x + (start + 0.5 * len) * dir) * len;
@@ -147,12 +162,13 @@ void vol_view_step(vec3 o, vec3 d, vec2 span, float j, float depth, int i, inout
 // (brightness, transmittance) along o + u d, u in [near, far], sample offset j in [0, 1)
 vec2 vol_march(vec3 o, vec3 d, float near, float far, float j) {
     vec2 span = vec2(near, far);
-    int n = vol_segments(span);
+    ivec2 steps = vol_support_steps(o, d, span, vol_segments(span));
     vec2 total = vec2(0.0);                               // (optical depth, brightness)
     float t = 1.0;
-    for (int c = 0; c < n && t >= vol_early_stop; c += VOL_CHUNK) {
+    for (int c = steps.x - steps.x % VOL_CHUNK; c < steps.y && t >= vol_early_stop; c += VOL_CHUNK) {
         vec2 chunk = vec2(0.0);
-        for (int i = c; i < min(c + VOL_CHUNK, n) && t >= vol_early_stop; i += 2) {
+        // (pairs from an even step, as from step 0: a pair never straddles two chunks)
+        for (int i = max(c, steps.x - steps.x % 2); i < min(c + VOL_CHUNK, steps.y) && t >= vol_early_stop; i += 2) {
             vol_view_step(o, d, span, j, total.x, i, chunk, t);
             vol_view_step(o, d, span, j, total.x, i + 1, chunk, t);
         }

@@ -330,3 +330,76 @@ def test_settings_past_llvmpipes_loop_limit_are_refused_there(gpu):
         march(o, d, constant(1.0), **kw)
     B, _T = march(o, d, constant(1.0), **dict(kw, shadows="table"))     # the table's rays are one a voxel
     assert np.isfinite(B).all()
+
+
+# --- empty space: the samples outside a gas's support ---------------------------------------------------
+
+SUPPORTED = {"steam": Steam(time=0.3), "plume, wide": __import__("glcompat.techniques.gas", fromlist=["Plume"]).Plume(
+    base=(0.3, 0.1, 0.6), radius=0.3, spread=2.0, height=0.7), "sphere": SphericalGas(center=(0.4, 0.55, 0.5), radius=0.3)}
+
+
+@pytest.mark.parametrize("name", sorted(SUPPORTED))
+def test_a_gas_is_zero_outside_its_support(name):
+    """Gas.support() bounds where the density can be above 0: random points outside the box (and
+    just outside its faces) give exactly 0, points inside some gas."""
+    gas = SUPPORTED[name]
+    lo, hi = (np.asarray(v) for v in gas.support())
+    rng = np.random.default_rng(5)
+    p = rng.uniform(-0.2, 1.2, (40000, 3))
+    outside = ((p < lo) | (p > hi)).any(axis=1)
+    assert outside.any() and (~outside).any()
+    rho = gas(p)
+    assert (rho[outside] == 0).all() and (rho[~outside] > 0).any()
+    near = rng.uniform(lo, hi, (2000, 3))   # just outside a face (the box is closed: a face may hold gas)
+    axis, side = rng.integers(0, 3, 2000), rng.random(2000) < 0.5
+    near[np.arange(2000), axis] = np.where(side, lo[axis] - 1e-9, hi[axis] + 1e-9)
+    assert (gas(near) == 0).all()
+
+
+@pytest.mark.parametrize("name", sorted(SUPPORTED))
+@pytest.mark.parametrize("shadows, step, jitter", [("rays", 0.04, False), ("table", 0.02, True), ("none", 0.013, False)])
+def test_skipping_the_empty_space_changes_no_bit(monkeypatch, name, shadows, step, jitter):
+    """The GPU marcher skips the view and shadow samples that cannot reach the gas's support box
+    (volume_gpu.support_uniforms): every ray's brightness and transmittance are the very float32
+    values of marching the whole box (the skipped samples' densities are 0, and the chunks' sums are
+    kept as from step 0) -- at odd and even first steps, with jitter and early termination."""
+    from glcompat.techniques import volume_gpu
+
+    gas = SUPPORTED[name]
+    o, d = scattered_rays(500, seed=7)
+    kw = dict(bounds=((-1, -1, -1), (1, 1, 1)), tau=3.0, step=step, lights=[Light((0.5, 1, 0.3, 0), 2.0)],
+              phase=("hg", 0.3), shadows=shadows, quadrature="exact", jitter=jitter, early_stop=0.05, backend="gpu")
+    skipped = march(o, d, gas, **kw)
+    whole = {"vol_support_lo": (-1.0, -1.0, -1.0), "vol_support_hi": (1.0, 1.0, 1.0)}
+    monkeypatch.setattr(volume_gpu, "support_uniforms", lambda density, s: whole)
+    volume_gpu._TABLES.clear()   # (the table made again without skipping too)
+    marched = march(o, d, gas, **kw)
+    assert skipped[0].max() > 0 and (skipped[1] < 0.9).any()
+    assert np.array_equal(skipped[0], marched[0]) and np.array_equal(skipped[1], marched[1])
+
+
+@pytest.mark.parametrize("name", ["plume, wide", "sphere"])
+def test_shadow_rays_skipping_the_empty_space_sum_the_same_chunks(name):
+    """The optical depth toward a light (vol_optical_depth, the shadow rays and the table's) over
+    hundreds of steps, chunk by chunk: with the samples outside the support skipped, the very float32
+    sums of the whole box (the chunks counted from step 0, as if none were skipped)."""
+    from glcompat.techniques import volume_gpu
+    from glcompat.techniques.shaderpass import evaluate
+    from glcompat.techniques.volume import settings
+
+    gas = SUPPORTED[name]
+    s = settings(((-1, -1, -1), (1, 1, 1)), 3.0, 0.004, [Light((0.5, 1, 0.3, 0), 2.0)], "none", "none", "exact",
+                 0.0, None, 32)
+    declarations, values, textures = volume_gpu._parts(gas, s)
+    rng = np.random.default_rng(11)
+    x = rng.uniform(-1, 1, (3000, 3))
+    direction = rng.normal(size=(3000, 3))
+    direction /= np.linalg.norm(direction, axis=1, keepdims=True)
+    body = "result.x = vol_optical_depth(x.xyz, direction.xyz, 3.0e38);"
+    skipped = evaluate(body, {"x": x, "direction": direction}, declarations=declarations, uniforms=values,
+                       textures=textures)[:, 0]
+    values.update(vol_support_lo=(-1.0, -1.0, -1.0), vol_support_hi=(1.0, 1.0, 1.0))
+    whole = evaluate(body, {"x": x, "direction": direction}, declarations=declarations, uniforms=values,
+                     textures=textures)[:, 0]
+    assert (whole > 0).mean() > 0.2
+    assert np.array_equal(skipped, whole)

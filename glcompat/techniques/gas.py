@@ -70,6 +70,11 @@ class BasicGas:
 
     shape_glsl = "1.0"   # the GLSL expression of the shape at p
 
+    def support(self):
+        """(lo, hi): a box of the unit cube outside which the density is 0, or None (anywhere).
+        The GPU marcher skips the samples that cannot reach it."""
+        return None
+
     def __post_init__(self):
         check_gas(self.max_density, self.exponent, self.pixel_size)
         if not (np.isfinite(self.frequency) and self.frequency > 0):
@@ -150,6 +155,10 @@ class SphericalGas(BasicGas):
     def shape(self, p):
         return sphere_attenuation(p, self.center, self.radius)
 
+    def support(self):
+        c, r = np.array(self.center), self.radius
+        return c - r, c + r
+
     def uniforms(self):
         return dict(super().uniforms(), gas_center=self.center, gas_radius=self.radius)
 
@@ -176,6 +185,12 @@ class Plume(BasicGas):
                 raise ValueError(f"{name} must be finite and > 0, got {getattr(self, name)!r}")
         if not (np.isfinite(self.spread) and self.spread >= 0):
             raise ValueError(f"spread must be finite and >= 0, got {self.spread!r}")
+
+    def support(self):
+        """The plume's bounding box: from the base's height up by ``height``, as wide as its
+        radius at the top."""
+        b, top = np.array(self.base), self.radius * (1.0 + self.spread)
+        return b - (top, 0.0, top), b + (top, self.height, top)
 
     def shape(self, p):
         h = (p[:, 1] - self.base[1]) / self.height

@@ -37,13 +37,33 @@ def uniforms(s):
     return values
 
 
+# Padding of a density's support box (unit-cube coordinates): float32 positions near its faces can
+# be off by ulps, far less than this.
+SUPPORT_MARGIN = 1e-3
+
+
+def support_uniforms(density, s):
+    """vol_support_lo/hi: the world box outside which ``density`` is 0 (its ``support``, padded), or
+    the whole box where it names none."""
+    support = getattr(density, "support", None)
+    box = support() if callable(support) else None
+    lo, hi = np.asarray(s.lo, np.float64), np.asarray(s.hi, np.float64)
+    if box is None:
+        return {"vol_support_lo": tuple(lo), "vol_support_hi": tuple(hi)}
+    unit_lo, unit_hi = (np.asarray(v, np.float64) for v in box)
+    size = hi - lo
+    return {"vol_support_lo": tuple(lo + (unit_lo - SUPPORT_MARGIN) * size),
+            "vol_support_hi": tuple(lo + (unit_hi + SUPPORT_MARGIN) * size)}
+
+
 def _parts(density, s, shadows=None):
     """(declarations, uniforms, textures) of the marcher for this density and these settings."""
     source, density_uniforms, textures = density.glsl()
     textures = list(textures)
     if (shadows or s.shadows) == "table":
         textures.append(("vol_shadow_table", shadow_table_gpu(density, s)))
-    return defines(s) + source + shader_source("volume.glsl"), dict(density_uniforms, **uniforms(s)), textures
+    values = dict(density_uniforms, **uniforms(s), **support_uniforms(density, s))
+    return defines(s) + source + shader_source("volume.glsl"), values, textures
 
 
 def shadow_table_gpu(density, s):
