@@ -1064,3 +1064,35 @@ def test_pop_client_attrib_puts_the_element_buffer_back(mesa, differential):
     with glcompat.create_context(64, 64):
         binding = scene(gl, glcompat.glu)
     assert binding == mesa_binding != 0
+
+
+def test_a_buffer_deleted_while_the_client_state_is_pushed(mesa):
+    """glPushClientAttrib, glDeleteBuffers, glPopClientAttrib: the targets' bindings come back and
+    name an empty buffer again (glIsBuffer 1, as Mesa makes it), a glBufferSubData into it is
+    GL_INVALID_VALUE (not a crash); the arrays that pointed into it point nowhere."""
+    def scene(g, u):
+        out = []
+        vbo, ebo = (int(x) for x in g.glGenBuffers(2))
+        for target, name in ((g.GL_ARRAY_BUFFER, vbo), (g.GL_ELEMENT_ARRAY_BUFFER, ebo)):
+            g.glBindBuffer(target, name)
+            g.glBufferData(target, 12, np.array([0, 1, 2], np.uint32), g.GL_STATIC_DRAW)
+        g.glEnableClientState(g.GL_VERTEX_ARRAY)
+        g.glVertexPointer(3, g.GL_FLOAT, 0, ctypes.c_void_p(0))
+        g.glPushClientAttrib(g.GL_CLIENT_VERTEX_ARRAY_BIT)
+        g.glDeleteBuffers(2, [vbo, ebo])
+        g.glPopClientAttrib()
+        for target, binding, name in ((g.GL_ARRAY_BUFFER, g.GL_ARRAY_BUFFER_BINDING, vbo),
+                                      (g.GL_ELEMENT_ARRAY_BUFFER, g.GL_ELEMENT_ARRAY_BUFFER_BINDING, ebo)):
+            out.append(int(np.ravel(g.glGetIntegerv(binding))[0]) == name)
+            out.append(int(g.glIsBuffer(name)))
+            try:
+                g.glBufferSubData(target, 0, 4, np.array([7], np.uint32))
+                out.append("no error")
+            except Exception as e:   # PyOpenGL and glcompat raise GLError
+                out.append(getattr(e, "err", type(e).__name__))
+        g.glDisableClientState(g.GL_VERTEX_ARRAY)
+        return out
+    _, expected = mesa.render(scene, 16, 16)
+    with glcompat.create_context(16, 16):
+        got = scene(gl, glcompat.glu)
+    assert got == expected == [True, 1, c.GL_INVALID_VALUE] * 2

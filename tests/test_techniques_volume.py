@@ -378,11 +378,13 @@ def test_skipping_the_empty_space_changes_no_bit(monkeypatch, name, shadows, ste
     assert np.array_equal(skipped[0], marched[0]) and np.array_equal(skipped[1], marched[1])
 
 
+@pytest.mark.parametrize("reach", [3.0e38, 0.9])
 @pytest.mark.parametrize("name", ["plume, wide", "sphere"])
-def test_shadow_rays_skipping_the_empty_space_sum_the_same_chunks(name):
+def test_shadow_rays_skipping_the_empty_space_sum_the_same_chunks(name, reach):
     """The optical depth toward a light (vol_optical_depth, the shadow rays and the table's) over
     hundreds of steps, chunk by chunk: with the samples outside the support skipped, the very float32
-    sums of the whole box (the chunks counted from step 0, as if none were skipped)."""
+    sums of the whole box (the chunks counted from step 0, as if none were skipped) -- toward a
+    light at infinity, and one 0.9 away (a positional light's shorter reach)."""
     from glcompat.techniques import volume_gpu
     from glcompat.techniques.shaderpass import evaluate
     from glcompat.techniques.volume import settings
@@ -395,7 +397,7 @@ def test_shadow_rays_skipping_the_empty_space_sum_the_same_chunks(name):
     x = rng.uniform(-1, 1, (3000, 3))
     direction = rng.normal(size=(3000, 3))
     direction /= np.linalg.norm(direction, axis=1, keepdims=True)
-    body = "result.x = vol_optical_depth(x.xyz, direction.xyz, 3.0e38);"
+    body = f"result.x = vol_optical_depth(x.xyz, direction.xyz, {reach!r});"
     skipped = evaluate(body, {"x": x, "direction": direction}, declarations=declarations, uniforms=values,
                        textures=textures)[:, 0]
     values.update(vol_support_lo=(-1.0, -1.0, -1.0), vol_support_hi=(1.0, 1.0, 1.0))
@@ -403,3 +405,59 @@ def test_shadow_rays_skipping_the_empty_space_sum_the_same_chunks(name):
                      textures=textures)[:, 0]
     assert (whole > 0).mean() > 0.2
     assert np.array_equal(skipped, whole)
+
+
+def test_skipping_keeps_the_samples_at_a_support_face():
+    """Rays straight up through a plume's base face (the face holds gas: h = 0 there), sampled at
+    the very end of each step (jitter offsets just below 1), at several steps: the padding and the
+    step of margin keep every such sample -- bit for bit the whole box's sums.  (Not compared with
+    the float64 reference: a sample a rounding away from the face, where the density jumps from 0
+    to 1, is in one and out of the other.)"""
+    from glcompat.techniques import volume_gpu
+    from glcompat.techniques.gas import Plume
+
+    plume = Plume(base=(0.5, 0.25, 0.5), radius=0.3, spread=0.0, height=0.5, max_density=1.0, exponent=1.0)
+    rng = np.random.default_rng(0)
+    n = 500
+    o = np.column_stack([rng.uniform(-0.3, 0.3, n), np.full(n, -2.0), rng.uniform(-0.3, 0.3, n)])
+    d = np.tile([0.0, 1.0, 0.0], (n, 1))
+    whole = {"vol_support_lo": (-1.0, -1.0, -1.0), "vol_support_hi": (1.0, 1.0, 1.0)}
+    for step in (0.1, 0.05, 0.013):
+        kw = dict(bounds=((-1, -1, -1), (1, 1, 1)), tau=3.0, step=step, jitter=np.full(n, 1 - 1e-12))
+        skipped = march(o, d, plume, backend="gpu", **kw)
+        original = volume_gpu.support_uniforms
+        try:
+            volume_gpu.support_uniforms = lambda density, s: whole
+            marched = march(o, d, plume, backend="gpu", **kw)
+        finally:
+            volume_gpu.support_uniforms = original
+        assert (skipped[1] < 0.9).all()
+        assert np.array_equal(skipped[0], marched[0]) and np.array_equal(skipped[1], marched[1])
+
+
+def test_a_gas_with_a_shape_of_its_own_has_no_inherited_support():
+    """A subclass of Plume or SphericalGas that draws another shape does not inherit their box (it
+    would cut its gas away): its support is None until it names its own, and the GPU agrees with
+    the float64 reference."""
+    from glcompat.techniques.gas import Plume
+
+    class Column(Plume):   # a straight column from the base to the cube's top, whatever the height
+        shape_glsl = "(abs(p.x - gas_base.x) < gas_radius && p.y >= gas_base.y) ? 1.0 : 0.0"
+
+        def shape(self, p):
+            return ((np.abs(p[:, 0] - self.base[0]) < self.radius) & (p[:, 1] >= self.base[1])).astype(float)
+
+    class Round(SphericalGas):
+        shape_glsl = "1.0"
+
+        def shape(self, p):
+            return np.ones(len(p))
+
+    column = Column(height=0.1)
+    assert column.support() is None and Round().support() is None
+    assert Plume().support() is not None and Steam().support() is not None and SphericalGas().support() is not None
+    o, d = scattered_rays(200, seed=3)
+    kw = dict(bounds=((-1, -1, -1), (1, 1, 1)), tau=3.0, step=0.04)
+    gpu, reference = march(o, d, column, backend="gpu", **kw), march(o, d, column, backend="numpy", **kw)
+    assert (reference[1] < 0.9).any()
+    assert np.abs(gpu[1] - reference[1]).max() <= LSB

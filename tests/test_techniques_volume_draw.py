@@ -159,3 +159,28 @@ def test_the_volume_demos_keys_change_tau_step_and_shadows():
     KEYS[b"T"](st)
     KEYS[b"S"](st)
     assert st["tau"] == pytest.approx(4.0) and st["step"] == pytest.approx(0.04)
+
+
+def test_draw_volume_skipping_the_empty_space_draws_the_same_frame(monkeypatch):
+    """draw_volume's fragment rays skip the samples outside a plume's support too: with the walls'
+    depth in the way, jitter, a point light and shadow rays, the frame is the one of marching the
+    whole box, byte for byte."""
+    from glcompat.techniques import volume_gpu
+    from glcompat.techniques.gas import Plume
+    from glcompat.techniques.volume import Light
+
+    plume = Plume(base=(0.45, 0.1, 0.5), radius=0.25, spread=1.0, height=0.8, max_density=1.0)
+    kw = dict(bounds=BOX, tau=3.0, step=0.05, jitter=True, lights=[Light((0.3, 0.9, 0.2, 1.0), 3.0)],
+              shadows="rays", quadrature="exact")
+    frames = []
+    for whole in (False, True):
+        if whole:
+            monkeypatch.setattr(volume_gpu, "support_uniforms", lambda density, s: {
+                "vol_support_lo": tuple(map(float, s.lo)), "vol_support_hi": tuple(map(float, s.hi))})
+        with glcompat.create_context(W, H) as ctx:
+            scene()
+            before = ctx.read_pixels()
+            draw_volume(plume, **kw)
+            frames.append(ctx.read_pixels())
+    assert (frames[0] != before).any(axis=-1).mean() > 0.05   # the gas shows
+    assert np.array_equal(frames[0], frames[1])

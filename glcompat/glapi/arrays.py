@@ -785,6 +785,14 @@ def glPopClientAttrib():
         client = _client(ctx)
         (client.arrays, client.texcoords, ctx.state.texture.client_active, client.array_buffer,
          client.generic, client.element_buffer) = saved["arrays"]
+        for p in (*client.arrays.values(), *client.texcoords, *client.generic):
+            if p.buffer and p.buffer not in client.buffers:   # deleted since the push: the arrays'
+                p.buffer = 0                                  # bindings to it went with it
+        for field in ("array_buffer", "element_buffer"):   # ... and a target's binding to it is bound
+            name = getattr(client, field)                   # again, as glBindBuffer makes a new one (Mesa)
+            if name and name not in client.buffers:
+                client.buffers[name] = bytearray()
+                client.versions[name] = next(_VERSIONS)
 
 
 __all__ = [n for n in globals() if n.startswith("gl")]

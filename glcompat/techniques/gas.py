@@ -75,6 +75,12 @@ class BasicGas:
         The GPU marcher skips the samples that cannot reach it."""
         return None
 
+    def _own_shape(self, cls):
+        """Is the shape this gas draws ``cls``'s (a subclass with a shape of its own must say its
+        own support: the inherited box would cut its gas away)?"""
+        kind = type(self)
+        return kind.shape is cls.shape and kind.shape_glsl == cls.shape_glsl
+
     def __post_init__(self):
         check_gas(self.max_density, self.exponent, self.pixel_size)
         if not (np.isfinite(self.frequency) and self.frequency > 0):
@@ -156,6 +162,8 @@ class SphericalGas(BasicGas):
         return sphere_attenuation(p, self.center, self.radius)
 
     def support(self):
+        if not self._own_shape(SphericalGas):
+            return None
         c, r = np.array(self.center), self.radius
         return c - r, c + r
 
@@ -189,6 +197,8 @@ class Plume(BasicGas):
     def support(self):
         """The plume's bounding box: from the base's height up by ``height``, as wide as its
         radius at the top."""
+        if not self._own_shape(Plume):
+            return None
         b, top = np.array(self.base), self.radius * (1.0 + self.spread)
         return b - (top, 0.0, top), b + (top, self.height, top)
 
