@@ -19,6 +19,7 @@ The GLSL side for shaders of one's own: ``glsl_library()`` (noise.glsl with Perl
 (``float turbulence_octaves(ivec3 cell, vec3 f)``, written out without a loop); ``noise_gpu`` and
 ``turbulence_gpu`` run them over arrays.
 """
+import functools
 import warnings
 
 import numpy as np
@@ -196,8 +197,6 @@ def turbulence(points, pixel_size, noise=lattice_noise, printed=None):
 def glsl_noise(noise):
     """(kind, seed, size) of noise.glsl for lattice_noise, perlin_noise or a functools.partial of
     lattice_noise with seed / size; a ValueError for a noise with no GLSL twin."""
-    import functools
-
     base, kwargs = (noise.func, noise.keywords) if isinstance(noise, functools.partial) else (noise, {})
     if base is lattice_noise and not getattr(noise, "args", ()):
         seed, size = kwargs.get("seed", 0), kwargs.get("size", 64)
@@ -208,8 +207,10 @@ def glsl_noise(noise):
     raise ValueError(f"the GPU twin knows lattice_noise (with seed / size) and perlin_noise, got {noise!r}")
 
 
+@functools.lru_cache(maxsize=None)
 def glsl_library():
-    """noise.glsl, after Perlin's permutation written out from PERMUTATION as a GLSL const array."""
+    """noise.glsl, after Perlin's permutation written out from PERMUTATION as a GLSL const array
+    (made once)."""
     from .shaderpass import shader_source
 
     table = ", ".join(str(int(v)) for v in PERMUTATION)

@@ -9,6 +9,7 @@ texelFetch and writes ``vec4 result``.  The pass runs inside the current glcompa
 ``custom_pass()`` (the render-pass seam), on a framebuffer of its own, and reads back float32.
 Programs are compiled once per context and source.
 """
+import functools
 import weakref
 from importlib import resources
 
@@ -24,8 +25,9 @@ void main() { gl_Position = vec4(pos, 0.0, 1.0); }
 _FULLSCREEN_TRIANGLE = np.array([-1, -1, 3, -1, -1, 3], "f4")
 
 
+@functools.lru_cache(maxsize=None)
 def shader_source(name):
-    """A GLSL file of the top-level shaders/ folder (installed as glcompat.shaders)."""
+    """A GLSL file of the top-level shaders/ folder (installed as glcompat.shaders), read once."""
     return resources.files("glcompat.shaders").joinpath(name).read_text()
 
 
