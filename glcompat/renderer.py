@@ -246,9 +246,9 @@ class Renderer:
         drawn at the next flush with what follows?  They are then drawn from one vertex buffer, a
         draw call per run of one modelview with the uniforms an uncarried draw has (_render_runs),
         or one call for runs alike in all but their u_mvp, each vertex reading its own
-        (_render_merged): the same fragments, GL's invariance kept.  Not with a GLSL program, shader hooks, a list
-        being compiled, selection or feedback, unfilled polygons or stippled lines (their vertices
-        are made on the CPU).  A run whose vertices have colours of their own (Mesa's draw
+        (_render_merged): the same fragments, GL's invariance kept.  Not with a GLSL program,
+        shader hooks, a list being compiled, selection or feedback, unfilled polygons or stippled
+        lines (their vertices are made on the CPU).  A run whose vertices have colours of their own (Mesa's draw
         interpolates those) gets the program that interpolates them, one of constant colours the one
         that keeps them.  True: the batch carries the change (the caller draws nothing); False: the
         caller flushes."""
@@ -501,7 +501,8 @@ class Renderer:
             tex.filter = (self.ctx.mgl.NEAREST, self.ctx.mgl.NEAREST)
         tex.write(self._run_mvps(runs).tobytes(), viewport=(0, 0, 4, len(runs)))
         tex.use(self._runs_unit)
-        self.ctx.raw.glBindSampler(self._runs_unit, 0)   # a custom pass's sampler object (mipmapping) would leave it incomplete
+        # no sampler object there: a custom pass's (mipmapping) one would leave the texture incomplete
+        self.ctx.raw.glBindSampler(self._runs_unit, 0)
         self.ctx.raw.glActiveTexture(c.GL_TEXTURE0)
 
     def _render_merged(self, cls, drawn, program_of, which, starts, stops, offset, constant_color, cpu_culled):
@@ -653,8 +654,9 @@ class Renderer:
         program = self._use(cls, key)
         used = [(name, column) for name, column in columns.items() if program.get(name, None) is not None]
         # (the buffers' ids right after the program's, as forget looks for them)
+        layout = tuple((name, fmt, offset, stride) for name, (_, fmt, offset, stride) in used)
         vao_key = (id(program), id(ebo[0]) if ebo is not None else None, *(id(col[0]) for _, col in used), "bound",
-                   ebo[1] if ebo is not None else 0, tuple((name, fmt, offset, stride) for name, (_, fmt, offset, stride) in used))
+                   ebo[1] if ebo is not None else 0, layout)
         vao = self._vaos.get(vao_key)
         if vao is None:
             vao = self.ctx.mgl.vertex_array(program, [], index_buffer=None if ebo is None else ebo[0],
