@@ -65,7 +65,7 @@ class StateApplier:
         """The uniforms made from the modelview (and the projection): the matrix product (``mvp``:
         its float32 column-major values, where the caller has them), the modelview where eye
         coordinates are used, the normal matrix where normals are."""
-        if not key.matrix_runs:   # (else each vertex reads its run's, see Renderer._render_runs)
+        if not key.matrix_runs:   # (else each vertex reads its run's, see Renderer._render_merged)
             program["u_mvp"].write(self._mvp_matrix() if mvp is None else mvp)
         needs = self._needs.get(id(key))
         if needs is None or needs[0] is not key:   # (the key itself kept: an id is reused only after it goes)

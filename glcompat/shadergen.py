@@ -94,7 +94,7 @@ class ShaderKey:
     clip_planes: int = 0          # bit i: GL_CLIP_PLANEi enabled
     units: tuple = ()             # per texture unit up to the last one in use: a UnitKey, or None
     hooks: tuple = ()             # (hook point, Snippet) pairs that can matter, sorted by point
-    # The vertices come in runs of their own modelview (Renderer._render_runs), drawn in one call:
+    # The vertices come in runs of their own modelview, drawn in one call (Renderer._render_merged):
     # each run's u_mvp read per vertex (only where no other uniform depends on the modelview).
     matrix_runs: bool = False
     # A GLSL program in use (glapi.programs.ProgramObject) and what GL does around it (glsl.Variant):
