@@ -70,6 +70,8 @@ class Immediate:
 
     def set_layout(self, units, tex0=None):
         """Vertices carry ``units`` texture coordinate sets from now on (glBegin decides)."""
+        if tex0 is None and units == 1 and self.units == 1:
+            return   # (tex is unit 0's four floats already)
         tex0 = self.tex[:4] if tex0 is None else tuple(tex0)
         self.units = units
         self.tex_rest = tuple(x for k in range(1, units) for x in self.multi[k])
