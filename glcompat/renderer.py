@@ -78,6 +78,7 @@ class Renderer:
         self._max_runs = int(ctx.mgl.info.get("GL_MAX_TEXTURE_SIZE", 0) or 0)   # the texture's rows
         self._gpu_buffers = {}   # buffer object name -> (its version, the GPU copy): see gpu_buffer
         self._merge_runs = False   # while drawing a flush whose runs may be drawn in one call
+        self._runs_written = False   # ... and once its first such draw wrote them (_run_buffers)
 
     def begin_batch(self, units):
         """The batch to add a primitive with ``units`` texture coordinate sets to."""
@@ -185,12 +186,7 @@ class Renderer:
                     self._matrix_runs = (draw_runs, vertices)
                     if any(m is not drawn_under and not np.array_equal(m, drawn_under) for _, m, *_ in draw_runs):
                         # runs of several matrices: drawn in one call where they can (a texture row each)
-                        if self._runs_unit is not None and len(draw_runs) <= self._max_runs:
-                            ends = [end for end, *_ in draw_runs]
-                            which = np.repeat(np.arange(len(ends), dtype=np.float32), np.diff([0] + ends))
-                            self._runbo = self._upload(self._runbo, which)
-                            self._write_run_mvps(draw_runs)
-                            self._merge_runs = True
+                        self._merge_runs = self._runs_unit is not None and len(draw_runs) <= self._max_runs
                         vertices = batch.eye_positions(vertices, draw_runs)
                         drawn_under = _IDENTITY
             choice = batch.texture_choice(len(vertices), self._unit0_name()) if batch.textures else None
@@ -206,7 +202,7 @@ class Renderer:
                 if drawn_under is not current:
                     stack.stand_in(current)
                 self._selection = self._matrix_runs = None
-                self._merge_runs = False
+                self._merge_runs = self._runs_written = False
         finally:
             batch.clear()
 
@@ -390,7 +386,7 @@ class Renderer:
             program = self._use(cls, key, cpu_culled)
             selbo = self._selection[1] if self._selection and key.units and key.units[0] and key.units[0].select \
                 else None
-            runbo = self._runbo if key.matrix_runs else None
+            runbo = self._run_buffers() if key.matrix_runs else None
             vao = self._vao(program, piece_vbo, piece_ibo, sbo, piece_dbo, units, key.program, selbo, runbo)
             if self._matrix_runs:
                 def program_of(constant, key=key, cpu_culled=cpu_culled, facing=facing, buffers=(
@@ -488,26 +484,38 @@ class Renderer:
         mvps = np.matmul(self.ctx.stacks[c.GL_PROJECTION].top, np.array([m for _, m, *_ in runs]))
         return np.ascontiguousarray(mvps.transpose(0, 2, 1), np.float32)
 
-    def _write_run_mvps(self, runs):
-        """The runs' u_mvp into the texture ShaderKey.matrix_runs programs read (a row each), bound
-        on its unit -- before the draw's textures are bound: moderngl uploads through a unit of the
-        selected textures'."""
-        tex = self._runs_texture
-        if tex is None or tex.height < len(runs):
-            if tex is not None:
-                tex.release()
-            tex = self._runs_texture = self.ctx.mgl.texture((4, max(64, 1 << (len(runs) - 1).bit_length())), 4,
-                                                            dtype="f4")
-            tex.filter = (self.ctx.mgl.NEAREST, self.ctx.mgl.NEAREST)
-        tex.write(self._run_mvps(runs).tobytes(), viewport=(0, 0, 4, len(runs)))
-        tex.use(self._runs_unit)
-        # no sampler object there: a custom pass's (mipmapping) one would leave the texture incomplete
-        self.ctx.raw.glBindSampler(self._runs_unit, 0)
-        self.ctx.raw.glActiveTexture(c.GL_TEXTURE0)
+    def _run_buffers(self):
+        """What the ShaderKey.matrix_runs programs of this flush read, written at its first such draw
+        (a lit flush of several matrices draws a call per run and needs neither): each vertex's run
+        (the buffer, returned), each run's u_mvp in a row of the texture on the runs' unit."""
+        runs = self._matrix_runs[0]
+        if not self._runs_written:
+            ends = [end for end, *_ in runs]
+            self._runbo = self._upload(self._runbo, np.repeat(np.arange(len(ends), dtype=np.float32),
+                                                              np.diff([0] + ends)))
+            mgl, unit = self.ctx.mgl, self._runs_unit
+            saved, mgl.default_texture_unit = mgl.default_texture_unit, unit   # (moderngl binds through it to
+            try:                                                                # upload: not a texture's unit)
+                tex = self._runs_texture
+                if tex is None or tex.height < len(runs):
+                    if tex is not None:
+                        tex.release()
+                    tex = self._runs_texture = mgl.texture((4, max(64, 1 << (len(runs) - 1).bit_length())), 4,
+                                                           dtype="f4")
+                    tex.filter = (mgl.NEAREST, mgl.NEAREST)
+                tex.write(self._run_mvps(runs).tobytes(), viewport=(0, 0, 4, len(runs)))
+                tex.use(unit)
+            finally:
+                mgl.default_texture_unit = saved
+            # no sampler object there: a custom pass's (mipmapping) one would leave the texture incomplete
+            self.ctx.raw.glBindSampler(unit, 0)
+            self.ctx.raw.glActiveTexture(c.GL_TEXTURE0)
+            self._runs_written = True
+        return self._runbo
 
     def _render_merged(self, cls, drawn, program_of, which, starts, stops, offset, constant_color, cpu_culled):
         """_render_runs where the programs read each vertex's u_mvp from its run (ShaderKey.matrix_runs,
-        the texture _write_run_mvps filled): one draw call for each stretch of runs alike in their
+        the texture _run_buffers filled): one draw call for each stretch of runs alike in their
         colours and raster state -- the same float32 values the runs' own draws give u_mvp, so the
         same fragments."""
         runs, _ = self._matrix_runs
