@@ -564,12 +564,7 @@ class Renderer:
         class ``cls``.  What glcompat's arrays give where no CPU pass needs the vertices (see
         glapi.arrays.direct), and display lists (``kept``: a dict that keeps their buffers, by
         column name and "indices", made at the first draw; the caller releases them)."""
-        self.flush()
-        self.ctx.activate()
-        self.stats["flushes"] += 1
-        self.stats["vertices"] += len(next(iter(columns.values())))
-        key = self.key(cls, None, constant_color)
-        program = self._use(cls, key)
+        program = self._direct_program(cls, constant_color, len(next(iter(columns.values()))))
         slots = self._attribute_buffers
         content = []
         for slot, (name, values) in enumerate(columns.items()):
@@ -596,6 +591,15 @@ class Renderer:
             vao = self._vaos[vao_key] = self.ctx.mgl.vertex_array(program, content, index_buffer=ibo,
                                                                    index_element_size=4, skip_errors=True)
         self._render_with(program, vao, constants, _MODES[cls], len(indices), 0)
+
+    def _direct_program(self, cls, constant_color, vertices):
+        """What a draw of arrays from buffers of their own does first (draw_attributes, draw_bound):
+        the pending primitives drawn, ``vertices`` counted, the program of its key in use."""
+        self.flush()
+        self.ctx.activate()
+        self.stats["flushes"] += 1
+        self.stats["vertices"] += vertices
+        return self._use(cls, self.key(cls, None, constant_color))
 
     def _render_with(self, program, vao, constants, mode, count, first):
         """``vao``'s draw with the inputs of ``constants`` (name -> current value) set as GL's
@@ -654,12 +658,7 @@ class Renderer:
         (GPU buffer, format, offset, stride) -- bound as they are, no copy --, ``constants`` the
         others to current values; ``ebo``: (GPU buffer of the indices, index size, first index), or
         None to draw ``count`` vertices from ``first``."""
-        self.flush()
-        self.ctx.activate()
-        self.stats["flushes"] += 1
-        self.stats["vertices"] += count
-        key = self.key(cls, None, constant_color)
-        program = self._use(cls, key)
+        program = self._direct_program(cls, constant_color, count)
         used = [(name, column) for name, column in columns.items() if program.get(name, None) is not None]
         # (the buffers' ids right after the program's, as forget looks for them)
         layout = tuple((name, fmt, offset, stride) for name, (_, fmt, offset, stride) in used)

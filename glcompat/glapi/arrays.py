@@ -63,6 +63,10 @@ class ClientState:
         self.array_buffer = 0      # GL_ARRAY_BUFFER binding
         self.element_buffer = 0    # GL_ELEMENT_ARRAY_BUFFER binding
 
+    def pointers(self):
+        """Every array pointer: the fixed-function arrays, the texture coordinates', the generic."""
+        return (*self.arrays.values(), *self.texcoords, *self.generic)
+
     def pointer(self, kind, unit):
         if kind == "generic":
             return self.generic[unit]
@@ -379,13 +383,19 @@ def current_attributes(units):
     return current
 
 
+def _shader_arrays(client, units):
+    """(shader input, array pointer, normalized) of each array a fixed-function draw of ``units``
+    texture coordinate sets reads (integer colours and normals map to [0, 1] / [-1, 1])."""
+    arrays = [("a_position", client.arrays["vertex"], False), ("a_color", client.arrays["color"], True),
+              ("a_normal", client.arrays["normal"], True), ("a_fogcoord", client.arrays["fog"], False)]
+    return arrays + [(f"a_texcoord{i}", client.texcoords[i], False) for i in range(units)]
+
+
 def _draw_direct(ctx, name, mode, rows, ranges):
     client = _client(ctx)
     units = ctx.renderer.texture_units()
     current = current_attributes(units)
-    arrays = [("a_position", client.arrays["vertex"], False), ("a_color", client.arrays["color"], True),
-              ("a_normal", client.arrays["normal"], True), ("a_fogcoord", client.arrays["fog"], False)]
-    arrays += [(f"a_texcoord{i}", client.texcoords[i], False) for i in range(units)]
+    arrays = _shader_arrays(client, units)
     columns, constants = {}, {}
     for attribute, p, normalized in arrays:
         if p.enabled:
@@ -525,16 +535,14 @@ def _draw_bound(ctx, name, mode, first, count, gl_type=None, indices=None):
     read or uploaded per draw once the copies are made.  The vertices must fit the arrays, as
     _read checks them (the elements' span is found once per element buffer version).  True when
     the draw was made here (or refused with a GL error); False: the general path draws it."""
-    if mode not in _BOUND_MODES or not direct(ctx, mode):
-        return False
     client = _client(ctx)
+    position = client.arrays["vertex"]
+    if not (position.enabled and position.buffer) or mode not in _BOUND_MODES or not direct(ctx, mode):
+        return False   # (client arrays leave at the first test)
     units = ctx.renderer.texture_units()
-    arrays = [("a_position", client.arrays["vertex"]), ("a_color", client.arrays["color"]),
-              ("a_normal", client.arrays["normal"]), ("a_fogcoord", client.arrays["fog"])]
-    arrays += [(f"a_texcoord{i}", client.texcoords[i]) for i in range(units)]
-    enabled = [(attribute, p) for attribute, p in arrays if p.enabled]
-    if not client.arrays["vertex"].enabled or \
-            any(not p.buffer or p.type != c.GL_FLOAT or p.buffer not in client.buffers for _, p in enabled):
+    arrays = _shader_arrays(client, units)
+    enabled = [(attribute, p) for attribute, p, _ in arrays if p.enabled]
+    if any(not p.buffer or p.type != c.GL_FLOAT or p.buffer not in client.buffers for _, p in enabled):
         return False
     size = INDEPENDENT_SIZE[mode]
     if gl_type is None:
@@ -574,7 +582,7 @@ def _draw_bound(ctx, name, mode, first, count, gl_type=None, indices=None):
     used = count - count % size
     if used:
         current = current_attributes(units)
-        constants = {attribute: current[attribute] for attribute, p in arrays if not p.enabled}
+        constants = {attribute: current[attribute] for attribute, p, _ in arrays if not p.enabled}
         ctx.renderer.draw_bound(columns, constants, PRIMITIVE_CLASS[mode], ebo, first, used,
                                 not client.arrays["color"].enabled)
     return True
@@ -725,7 +733,7 @@ def glDeleteBuffers(n, buffers=None):
                 client.array_buffer = 0
             if client.element_buffer == name:
                 client.element_buffer = 0
-            for p in (*client.arrays.values(), *client.texcoords, *client.generic):
+            for p in client.pointers():
                 if p.buffer == name:   # the arrays' bindings to it go to 0 too (GL 2.1, 2.9)
                     p.buffer = 0
 
@@ -785,7 +793,7 @@ def glPopClientAttrib():
         client = _client(ctx)
         (client.arrays, client.texcoords, ctx.state.texture.client_active, client.array_buffer,
          client.generic, client.element_buffer) = saved["arrays"]
-        for p in (*client.arrays.values(), *client.texcoords, *client.generic):
+        for p in client.pointers():
             if p.buffer and p.buffer not in client.buffers:   # deleted since the push: the arrays'
                 p.buffer = 0                                  # bindings to it went with it
         for field in ("array_buffer", "element_buffer"):   # ... and a target's binding to it is bound
