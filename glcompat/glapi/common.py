@@ -113,7 +113,12 @@ def real(value):
 
 def finite_numbers(ctx, name, values, what="arguments"):
     """Floats of ``values``, or TypeError for non-numbers.  NaN and infinity pass: GL takes them,
-    each caller decides what they mean."""
+    each caller decides what they mean.  Python floats (the usual call) are taken as they are."""
+    for v in values:
+        if type(v) is not float:
+            break
+    else:
+        return list(values)
     try:
         return [real(v) for v in values]
     except (TypeError, ValueError):

@@ -60,21 +60,13 @@ glMultTransposeMatrixf = _matrix_call("glMultTransposeMatrixf", "mult", transpos
 glMultTransposeMatrixd = _matrix_call("glMultTransposeMatrixd", "mult", transpose=True)
 
 
-def _floats(args):
-    """Are ``args`` Python floats (the usual call: nothing to check or convert)?"""
-    for a in args:
-        if type(a) is not float:
-            return False
-    return True
-
-
 def _multiplier(name, build, nargs):
     def call(*args):
         if len(args) != nargs:
             raise TypeError(f"{name} takes {nargs} arguments, got {len(args)}")
         ctx = _changing_matrix(name)
         if ctx:
-            mat = build(*(args if _floats(args) else finite_numbers(ctx, name, args)))
+            mat = build(*finite_numbers(ctx, name, args))
             if mat is not None:
                 _stack(ctx).mult(mat)
     call.__name__ = call.__qualname__ = name
