@@ -10,7 +10,8 @@ import pytest
 
 import glcompat
 from glcompat.techniques.density import GLSLDensity
-from glcompat.techniques.gas import BasicGas, SphericalGas, Steam
+from glcompat.techniques import volume_gpu
+from glcompat.techniques.gas import BasicGas, Plume, SphericalGas, Steam
 from glcompat.techniques.volume import Light, march, one_minus_exp_over
 
 UNIT = ((0.0, 0.0, 0.0), (1.0, 1.0, 1.0))
@@ -334,8 +335,13 @@ def test_settings_past_llvmpipes_loop_limit_are_refused_there(gpu):
 
 # --- empty space: the samples outside a gas's support ---------------------------------------------------
 
-SUPPORTED = {"steam": Steam(time=0.3), "plume, wide": __import__("glcompat.techniques.gas", fromlist=["Plume"]).Plume(
-    base=(0.3, 0.1, 0.6), radius=0.3, spread=2.0, height=0.7), "sphere": SphericalGas(center=(0.4, 0.55, 0.5), radius=0.3)}
+SUPPORTED = {"steam": Steam(time=0.3), "plume, wide": Plume(base=(0.3, 0.1, 0.6), radius=0.3, spread=2.0, height=0.7),
+             "sphere": SphericalGas(center=(0.4, 0.55, 0.5), radius=0.3)}
+
+
+def whole_box(density, s):
+    """volume_gpu.support_uniforms as if the density named no support: the whole box."""
+    return {"vol_support_lo": tuple(map(float, s.lo)), "vol_support_hi": tuple(map(float, s.hi))}
 
 
 @pytest.mark.parametrize("name", sorted(SUPPORTED))
@@ -363,15 +369,12 @@ def test_skipping_the_empty_space_changes_no_bit(monkeypatch, name, shadows, ste
     (volume_gpu.support_uniforms): every ray's brightness and transmittance are the very float32
     values of marching the whole box (the skipped samples' densities are 0, and the chunks' sums are
     kept as from step 0) -- at odd and even first steps, with jitter and early termination."""
-    from glcompat.techniques import volume_gpu
-
     gas = SUPPORTED[name]
     o, d = scattered_rays(500, seed=7)
     kw = dict(bounds=((-1, -1, -1), (1, 1, 1)), tau=3.0, step=step, lights=[Light((0.5, 1, 0.3, 0), 2.0)],
               phase=("hg", 0.3), shadows=shadows, quadrature="exact", jitter=jitter, early_stop=0.05, backend="gpu")
     skipped = march(o, d, gas, **kw)
-    whole = {"vol_support_lo": (-1.0, -1.0, -1.0), "vol_support_hi": (1.0, 1.0, 1.0)}
-    monkeypatch.setattr(volume_gpu, "support_uniforms", lambda density, s: whole)
+    monkeypatch.setattr(volume_gpu, "support_uniforms", whole_box)
     volume_gpu._TABLES.clear()   # (the table made again without skipping too)
     marched = march(o, d, gas, **kw)
     assert skipped[0].max() > 0 and (skipped[1] < 0.9).any()
@@ -385,7 +388,6 @@ def test_shadow_rays_skipping_the_empty_space_sum_the_same_chunks(name, reach):
     hundreds of steps, chunk by chunk: with the samples outside the support skipped, the very float32
     sums of the whole box (the chunks counted from step 0, as if none were skipped) -- toward a
     light at infinity, and one 0.9 away (a positional light's shorter reach)."""
-    from glcompat.techniques import volume_gpu
     from glcompat.techniques.shaderpass import evaluate
     from glcompat.techniques.volume import settings
 
@@ -400,37 +402,30 @@ def test_shadow_rays_skipping_the_empty_space_sum_the_same_chunks(name, reach):
     body = f"result.x = vol_optical_depth(x.xyz, direction.xyz, {reach!r});"
     skipped = evaluate(body, {"x": x, "direction": direction}, declarations=declarations, uniforms=values,
                        textures=textures)[:, 0]
-    values.update(vol_support_lo=(-1.0, -1.0, -1.0), vol_support_hi=(1.0, 1.0, 1.0))
+    values.update(whole_box(gas, s))
     whole = evaluate(body, {"x": x, "direction": direction}, declarations=declarations, uniforms=values,
                      textures=textures)[:, 0]
     assert (whole > 0).mean() > 0.2
     assert np.array_equal(skipped, whole)
 
 
-def test_skipping_keeps_the_samples_at_a_support_face():
+def test_skipping_keeps_the_samples_at_a_support_face(monkeypatch):
     """Rays straight up through a plume's base face (the face holds gas: h = 0 there), sampled at
     the very end of each step (jitter offsets just below 1), at several steps: the padding and the
     step of margin keep every such sample -- bit for bit the whole box's sums.  (Not compared with
     the float64 reference: a sample a rounding away from the face, where the density jumps from 0
     to 1, is in one and out of the other.)"""
-    from glcompat.techniques import volume_gpu
-    from glcompat.techniques.gas import Plume
-
     plume = Plume(base=(0.5, 0.25, 0.5), radius=0.3, spread=0.0, height=0.5, max_density=1.0, exponent=1.0)
     rng = np.random.default_rng(0)
     n = 500
     o = np.column_stack([rng.uniform(-0.3, 0.3, n), np.full(n, -2.0), rng.uniform(-0.3, 0.3, n)])
     d = np.tile([0.0, 1.0, 0.0], (n, 1))
-    whole = {"vol_support_lo": (-1.0, -1.0, -1.0), "vol_support_hi": (1.0, 1.0, 1.0)}
     for step in (0.1, 0.05, 0.013):
         kw = dict(bounds=((-1, -1, -1), (1, 1, 1)), tau=3.0, step=step, jitter=np.full(n, 1 - 1e-12))
         skipped = march(o, d, plume, backend="gpu", **kw)
-        original = volume_gpu.support_uniforms
-        try:
-            volume_gpu.support_uniforms = lambda density, s: whole
+        with monkeypatch.context() as patch:
+            patch.setattr(volume_gpu, "support_uniforms", whole_box)
             marched = march(o, d, plume, backend="gpu", **kw)
-        finally:
-            volume_gpu.support_uniforms = original
         assert (skipped[1] < 0.9).all()
         assert np.array_equal(skipped[0], marched[0]) and np.array_equal(skipped[1], marched[1])
 
@@ -439,8 +434,6 @@ def test_a_gas_with_a_shape_of_its_own_has_no_inherited_support():
     """A subclass of Plume or SphericalGas that draws another shape does not inherit their box (it
     would cut its gas away): its support is None until it names its own, and the GPU agrees with
     the float64 reference."""
-    from glcompat.techniques.gas import Plume
-
     class Column(Plume):   # a straight column from the base to the cube's top, whatever the height
         shape_glsl = "(abs(p.x - gas_base.x) < gas_radius && p.y >= gas_base.y) ? 1.0 : 0.0"
 

@@ -168,6 +168,7 @@ def test_draw_volume_skipping_the_empty_space_draws_the_same_frame(monkeypatch):
     from glcompat.techniques import volume_gpu
     from glcompat.techniques.gas import Plume
     from glcompat.techniques.volume import Light
+    from test_techniques_volume import whole_box
 
     plume = Plume(base=(0.45, 0.1, 0.5), radius=0.25, spread=1.0, height=0.8, max_density=1.0)
     kw = dict(bounds=BOX, tau=3.0, step=0.05, jitter=True, lights=[Light((0.3, 0.9, 0.2, 1.0), 3.0)],
@@ -175,8 +176,7 @@ def test_draw_volume_skipping_the_empty_space_draws_the_same_frame(monkeypatch):
     frames = []
     for whole in (False, True):
         if whole:
-            monkeypatch.setattr(volume_gpu, "support_uniforms", lambda density, s: {
-                "vol_support_lo": tuple(map(float, s.lo)), "vol_support_hi": tuple(map(float, s.hi))})
+            monkeypatch.setattr(volume_gpu, "support_uniforms", whole_box)
         with glcompat.create_context(W, H) as ctx:
             scene()
             before = ctx.read_pixels()
