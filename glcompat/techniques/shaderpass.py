@@ -3,9 +3,13 @@
     values = evaluate("result.x = lattice_noise(p.xyz, 0u, 64);", {"p": points},
                       declarations=noise.glsl_library())
 
-Each input is an (N, k) array (k <= 4) uploaded as an RGBA32F texture; item i sits at pixel
-(i % width, i // width) of every input and of the output, so the fragment reads its inputs with
-texelFetch and writes ``vec4 result``.  The pass runs inside the current glcompat context's
+Each input is an (N, k) array (k <= 4) uploaded as an RGBA32F texture; item i sits at the same
+pixel of every input and of the output, so the fragment reads its inputs with texelFetch and writes
+``vec4 result``.  Items go to the pixels in blocks of 4 x 4, sixteen consecutive items a block:
+a GPU shades a block's pixels together, in lockstep, and consecutive items (neighbouring rays of
+an image, neighbouring points of a grid) take the same branches and loop counts.  (In rows 1024
+wide, a 4 x 4 block held items 1024 apart, and llvmpipe ran each ray marcher's block as long as its
+longest ray: 1.5x the time.)  The pass runs inside the current glcompat context's
 ``custom_pass()`` (the render-pass seam), on a framebuffer of its own, and reads back float32.
 Programs are compiled once per context and source.
 """
@@ -15,7 +19,8 @@ from importlib import resources
 
 import numpy as np
 
-ROW = 1024                       # items per row of the offscreen target
+ROW = 1024                       # pixels per row of the offscreen target
+BLOCK = 4                        # items fill BLOCK x BLOCK squares of it, consecutive items a square
 _PROGRAMS = weakref.WeakKeyDictionary()   # glcompat context -> {source: moderngl program}
 
 FULLSCREEN_VERTEX = """#version 330
@@ -86,18 +91,23 @@ def fullscreen(p, prog):
 
 
 def _layout(n):
-    width = max(1, min(n, ROW))
-    return width, max(1, -(-n // width))
+    """(width, height) of the target for n items, and the pixel (row-major index) of each item."""
+    blocks = -(-n // (BLOCK * BLOCK))
+    across = max(1, min(blocks, ROW // BLOCK))
+    width, height = across * BLOCK, max(1, -(-blocks // across)) * BLOCK
+    block, k = np.divmod(np.arange(n), BLOCK * BLOCK)
+    y, x = (block // across) * BLOCK + k // BLOCK, (block % across) * BLOCK + k % BLOCK
+    return width, height, y * width + x
 
 
-def _input_texture(mgl, array, width, height):
+def _input_texture(mgl, array, width, height, pixels):
     a = np.asarray(array, np.float64)
     if a.ndim == 1:
         a = a[:, None]
     if a.ndim != 2 or not 1 <= a.shape[1] <= 4:
         raise ValueError(f"an input to evaluate is an (N, 1..4) array, got shape {a.shape}")
     texels = np.zeros((width * height, 4), np.float32)
-    texels[: len(a), : a.shape[1]] = a
+    texels[pixels, : a.shape[1]] = a
     tex = mgl.texture((width, height), 4, texels.tobytes(), dtype="f4")
     tex.filter = (mgl.NEAREST, mgl.NEAREST)
     return tex
@@ -112,10 +122,10 @@ def evaluate(body, inputs, declarations="", uniforms=None, textures=(), channels
         raise ValueError(f"evaluate: the inputs differ in length {[len(a) for a in inputs.values()]}")
     from glcompat.context import current
 
-    width, height = _layout(n)
+    width, height, pixels = _layout(n)
     with current().custom_pass() as p:
         prog = program(p, program_source(body, inputs, declarations))
-        owned = [_input_texture(p.mgl, a, width, height) for a in inputs.values()]
+        owned = [_input_texture(p.mgl, a, width, height, pixels) for a in inputs.values()]
         target = p.mgl.texture((width, height), 4, dtype="f4")
         fbo = p.mgl.framebuffer(color_attachments=[target])
         try:
@@ -132,4 +142,4 @@ def evaluate(body, inputs, declarations="", uniforms=None, textures=(), channels
         finally:
             for obj in owned + [fbo, target]:
                 obj.release()
-    return out[:n, :channels].astype(np.float64)
+    return out[pixels, :channels].astype(np.float64)

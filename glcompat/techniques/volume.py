@@ -186,19 +186,24 @@ def rays(origins, directions):
 
 def clip(o, d, lo, hi, far=None):
     """[near, far] of each ray inside the box (slab method, faces included: a ray along a face
-    grazes it and is traced), near >= 0; [0, 0] where a ray misses."""
-    lo, hi = np.asarray(lo), np.asarray(hi)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        t0, t1 = (lo - o) / d, (hi - o) / d
-    parallel = d == 0
-    inside = (o >= lo) & (o <= hi)
-    enter = np.where(parallel, np.where(inside, -np.inf, np.inf), np.minimum(t0, t1))
-    leave = np.where(parallel, np.where(inside, np.inf, -np.inf), np.maximum(t0, t1))
-    near, end = np.maximum(enter.max(axis=1), 0.0), leave.min(axis=1)
+    grazes it and is traced), near >= 0; [0, 0] where a ray misses.  (Finite o and d.)"""
+    o_axes, d_axes = np.ascontiguousarray(o.T), np.ascontiguousarray(d.T)   # (3, N): rows contiguous
+    lo, hi = np.asarray(lo, np.float64)[:, None], np.asarray(hi, np.float64)[:, None]
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        t0, t1 = (lo - o_axes) / d_axes, (hi - o_axes) / d_axes
+    # A ray parallel to a slab (d = +-0) gets +-inf from the divisions: (-inf, inf) inside the slab,
+    # both bounds infinite on one side outside it; on a face 0 / 0 is NaN, and a face is inside.
+    enter, leave = np.minimum(t0, t1), np.maximum(t0, t1)
+    enter[np.isnan(enter)] = -np.inf
+    leave[np.isnan(leave)] = np.inf
+    near = np.maximum(np.maximum(np.maximum(enter[0], enter[1]), enter[2]), 0.0)
+    end = np.minimum(np.minimum(leave[0], leave[1]), leave[2])
     if far is not None:
         end = np.minimum(end, far)
     miss = ~(end > near)
-    return np.where(miss, 0.0, near), np.where(miss, 0.0, end)    # a miss: the empty span [0, 0]
+    near[miss] = 0.0
+    end[miss] = 0.0          # a miss: the empty span [0, 0]
+    return near, end
 
 
 def segments(near, far, step, j):
