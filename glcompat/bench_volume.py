@@ -100,14 +100,16 @@ def slice_rows(ctx, size, gas, reference, repeat, counts):
 
 
 def ratio_rows(rays, gas, repeat):
-    """The GPU against the numpy reference at equal settings, timed in this run."""
+    """The GPU against the numpy reference at equal settings, timed in this run: each side's best
+    time (the GPU's of three times as many runs: a frame of a few milliseconds on llvmpipe, which
+    shares the two cores with everything else, varies by a third between runs)."""
     o, d = rays
     rows = []
     for label, kw in (("du 0.02, exact, table 32^3", dict(step=0.02, quadrature="exact", shadows="table")),
                       ("du 0.04, shadow rays", dict(step=0.04, quadrature="exact", shadows="rays"))):
         settings = dict(SCENE, **kw)
-        t_gpu, (b_gpu, _) = timed(lambda: march(o, d, gas, backend="gpu", **settings), repeat)
-        t_np, (b_np, _) = timed(lambda: march(o, d, gas, backend="numpy", **settings), 1)
+        t_gpu, (b_gpu, _) = timed(lambda: march(o, d, gas, backend="gpu", **settings), 3 * repeat)
+        t_np, (b_np, _) = timed(lambda: march(o, d, gas, backend="numpy", **settings), repeat)
         rows.append(dict(setting=label, gpu_ms=t_gpu * 1e3, numpy_ms=t_np * 1e3, ratio=t_np / t_gpu,
                          agree=np.abs(b_gpu - b_np).max() / LSB))
     return rows
