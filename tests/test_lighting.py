@@ -361,3 +361,57 @@ def test_per_fragment_lighting_removes_most_error(ctx, stacks):
           f"per-fragment mean {per_fragment[0] * 255:.2f}/255 max {per_fragment[1] * 255:.1f}/255")
     assert per_fragment[0] < per_vertex[0] / 3
     assert per_fragment[1] < per_vertex[1] / 2
+
+
+def _lit_frame(setup):
+    def scene(g, u):
+        perspective(g, u)
+        g.glEnable(g.GL_DEPTH_TEST)
+        g.glEnable(g.GL_LIGHTING)
+        setup(g, u)
+    return scene
+
+
+def _three_spheres(g, shininess_between):
+    """Three lit spheres in one frame, the material's shininess changed before each (to and from
+    0: ShaderKey.shininess_zero changes with it)."""
+    for k, step in enumerate(shininess_between):
+        step(g)
+        g.glPushMatrix()
+        g.glTranslatef(-1.1 + 1.1 * k, 0.0, 0.0)
+        g.glScalef(0.5, 0.5, 0.5)
+        sphere(g)
+        g.glPopMatrix()
+
+
+@pytest.mark.parametrize("order", [(0.0, 30.0, 0.0), (30.0, 0.0, 0.0)], ids=["zero first", "zero last"])
+def test_shininess_to_and_from_zero_between_primitives(differential, order):
+    def setup(g, u):
+        _material(g)
+        _light(g)
+        _three_spheres(g, [lambda g, s=s: g.glMaterialf(g.GL_FRONT_AND_BACK, g.GL_SHININESS, s) for s in order])
+    differential(_lit_frame(setup), width=96, height=48)
+
+
+def test_shininess_zero_on_one_face_only(differential):
+    """Two-sided lighting, front shininess 0 and back 30: the key's zero case is for both faces."""
+    def scene(g, u):
+        perspective(g, u, eye=(0.5, 2.0, 3.5))
+        g.glEnable(g.GL_DEPTH_TEST)
+        g.glEnable(g.GL_LIGHTING)
+        g.glLightModeli(g.GL_LIGHT_MODEL_TWO_SIDE, 1)
+        _light(g)
+        _material(g, face=g.GL_FRONT, shininess=0.0)
+        _material(g, face=g.GL_BACK, diffuse=(0.2, 0.6, 0.8, 1), shininess=30.0)
+        _open_cylinder(g)
+    differential(scene, width=72, height=72)
+
+
+def test_shininess_restored_by_pop_attrib(differential):
+    def setup(g, u):
+        _material(g, shininess=24.0)
+        _light(g)
+        _three_spheres(g, [lambda g: g.glPushAttrib(g.GL_LIGHTING_BIT),
+                           lambda g: g.glMaterialf(g.GL_FRONT_AND_BACK, g.GL_SHININESS, 0.0),
+                           lambda g: g.glPopAttrib()])
+    differential(_lit_frame(setup), width=96, height=48)

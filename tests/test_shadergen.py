@@ -135,6 +135,24 @@ def test_a_change_redoes_only_its_group(ctx, change, keys):
     assert ctx.stats["keys_computed"] - before["keys_computed"] == keys
 
 
+@pytest.mark.parametrize("first, then, keys", [(5.0, 7.0, 0), (0.0, 5.0, 1), (5.0, 0.0, 1), (0.0, 0.0, 0)])
+def test_shininess_changes_the_key_only_to_or_from_zero(ctx, first, then, keys):
+    """Lit, a shininess of 0 on both faces is a key field (no pow for the specular factor): a change
+    to or from it redoes the key, others are uniforms (unlit, none is: test above)."""
+    gl.glEnable(c.GL_LIGHTING)
+    gl.glEnable(c.GL_LIGHT0)
+    gl.glMaterialf(c.GL_FRONT_AND_BACK, c.GL_SHININESS, first)
+    _tri(-0.4)
+    ctx.read_pixels()
+    before = dict(ctx.stats)
+    _tri(-0.4)
+    gl.glMaterialf(c.GL_FRONT_AND_BACK, c.GL_SHININESS, then)
+    _tri(0.4)
+    ctx.read_pixels()
+    assert ctx.stats["keys_computed"] - before["keys_computed"] == keys
+    assert ctx.renderer.key(0, None, False).shininess_zero == (then == 0.0)
+
+
 def test_changes_between_draws_still_take_effect(differential):
     """Uniform and raster changes that keep the key are applied: a fogged, blended, lit scene whose
     values change between draws matches Mesa."""

@@ -9,7 +9,7 @@ from .. import constants as c
 from .. import state as st
 from ..errors import record
 from . import vertex
-from .common import NOTHING, UNIFORMS, assign, assign_fields, changing, check_enum, checked, commit, completed, \
+from .common import NOTHING, SHADER, UNIFORMS, assign, assign_fields, changing, check_enum, checked, commit, completed, \
     enum_name, integer_query, number_array, real
 
 _COLOR_PARAMS = (c.GL_AMBIENT, c.GL_DIFFUSE, c.GL_SPECULAR)
@@ -136,8 +136,9 @@ def _set_material(name, vector, integer):
         if pname == c.GL_SHININESS and (v[0] < 0.0 or v[0] > 128.0):   # NaN passes, as in Mesa
             return record(ctx, c.GL_INVALID_VALUE, name, f"GL_SHININESS must be in [0, 128], got {v[0]}")
         for mat in materials(ctx.state.lighting, face):
-            if pname == c.GL_SHININESS:
-                assign(ctx, mat, "shininess", v[0], UNIFORMS)
+            if pname == c.GL_SHININESS:   # lit, to or from 0: a key field (ShaderKey.shininess_zero)
+                keyed = ctx.state.enable.caps[c.GL_LIGHTING] and (mat.shininess == 0.0) != (v[0] == 0.0)
+                assign(ctx, mat, "shininess", v[0], SHADER if keyed else UNIFORMS)
             else:
                 assign_fields(ctx, mat, UNIFORMS, **{f: tuple(v) for f in _MATERIAL_FIELDS[pname]})
     call.__name__ = call.__qualname__ = name
