@@ -82,7 +82,7 @@ class ShaderKey:
     two_side: bool = False        # only for polygons: points and lines are always front-facing
     facing: int = 0               # two-sided outlines of unfilled polygons: 1 front, 2 back
     separate_specular: bool = False
-    shininess_zero: bool = False  # front and back material shininess both 0: the specular factor needs no pow
+    shininess_zero: bool = False  # shininess 0 (and the back's, two-sided): Mesa's key field, no pow
     color_material: int = 0       # COLOR_MATERIAL_CODES of the tracked property, 0 when off
     cm_front: bool = False
     cm_back: bool = False
@@ -142,7 +142,7 @@ def key_for(ctx, prim, facing=None, constant_color=False):
             local_viewer=lm.local_viewer, two_side=two_side,
             facing=0 if not two_side or facing is None else (1 if facing else 2),
             separate_specular=lm.color_control == c.GL_SEPARATE_SPECULAR_COLOR,
-            shininess_zero=lm.front.shininess == 0.0 and lm.back.shininess == 0.0,
+            shininess_zero=lm.front.shininess == 0.0 and (not two_side or lm.back.shininess == 0.0),
             color_material=cm,
             cm_front=bool(cm) and lm.color_material_face in (c.GL_FRONT, c.GL_FRONT_AND_BACK),
             cm_back=bool(cm) and two_side and lm.color_material_face in (c.GL_BACK, c.GL_FRONT_AND_BACK),

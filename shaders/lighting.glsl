@@ -63,22 +63,22 @@ void light(int i, bool positional, bool spot, bool attenuated, vec3 eye, vec3 n,
     // whatever they hold: a NaN of pow(n.l, n.l) at n.l < 0 never reaches the colour.)
     bool front_lit = ndotl > 0.0;
     color += front_lit ? att * ndotl * m.diffuse.rgb * u_light_diffuse[i].rgb : vec3(0.0);
-    // Shininess 0: GL's factor is 1.  Mesa's fixed-function vertex program gives that for a light
-    // without a spot cone or distance attenuation, but with either it runs LIT on (n.l, n.l, -, n.l):
-    // a factor of (n.l)^(n.l), measured against Mesa at several normals (n.l = 0.97 gives 0.97).
-    float f_zero = (spot || attenuated) ? pow(ndotl, ndotl) : 1.0;
 #if SHININESS_ZERO
-    // (both materials' shininess 0, GL's default, is a key field -- as in Mesa's program key --: no
-    // half vector and no pow(n.h, s) per vertex, which cost llvmpipe a tenth of a lit vertex)
-    float f = f_zero;
+    // Shininess 0 (GL's default) is a key field, as in Mesa's program key: the front material's, and
+    // the back's too with two-sided lighting.  GL's factor is then 1; Mesa's program gives that for a
+    // light without a spot cone or distance attenuation, but with either it runs LIT on (n.l, n.l, -,
+    // n.l): a factor of (n.l)^(n.l), measured against Mesa at several normals (n.l = 0.97 gives 0.97).
+    // No half vector and no pow(n.h, s) per vertex (a tenth of a lit vertex's cost on llvmpipe).
+    float f = (spot || attenuated) ? pow(ndotl, ndotl) : 1.0;
 #else
+    // Otherwise Mesa's LIT with each face's own shininess -- a face of shininess 0 included.
 #if LOCAL_VIEWER
     vec3 h = normalize(vp + normalize(-eye));
 #else
     vec3 h = positional ? normalize(vp + vec3(0.0, 0.0, 1.0)) : u_light_half[i].xyz;
 #endif
     float ndoth = max(dot(n, h), 0.0);
-    float f = m.shininess != 0.0 ? pow(ndoth, m.shininess) : f_zero;
+    float f = pow(ndoth, m.shininess);
 #endif
     specular += front_lit ? att * f * m.specular.rgb * u_light_specular[i].rgb : vec3(0.0);
 }

@@ -71,6 +71,10 @@ SETUPS = {
                                          g.glLightf(g.GL_LIGHT0, g.GL_SPOT_CUTOFF, 40.0)),
     "shininess_zero_attenuated": lambda g, u: (_material(g, shininess=0.0), _light(g, position=(1.5, 1.0, 2.0, 1.0)),
                                                g.glLightf(g.GL_LIGHT0, g.GL_LINEAR_ATTENUATION, 0.3)),
+    # One-sided: the back material's shininess is not in Mesa's key, so (n.l)^(n.l) stands.
+    "shininess_zero_spot_back_shiny": lambda g, u: (_material(g, shininess=0.0), _light(g, position=(0.3, 0.2, 3.0, 1.0)),
+                                                    g.glMaterialf(g.GL_BACK, g.GL_SHININESS, 30.0),
+                                                    g.glLightf(g.GL_LIGHT0, g.GL_SPOT_CUTOFF, 40.0)),
     "shininess_zero_directional_spot": lambda g, u: (_material(g, shininess=0.0), _light(g),
                                                      g.glLightf(g.GL_LIGHT0, g.GL_SPOT_CUTOFF, 60.0)),
     "model_ambient": lambda g, u: (_material(g), _light(g),
@@ -393,16 +397,20 @@ def test_shininess_to_and_from_zero_between_primitives(differential, order):
     differential(_lit_frame(setup), width=96, height=48)
 
 
-def test_shininess_zero_on_one_face_only(differential):
-    """Two-sided lighting, front shininess 0 and back 30: the key's zero case is for both faces."""
+@pytest.mark.parametrize("front, back", [(0.0, 30.0), (30.0, 0.0), (0.0, 0.0)])
+def test_shininess_zero_on_one_face_only(differential, front, back):
+    """Two-sided lighting with one face's shininess 0: Mesa's key calls it zero only when both are,
+    and otherwise runs LIT with each face's own exponent (0 included).  Turned so that lit back
+    faces show (unturned, the back shininess changes none of Mesa's pixels)."""
     def scene(g, u):
         perspective(g, u, eye=(0.5, 2.0, 3.5))
         g.glEnable(g.GL_DEPTH_TEST)
         g.glEnable(g.GL_LIGHTING)
         g.glLightModeli(g.GL_LIGHT_MODEL_TWO_SIDE, 1)
         _light(g)
-        _material(g, face=g.GL_FRONT, shininess=0.0)
-        _material(g, face=g.GL_BACK, diffuse=(0.2, 0.6, 0.8, 1), shininess=30.0)
+        _material(g, face=g.GL_FRONT, shininess=front)
+        _material(g, face=g.GL_BACK, diffuse=(0.2, 0.6, 0.8, 1), shininess=back)
+        g.glRotatef(250, 0, 1, 0)
         _open_cylinder(g)
     differential(scene, width=72, height=72)
 

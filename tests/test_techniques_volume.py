@@ -218,6 +218,21 @@ def test_rays_that_graze_miss_or_start_inside(backend):
     assert B[1] == 0 and B[2] == 0 and np.isfinite(B).all()
 
 
+def test_the_box_clip_on_faces_and_parallel_rays():
+    """volume.clip's slab method, faces included: a ray along a face (d = +-0 on that axis, the
+    origin on it) is traced, one beside the box misses; a NaN direction (a light's direction can
+    overflow to one) misses rather than spanning [0, inf)."""
+    from glcompat.techniques.volume import clip
+
+    o = np.array([[0.0, 0.5, -1.0], [1.0, 0.5, -1.0], [-0.0, 0.5, -1.0], [1.5, 0.5, -1.0], [0.5, 0.5, 0.5],
+                  [0.5, 0.5, -1.0], [0.5, 0.5, -1.0]])
+    d = np.array([[0.0, 0.0, 1.0], [-0.0, 0.0, 1.0], [0.0, -0.0, 1.0], [0.0, 0.0, 1.0], [0.0, 0.0, -1.0],
+                  [np.nan, 0.0, 1.0], [0.1, 0.0, 0.8]])
+    near, far = clip(o, d, (0, 0, 0), (1, 1, 1))
+    np.testing.assert_array_equal(near, [1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.25])
+    np.testing.assert_array_equal(far, [2.0, 2.0, 2.0, 0.0, 0.5, 0.0, 2.5])
+
+
 @pytest.mark.parametrize("backend", BACKENDS)
 def test_early_termination(backend):
     """tau rho L = 10 (T = 4.5e-5 at the far side): tracing stops after the first sample whose
@@ -309,6 +324,8 @@ def test_bad_settings_are_value_errors(kwargs, match):
 def test_bad_rays_and_lights_are_value_errors():
     with pytest.raises(ValueError, match="direction 0 is zero"):
         march([[0, 0, 0]], [[0, 0, 0]], constant(1.0), bounds=UNIT, tau=1.0, step=0.1, backend="numpy")
+    with pytest.raises(ValueError, match=r"\(x, y, z\) / w must be finite"):
+        Light((1.0, 1.0, 1.0, 1e-310))           # its point overflows (its directions would be NaN)
     with pytest.raises(ValueError, match="zero direction"):
         Light((0, 0, 0, 0))
     with pytest.raises(ValueError, match="NaN"):

@@ -55,6 +55,10 @@ class Light:
         p = np.asarray(self.position, np.float64).ravel()
         if p.shape != (4,) or not np.isfinite(p).all() or (p[3] == 0 and not p[:3].any()):
             raise ValueError(f"a Light's position is (x, y, z, w), finite, not a zero direction; got {self.position!r}")
+        with np.errstate(over="ignore", invalid="ignore"):
+            if p[3] != 0 and not np.isfinite(p[:3] / p[3]).all():
+                raise ValueError(f"a positional Light's point (x, y, z) / w must be finite; {self.position!r} "
+                                 "overflows (give a direction, w = 0, for a light that far)")
         if not (np.isfinite(self.intensity) and self.intensity >= 0):
             raise ValueError(f"a Light's intensity is finite and >= 0, got {self.intensity!r}")
         object.__setattr__(self, "position", tuple(float(v) for v in p))
@@ -186,16 +190,18 @@ def rays(origins, directions):
 
 def clip(o, d, lo, hi, far=None):
     """[near, far] of each ray inside the box (slab method, faces included: a ray along a face
-    grazes it and is traced), near >= 0; [0, 0] where a ray misses.  (Finite o and d.)"""
+    grazes it and is traced), near >= 0; [0, 0] where a ray misses (or has a NaN direction)."""
     o_axes, d_axes = np.ascontiguousarray(o.T), np.ascontiguousarray(d.T)   # (3, N): rows contiguous
     lo, hi = np.asarray(lo, np.float64)[:, None], np.asarray(hi, np.float64)[:, None]
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         t0, t1 = (lo - o_axes) / d_axes, (hi - o_axes) / d_axes
     # A ray parallel to a slab (d = +-0) gets +-inf from the divisions: (-inf, inf) inside the slab,
     # both bounds infinite on one side outside it; on a face 0 / 0 is NaN, and a face is inside.
+    # (A NaN direction stays NaN: a miss.)
     enter, leave = np.minimum(t0, t1), np.maximum(t0, t1)
-    enter[np.isnan(enter)] = -np.inf
-    leave[np.isnan(leave)] = np.inf
+    on_face = np.isnan(enter) & (d_axes == 0)
+    enter[on_face] = -np.inf
+    leave[on_face] = np.inf
     near = np.maximum(np.maximum(np.maximum(enter[0], enter[1]), enter[2]), 0.0)
     end = np.minimum(np.minimum(leave[0], leave[1]), leave[2])
     if far is not None:
