@@ -14,7 +14,7 @@ def gpu():
         yield context
 
 
-# 1, a partial block, one block, a block and one, a full row of blocks and partial rows after it
+# 1, a partial block, one block, a block and one, rows of 64 and 65 blocks, a full row (256) and 3 more
 @pytest.mark.parametrize("n", [1, 15, 16, 17, 1024, 1025, 4099])
 def test_each_item_gets_its_own_result(gpu, n):
     index = np.arange(n, dtype=np.float64)          # integers below 2^24: exact in float32
@@ -23,16 +23,17 @@ def test_each_item_gets_its_own_result(gpu, n):
     np.testing.assert_array_equal(got, np.column_stack([index * 3, -index, np.full(n, 0.5), index]))
 
 
-def test_consecutive_items_fill_one_block():
-    width, height, pixels = shaderpass._layout(5000)
+def test_consecutive_items_fill_one_block(gpu):
+    """Each item's pixel, as the fragment sees it: sixteen consecutive items a 4 x 4 block, the
+    blocks row by row, at most ROW pixels wide."""
+    n = 5000                                     # 312 blocks of 16 and 8 items
+    got = evaluate("result = vec4(gl_FragCoord.xy - 0.5, 0.0, 0.0);", {"i": np.zeros(n)})
+    x, y = got[:, 0].astype(int), got[:, 1].astype(int)
     block = shaderpass.BLOCK
-    assert width <= shaderpass.ROW and width % block == 0 and height % block == 0
-    assert len(np.unique(pixels)) == 5000 and pixels.max() < width * height
-    y, x = np.divmod(pixels, width)
-    squares = (y // block) * (width // block) + x // block
-    whole = squares[:312 * 16].reshape(312, block * block)          # 5000 = 312 blocks of 16 and 8
-    assert (whole == whole[:, :1]).all() and len(np.unique(whole[:, 0])) == 312
-    assert (squares[312 * 16:] == squares[312 * 16]).all() and squares[312 * 16] not in whole
+    across = shaderpass.ROW // block
+    i = np.arange(n)
+    np.testing.assert_array_equal(x, (i // 16 % across) * block + i % 4)
+    np.testing.assert_array_equal(y, (i // 16 // across) * block + i % 16 // 4)
 
 
 def test_an_empty_input_gives_no_rows(gpu):

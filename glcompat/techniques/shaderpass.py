@@ -91,24 +91,34 @@ def fullscreen(p, prog):
 
 
 def _layout(n):
-    """(width, height) of the target for n items, and the pixel (row-major index) of each item."""
+    """(across, down): the blocks of the target that hold n items, row by row of blocks."""
     blocks = -(-n // (BLOCK * BLOCK))
     across = max(1, min(blocks, ROW // BLOCK))
-    width, height = across * BLOCK, max(1, -(-blocks // across)) * BLOCK
-    block, k = np.divmod(np.arange(n), BLOCK * BLOCK)
-    y, x = (block // across) * BLOCK + k // BLOCK, (block % across) * BLOCK + k % BLOCK
-    return width, height, y * width + x
+    return across, max(1, -(-blocks // across))
 
 
-def _input_texture(mgl, array, width, height, pixels):
+def _to_pixels(items, across, down):
+    """(N, k) items as the target's (height, width, 4) float32 texels: item i in block i // 16 (row
+    by row of blocks), at (i % 16) // 4, i % 4 inside it; zeros past the last item."""
+    texels = np.zeros((down * across * BLOCK * BLOCK, 4), np.float32)
+    texels[: len(items), : items.shape[1]] = items
+    shape = (down, across, BLOCK, BLOCK, 4)
+    return np.ascontiguousarray(texels.reshape(shape).transpose(0, 2, 1, 3, 4)).reshape(down * BLOCK, across * BLOCK, 4)
+
+
+def _from_pixels(texels, across, down, n):
+    """The inverse of _to_pixels: the (n, 4) items of (height, width, 4) texels."""
+    blocks = texels.reshape(down, BLOCK, across, BLOCK, 4).transpose(0, 2, 1, 3, 4)
+    return blocks.reshape(-1, 4)[:n]
+
+
+def _input_texture(mgl, array, across, down):
     a = np.asarray(array, np.float64)
     if a.ndim == 1:
         a = a[:, None]
     if a.ndim != 2 or not 1 <= a.shape[1] <= 4:
         raise ValueError(f"an input to evaluate is an (N, 1..4) array, got shape {a.shape}")
-    texels = np.zeros((width * height, 4), np.float32)
-    texels[pixels, : a.shape[1]] = a
-    tex = mgl.texture((width, height), 4, texels.tobytes(), dtype="f4")
+    tex = mgl.texture((across * BLOCK, down * BLOCK), 4, _to_pixels(a, across, down), dtype="f4")
     tex.filter = (mgl.NEAREST, mgl.NEAREST)
     return tex
 
@@ -122,10 +132,11 @@ def evaluate(body, inputs, declarations="", uniforms=None, textures=(), channels
         raise ValueError(f"evaluate: the inputs differ in length {[len(a) for a in inputs.values()]}")
     from glcompat.context import current
 
-    width, height, pixels = _layout(n)
+    across, down = _layout(n)
+    width, height = across * BLOCK, down * BLOCK
     with current().custom_pass() as p:
         prog = program(p, program_source(body, inputs, declarations))
-        owned = [_input_texture(p.mgl, a, width, height, pixels) for a in inputs.values()]
+        owned = [_input_texture(p.mgl, a, across, down) for a in inputs.values()]
         target = p.mgl.texture((width, height), 4, dtype="f4")
         fbo = p.mgl.framebuffer(color_attachments=[target])
         try:
@@ -138,8 +149,8 @@ def evaluate(body, inputs, declarations="", uniforms=None, textures=(), channels
             p.mgl.disable(p.mgl.BLEND | p.mgl.DEPTH_TEST)
             p.mgl.viewport = (0, 0, width, height)
             fullscreen(p, prog)
-            out = np.frombuffer(fbo.read(components=4, dtype="f4"), np.float32).reshape(-1, 4)
+            out = np.frombuffer(fbo.read(components=4, dtype="f4"), np.float32).reshape(height, width, 4)
         finally:
             for obj in owned + [fbo, target]:
                 obj.release()
-    return out[pixels, :channels].astype(np.float64)
+    return _from_pixels(out, across, down, n)[:, :channels].astype(np.float64)
