@@ -423,3 +423,49 @@ def test_shininess_restored_by_pop_attrib(differential):
                            lambda g: g.glMaterialf(g.GL_FRONT_AND_BACK, g.GL_SHININESS, 0.0),
                            lambda g: g.glPopAttrib()])
     differential(_lit_frame(setup), width=96, height=48)
+
+
+def _random_lit_scene(seed):
+    """Materials whose shininess is 0 or not on each face, one or two lights of every kind,
+    two-sided or not, a local viewer, separate specular, and a shininess change in mid-frame."""
+    import random
+
+    def scene(g, u):
+        rng = random.Random(seed)
+        perspective(g, u, eye=(0.5, 2.0, 3.5))
+        g.glEnable(g.GL_DEPTH_TEST)
+        g.glEnable(g.GL_LIGHTING)
+        for flag, pname, value in ((0.5, g.GL_LIGHT_MODEL_TWO_SIDE, 1), (0.3, g.GL_LIGHT_MODEL_LOCAL_VIEWER, 1),
+                                   (0.3, g.GL_LIGHT_MODEL_COLOR_CONTROL, g.GL_SEPARATE_SPECULAR_COLOR)):
+            if rng.random() < flag:
+                g.glLightModeli(pname, value)
+        for face in (g.GL_FRONT, g.GL_BACK):
+            g.glMaterialfv(face, g.GL_DIFFUSE, (rng.random(), rng.random(), rng.random(), 1))
+            g.glMaterialfv(face, g.GL_SPECULAR, (rng.random(), rng.random(), rng.random(), 1))
+            g.glMaterialf(face, g.GL_SHININESS, rng.choice([0.0, 0.0, 5.0, 30.0, 128.0]))
+        for i in range(rng.choice([1, 2])):
+            w = rng.choice([0.0, 1.0])
+            _light(g, i, (rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(0.5, 3), w))
+            if rng.random() < 0.3:
+                g.glLightf(g.GL_LIGHT0 + i, g.GL_SPOT_CUTOFF, rng.choice([20.0, 45.0, 80.0]))
+            if w and rng.random() < 0.4:
+                g.glLightf(g.GL_LIGHT0 + i, g.GL_LINEAR_ATTENUATION, 0.3)
+        g.glRotatef(rng.uniform(0, 360), 0, 1, 0)
+        if rng.random() < 0.5:
+            _open_cylinder(g)
+        else:
+            g.glScalef(0.8, 0.8, 0.8)
+            sphere(g)
+        if rng.random() < 0.5:
+            g.glMaterialf(g.GL_FRONT_AND_BACK, g.GL_SHININESS, rng.choice([0.0, 20.0]))
+            g.glTranslatef(0.3, 0.0, 0.8)
+            g.glScalef(0.4, 0.4, 0.4)
+            sphere(g)
+    return scene
+
+
+# (a sweep of 300 seeds agreed everywhere; before Mesa's rule for shininess 0 -- the front's, and the
+# back's only when two-sided -- 30 of them did not, seeds 18, 40, 43, 45, 50 and 55 among these)
+@pytest.mark.parametrize("seed", range(60))
+def test_random_lit_scenes_match_mesa(differential, seed):
+    differential(_random_lit_scene(seed))
