@@ -17,6 +17,7 @@ from .. import constants as c
 from .. import context as _context
 from ..errors import record
 from ..batch import Batch, Geometry, as_vertices
+from ..listmerge import called_ranges
 from . import vertex
 from .common import NOTHING, changing, enum_name
 
@@ -26,8 +27,11 @@ _MARKERS = ((_NAN,) * 4, (_NAN,) * 3, (_NAN,) * 4, _NAN, ((_NAN,) * 4,) * (verte
 
 
 class DisplayList:
-    def __init__(self):
+    def __init__(self, merges=True):
         self.ops = []
+        # a list of the user's: glCallList draws its primitives as Mesa's compile merged them
+        # (glcompat.listmerge); GLU's recorded quadrics replay what immediate mode drew
+        self.merges = merges
         self.batch = Batch()
         self.colour_per_vertex = False   # a primitive of the pending batch set its colour
         self.evaluated = None   # glEvalCoord/glEvalPoint in the open primitive: [(vertices before it, args)]
@@ -53,7 +57,9 @@ class DisplayList:
             self.colour_per_vertex = False
 
     def add_geometry(self, vertices, ranges, constant_color):
-        self.ops.append(("geometry", ListGeometry(vertices, ranges, constant_color)))
+        called = called_ranges(vertices, ranges) if self.merges else ranges
+        self.ops.append(("geometry", ListGeometry(vertices, called, constant_color,
+                                                  None if called is ranges else ranges)))
 
     def record(self, fn, args):
         self.close_batch()
@@ -129,10 +135,14 @@ class ListGeometry:
     ``constant_color``: no vertex has a colour of its own (Mesa's list keeps the colours set outside
     glBegin/glEnd, and a colour array left disabled, as current values), so each primitive has one."""
 
-    def __init__(self, vertices, ranges, constant_color):
+    def __init__(self, vertices, ranges, constant_color, immediate_ranges=None):
         self.vertices = vertices
         self.ranges = ranges
         self.constant_color = constant_color
+        # the ranges as given, where glCallList draws merged ones: GL_COMPILE_AND_EXECUTE's own
+        # execution draws these, as Mesa's immediate mode does (a ListGeometry of them, made then)
+        self.immediate_ranges = immediate_ranges
+        self._immediate = None
         nan = np.isnan(vertices)
         # column blocks: colour 4:8, normal 8:11, fog 11, then 4 per texture unit
         blocks = [(4, 8), (8, 11), (11, 12)] + [(12 + 4 * i, 16 + 4 * i) for i in range((vertices.shape[1] - 12) // 4)]
@@ -146,6 +156,10 @@ class ListGeometry:
         self._kept = {}      # their buffers
 
     def draw(self, renderer):
+        if renderer.executing_compiled and self.immediate_ranges is not None:
+            if self._immediate is None:
+                self._immediate = ListGeometry(self.vertices, self.immediate_ranges, self.constant_color)
+            return self._immediate.draw(renderer)
         if self._direct(renderer):
             return
         units = renderer.texture_units()
@@ -203,6 +217,8 @@ class ListGeometry:
 
     def release(self, renderer):
         self.geometry.release(renderer)
+        if self._immediate is not None:
+            self._immediate.release(renderer)
         if self._filled is not None:
             self._filled[2].release(renderer)
         buffers = list(self._kept.values())
@@ -245,7 +261,7 @@ def replay_recorded(ctx, key, emit):
 def _record(ctx, emit):
     ctx.renderer.flush()
     saved = vertex.save_current()
-    dl = ctx.compiling = DisplayList()
+    dl = ctx.compiling = DisplayList(merges=False)
     vertex.restore_current(_MARKERS)
     try:
         emit()
