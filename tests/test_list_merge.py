@@ -1,8 +1,10 @@
 """Display lists draw their primitives as Mesa's compile merged them (glcompat.listmerge), against
-Mesa: incomplete independent primitives shift the next ones, line strips beside strips or lines
-become GL_LINES (stipple starts again at every segment), a growing vertex format starts a vertex
-list of its own, and GL_COMPILE_AND_EXECUTE's own execution and GLU's recorded quadrics are
-immediate mode.  Each scene is also right where nothing merges: drawn directly."""
+Mesa: incomplete independent primitives shift the next ones (too-short ones too, padded with their
+last vertex), line strips beside strips or lines become GL_LINES (stipple starts again at every
+segment), and a vertex list ends at a list command, at a vertex call outside glBegin/glEnd and where
+the vertex format grows; an attribute first given inside a begun primitive keeps the whole list as
+given, as do GL_COMPILE_AND_EXECUTE's own execution and GLU's recorded quadrics.  Each scene is
+also right where nothing merges: drawn directly."""
 import math
 
 import numpy as np
@@ -131,12 +133,91 @@ def test_recorded_quadrics_replay_immediate_mode(differential):
 
 
 def test_ranges_that_merge_nothing_are_kept_as_they_are():
-    vertices = np.zeros((12, 16), np.float32)
     for ranges in ([[c.GL_TRIANGLES, 0, 6]], [[c.GL_TRIANGLES, 0, 3], [c.GL_LINES, 3, 4]],
                    [[c.GL_LINE_LOOP, 0, 3], [c.GL_LINE_LOOP, 3, 3]], [[c.GL_TRIANGLE_FAN, 0, 4], [c.GL_TRIANGLE_FAN, 4, 4]]):
-        assert called_ranges(vertices, ranges) is ranges
-    merged = called_ranges(vertices, [[c.GL_TRIANGLES, 0, 4], [c.GL_TRIANGLES, 4, 3]])
+        assert called_ranges(ranges) is ranges
+    merged = called_ranges([[c.GL_TRIANGLES, 0, 4], [c.GL_TRIANGLES, 4, 3]])
     assert merged == [[c.GL_TRIANGLES, 0, 7]]
-    strips = called_ranges(vertices, [[c.GL_LINE_STRIP, 0, 3], [c.GL_LINE_STRIP, 3, 3]])
+    strips = called_ranges([[c.GL_LINE_STRIP, 0, 3], [c.GL_LINE_STRIP, 3, 3]])
     assert len(strips) == 1 and strips[0][0] == c.GL_LINES
     np.testing.assert_array_equal(strips[0][3], [0, 1, 1, 2, 3, 4, 4, 5])
+
+
+def _tri(g, k, count, colour_from=None, vertex2=False):
+    """Primitive k of GL_TRIANGLES: ``count`` vertices; a colour from vertex ``colour_from`` on."""
+    g.glBegin(g.GL_TRIANGLES)
+    for j in range(count):
+        if colour_from is not None and j >= colour_from:
+            g.glColor3f(0.2 + 0.2 * j, 0.9 - 0.1 * j, 0.3)
+        x, y = 4 + 14 * k + 10 * (j % 2), 6 + 9 * j
+        if vertex2:
+            g.glVertex2f(x, y)
+        else:
+            g.glVertex3f(x, y, 0.0)
+    g.glEnd()
+
+
+def _listed(body):
+    def scene(g, u):
+        _ortho(g)
+        name = g.glGenLists(1)
+        g.glNewList(name, g.GL_COMPILE)
+        body(g)
+        g.glEndList()
+        g.glCallList(name)
+    return scene
+
+
+BETWEEN = {
+    "glColor": lambda g: g.glColor3f(1.0, 0.0, 0.0),
+    "glNormal": lambda g: g.glNormal3f(0.0, 1.0, 0.0),
+    "glTexCoord": lambda g: g.glTexCoord2f(0.5, 0.5),
+    "glFogCoord": lambda g: g.glFogCoordf(0.3),
+}
+
+
+@pytest.mark.parametrize("call", sorted(BETWEEN))
+def test_a_vertex_call_between_primitives_ends_the_vertex_list(differential, call):
+    """A vertex call outside glBegin/glEnd is a list command of Mesa's: nothing merges across it,
+    even when it sets the value the list already had."""
+    def body(g):
+        BETWEEN[call](g)
+        _tri(g, 0, 4, colour_from=0)
+        BETWEEN[call](g)
+        _tri(g, 1, 3, colour_from=0)
+    differential(_listed(body), width=48, height=48)
+
+
+@pytest.mark.parametrize("first, second, merges", [(True, False, True), (False, True, False)],
+                         ids=["glVertex3f then 2f (no growth: merged)", "glVertex2f then 3f (growth: a new vertex list)"])
+def test_a_vertex_size_that_grows_starts_a_vertex_list(differential, first, second, merges):
+    def body(g):
+        _tri(g, 0, 4, vertex2=not first)
+        _tri(g, 1, 3, vertex2=not second)
+    differential(_listed(body), width=48, height=48)
+
+
+@pytest.mark.parametrize("state_call", [False, True], ids=["one vertex list", "a state call between"])
+@pytest.mark.parametrize("at", [1, 2])
+def test_an_attribute_first_given_inside_a_primitive_keeps_the_whole_list_as_given(differential, at, state_call):
+    """A colour first given at vertex 1 or 2 of a primitive: Mesa replays the whole list as
+    immediate mode, merging nothing -- in its other vertex lists either."""
+    def body(g):
+        _tri(g, 0, 4)
+        _tri(g, 1, 3)
+        if state_call:
+            g.glEnable(g.GL_DITHER)
+        _tri(g, 2, 4, colour_from=at)
+        _tri(g, 0, 3, colour_from=0)
+    differential(_listed(body), width=48, height=48)
+
+
+@pytest.mark.parametrize("prims, stipple", [([("GL_TRIANGLES", 4), ("GL_TRIANGLES", 2), ("GL_TRIANGLES", 3)], False),
+                                            ([("GL_TRIANGLES", 4), ("GL_TRIANGLES", 1), ("GL_TRIANGLES", 3)], False),
+                                            ([("GL_LINES", 3), ("GL_LINES", 1), ("GL_LINES", 2)], False),
+                                            ([("GL_LINES", 3), ("GL_LINE_STRIP", 1), ("GL_LINES", 2)], True)],
+                         ids=["T4 T2 T3", "T4 T1 T3", "L3 L1 L2", "L3, a strip of 1, L2, stippled"])
+def test_a_too_short_primitive_between_others_takes_its_place(differential, prims, stipple):
+    """Mesa keeps it padded with its last vertex (a degenerate primitive), which shifts what follows
+    as a complete one would."""
+    differential(_scene(prims, True, stipple=stipple), width=48, height=48)

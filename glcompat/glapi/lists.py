@@ -32,6 +32,13 @@ class DisplayList:
         # a list of the user's: glCallList draws its primitives as Mesa's compile merged them
         # (glcompat.listmerge); GLU's recorded quadrics replay what immediate mode drew
         self.merges = merges
+        # Mesa's vertex lists (see vertex_format): the list's vertex format, the vertices of the
+        # pending batch where one starts, whether a vertex call outside glBegin/glEnd came since the
+        # last primitive, and whether an attribute first came inside a begun primitive -- Mesa then
+        # merges nothing in the whole list
+        self.fmt = [0] * len(vertex.FORMAT_ATTRIBUTES)
+        self.cuts, self.cut_pending, self.loopback = set(), False, False
+        self.merged = []   # (index in ops, the batch's cuts) of the geometry merged at glEndList
         self.batch = Batch()
         self.colour_per_vertex = False   # a primitive of the pending batch set its colour
         self.evaluated = None   # glEvalCoord/glEvalPoint in the open primitive: [(vertices before it, args)]
@@ -51,15 +58,68 @@ class DisplayList:
         try:
             if b.ranges:
                 self.add_geometry(as_vertices(b.data, vertex.BASE_FLOATS + 4 * b.units), [list(r) for r in b.ranges],
-                                  not self.colour_per_vertex)
+                                  not self.colour_per_vertex, self.cuts)
         finally:
             b.clear()
             self.colour_per_vertex = False
+            self.cuts, self.cut_pending = set(), False
 
-    def add_geometry(self, vertices, ranges, constant_color):
-        called = called_ranges(vertices, ranges) if self.merges else ranges
-        self.ops.append(("geometry", ListGeometry(vertices, called, constant_color,
-                                                  None if called is ranges else ranges)))
+    def add_geometry(self, vertices, ranges, constant_color, cuts=()):
+        if self.merges and len(ranges) > 1:
+            self.merged.append((len(self.ops), frozenset(cuts)))
+        self.ops.append(("geometry", ListGeometry(vertices, ranges, constant_color)))
+
+    def finish_merges(self):
+        """At glEndList: the geometry glCallList draws as Mesa merged it (none where an attribute
+        came first inside a begun primitive), the ranges as given kept for the compile's own
+        execution (GL_COMPILE_AND_EXECUTE, immediate mode in Mesa)."""
+        merged, self.merged = self.merged, []
+        if self.loopback:
+            return
+        for index, cuts in merged:
+            geometry = self.ops[index][1]
+            called = called_ranges(geometry.ranges, cuts)
+            if called is not geometry.ranges:
+                self.ops[index] = ("geometry", ListGeometry(geometry.vertices, called, geometry.constant_color,
+                                                            geometry.ranges))   # (nothing drawn yet: no buffers)
+
+    # Mesa's compile keeps a vertex list of the primitives between two list commands, with a vertex
+    # format: the attributes given, each with the most components.  Where the format grows after
+    # vertices of the list (a colour first given, glVertex3f after glVertex2f) a new vertex list
+    # starts -- and where that happens inside a primitive that has vertices already, Mesa replays the
+    # whole list as immediate mode.  A vertex call outside glBegin/glEnd (glColor, glNormal ...) is a
+    # list command of its own, so the next primitive starts a new vertex list too.
+    def begin_format(self, ctx):
+        """glBegin while compiling: the vertex format its calls check (vertex._grow)."""
+        if self.cut_pending and ctx.begin_start:
+            self.cuts.add(ctx.begin_start // (vertex.BASE_FLOATS + 4 * self.batch.units))
+        self.cut_pending = False
+        return self._primitive_format()
+
+    def vertex_format(self, ctx, attr, size):
+        """A vertex call whose attribute needs ``size`` components, more than the format it checked
+        (vertex._grow): note what Mesa's compile does; returns the format the next calls check."""
+        if not ctx.in_begin:
+            self.cut_pending = True
+            self.fmt[attr] = max(self.fmt[attr], size)
+            return vertex._LIST_OUTSIDE
+        self.colour_per_vertex |= attr == 1
+        if self.fmt[attr] < size:
+            if len(self.batch.data) > ctx.begin_start:
+                self.loopback = True
+            elif ctx.begin_start:
+                self.cuts.add(ctx.begin_start // (vertex.BASE_FLOATS + 4 * self.batch.units))
+            self.fmt[attr] = size
+        return self._primitive_format()
+
+    def _primitive_format(self):
+        """Inside a primitive: the list's format -- with no colour until one is given in this batch's
+        primitives, so that the first is seen (colour_per_vertex)."""
+        if self.colour_per_vertex:
+            return self.fmt
+        fmt = list(self.fmt)
+        fmt[1] = 0
+        return fmt
 
     def record(self, fn, args):
         self.close_batch()
@@ -376,6 +436,7 @@ def glEndList():
     dl = ctx.compiling
     try:   # a bad vertex raises here; the list is ended and defined all the same
         dl.close_batch()
+        dl.finish_merges()
     finally:
         dl.record_current()
         _define(ctx, dl)

@@ -33,8 +33,9 @@ BASE_FLOATS = 12          # position, colour, normal and fog coordinate
 MAX_COLUMNS = MAX_TEXTURE_UNITS + 15
 _DEFAULT_TEX = (0.0, 0.0, 0.0, 1.0)
 FORMAT_ATTRIBUTES = ("position", "colour", "normal", "texcoord 0", "fog coordinate", "texcoord 1..")
-_NO_FORMAT = (4,) * len(FORMAT_ATTRIBUTES)   # while a display list is compiled: nothing to track
-_LIST_PRIMITIVE = (4, 0, 4, 4, 4, 4)            # ... but whether a primitive in it sets its colour
+# While a display list is compiled, outside glBegin/glEnd: every vertex call reaches _grow (Mesa's
+# compile records it, which ends its vertex list: DisplayList.vertex_format).
+_LIST_OUTSIDE = (0,) * len(FORMAT_ATTRIBUTES)
 
 
 class Immediate:
@@ -158,7 +159,7 @@ def glBegin(mode):
     ctx.begin_mode = mode
     ctx.begin_start = len(batch.data)
     im.ext = batch.data.extend
-    im.fmt = _LIST_PRIMITIVE if ctx.compiling else batch.fmt
+    im.fmt = ctx.compiling.begin_format(ctx) if ctx.compiling else batch.fmt
 
 
 def glEnd():
@@ -173,6 +174,8 @@ def glEnd():
         ctx.compiling.end_evaluated(ctx, ctx.begin_mode)
     else:
         _end_range(ctx)
+    if ctx.compiling is not None:
+        im.fmt = _LIST_OUTSIDE
     raise_pending(ctx, "glEnd")
 
 
@@ -181,12 +184,20 @@ def _end_range(ctx):
     start, mode = ctx.begin_start, ctx.begin_mode
     width = BASE_FLOATS + 4 * ctx.immediate.units
     count = (len(batch.data) - start) // width
+    if count < MIN_VERTICES[mode] and count and mode in _PADDED and ctx.compiling is not None and ctx.compiling.merges:
+        # in a list Mesa's compile keeps it, its last vertex repeated: a degenerate primitive that
+        # draws nothing but takes its place when the list's primitives are merged (glcompat.listmerge)
+        batch.data.extend(batch.data[-width:] * (MIN_VERTICES[mode] - count))
+        count = MIN_VERTICES[mode]
     if count < MIN_VERTICES[mode]:
         ranges = batch.ranges   # keep vertices a range already holds (carried over by _grow)
         del batch.data[max(start, (ranges[-1][1] + ranges[-1][2]) * width if ranges else 0):]
         return
     first = start // width
     _add_range(batch, mode, first, count, width)
+
+
+_PADDED = (c.GL_LINES, c.GL_LINE_STRIP, c.GL_TRIANGLES)   # (a padded quad of 3 would show: not modelled)
 
 
 def _add_range(batch, mode, first, count, width):
@@ -212,9 +223,8 @@ def _grow(im, attr, size):
     if im is _NONE:
         raise NoContext(_context.no_context_message())
     ctx = im.ctx
-    if ctx.compiling:   # Mesa's list keeps a colour set outside glBegin/glEnd as a current value
-        ctx.compiling.colour_per_vertex |= ctx.in_begin and attr == 1
-        im.fmt = _NO_FORMAT
+    if ctx.compiling:   # the list's own vertex format (and Mesa's list keeps a colour set outside
+        im.fmt = ctx.compiling.vertex_format(ctx, attr, size)   # glBegin/glEnd as a current value)
         return
     batch = ctx.renderer.batch
     fmt = im.fmt = batch.fmt
