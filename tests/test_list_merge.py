@@ -12,6 +12,7 @@ import pytest
 
 from glcompat import constants as c
 from glcompat.listmerge import called_ranges
+from scenes import perspective
 
 
 def _ortho(g):
@@ -36,19 +37,12 @@ def _primitives(g, prims, colour_before=None):
 
 
 def _scene(prims, listed, stipple=False, colour_before=None):
-    def scene(g, u):
-        _ortho(g)
+    def body(g):
         if stipple:
             g.glEnable(g.GL_LINE_STIPPLE)
             g.glLineStipple(1, 0x0F0F)
-        if not listed:
-            return _primitives(g, prims, colour_before)
-        name = g.glGenLists(1)
-        g.glNewList(name, g.GL_COMPILE)
         _primitives(g, prims, colour_before)
-        g.glEndList()
-        g.glCallList(name)
-    return scene
+    return _listed(body) if listed else lambda g, u: (_ortho(g), body(g))
 
 
 SEQUENCES = {
@@ -116,12 +110,7 @@ def test_recorded_quadrics_replay_immediate_mode(differential):
     """GLU's quadrics are recorded as lists of glcompat's own and replayed: as libGLU's immediate
     calls draw them, stippled outline strips running on, not as a list of the user's would."""
     def scene(g, u):
-        g.glMatrixMode(g.GL_PROJECTION)
-        g.glLoadIdentity()
-        u.gluPerspective(40, 1, 1, 10)
-        g.glMatrixMode(g.GL_MODELVIEW)
-        g.glLoadIdentity()
-        g.glTranslatef(0, 0, -4)
+        perspective(g, u)
         g.glEnable(g.GL_LINE_STIPPLE)
         g.glLineStipple(1, 0x0F0F)
         q = u.gluNewQuadric()
