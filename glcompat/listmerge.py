@@ -8,14 +8,16 @@ and (3 0' 1'), where immediate mode draws (0 1 2) and (0' 1' 2') --; and a GL_LI
 another strip or to GL_LINES becomes GL_LINES, segment by segment, so that line stipple starts
 again at every segment.  Where its vertex lists start is the compile's business (glapi.lists
 DisplayList.vertex_format: a list command, a vertex call outside glBegin/glEnd, a growing vertex
-format); the primitives too short for their mode that Mesa keeps as degenerate ones, padded with
-their last vertex, are padded so by glapi.vertex._end_range.  GL_COMPILE_AND_EXECUTE's own
-execution is immediate mode in Mesa, which merges nothing of this kind.
+format).  GL_COMPILE_AND_EXECUTE's own execution is immediate mode in Mesa, which merges nothing
+of this kind.
 
-Not modelled: a glDrawArrays or glDrawElements compiled into a list joins the vertex list of the
-primitives around it in Mesa (glcompat keeps it as geometry of its own); triangle strips joined by
-degenerate triangles (their edges show in GL_LINE polygon mode); a redundant glMaterial, which
-Mesa's compile drops (glcompat records it, ending the vertex list).
+Not modelled: a primitive too short for its mode, which glcompat drops at glEnd and Mesa sometimes
+keeps, padded with copies of its last vertex (between two others it shifts the next one; after a
+complete one it does not: the rule was not pinned down); a glDrawArrays or glDrawElements compiled
+into a list, which joins the vertex list of the primitives around it in Mesa (glcompat keeps it as
+geometry of its own); triangle strips joined by degenerate triangles (their edges show in GL_LINE
+polygon mode); a redundant glMaterial, which Mesa's compile drops (glcompat records it, ending the
+vertex list).
 """
 import numpy as np
 

@@ -1,7 +1,6 @@
 """Display lists draw their primitives as Mesa's compile merged them (glcompat.listmerge), against
-Mesa: incomplete independent primitives shift the next ones (too-short ones too, padded with their
-last vertex), line strips beside strips or lines become GL_LINES (stipple starts again at every
-segment), and a vertex list ends at a list command, at a vertex call outside glBegin/glEnd and where
+Mesa: incomplete independent primitives shift the next ones, line strips beside strips or lines
+become GL_LINES (stipple starts again at every segment), and a vertex list ends at a list command, at a vertex call outside glBegin/glEnd and where
 the vertex format grows; an attribute first given inside a begun primitive keeps the whole list as
 given, as do GL_COMPILE_AND_EXECUTE's own execution and GLU's recorded quadrics.  Each scene is
 also right where nothing merges: drawn directly."""
@@ -51,8 +50,8 @@ SEQUENCES = {
     "quads 5 + 4": [("GL_QUADS", 5), ("GL_QUADS", 4)],
     "triangles 4, quads 4 (two modes: no merge)": [("GL_TRIANGLES", 4), ("GL_QUADS", 4)],
     "lines 3 + 2": [("GL_LINES", 3), ("GL_LINES", 2)],
-    "lines 1 + 2 (too short: dropped)": [("GL_LINES", 1), ("GL_LINES", 2)],
-    "triangles 2 + 3 (too short: dropped)": [("GL_TRIANGLES", 2), ("GL_TRIANGLES", 3)],
+    "lines 1 + 2 (too short first)": [("GL_LINES", 1), ("GL_LINES", 2)],
+    "triangles 2 + 3 (too short first)": [("GL_TRIANGLES", 2), ("GL_TRIANGLES", 3)],
     "strip 3, lines 3 + 2": [("GL_LINE_STRIP", 3), ("GL_LINES", 3), ("GL_LINES", 2)],
     "triangle strips 4 + 5": [("GL_TRIANGLE_STRIP", 4), ("GL_TRIANGLE_STRIP", 5)],
     "fans 5 + 4 (never merged)": [("GL_TRIANGLE_FAN", 5), ("GL_TRIANGLE_FAN", 4)],
@@ -199,14 +198,3 @@ def test_an_attribute_first_given_inside_a_primitive_keeps_the_whole_list_as_giv
         _tri(g, 2, 4, colour_from=at)
         _tri(g, 0, 3, colour_from=0)
     differential(_listed(body), width=48, height=48)
-
-
-@pytest.mark.parametrize("prims, stipple", [([("GL_TRIANGLES", 4), ("GL_TRIANGLES", 2), ("GL_TRIANGLES", 3)], False),
-                                            ([("GL_TRIANGLES", 4), ("GL_TRIANGLES", 1), ("GL_TRIANGLES", 3)], False),
-                                            ([("GL_LINES", 3), ("GL_LINES", 1), ("GL_LINES", 2)], False),
-                                            ([("GL_LINES", 3), ("GL_LINE_STRIP", 1), ("GL_LINES", 2)], True)],
-                         ids=["T4 T2 T3", "T4 T1 T3", "L3 L1 L2", "L3, a strip of 1, L2, stippled"])
-def test_a_too_short_primitive_between_others_takes_its_place(differential, prims, stipple):
-    """Mesa keeps it padded with its last vertex (a degenerate primitive), which shifts what follows
-    as a complete one would."""
-    differential(_scene(prims, True, stipple=stipple), width=48, height=48)

@@ -184,20 +184,14 @@ def _end_range(ctx):
     start, mode = ctx.begin_start, ctx.begin_mode
     width = BASE_FLOATS + 4 * ctx.immediate.units
     count = (len(batch.data) - start) // width
-    if count < MIN_VERTICES[mode] and count and mode in _PADDED and ctx.compiling is not None and ctx.compiling.merges:
-        # in a list Mesa's compile keeps it, its last vertex repeated: a degenerate primitive that
-        # draws nothing but takes its place when the list's primitives are merged (glcompat.listmerge)
-        batch.data.extend(batch.data[-width:] * (MIN_VERTICES[mode] - count))
-        count = MIN_VERTICES[mode]
     if count < MIN_VERTICES[mode]:
         ranges = batch.ranges   # keep vertices a range already holds (carried over by _grow)
         del batch.data[max(start, (ranges[-1][1] + ranges[-1][2]) * width if ranges else 0):]
+        if count and ctx.compiling is not None:   # (Mesa keeps it, padded, between its neighbours:
+            ctx.compiling.cuts.add(len(batch.data) // width)   # they are not merged across it here)
         return
     first = start // width
     _add_range(batch, mode, first, count, width)
-
-
-_PADDED = (c.GL_LINES, c.GL_LINE_STRIP, c.GL_TRIANGLES)   # (a padded quad of 3 would show: not modelled)
 
 
 def _add_range(batch, mode, first, count, width):
