@@ -91,8 +91,8 @@ class DisplayList:
     # list command of its own, so the next primitive starts a new vertex list too.
     def begin_format(self, ctx):
         """glBegin while compiling: the vertex format its calls check (vertex._grow)."""
-        if self.cut_pending and ctx.begin_start:
-            self.cuts.add(ctx.begin_start // (vertex.BASE_FLOATS + 4 * self.batch.units))
+        if self.cut_pending:
+            self.cut_at(ctx.begin_start)
         self.cut_pending = False
         return self._primitive_format()
 
@@ -107,10 +107,15 @@ class DisplayList:
         if self.fmt[attr] < size:
             if len(self.batch.data) > ctx.begin_start:
                 self.loopback = True
-            elif ctx.begin_start:
-                self.cuts.add(ctx.begin_start // (vertex.BASE_FLOATS + 4 * self.batch.units))
+            else:
+                self.cut_at(ctx.begin_start)
             self.fmt[attr] = size
         return self._primitive_format()
+
+    def cut_at(self, offset):
+        """A new vertex list starts at float ``offset`` of the pending batch's data (none at 0)."""
+        if offset:
+            self.cuts.add(offset // (vertex.BASE_FLOATS + 4 * self.batch.units))
 
     def _primitive_format(self):
         """Inside a primitive: the list's format -- with no colour until one is given in this batch's

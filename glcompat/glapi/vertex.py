@@ -188,7 +188,7 @@ def _end_range(ctx):
         ranges = batch.ranges   # keep vertices a range already holds (carried over by _grow)
         del batch.data[max(start, (ranges[-1][1] + ranges[-1][2]) * width if ranges else 0):]
         if count and ctx.compiling is not None:   # (Mesa keeps it, padded, between its neighbours:
-            ctx.compiling.cuts.add(len(batch.data) // width)   # they are not merged across it here)
+            ctx.compiling.cut_at(len(batch.data))   # they are not merged across it here)
         return
     first = start // width
     _add_range(batch, mode, first, count, width)
