@@ -59,14 +59,15 @@ def _saver(out, frames, watchdog):
 def install(out, frames, quiet=3.0):
     """Wrap freeglut's glutSwapBuffers and display callbacks so that each frame is saved.  A display
     the window system asked for alone (an Expose of a mapped window, which comes when it comes on a
-    loaded machine) shows nothing new of the program's and is not saved: a window's frames are its
+    loaded machine) is not run at all -- it would show nothing new, and a display that moves the
+    program on would put the next frame a step ahead: a window's frames are its
     first display, those after the program asked for one (glutPostRedisplay, glutPostWindowRedisplay,
     or a call that changes the window, glutReshapeWindow ...) and swaps outside display callbacks --
     as glcompat's GLUT, which has no window-system events headless, shows them."""
     from OpenGL import GL, GLUT
 
     save = _saver(out, frames, _Watchdog(quiet))
-    state = {"double": False, "asked": set(), "drawing": None}   # drawing: in a display, is it a frame?
+    state = {"double": False, "asked": set()}
     real = {name: getattr(GLUT, name) for name in ("glutSwapBuffers", "glutInitDisplayMode", "glutDisplayFunc",
                                                     "glutCreateWindow", "glutCreateSubWindow", "glutPostRedisplay",
                                                     "glutPostWindowRedisplay",
@@ -74,8 +75,7 @@ def install(out, frames, quiet=3.0):
                                                     "glutShowWindow")}
 
     def glutSwapBuffers():
-        if state["drawing"] is not False:   # a display that is a frame, or a swap from elsewhere
-            save(GL.GL_BACK)
+        save(GL.GL_BACK)   # in a display the program asked for, or a swap from elsewhere
         real["glutSwapBuffers"]()
 
     def glutInitDisplayMode(flags):
@@ -98,13 +98,11 @@ def install(out, frames, quiet=3.0):
     def glutDisplayFunc(func):
         def display():
             window = GLUT.glutGetWindow()
-            state["drawing"] = window in state["asked"]
+            if window not in state["asked"]:   # (NeHe's lesson 4 turns its shapes in its display)
+                return
             state["asked"].discard(window)
-            try:
-                func()
-            finally:
-                drawing, state["drawing"] = state["drawing"], None
-            if drawing and not state["double"]:
+            func()
+            if not state["double"]:
                 save(GL.GL_FRONT)
         real["glutDisplayFunc"](display)
 
